@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(calforge VERSION 0.1.0 LANGUAGES C CXX)
+
+# C++20 for the toolchain; C99 for src/runtime/ (the ECU-side library).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CALFORGE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CALFORGE_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+option(CALFORGE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(CALFORGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies: Debian packages only, found the ordinary way ------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # SHA-256 for provenance
+find_package(Boost 1.74 REQUIRED)                   # Boost.Math (header-only) root finding
+find_package(Threads REQUIRED)
+
+# ---- version and git commit (provenance) ------------------------------------
+set(CALFORGE_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+                  OUTPUT_VARIABLE CALFORGE_GIT_COMMIT
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(src/core/version.hpp.in "${CMAKE_BINARY_DIR}/generated/calforge/version.hpp" @ONLY)
+
+set(CALFORGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+add_subdirectory(src)
+
+if(CALFORGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,44 @@
+// Crash-safe output: everything calforge writes goes first to a temporary file
+// in the destination's folder, is flushed to disk, and is renamed over the
+// destination only when complete. A crash or an error never leaves a partial
+// file where a good one was.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace cf {
+
+// A temporary path beside `target` ("<target>.tmp-<pid>-<n>"); the file is not
+// created. Removed by the destructor unless commit() succeeded.
+class TempPath {
+ public:
+  explicit TempPath(const std::filesystem::path& target);
+  ~TempPath();
+  TempPath(const TempPath&) = delete;
+  TempPath& operator=(const TempPath&) = delete;
+
+  const std::filesystem::path& path() const noexcept { return temp_; }
+  const std::filesystem::path& target() const noexcept { return target_; }
+  // fsync the temporary file, rename it onto the target, fsync the folder.
+  // Throws UserError (naming the target) if that fails.
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  bool committed_ = false;
+};
+
+// Writes `content` to `target` atomically (TempPath + commit).
+void write_file_atomic(const std::filesystem::path& target, std::string_view content);
+
+// Creates `dir` (and parents) if needed and checks that a file can be created
+// in it; throws UserError naming the folder and the reason otherwise.
+void ensure_writable_dir(const std::filesystem::path& dir);
+
+// Reads a whole file; throws UserError naming the file if it cannot.
+std::string read_file(const std::filesystem::path& file);
+
+}  // namespace cf
