@@ -1,0 +1,46 @@
+// calforge regen build --config F [--out DIR] [--method grid]
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "regen/regen_build.hpp"
+
+namespace cf::cli {
+
+namespace {
+struct RegenOptions {
+  std::string config;
+  std::string out = "tables";
+  std::string method = "grid";
+  bool quiet = false;
+};
+
+void run_regen_build(const RegenOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RegenBuild b = build_regen(o.config);
+  const auto t1 = std::chrono::steady_clock::now();
+  OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
+  if (o.quiet) return;
+  std::cout << b.model.name << ": " << b.summary;
+  std::cout << "swept in " << std::chrono::duration<double, std::milli>(t1 - t0).count()
+            << " ms (including loading)\nwrote " << f.h5.generic_string() << ", " << f.header.generic_string()
+            << ", " << f.summary.generic_string() << "\n";
+}
+}  // namespace
+
+void add_regen_command(CLI::App& app) {
+  CLI::App* regen = app.add_subcommand("regen", "Regenerative-braking tables (SPEC Part A)");
+  regen->require_subcommand(1);
+  auto opts = std::make_shared<RegenOptions>();
+  CLI::App* build = regen->add_subcommand("build", "Sweep the regen grid of an EV config and write its tables");
+  build->add_option("--config", opts->config, "EV config (TOML), e.g. calib/ev_thesis.toml")->required();
+  build->add_option("--out", opts->out, "Output folder (default tables/)");
+  // refined / smooth (NLopt, Ipopt) arrive with issue 4.
+  build->add_option("--method", opts->method, "Optimisation method: grid (the thesis's sweep)")
+      ->check(CLI::IsMember({"grid"}));
+  build->add_flag("--quiet", opts->quiet, "Print nothing on success");
+  build->callback([opts] { run_regen_build(*opts); });
+}
+
+}  // namespace cf::cli

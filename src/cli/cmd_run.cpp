@@ -1,0 +1,40 @@
+// calforge run [--out DIR]: the main job. Every table the toolchain makes, for
+// every shipped config, into DIR (default tables/).
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "core/paths.hpp"
+#include "regen/regen_build.hpp"
+
+namespace cf::cli {
+
+namespace {
+struct RunOptions {
+  std::string out = "tables";
+};
+
+// The shipped configs the main job runs, relative to the calib folder.
+const char* const kShippedEvConfigs[] = {"ev_thesis.toml"};
+
+void run_main_job(const RunOptions& o) {
+  // Compute everything first, then write: a failing config writes nothing.
+  std::vector<RegenBuild> builds;
+  for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name));
+  for (const auto& b : builds) {
+    OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
+    std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
+              << b.summary << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
+              << f.summary.generic_string() << "\n";
+  }
+}
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "The main job: every table and report for the shipped configs");
+  cmd->add_option("--out", opts->out, "Output folder (default tables/)");
+  cmd->callback([opts] { run_main_job(*opts); });
+}
+
+}  // namespace cf::cli

@@ -1,0 +1,20 @@
+// Provenance of generated tables: the tool, its version and commit, and a
+// SHA-256 over the config and every file it names. Files are identified by
+// their path relative to the config's folder, so the same inputs give the
+// same provenance on any machine and in any checkout folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/table_set.hpp"
+
+namespace cf {
+
+// named_files: (config key, resolved path) as collected by config::Context.
+Provenance make_provenance(const std::filesystem::path& config_file,
+                           const std::vector<std::pair<std::string, std::filesystem::path>>& named_files);
+
+}  // namespace cf

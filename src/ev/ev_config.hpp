@@ -1,0 +1,43 @@
+// The EV config (calib/ev_*.toml): the thesis car, its components and the
+// regen grid. load_ev_config reads it strictly, loads the component files it
+// names and builds the models, reporting every problem of the config (and
+// then of the components) with file:line:col.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/table_set.hpp"
+#include "models/battery.hpp"
+#include "models/motor.hpp"
+#include "models/vehicle.hpp"
+#include "regen/regen_params.hpp"
+
+namespace cf {
+
+struct EvConfig {
+  std::string kind;         // "ev"
+  std::string description;  // free text for reports
+  VehicleParams vehicle;
+  DrivetrainParams drivetrain;
+  MotorParams motor;
+  BatteryParams battery;
+  RegenGridParams regen;
+};
+const config::Schema<EvConfig>& ev_config_schema();
+
+struct EvModel {
+  std::string name;  // config file stem: names the table set ("ev_thesis")
+  EvConfig config;
+  Motor motor;
+  BatteryPack pack;
+  Provenance provenance;
+};
+
+EvModel load_ev_config(const std::filesystem::path& file);
+
+// The `kind` key of a config file ("ev", ...), or "" when it has none;
+// throws UserError on a TOML syntax error.
+std::string config_kind(const std::filesystem::path& file);
+
+}  // namespace cf

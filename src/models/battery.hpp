@@ -1,0 +1,68 @@
+// Rint battery pack (SPEC A.5, ADVISOR style) built from published cell data
+// (components/battery_cells.hpp): cells_series x cells_parallel cells at one
+// temperature. Pack V_oc = Ns * V_oc,cell; R = R_cell * Ns / Np;
+// capacity = Np * capacity_cell; coulombic efficiency as the cell's.
+//
+// Sign convention: battery current I > 0 discharges, I < 0 charges; terminal
+// power P_b > 0 discharges. SOC is a fraction in [0, 1].
+#pragma once
+
+#include <filesystem>
+
+#include "components/battery_cells.hpp"
+#include "core/config.hpp"
+#include "core/lut.hpp"
+
+namespace cf {
+
+// [battery] in a config.
+struct BatteryParams {
+  std::filesystem::path cells;        // component file with the [cell] Rint tables
+  int cells_series = 0;               // -, >= 1
+  int cells_parallel = 0;             // -, >= 1
+  double temperature_C = 25;          // cell temperature; must lie inside the data's range
+  double charge_current_max_A = 0;    // A, pack charge-current limit (> 0)
+  double discharge_current_max_A = 0; // A, pack discharge-current limit (> 0)
+  double cell_voltage_max_V = 0;      // V per cell, terminal-voltage limit on charge
+  double cell_voltage_min_V = 0;      // V per cell, terminal-voltage limit on discharge
+  double connection_resistance_ohm = 0;  // ohm, inverter <-> battery (R_reg of SPEC A.10)
+};
+const config::Schema<BatteryParams>& battery_schema();
+
+struct BatteryPack {
+  Lut1 voc_V;       // over SOC fraction, pack open-circuit voltage
+  Lut1 r_dis_ohm;   // over SOC, pack resistance while discharging
+  Lut1 r_chg_ohm;   // over SOC, pack resistance while charging
+  double capacity_Ah = 0;
+  double coulombic_eff = 1;  // applied to charge (SPEC A.5)
+  double voltage_max_V = 0;  // pack terminal-voltage limits
+  double voltage_min_V = 0;
+  double charge_current_max_A = 0;
+  double discharge_current_max_A = 0;
+  double connection_resistance_ohm = 0;
+  int cells_series = 0;
+  int cells_parallel = 0;
+  double temperature_C = 25;
+};
+
+// Scales the cell data to the pack at params.temperature_C (linear in
+// temperature between the data's columns). Throws UserError naming `where`
+// (the config key) if the temperature is outside the data.
+BatteryPack make_battery_pack(const CellTableData& cells, const BatteryParams& params,
+                              const std::string& where = "battery.temperature_C");
+
+// Rint terminal solution for a terminal power P (W, > 0 discharges) at open
+// circuit voltage voc (V) and resistance r (ohm) (SPEC A.5, thesis eq 2.3):
+//   I = (voc - sqrt(voc^2 - 4 r P)) / (2 r),  V = voc - I r.
+// Written as I = 2P / (voc + sqrt(voc^2 - 4 r P)), which has no cancellation
+// at small P. If the discharge power exceeds P_max = voc^2 / (4 r), the cell
+// delivers P_max (I = voc / 2r) and power_limited is set: never NaN.
+struct RintSolution {
+  double current_A = 0;   // > 0 discharge, < 0 charge
+  double terminal_V = 0;
+  double power_W = 0;     // the power actually delivered (= P unless limited)
+  bool power_limited = false;
+};
+RintSolution rint_solve(double voc_V, double r_ohm, double power_W);
+
+}  // namespace cf

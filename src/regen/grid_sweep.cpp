@@ -1,0 +1,151 @@
+#include "regen/grid_sweep.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/config.hpp"
+#include "core/format.hpp"
+
+namespace cf {
+
+const char* binding_name(RegenBinding b) {
+  switch (b) {
+    case RegenBinding::kInterior: return "interior optimum";
+    case RegenBinding::kTorqueLimit: return "motor torque limit";
+    case RegenBinding::kCurrentLimit: return "charge-current limit";
+    case RegenBinding::kVoltageLimit: return "terminal-voltage limit";
+    case RegenBinding::kSocLimit: return "SOC above regen limit";
+    case RegenBinding::kGridEnd: return "end of torque grid";
+    case RegenBinding::kZeroSpeed: return "zero speed";
+  }
+  return "?";
+}
+
+RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p) {
+  Problems pr;
+  auto axis = [&](double a, double b, double step, const char* what) {
+    if (!(b >= a)) {
+      pr.add("regen", std::string(what) + ": last breakpoint " + num(b) + " is below the first " + num(a));
+      return Axis();
+    }
+    return Axis::range(a, b, step, std::string("regen.") + what);
+  };
+  RegenProblem rp{motor, pack, {}, {}, {}, p.soc_max_regen_pct * config::kPctToFraction};
+  rp.soc_pct = axis(p.soc_min_pct, p.soc_max_pct, p.soc_step_pct, "soc");
+  rp.speed_rpm = axis(p.speed_min_rpm, p.speed_max_rpm, p.speed_step_rpm, "speed");
+  const double tmax = p.torque_max_Nm.value_or(motor.gen_torque_max_Nm.values().empty()
+                                                   ? 0.0
+                                                   : *std::max_element(motor.gen_torque_max_Nm.values().begin(),
+                                                                       motor.gen_torque_max_Nm.values().end()));
+  if (!(tmax >= p.torque_step_Nm))
+    pr.add("regen.torque_max_Nm", "= " + num(tmax) + ": must be at least one torque step (" + num(p.torque_step_Nm) + " N*m)");
+  else
+    rp.torque_Nm = Axis::range(0.0, tmax, p.torque_step_Nm, "regen.torque");
+  pr.throw_if_any();
+  return rp;
+}
+
+namespace {
+
+// Classifies what stops the optimum at torque index i from moving up.
+RegenBinding classify(double w, double tau, double tau_max, const RegenPoint& next, bool has_next) {
+  if (w == 0.0) return RegenBinding::kZeroSpeed;
+  // The grid usually ends at the motor's peak torque: then the motor limits.
+  if (!has_next) return tau + kRegenTorqueTolerance_Nm >= tau_max ? RegenBinding::kTorqueLimit : RegenBinding::kGridEnd;
+  const std::uint8_t v = next.violations;
+  if (v & kViolSoc) return RegenBinding::kSocLimit;
+  if (v & kViolTorque) return RegenBinding::kTorqueLimit;
+  if (v & kViolCurrent) return RegenBinding::kCurrentLimit;
+  if (v & (kViolVoltage | kViolPower)) return RegenBinding::kVoltageLimit;
+  return RegenBinding::kInterior;
+}
+
+RegenSweep allocate(const RegenProblem& pb) {
+  RegenSweep s;
+  s.n_soc = pb.soc_pct.size();
+  s.n_speed = pb.speed_rpm.size();
+  s.n_torque = pb.torque_Nm.size();
+  const std::size_t n = s.n_soc * s.n_speed;
+  s.torque_index.assign(n, 0);
+  s.torque_Nm.assign(n, 0.0);
+  s.optimum.assign(n, RegenPoint{});
+  s.binding.assign(n, RegenBinding::kInterior);
+  return s;
+}
+
+inline double speed_rad_s(const RegenProblem& pb, std::size_t j) {
+  return pb.speed_rpm[j] * config::kRpmToRadPerS;
+}
+
+}  // namespace
+
+RegenSweep sweep_regen_grid(const RegenProblem& pb) {
+  RegenSweep s = allocate(pb);
+  const std::size_t ns = s.n_speed, nt = s.n_torque;
+  // Motor side, independent of SOC: P_e(speed, torque) and the torque limit.
+  std::vector<double> p_e(ns * nt), tau_max(ns), w(ns);
+  for (std::size_t j = 0; j < ns; ++j) {
+    w[j] = speed_rad_s(pb, j);
+    tau_max[j] = gen_torque_max(pb.motor, w[j]);
+    for (std::size_t i = 0; i < nt; ++i) p_e[j * nt + i] = gen_electrical_power(pb.motor, pb.torque_Nm[i], w[j]);
+  }
+  for (std::size_t k = 0; k < s.n_soc; ++k) {
+    const RegenBatteryState b =
+        regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
+    for (std::size_t j = 0; j < ns; ++j) {
+      const double* pe = &p_e[j * nt];
+      double best = -std::numeric_limits<double>::infinity();
+      std::size_t best_i = 0;
+      for (std::size_t i = 0; i < nt; ++i) {
+        const double J = evaluate_regen_point(b, pb.torque_Nm[i], tau_max[j], pe[i]).objective_W;
+        if (J > best) {
+          best = J;
+          best_i = i;
+        }
+      }
+      const std::size_t c = k * ns + j;
+      s.torque_index[c] = static_cast<std::uint32_t>(best_i);
+      s.torque_Nm[c] = pb.torque_Nm[best_i];
+      s.optimum[c] = evaluate_regen_point(b, pb.torque_Nm[best_i], tau_max[j], pe[best_i]);
+      const bool has_next = best_i + 1 < nt;
+      const RegenPoint next =
+          has_next ? evaluate_regen_point(b, pb.torque_Nm[best_i + 1], tau_max[j], pe[best_i + 1]) : RegenPoint{};
+      s.binding[c] = classify(w[j], s.torque_Nm[c], tau_max[j], next, has_next);
+    }
+  }
+  return s;
+}
+
+RegenSweep sweep_regen_grid_reference(const RegenProblem& pb) {
+  RegenSweep s = allocate(pb);
+  const std::size_t ns = s.n_speed, nt = s.n_torque;
+  std::vector<double> best(ns);
+  for (std::size_t k = 0; k < s.n_soc; ++k) {  // SOC outermost (thesis order)
+    const double soc = pb.soc_pct[k] * config::kPctToFraction;
+    std::fill(best.begin(), best.end(), -std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < nt; ++i) {      // torque in the middle
+      for (std::size_t j = 0; j < ns; ++j) {    // speed innermost
+        const RegenPoint p =
+            evaluate_regen_point(pb.motor, pb.pack, soc, pb.soc_max_regen, speed_rad_s(pb, j), pb.torque_Nm[i]);
+        if (p.objective_W > best[j]) {
+          best[j] = p.objective_W;
+          s.torque_index[k * ns + j] = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+    for (std::size_t j = 0; j < ns; ++j) {
+      const std::size_t c = k * ns + j, i = s.torque_index[c];
+      const double w = speed_rad_s(pb, j);
+      s.torque_Nm[c] = pb.torque_Nm[i];
+      s.optimum[c] = evaluate_regen_point(pb.motor, pb.pack, soc, pb.soc_max_regen, w, pb.torque_Nm[i]);
+      const bool has_next = i + 1 < nt;
+      const RegenPoint next = has_next ? evaluate_regen_point(pb.motor, pb.pack, soc, pb.soc_max_regen, w,
+                                                              pb.torque_Nm[i + 1])
+                                       : RegenPoint{};
+      s.binding[c] = classify(w, s.torque_Nm[c], gen_torque_max(pb.motor, w), next, has_next);
+    }
+  }
+  return s;
+}
+
+}  // namespace cf

@@ -1,0 +1,22 @@
+// [regen] in an EV config: the grid of the thesis's regen sweep (SPEC A.10,
+// eqs 2.14-2.16) and the regen-only admissibility limit on SOC.
+#pragma once
+
+#include <optional>
+
+#include "core/config.hpp"
+
+namespace cf {
+
+// Kept in the units of the table axes (%, rpm) so that the breakpoints are
+// exactly first + i * step.
+struct RegenGridParams {
+  double soc_min_pct = 0, soc_max_pct = 100, soc_step_pct = 5;
+  double speed_min_rpm = 0, speed_max_rpm = 8500, speed_step_rpm = 50;
+  double torque_step_Nm = 0.5;
+  std::optional<double> torque_max_Nm;  // absent: the motor's peak generating torque
+  double soc_max_regen_pct = 95;        // above this SOC the battery takes no regen charge
+};
+const config::Schema<RegenGridParams>& regen_grid_schema();
+
+}  // namespace cf
