@@ -22,6 +22,8 @@ const char* binding_name(RegenBinding b) {
 }
 
 RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p) {
+  // The sweep starts at tau = 0 (always admissible, J = 0): the production
+  // path's shortcuts rely on it.
   Problems pr;
   auto axis = [&](double a, double b, double step, const char* what) {
     if (!(b >= a)) {
@@ -94,9 +96,20 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb) {
         regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
     for (std::size_t j = 0; j < ns; ++j) {
       const double* pe = &p_e[j * nt];
-      double best = -std::numeric_limits<double>::infinity();
+      // Exact shortcuts (the reference evaluates everything; a test checks
+      // the tables are identical): tau = 0 is always admissible with J = 0,
+      // and an inadmissible point has J = P_reg - 1e9 < 0, so it can never
+      // be the maximum and need not be evaluated. Torques above the motor
+      // limit are inadmissible and the axis rises, so the loop stops there;
+      // powers clearly above the closed-form current/voltage limit are
+      // skipped (the 1e-9 margin leaves the boundary to the exact test).
+      const double p_skip = b.p_elec_limit_W * (1.0 + 1e-9) + 1e-9;
+      double best = evaluate_regen_point(b, pb.torque_Nm[0], tau_max[j], pe[0]).objective_W;
       std::size_t best_i = 0;
-      for (std::size_t i = 0; i < nt; ++i) {
+      const std::size_t i_end = b.soc_allows_regen ? nt : 1;
+      for (std::size_t i = 1; i < i_end; ++i) {
+        if (pb.torque_Nm[i] > tau_max[j] + kRegenTorqueTolerance_Nm) break;
+        if (pe[i] > p_skip) continue;
         const double J = evaluate_regen_point(b, pb.torque_Nm[i], tau_max[j], pe[i]).objective_W;
         if (J > best) {
           best = J;

@@ -19,6 +19,7 @@
 // admissible regen the table says 0, never an inadmissible point.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "models/battery.hpp"
@@ -52,6 +53,11 @@ struct RegenBatteryState {
   double current_max_A = 0;  // charge-current limit (magnitude)
   double voltage_max_V = 0;
   bool soc_allows_regen = true;
+  // Inverter power at which the current or the voltage limit is reached
+  // (closed form): every P_e above it is inadmissible. The production sweep
+  // uses it only as a conservative filter; admissibility itself is always
+  // decided by evaluate_regen_point.
+  double p_elec_limit_W = 0;
 };
 RegenBatteryState regen_battery_state(const BatteryPack& pack, double soc, double soc_max_regen);
 
@@ -68,9 +74,35 @@ struct RegenPoint {
 
 // The point's objective from the already-looked-up quantities. Both sweep
 // paths (reference and production) call exactly this, so they agree bit
-// for bit.
-RegenPoint evaluate_regen_point(const RegenBatteryState& b, double tau_Nm, double tau_max_Nm,
-                                double p_elec_W);
+// for bit. Inline so that a caller that needs only the objective pays only
+// for it.
+inline RegenPoint evaluate_regen_point(const RegenBatteryState& b, double tau, double tau_max, double p_e) {
+  RegenPoint p;
+  p.p_elec_W = p_e;
+  const bool charging = p_e >= 0.0;
+  const double r_b = charging ? b.r_chg_ohm : b.r_dis_ohm;
+  const double r_tot = r_b + b.r_conn_ohm;
+  const double disc = b.voc_V * b.voc_V + 4.0 * r_tot * p_e;
+  std::uint8_t v = 0;
+  if (disc < 0.0) {
+    v |= kViolPower;
+  } else {
+    p.current_A = 2.0 * p_e / (b.voc_V + std::sqrt(disc));
+  }
+  p.terminal_V = b.voc_V + p.current_A * r_b;
+  p.p_terminal_W = p.terminal_V * p.current_A;
+  const double eta = charging ? b.eta_coulomb : 1.0;
+  p.p_stored_W = b.voc_V * p.current_A * eta;
+  p.p_reg_W = p.p_terminal_W * eta;
+  if (tau > tau_max + kRegenTorqueTolerance_Nm) v |= kViolTorque;
+  if (p.current_A > b.current_max_A) v |= kViolCurrent;
+  // The charge-voltage limit concerns charging: at I <= 0 nothing is pushed in.
+  if (p.current_A > 0.0 && p.terminal_V > b.voltage_max_V) v |= kViolVoltage;
+  if (!b.soc_allows_regen && tau > 0.0) v |= kViolSoc;
+  p.violations = v;
+  p.objective_W = p.p_reg_W + (v != 0 ? kRegenPenalty : 0.0);
+  return p;
+}
 
 // Literal form: every lookup at the point (the reference path of the sweep).
 RegenPoint evaluate_regen_point(const Motor& motor, const BatteryPack& pack, double soc,

@@ -1,7 +1,11 @@
 #include "cf_lut.h"
 
+/* (1-f)*a + f*b rather than a + f*(b-a): exact at f = 0 and f = 1, so a query
+ * at or beyond an edge returns the stored edge value bit for bit. */
+static float cf_lerp(float a, float b, float f) { return (1.0f - f) * a + f * b; }
+
 size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
-  size_t lo, hi;
+  size_t lo, len;
   if (n < 2 || !(xq > x[0])) { /* also catches NaN: clamps to the first point */
     *f = 0.0f;
     return 0;
@@ -10,13 +14,15 @@ size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
     *f = 1.0f;
     return n - 2;
   }
-  /* binary search: x[lo] <= xq < x[hi] */
+  /* Binary search for the largest lo in [0, n-2] with x[lo] <= xq, keeping
+   * x[lo] <= xq and the answer in [lo, lo + len). The select has no
+   * data-dependent branch (random queries would mispredict one). */
   lo = 0;
-  hi = n - 1;
-  while (hi - lo > 1) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (x[mid] <= xq) lo = mid;
-    else hi = mid;
+  len = n - 1;
+  while (len > 1) {
+    size_t half = len / 2;
+    lo = (x[lo + half] <= xq) ? lo + half : lo;
+    len -= half;
   }
   *f = (xq - x[lo]) / (x[lo + 1] - x[lo]);
   return lo;
@@ -26,7 +32,7 @@ float cf_lut1(const float *x, size_t n, const float *y, float xq) {
   float f;
   size_t i = cf_lut_locate(x, n, xq, &f);
   if (n < 2) return y[0];
-  return y[i] + f * (y[i + 1] - y[i]);
+  return cf_lerp(y[i], y[i + 1], f);
 }
 
 float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float *z, float xq,
@@ -38,7 +44,5 @@ float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float 
   size_t iy1 = ny > 1 ? iy + 1 : iy;
   float z00 = z[ix * ny + iy], z01 = z[ix * ny + iy1];
   float z10 = z[ix1 * ny + iy], z11 = z[ix1 * ny + iy1];
-  float a = z00 + fy * (z01 - z00);
-  float b = z10 + fy * (z11 - z10);
-  return a + fx * (b - a);
+  return cf_lerp(cf_lerp(z00, z01, fy), cf_lerp(z10, z11, fy), fx);
 }

@@ -1,0 +1,147 @@
+// Lookup tables on strictly increasing axes: Lut1 y(x) linear, Lut2 z(x, y)
+// bilinear. Both CLAMP outside the axes (the edge value is returned, never an
+// extrapolation), the same rule as the C runtime in runtime/cf_lut.h, so the
+// toolchain evaluates a table exactly the way the ECU will.
+//
+// Lookups are in the header so they inline into the solver loops. Uniform axes
+// find the interval by arithmetic, others by binary search; both then use the
+// same fraction formula on the stored breakpoints, so they give identical
+// results. Default-constructed objects are empty placeholders: assign before
+// looking anything up.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace cf {
+
+class Axis {
+ public:
+  Axis() = default;
+  // Throws cf::UserError (where = `what`) if empty, any breakpoint non-finite,
+  // or not strictly increasing; every bad breakpoint is reported in one error.
+  explicit Axis(std::vector<double> breakpoints, std::string what = "axis");
+  // first, first + step, ..., count points; step > 0, count >= 1.
+  static Axis uniform(double first, double step, std::size_t count, std::string what = "axis");
+  // first:step:last inclusive (MATLAB colon): count = floor((last-first)/step + 1e-9) + 1,
+  // breakpoint i = first + i*step. A last breakpoint within 1e-9 step of `last`
+  // is set to `last` exactly, so 0:0.1:0.3 ends at 0.3, not 0.30000000000000004.
+  static Axis range(double first, double last, double step, std::string what = "axis");
+
+  // Largest axis uniform() and range() will build; a smaller step is a typo.
+  static constexpr std::size_t kMaxGeneratedSize = 10'000'000;
+
+  std::size_t size() const { return v_.size(); }
+  double operator[](std::size_t i) const { return v_[i]; }
+  double front() const { return v_.front(); }
+  double back() const { return v_.back(); }
+  const std::vector<double>& values() const { return v_; }
+  const std::string& what() const { return what_; }
+
+  // All steps equal to within 1e-12 of the span (true for 1 or 2 breakpoints).
+  bool is_uniform() const { return uniform_; }
+  // Whether locate_clamped() indexes by arithmetic (is_uniform(), unless disabled).
+  bool uses_fast_path() const { return fast_; }
+  // A copy that always binary-searches; for checking that both paths agree.
+  Axis with_binary_search() const {
+    Axis a = *this;
+    a.fast_ = false;
+    return a;
+  }
+
+  struct Cell {
+    std::size_t i;  // interval [x_i, x_{i+1}]
+    double t;       // fraction of the way from x_i to x_{i+1}, in [0, 1]
+  };
+  // Below front (or NaN) -> {0, 0}; at or above back -> {n-2, 1}; size 1 -> {0, 0}.
+  // Inside, x_i <= x < x_{i+1}, so a breakpoint x_k gives {k, 0}.
+  Cell locate_clamped(double x) const {
+    const double* v = v_.data();
+    if (!(x > front_)) return {0, 0.0};
+    if (x >= back_) return {last_i_, last_t_};  // size 1 always ends here: front == back
+    std::size_t i;
+    if (fast_) {
+      // 0 < x - front < span, so the product is in [0, n-1] up to rounding.
+      i = static_cast<std::size_t>((x - front_) * inv_step_);
+      if (i > last_i_) i = last_i_;
+      // Rounding, or steps that are only nearly equal, can land one interval off.
+      while (x < v[i]) --i;
+      while (x >= v[i + 1]) ++i;
+    } else {
+      // Largest i in [0, n-2] with v[i] <= x (v[0] < x holds here).
+      const double* base = v;
+      std::size_t len = last_i_ + 1;
+      while (len > 1) {
+        const std::size_t half = len / 2;
+        base = (base[half] <= x) ? base + half : base;
+        len -= half;
+      }
+      i = static_cast<std::size_t>(base - v);
+    }
+    return {i, (x - v[i]) / (v[i + 1] - v[i])};
+  }
+
+ private:
+  std::vector<double> v_;
+  std::string what_;
+  double front_ = 0.0;
+  double back_ = 0.0;
+  double inv_step_ = 0.0;    // (n-1) / span on uniform axes
+  std::size_t last_i_ = 0;   // n-2, or 0 for a single breakpoint
+  double last_t_ = 0.0;      // 1, or 0 for a single breakpoint
+  bool uniform_ = false;
+  bool fast_ = false;
+};
+
+class Lut1 {  // y(x), linear, CLAMPED at the ends (never extrapolates)
+ public:
+  Lut1() = default;
+  // Throws cf::UserError (where = `what`) if y.size() != x.size() or any y non-finite.
+  Lut1(Axis x, std::vector<double> y, std::string what = "table");
+
+  double clamped(double x) const {
+    const Axis::Cell c = x_.locate_clamped(x);
+    const double* y = y_.data() + c.i;
+    // Two-weight form: exact at t = 0 and t = 1, so the ends clamp to the stored values.
+    return (1.0 - c.t) * y[0] + c.t * y[next_];
+  }
+
+  const Axis& axis() const { return x_; }
+  const std::vector<double>& values() const { return y_; }
+
+ private:
+  Axis x_;
+  std::vector<double> y_;
+  std::size_t next_ = 0;  // 1, or 0 on a single-breakpoint axis
+};
+
+class Lut2 {  // z(x, y), bilinear, CLAMPED at the edges; z[i*ny + j] = z(x_i, y_j)
+ public:
+  Lut2() = default;
+  // Throws cf::UserError (where = `what`) if z.size() != nx*ny or any z non-finite.
+  Lut2(Axis x, Axis y, std::vector<double> z, std::string what = "table");
+
+  double clamped(double x, double y) const {
+    const Axis::Cell cx = x_.locate_clamped(x);
+    const Axis::Cell cy = y_.locate_clamped(y);
+    const double* z = z_.data() + cx.i * ny_ + cy.i;
+    const double lo = (1.0 - cy.t) * z[0] + cy.t * z[next_y_];
+    const double hi = (1.0 - cy.t) * z[next_x_] + cy.t * z[next_x_ + next_y_];
+    return (1.0 - cx.t) * lo + cx.t * hi;
+  }
+  double at(std::size_t i, std::size_t j) const { return z_[i * ny_ + j]; }
+
+  const Axis& x() const { return x_; }
+  const Axis& y() const { return y_; }
+  const std::vector<double>& values() const { return z_; }
+
+ private:
+  Axis x_, y_;
+  std::vector<double> z_;
+  std::size_t ny_ = 0;
+  std::size_t next_x_ = 0;  // offset to the next x row: ny, or 0 if nx == 1
+  std::size_t next_y_ = 0;  // offset to the next y column: 1, or 0 if ny == 1
+};
+
+}  // namespace cf

@@ -1,0 +1,38 @@
+// The thesis regen sweep on the default grid of calib/ev_thesis.toml
+// (21 SOC x 171 speed x 511 torque): production path vs the literal
+// reference loop. Targets (issue 2): production <= 50 ms single-threaded,
+// and >= 10x faster than the reference.
+#include <benchmark/benchmark.h>
+
+#include "ev/ev_config.hpp"
+#include "regen/grid_sweep.hpp"
+
+namespace {
+
+const cf::RegenProblem& problem() {
+  static const cf::RegenProblem p = [] {
+    cf::EvModel m = cf::load_ev_config(std::string(CF_SOURCE_DIR) + "/calib/ev_thesis.toml");
+    return cf::make_regen_problem(m.motor, m.pack, m.config.regen);
+  }();
+  return p;
+}
+
+void points_counter(benchmark::State& state) {
+  const auto& p = problem();
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<int64_t>(p.soc_pct.size() * p.speed_rpm.size() * p.torque_Nm.size()));
+}
+
+void BM_RegenSweepProduction(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid(problem()));
+  points_counter(state);
+}
+BENCHMARK(BM_RegenSweepProduction)->Unit(benchmark::kMillisecond);
+
+void BM_RegenSweepReference(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid_reference(problem()));
+  points_counter(state);
+}
+BENCHMARK(BM_RegenSweepReference)->Unit(benchmark::kMillisecond);
+
+}  // namespace

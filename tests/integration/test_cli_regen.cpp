@@ -1,0 +1,179 @@
+// The real calforge binary: regen build, the main job (determinism against
+// the committed tables/), and every bad input of issue 2 (exit 1, one line
+// per problem, nothing written).
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "core/hdf5_io.hpp"
+#include "support/test_support.hpp"
+
+namespace cf {
+namespace {
+namespace fs = std::filesystem;
+using test::run_calforge;
+using test::shell_quote;
+
+std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+// A copy of calib/ (configs + components) in a temp folder, to break.
+struct CalibCopy {
+  test::TempDir dir;
+  CalibCopy() { fs::copy(test::calib_dir(), dir.path(), fs::copy_options::recursive); }
+  fs::path config() const { return dir / "ev_thesis.toml"; }
+  void replace(const fs::path& file, const std::string& from, const std::string& to) const {
+    std::string t = test::read_text(file);
+    auto pos = t.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    t.replace(pos, from.size(), to);
+    test::write_text(file, t);
+  }
+};
+
+TEST(CliRegen, BuildWritesTablesAndHeader) {
+  test::TempDir out;
+  auto r = run_calforge("regen build --config " + shell_quote((test::calib_dir() / "ev_thesis.toml").string()) +
+                        " --out " + shell_quote(out.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("tau* range: 0 .. 255 N*m"), std::string::npos) << r.out;
+  TableSet set = read_h5_single(out / "ev_thesis.h5");
+  EXPECT_EQ(set.name, "ev_thesis");
+  EXPECT_EQ(set.table("regen_torque_opt_Nm").values.size(), 21u * 171u);
+  EXPECT_EQ(set.provenance.config_name, "ev_thesis.toml");
+  EXPECT_EQ(set.provenance.inputs.size(), 3u);  // config + motor map + cells
+  EXPECT_TRUE(fs::exists(out / "ev_thesis.h"));
+  // Only the final files, no temporaries left behind.
+  std::size_t n = 0;
+  for (auto& e : fs::directory_iterator(out.path())) n += e.is_regular_file();
+  EXPECT_EQ(n, 3u);
+}
+
+TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
+  test::TempDir a, b;
+  auto r1 = run_calforge("run --out " + shell_quote(a.path().string()));
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  auto r2 = run_calforge("run --out " + shell_quote(b.path().string()));
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt"}) {
+    SCOPED_TRACE(f);
+    const std::string text = test::read_text(a / f);
+    EXPECT_EQ(text, test::read_text(b / f));
+    // The committed text outputs are what the code produces now. To refresh
+    // them after a deliberate model change: scripts/run.sh (then review the diff).
+    EXPECT_EQ(text, test::read_text(test::source_dir() / "tables" / f))
+        << "tables/" << f << " is stale: run scripts/run.sh and commit the diff";
+  }
+  // The HDF5 file is deterministic too (same inputs, same bytes).
+  EXPECT_EQ(test::read_text(a / "ev_thesis.h5"), test::read_text(b / "ev_thesis.h5"));
+}
+
+struct BadInput {
+  std::string name;
+  std::function<void(const CalibCopy&)> mutate;
+  std::string expected;  // regex on stderr
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitsOneWithOneLinePerProblemAndWritesNothing) {
+  CalibCopy calib;
+  GetParam().mutate(calib);
+  test::TempDir out;
+  const fs::path outdir = out / "tables";
+  auto r = run_calforge("regen build --config " + shell_quote(calib.config().string()) + " --out " +
+                        shell_quote(outdir.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(GetParam().expected))) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(outdir)) << "output written despite the error";
+  // validate reports the same problem.
+  auto v = run_calforge("validate " + shell_quote(calib.config().string()));
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_TRUE(std::regex_search(v.err, std::regex(GetParam().expected))) << v.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue2, CliBadInput,
+    ::testing::Values(
+        BadInput{"misspelt_key", [](const CalibCopy& c) { c.replace(c.config(), "mass_kg = 1400.0", "mas_kg = 1400.0"); },
+                 "ev_thesis\\.toml:[0-9]+:1: vehicle\\.mas_kg: unknown key; did you mean vehicle\\.mass_kg\\?"},
+        BadInput{"unknown_key", [](const CalibCopy& c) { c.replace(c.config(), "[drivetrain]", "[drivetrain]\nturbo = true"); },
+                 "ev_thesis\\.toml:[0-9]+:1: drivetrain\\.turbo: unknown key"},
+        BadInput{"wrong_type", [](const CalibCopy& c) { c.replace(c.config(), "cells_series = 96", "cells_series = \"96\""); },
+                 "ev_thesis\\.toml:[0-9]+:16: battery\\.cells_series = \"96\": must be an integer"},
+        BadInput{"negative_mass", [](const CalibCopy& c) { c.replace(c.config(), "mass_kg = 1400.0", "mass_kg = -1400.0"); },
+                 "ev_thesis\\.toml:[0-9]+:11: vehicle\\.mass_kg = -1400: must be > 0"},
+        BadInput{"nan", [](const CalibCopy& c) { c.replace(c.config(), "drag_coefficient = 0.4", "drag_coefficient = nan"); },
+                 "vehicle\\.drag_coefficient = nan: must be finite"},
+        BadInput{"missing_component", [](const CalibCopy& c) { fs::remove(c.dir / "components/motor_pm49_honda.toml"); },
+                 "ev_thesis\\.toml:[0-9]+:7: motor\\.map = \"components/motor_pm49_honda\\.toml\": file not found"},
+        BadInput{"non_increasing_axis",
+                 [](const CalibCopy& c) {
+                   c.replace(c.dir / "components/motor_pm49_honda.toml", "1500.0, 2000.0, 2500.0", "1500.0, 1500.0, 2500.0");
+                 },
+                 "motor_pm49_honda\\.toml:[0-9]+:[0-9]+: grid\\.speed_rpm: .*strictly increasing"},
+        BadInput{"missing_key", [](const CalibCopy& c) { c.replace(c.config(), "gear_ratio = 7.5", ""); },
+                 "drivetrain\\.gear_ratio: missing required key"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(CliBadInput, SeveralProblemsAllReported) {
+  CalibCopy c;
+  c.replace(c.config(), "mass_kg = 1400.0", "mass_kg = -1.0");
+  c.replace(c.config(), "gear_ratio = 7.5", "gear_ratio = \"high\"");
+  c.replace(c.config(), "cells_parallel = 10", "cells_paralel = 10");
+  auto r = run_calforge("regen build --config " + shell_quote(c.config().string()) + " --out " +
+                        shell_quote((c.dir / "out").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  // negative mass, wrong type, misspelt key, and the now-missing cells_parallel.
+  EXPECT_EQ(lines(r.err), 4u) << r.err;
+}
+
+TEST(CliBadInput, UnwritableOutputFolder) {
+  test::TempDir dir;
+  test::write_text(dir / "a_file", "x");
+  auto r = run_calforge("regen build --config " + shell_quote((test::calib_dir() / "ev_thesis.toml").string()) +
+                        " --out " + shell_quote((dir / "a_file" / "sub").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot create output folder"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  auto r2 = run_calforge("run --out " + shell_quote((dir / "a_file").string()));
+  EXPECT_EQ(r2.exit_code, 1) << r2.err;
+  EXPECT_NE(r2.err.find("not a folder"), std::string::npos) << r2.err;
+}
+
+TEST(CliBadInput, BadCycleFilesViaValidate) {
+  test::TempDir dir;
+  struct Case {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"time_s,speed_kmh\n0,0\n2,5\n1,3\n", "bad\\.csv:4:1: .*strictly increasing"},
+      {"time_s,speed_kmh\n0,0\n1,-5\n", "bad\\.csv:3:3: .*-5.*>= 0"},
+      {"time_s,speed_kmh\n0,0\n1,abc\n", "bad\\.csv:3:3: .*abc.*not a number"},
+      {"0,0\n1,5\n", "bad\\.csv:1:.*header"},
+  };
+  for (const auto& c : cases) {
+    test::write_text(dir / "bad.csv", c.text);
+    auto r = run_calforge("validate " + shell_quote((dir / "bad.csv").string()));
+    EXPECT_EQ(r.exit_code, 1) << c.text;
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(c.expected))) << c.text << " -> " << r.err;
+  }
+}
+
+TEST(CliValidate, ShippedFilesAreValid) {
+  for (const char* f : {"ev_thesis.toml", "components/motor_pm49_honda.toml", "components/battery_li7_saft6ah.toml",
+                        "components/engine_si41_geo1l.toml", "cycles/ftp75.csv"}) {
+    auto r = run_calforge("validate " + shell_quote((test::calib_dir() / f).string()));
+    EXPECT_EQ(r.exit_code, 0) << f << ": " << r.err;
+    EXPECT_NE(r.out.find(": ok ("), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace cf
