@@ -44,7 +44,9 @@ if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
 endif()
 configure_file(src/core/version.hpp.in "${CMAKE_BINARY_DIR}/generated/calforge/version.hpp" @ONLY)
 
-set(CALFORGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Designated initializers leave fields at their in-class defaults on purpose.
+set(CALFORGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wno-missing-field-initializers)
 
 add_subdirectory(src)
 

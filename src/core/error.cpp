@@ -5,8 +5,8 @@ namespace cf {
 std::string location(const std::filesystem::path& file, long line, long column) {
   std::string s = file.generic_string();
   if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
   }
   return s;
 }

@@ -1,0 +1,47 @@
+// HDF5 files of table sets: the archival, machine-readable output.
+//
+// File layout (HDF5 1.8 format or later, readable by h5py, HDFView, MATLAB):
+//   /<set>                         group, one per table set, in set order
+//     attributes: description, tool, tool_version, git_commit, config_name,
+//                 inputs_sha256, content_sha256 (TableSet::content_sha256()),
+//                 "input_sha256:<file>" for each Provenance::inputs entry
+//     /<set>/<table>               float64 dataset, one per table, in table order;
+//                                  rank 0 (scalar), 1 (curve) or 2 (map [n0][n1],
+//                                  row-major, last axis fastest, as in TableSet)
+//       attributes: unit, description, "attr:<key>" for each Table::attributes
+//       dimension d has the axis dataset of table axis d attached (H5DSattach_scale)
+//     /<set>/<axis>                float64 1-D dataset, one per distinct axis name,
+//                                  an HDF5 dimension scale named <axis>
+//       attributes: unit, description (plus CLASS/NAME/REFERENCE_LIST of H5DS)
+// Strings are fixed-length UTF-8. Every 1-D/2-D dataset is chunked (one chunk)
+// with a Fletcher-32 checksum; a scalar is stored compact, i.e. inside its object
+// header, which the v2 object header format checksums. Link creation order is
+// tracked so sets and tables read back in the order they were written.
+//
+// Determinism: no object timestamps, fixed format bounds, a fixed write order:
+// the same table sets give byte-identical files.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "core/table_set.hpp"
+
+namespace cf {
+
+// Validates every set (and that set names are unique), then writes them to
+// `file` atomically (temporary file beside it, renamed when complete). Nothing
+// is written if a set is invalid. Throws UserError naming the file and what
+// failed.
+void write_h5(const std::filesystem::path& file, const std::vector<TableSet>& sets);
+void write_h5(const std::filesystem::path& file, const TableSet& set);
+
+// Reads every table set of `file` (in the order written) and validates each.
+// Throws UserError naming the file and the problem: missing file, not an HDF5
+// file or truncated, checksum mismatch (file corrupted), layout not as above,
+// content hash not matching the tables.
+std::vector<TableSet> read_h5(const std::filesystem::path& file);
+// As read_h5, but the file must hold exactly one table set.
+TableSet read_h5_single(const std::filesystem::path& file);
+
+}  // namespace cf
