@@ -32,7 +32,8 @@ RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, con
     }
     return Axis::range(a, b, step, std::string("regen.") + what);
   };
-  RegenProblem rp{motor, pack, {}, {}, {}, p.soc_max_regen_pct * config::kPctToFraction};
+  RegenProblem rp{motor, pack, {}, {}, {}, p.soc_max_regen_pct * config::kPctToFraction,
+                  p.soc_nominal_pct * config::kPctToFraction};
   rp.soc_pct = axis(p.soc_min_pct, p.soc_max_pct, p.soc_step_pct, "soc");
   rp.speed_rpm = axis(p.speed_min_rpm, p.speed_max_rpm, p.speed_step_rpm, "speed");
   const double tmax = p.torque_max_Nm.value_or(motor.gen_torque_max_Nm.values().empty()

@@ -34,6 +34,7 @@ struct RegenProblem {
   Axis speed_rpm;        // motor-speed breakpoints, rpm
   Axis torque_Nm;        // swept torques, N*m, from 0
   double soc_max_regen;  // fraction
+  double soc_nominal;    // fraction: the 1-D current-limit curve
 };
 // Builds the grid from [regen]; throws UserError on an empty or inverted grid.
 RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p);

@@ -9,10 +9,13 @@ namespace cf {
 namespace fs = std::filesystem;
 
 RegenBuild build_regen(const fs::path& config) {
-  RegenBuild b{load_ev_config(config), {}, {}, {}, {}};
+  RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}};
   b.problem = make_regen_problem(b.model.motor, b.model.pack, b.model.config.regen);
   b.sweep = sweep_regen_grid(b.problem);
-  b.tables = regen_table_set(b.model.name, b.problem, b.sweep, b.model.provenance);
+  b.limits = current_limit_tables(b.problem);
+  const WheelConversion wheel{b.model.config.drivetrain.gear_ratio, b.model.config.drivetrain.efficiency,
+                              b.model.config.vehicle.wheel_radius_m};
+  b.tables = regen_table_set(b.model.name, b.problem, b.sweep, b.limits, wheel, b.model.provenance);
   b.summary = regen_summary(b.problem, b.sweep);
   return b;
 }

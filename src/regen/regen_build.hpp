@@ -7,6 +7,7 @@
 
 #include "core/table_set.hpp"
 #include "ev/ev_config.hpp"
+#include "regen/current_limit.hpp"
 #include "regen/grid_sweep.hpp"
 
 namespace cf {
@@ -15,6 +16,7 @@ struct RegenBuild {
   EvModel model;
   RegenProblem problem;
   RegenSweep sweep;
+  CurrentLimitTables limits;
   TableSet tables;
   std::string summary;  // regen_summary(); deterministic (no timings)
 };

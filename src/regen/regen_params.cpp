@@ -20,7 +20,9 @@ const config::Schema<RegenGridParams>& regen_grid_schema() {
                        {.min = 0.0, .max = 10000.0, .min_exclusive = true,
                         .doc = "largest regen torque swept, N*m (default: the motor's peak generating torque)"})
         .real("soc_max_regen_pct", &P::soc_max_regen_pct,
-              {.default_value = 95.0, .min = 0.0, .max = 100.0, .doc = "no regen charging above this SOC, %"});
+              {.default_value = 95.0, .min = 0.0, .max = 100.0, .doc = "no regen charging above this SOC, %"})
+        .real("soc_nominal_pct", &P::soc_nominal_pct,
+              {.default_value = 70.0, .min = 0.0, .max = 100.0, .doc = "SOC of the 1-D current-limit curve, %"});
     return d;
   }();
   return s;

@@ -16,6 +16,7 @@ struct RegenGridParams {
   double torque_step_Nm = 0.5;
   std::optional<double> torque_max_Nm;  // absent: the motor's peak generating torque
   double soc_max_regen_pct = 95;        // above this SOC the battery takes no regen charge
+  double soc_nominal_pct = 70;          // SOC of the 1-D current-limit curve
 };
 const config::Schema<RegenGridParams>& regen_grid_schema();
 

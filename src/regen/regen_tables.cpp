@@ -10,58 +10,87 @@
 namespace cf {
 
 namespace {
+const char* kCurrentLimitCodes = "0 charge-current limit, 1 motor torque limit, 2 zero speed";
 const char* kBindingCodes =
     "0 interior optimum, 1 motor torque limit, 2 charge-current limit, 3 terminal-voltage limit, "
     "4 SOC above regen limit, 5 end of torque grid, 6 zero speed";
 }
 
+double WheelConversion::kmh_per_rpm() const {
+  return config::kRpmToRadPerS / gear_ratio * wheel_radius_m * 3.6;
+}
+
 TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const RegenSweep& s,
-                         const Provenance& provenance) {
+                         const CurrentLimitTables& lim, const WheelConversion& wheel, const Provenance& provenance) {
   TableSet set;
   set.name = name;
-  set.description = "Optimal regenerative-braking torque (grid sweep of J = P_reg + alpha, SPEC A.10)";
+  set.description = "Regenerative-braking tables: optimal regen torque (J = P_reg + alpha, SPEC A.10) and limits";
   set.provenance = provenance;
   const TableAxis soc{"soc_pct", "%", "battery state of charge", pb.soc_pct.values()};
   const TableAxis speed{"motor_speed_rpm", "rpm", "motor speed", pb.speed_rpm.values()};
-  auto map = [&](std::string tname, std::string unit, std::string desc, auto&& value_of) {
+  TableAxis vspeed{"vehicle_speed_kmh", "km/h", "vehicle speed (motor speed through the drivetrain)", {}};
+  for (double rpm : pb.speed_rpm.values()) vspeed.breakpoints.push_back(rpm * wheel.kmh_per_rpm());
+  const std::size_t n = s.n_soc * s.n_speed;
+  auto add = [&](std::string tname, std::string unit, std::string desc, std::vector<TableAxis> axes,
+                 std::vector<double> values, bool ecu) {
     Table t;
     t.name = std::move(tname);
     t.unit = std::move(unit);
     t.description = std::move(desc);
-    t.axes = {soc, speed};
-    t.values.resize(s.n_soc * s.n_speed);
-    for (std::size_t c = 0; c < t.values.size(); ++c) t.values[c] = value_of(c);
-    t.attributes["method"] = "grid";
+    t.axes = std::move(axes);
+    t.values = std::move(values);
+    if (ecu) t.attributes["ecu"] = "yes";
     set.tables.push_back(std::move(t));
     return &set.tables.back();
   };
-  Table* tau = map("regen_torque_opt_Nm", "N*m", "optimal regen torque tau*(SOC, motor speed)",
-                   [&](std::size_t c) { return s.torque_Nm[c]; });
+  auto cells = [&](auto&& f) {
+    std::vector<double> v(n);
+    for (std::size_t c = 0; c < n; ++c) v[c] = f(c);
+    return v;
+  };
+  const std::string torque_step = num(pb.torque_Nm.size() > 1 ? pb.torque_Nm[1] - pb.torque_Nm[0] : 0, 17);
+  Table* tau = add("regen_torque_opt_Nm", "N*m", "optimal regen torque tau*(SOC, motor speed)", {soc, speed},
+                   s.torque_Nm, true);
   tau->attributes["sign_convention"] = "magnitude of the braking (generating) torque, >= 0";
-  tau->attributes["ecu"] = "yes";
-  tau->attributes["torque_step_Nm"] = num(pb.torque_Nm.size() > 1 ? pb.torque_Nm[1] - pb.torque_Nm[0] : 0, 17);
-  map("regen_objective_W", "W", "J* = P_reg + alpha at tau* (alpha = -1e9 if inadmissible)",
-      [&](std::size_t c) { return s.optimum[c].objective_W; });
-  map("regen_charge_current_A", "A", "battery charge current at tau* (> 0 charging)",
-      [&](std::size_t c) { return s.optimum[c].current_A; });
-  map("regen_terminal_voltage_V", "V", "battery terminal voltage at tau*",
-      [&](std::size_t c) { return s.optimum[c].terminal_V; });
-  map("regen_power_terminal_W", "W", "power into the battery terminals V_b*I at tau*",
-      [&](std::size_t c) { return s.optimum[c].p_terminal_W; });
-  map("regen_power_stored_W", "W", "power stored V_oc*I*eta_b at tau*",
-      [&](std::size_t c) { return s.optimum[c].p_stored_W; });
-  Table* bind = map("regen_binding_limit", "-", "what stops tau* from rising (code)",
-                    [&](std::size_t c) { return static_cast<double>(s.binding[c]); });
-  bind->attributes["codes"] = kBindingCodes;
+  tau->attributes["method"] = "grid";
+  tau->attributes["torque_step_Nm"] = torque_step;
+  Table* cl = add("current_limit_torque_Nm", "N*m",
+                  "generating torque at which the battery charge current reaches its limit (TOMS 748 root)",
+                  {soc, speed}, lim.torque_Nm, true);
+  cl->attributes["sign_convention"] = "magnitude, >= 0";
+  add("current_limit_binding", "-", "what limits current_limit_torque_Nm (code)", {soc, speed},
+      cells([&](std::size_t c) { return static_cast<double>(lim.binding[c]); }), false)
+      ->attributes["codes"] = kCurrentLimitCodes;
+  add("binding_constraint", "-", "what stops tau* from rising (code)", {soc, speed},
+      cells([&](std::size_t c) { return static_cast<double>(s.binding[c]); }), false)
+      ->attributes["codes"] = kBindingCodes;
+  add("regen_objective_W", "W", "J* = P_reg + alpha at tau* (alpha = -1e9 if inadmissible)", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].objective_W; }), false);
+  add("optimal_regen_power_W", "W", "P_reg = V_b*I*eta_b at tau* (thesis eq 2.17)", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].p_reg_W; }), false);
+  add("stored_power_W", "W", "power stored V_oc*I*eta_b at tau*", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].p_stored_W; }), false);
+  add("regen_power_terminal_W", "W", "power into the battery terminals V_b*I at tau*", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].p_terminal_W; }), false);
+  add("regen_charge_current_A", "A", "battery charge current at tau* (> 0 charging)", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].current_A; }), false);
+  add("regen_terminal_voltage_V", "V", "battery terminal voltage at tau*", {soc, speed},
+      cells([&](std::size_t c) { return s.optimum[c].terminal_V; }), false);
 
-  Table g;
-  g.name = "motor_gen_torque_max_Nm";
-  g.unit = "N*m";
-  g.description = "motor generating-torque limit (magnitude)";
-  g.axes = {speed};
-  for (double rpm : pb.speed_rpm.values()) g.values.push_back(gen_torque_max(pb.motor, rpm * config::kRpmToRadPerS));
-  g.attributes["ecu"] = "yes";
-  set.tables.push_back(std::move(g));
+  std::vector<double> gmax;
+  for (double rpm : pb.speed_rpm.values()) gmax.push_back(gen_torque_max(pb.motor, rpm * config::kRpmToRadPerS));
+  add("motor_gen_torque_max_Nm", "N*m", "motor generating-torque limit (magnitude)", {speed}, gmax, true);
+  add("current_limit_torque_nominal_Nm", "N*m",
+      "current_limit_torque_Nm at the nominal SOC " + num(pb.soc_nominal * 100) + " %", {speed},
+      lim.nominal_torque_Nm, true)
+      ->attributes["soc_nominal_pct"] = num(pb.soc_nominal * 100, 17);
+
+  const double k = wheel.force_per_torque();
+  Table* f = add("regen_force_opt_N", "N", "tau* as braking force at the wheels (tau * n / (R_w * eta_trans))",
+                 {soc, vspeed}, cells([&](std::size_t c) { return s.torque_Nm[c] * k; }), true);
+  f->attributes["sign_convention"] = "magnitude of the braking force, >= 0";
+  add("current_limit_force_N", "N", "current_limit_torque_Nm as braking force at the wheels", {soc, vspeed},
+      cells([&](std::size_t c) { return lim.torque_Nm[c] * k; }), false);
   return set;
 }
 
