@@ -1,5 +1,7 @@
 // calforge regen build --config F [--out DIR] [--method grid]
+#include <algorithm>
 #include <chrono>
+#include <thread>
 #include <iostream>
 #include <memory>
 
@@ -14,11 +16,12 @@ struct RegenOptions {
   std::string out = "tables";
   std::string method = "grid";
   bool quiet = false;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
 void run_regen_build(const RegenOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  RegenBuild b = build_regen(o.config);
+  RegenBuild b = build_regen(o.config, o.jobs);
   const auto t1 = std::chrono::steady_clock::now();
   OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
   if (o.quiet) return;
@@ -40,6 +43,8 @@ void add_regen_command(CLI::App& app) {
   build->add_option("--method", opts->method, "Optimisation method: grid (the thesis's sweep)")
       ->check(CLI::IsMember({"grid"}));
   build->add_flag("--quiet", opts->quiet, "Print nothing on success");
+  build->add_option("--jobs", opts->jobs, "Threads for the sweep (default: the core count); tables do not depend on it")
+      ->check(CLI::Range(1u, 1024u));
   build->callback([opts] { run_regen_build(*opts); });
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/config.hpp"
+#include "core/parallel.hpp"
 #include "core/format.hpp"
 
 namespace cf {
@@ -82,51 +83,55 @@ inline double speed_rad_s(const RegenProblem& pb, std::size_t j) {
 
 }  // namespace
 
-RegenSweep sweep_regen_grid(const RegenProblem& pb) {
+RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
   RegenSweep s = allocate(pb);
   const std::size_t ns = s.n_speed, nt = s.n_torque;
   // Motor side, independent of SOC: P_e(speed, torque) and the torque limit.
   std::vector<double> p_e(ns * nt), tau_max(ns), w(ns);
-  for (std::size_t j = 0; j < ns; ++j) {
+  parallel_for(ns, threads, [&](std::size_t j) {
     w[j] = speed_rad_s(pb, j);
     tau_max[j] = gen_torque_max(pb.motor, w[j]);
     for (std::size_t i = 0; i < nt; ++i) p_e[j * nt + i] = gen_electrical_power(pb.motor, pb.torque_Nm[i], w[j]);
-  }
-  for (std::size_t k = 0; k < s.n_soc; ++k) {
-    const RegenBatteryState b =
-        regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
-    for (std::size_t j = 0; j < ns; ++j) {
-      const double* pe = &p_e[j * nt];
-      // Exact shortcuts (the reference evaluates everything; a test checks
-      // the tables are identical): tau = 0 is always admissible with J = 0,
-      // and an inadmissible point has J = P_reg - 1e9 < 0, so it can never
-      // be the maximum and need not be evaluated. Torques above the motor
-      // limit are inadmissible and the axis rises, so the loop stops there;
-      // powers clearly above the closed-form current/voltage limit are
-      // skipped (the 1e-9 margin leaves the boundary to the exact test).
-      const double p_skip = b.p_elec_limit_W * (1.0 + 1e-9) + 1e-9;
-      double best = evaluate_regen_point(b, pb.torque_Nm[0], tau_max[j], pe[0]).objective_W;
-      std::size_t best_i = 0;
-      const std::size_t i_end = b.soc_allows_regen ? nt : 1;
-      for (std::size_t i = 1; i < i_end; ++i) {
-        if (pb.torque_Nm[i] > tau_max[j] + kRegenTorqueTolerance_Nm) break;
-        if (pe[i] > p_skip) continue;
-        const double J = evaluate_regen_point(b, pb.torque_Nm[i], tau_max[j], pe[i]).objective_W;
-        if (J > best) {
-          best = J;
-          best_i = i;
-        }
+  });
+  std::vector<RegenBatteryState> battery(s.n_soc);
+  for (std::size_t k = 0; k < s.n_soc; ++k)
+    battery[k] = regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
+  // One work item per (SOC, speed) cell: fine-grained, so two threads share
+  // the work evenly (whole SOC rows would split 11/10 and idle a core).
+  auto cell = [&](std::size_t c) {
+    const std::size_t k = c / ns, j = c % ns;
+    const RegenBatteryState& b = battery[k];
+    const double* pe = &p_e[j * nt];
+    // Exact shortcuts (the reference evaluates everything; a test checks
+    // the tables are identical): tau = 0 is always admissible with J = 0,
+    // and an inadmissible point has J = P_reg - 1e9 < 0, so it can never
+    // be the maximum and need not be evaluated. Torques above the motor
+    // limit are inadmissible and the axis rises, so the loop stops there;
+    // powers clearly above the closed-form current/voltage limit are
+    // skipped (the 1e-9 margin leaves the boundary to the exact test).
+    const double p_skip = b.p_elec_limit_W * (1.0 + 1e-9) + 1e-9;
+    double best = evaluate_regen_point(b, pb.torque_Nm[0], tau_max[j], pe[0]).objective_W;
+    std::size_t best_i = 0;
+    const std::size_t i_end = b.soc_allows_regen ? nt : 1;
+    for (std::size_t i = 1; i < i_end; ++i) {
+      if (pb.torque_Nm[i] > tau_max[j] + kRegenTorqueTolerance_Nm) break;
+      if (pe[i] > p_skip) continue;
+      const double J = evaluate_regen_point(b, pb.torque_Nm[i], tau_max[j], pe[i]).objective_W;
+      if (J > best) {
+        best = J;
+        best_i = i;
       }
-      const std::size_t c = k * ns + j;
-      s.torque_index[c] = static_cast<std::uint32_t>(best_i);
-      s.torque_Nm[c] = pb.torque_Nm[best_i];
-      s.optimum[c] = evaluate_regen_point(b, pb.torque_Nm[best_i], tau_max[j], pe[best_i]);
-      const bool has_next = best_i + 1 < nt;
-      const RegenPoint next =
-          has_next ? evaluate_regen_point(b, pb.torque_Nm[best_i + 1], tau_max[j], pe[best_i + 1]) : RegenPoint{};
-      s.binding[c] = classify(w[j], s.torque_Nm[c], tau_max[j], next, has_next);
     }
-  }
+    s.torque_index[c] = static_cast<std::uint32_t>(best_i);
+    s.torque_Nm[c] = pb.torque_Nm[best_i];
+    s.optimum[c] = evaluate_regen_point(b, pb.torque_Nm[best_i], tau_max[j], pe[best_i]);
+    const bool has_next = best_i + 1 < nt;
+    const RegenPoint next =
+        has_next ? evaluate_regen_point(b, pb.torque_Nm[best_i + 1], tau_max[j], pe[best_i + 1]) : RegenPoint{};
+    s.binding[c] = classify(w[j], s.torque_Nm[c], tau_max[j], next, has_next);
+  };
+  // Cells are independent and each writes only its own slots.
+  parallel_for(s.n_soc * ns, threads, cell);
   return s;
 }
 

@@ -50,7 +50,9 @@ struct RegenSweep {
 
 // Production path: motor quantities precomputed per (speed, torque) once and
 // reused for every SOC; identical table to the reference (a test checks).
-RegenSweep sweep_regen_grid(const RegenProblem& problem);
+// `threads` > 1 spreads the SOC rows over that many threads; the table is
+// the same whatever the count.
+RegenSweep sweep_regen_grid(const RegenProblem& problem, unsigned threads = 1);
 
 // Literal reference implementation of the thesis loop: SOC outermost, torque
 // in the middle, speed innermost, every lookup done at every point.

@@ -8,10 +8,10 @@
 namespace cf {
 namespace fs = std::filesystem;
 
-RegenBuild build_regen(const fs::path& config) {
+RegenBuild build_regen(const fs::path& config, unsigned threads) {
   RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}};
   b.problem = make_regen_problem(b.model.motor, b.model.pack, b.model.config.regen);
-  b.sweep = sweep_regen_grid(b.problem);
+  b.sweep = sweep_regen_grid(b.problem, threads);
   b.limits = current_limit_tables(b.problem);
   const WheelConversion wheel{b.model.config.drivetrain.gear_ratio, b.model.config.drivetrain.efficiency,
                               b.model.config.vehicle.wheel_radius_m};

@@ -22,7 +22,8 @@ struct RegenBuild {
 };
 
 // Loads the EV config, sweeps the grid (production path), assembles tables.
-RegenBuild build_regen(const std::filesystem::path& config);
+// `threads`: for the grid sweep (the tables do not depend on it).
+RegenBuild build_regen(const std::filesystem::path& config, unsigned threads = 1);
 
 // Files written for a table set into `dir`: <name>.h5 (every table), <name>.h
 // (the ECU tables, C99) and, when `summary` is not empty, <name>_summary.txt.

@@ -23,11 +23,13 @@ void points_counter(benchmark::State& state) {
                           static_cast<int64_t>(p.soc_pct.size() * p.speed_rpm.size() * p.torque_Nm.size()));
 }
 
+// Arg: threads (target: >= 1.7x faster on two threads than on one).
 void BM_RegenSweepProduction(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid(problem()));
+  const auto threads = static_cast<unsigned>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid(problem(), threads));
   points_counter(state);
 }
-BENCHMARK(BM_RegenSweepProduction)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RegenSweepProduction)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RegenSweepReference(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid_reference(problem()));

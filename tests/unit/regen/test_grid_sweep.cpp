@@ -43,6 +43,14 @@ TEST(GridSweep, ProductionEqualsLiteralReference) {
   }
 }
 
+TEST(GridSweep, ThreadCountDoesNotChangeTheTable) {
+  const RegenSweep two = sweep_regen_grid(thesis().problem, 2), five = sweep_regen_grid(thesis().problem, 5);
+  const RegenSweep& one = sweep();
+  EXPECT_EQ(one.torque_index, two.torque_index);
+  EXPECT_EQ(one.torque_index, five.torque_index);
+  for (std::size_t c = 0; c < one.optimum.size(); ++c) ASSERT_EQ(one.optimum[c].objective_W, five.optimum[c].objective_W);
+}
+
 TEST(GridSweep, OptimumRespectsEveryLimitAndIsTheBestAdmissibleTorque) {
   const Thesis& t = thesis();
   const RegenSweep& s = sweep();
