@@ -1,0 +1,196 @@
+#include "regen/refine.hpp"
+
+#include <nlopt.h>
+
+#include <cmath>
+#include <exception>
+
+#include "core/config.hpp"
+#include "core/format.hpp"
+#include "core/parallel.hpp"
+
+namespace cf {
+
+PowerSlope gen_power_and_slope(const Motor& m, double tau, double w) {
+  // Central difference with a step far below the map's breakpoint spacing;
+  // one-sided at tau = 0.
+  const double h = 1e-6;
+  PowerSlope s;
+  s.p_W = gen_electrical_power(m, tau, w);
+  const double lo = std::max(0.0, tau - h), hi = tau + h;
+  s.dp_dtau = (gen_electrical_power(m, hi, w) - gen_electrical_power(m, lo, w)) / (hi - lo);
+  return s;
+}
+
+namespace {
+
+struct CellProblem {
+  const Motor* motor;
+  RegenBatteryState battery;
+  double w;
+  std::exception_ptr error;
+  int evaluations = 0;
+};
+
+// Charge current and its derivative w.r.t. P_e (P_e >= 0, charging):
+// I = 2P / (V_oc + sqrt(D)), D = V_oc^2 + 4 R P, dI/dP = 1 / sqrt(D).
+struct CurrentSlope {
+  double i, di_dp;
+};
+CurrentSlope current_of_power(const RegenBatteryState& b, double p) {
+  const double r = b.r_chg_ohm + b.r_conn_ohm;
+  const double d = std::max(0.0, b.voc_V * b.voc_V + 4.0 * r * p);
+  const double sq = std::sqrt(d);
+  return {2.0 * p / (b.voc_V + sq), sq > 0 ? 1.0 / sq : 0.0};
+}
+
+// NLopt callbacks: no exception may cross them (catch, stop, rethrow outside).
+double objective(unsigned, const double* x, double* grad, void* data) {
+  auto* cp = static_cast<CellProblem*>(data);
+  try {
+    ++cp->evaluations;
+    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+    const RegenBatteryState& b = cp->battery;
+    // P_reg = (V_oc + I R_chg) I eta_b
+    const double preg = (b.voc_V + cs.i * b.r_chg_ohm) * cs.i * b.eta_coulomb;
+    if (grad) grad[0] = (b.voc_V + 2.0 * cs.i * b.r_chg_ohm) * b.eta_coulomb * cs.di_dp * ps.dp_dtau;
+    return preg;
+  } catch (...) {
+    cp->error = std::current_exception();
+    return 0.0;
+  }
+}
+
+double current_constraint(unsigned, const double* x, double* grad, void* data) {
+  auto* cp = static_cast<CellProblem*>(data);
+  try {
+    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+    if (grad) grad[0] = cs.di_dp * ps.dp_dtau;
+    return cs.i - cp->battery.current_max_A;
+  } catch (...) {
+    cp->error = std::current_exception();
+    return 0.0;
+  }
+}
+
+double voltage_constraint(unsigned, const double* x, double* grad, void* data) {
+  auto* cp = static_cast<CellProblem*>(data);
+  try {
+    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+    const RegenBatteryState& b = cp->battery;
+    if (grad) grad[0] = b.r_chg_ohm * cs.di_dp * ps.dp_dtau;
+    return b.voc_V + cs.i * b.r_chg_ohm - b.voltage_max_V;
+  } catch (...) {
+    cp->error = std::current_exception();
+    return 0.0;
+  }
+}
+
+struct NloptHandle {
+  nlopt_opt opt;
+  explicit NloptHandle(nlopt_algorithm a) : opt(nlopt_create(a, 1)) {}
+  ~NloptHandle() { nlopt_destroy(opt); }
+};
+
+RefinedCell refine_cell(const RegenProblem& pb, const RegenSweep& grid, std::size_t c, const RefineOptions& o) {
+  const std::size_t k = c / grid.n_speed, j = c % grid.n_speed;
+  const double w = pb.speed_rpm[j] * config::kRpmToRadPerS;
+  const double tmax = gen_torque_max(pb.motor, w);
+  const RegenBatteryState b = regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
+  RefinedCell out;
+  out.torque_Nm = grid.torque_Nm[c];
+  out.point = grid.optimum[c];
+  // No regen allowed, or no power at any torque: the grid's 0 is exact.
+  if (!b.soc_allows_regen || w == 0.0 || tmax <= 0.0) return out;
+
+  CellProblem cp{&pb.motor, b, w, nullptr, 0};
+  NloptHandle h(NLOPT_LD_SLSQP);
+  const double lb = 0.0, ub = tmax;
+  nlopt_set_lower_bounds(h.opt, &lb);
+  nlopt_set_upper_bounds(h.opt, &ub);
+  nlopt_set_max_objective(h.opt, objective, &cp);
+  nlopt_add_inequality_constraint(h.opt, current_constraint, &cp, 1e-9);
+  nlopt_add_inequality_constraint(h.opt, voltage_constraint, &cp, 1e-9);
+  nlopt_set_xtol_abs1(h.opt, o.xtol_abs_Nm);
+  nlopt_set_maxeval(h.opt, o.max_evaluations);
+  double x = std::min(out.torque_Nm, ub), f = 0;
+  const nlopt_result res = nlopt_optimize(h.opt, &x, &f);
+  if (cp.error) std::rethrow_exception(cp.error);
+  out.evaluations = cp.evaluations;
+
+  auto admissible = [&](double tau) {
+    return evaluate_regen_point(b, tau, tmax, gen_electrical_power(pb.motor, tau, w));
+  };
+  // ROUNDOFF_LIMITED near an optimum on a constraint is common for SLSQP and
+  // its point is still usable: the exact checks below decide.
+  if ((res < 0 && res != NLOPT_ROUNDOFF_LIMITED) || !std::isfinite(x)) {
+    out.fell_back = true;
+    out.note = "NLopt failed (code " + std::to_string(static_cast<int>(res)) + ")";
+    return out;
+  }
+  RegenPoint p = admissible(x);
+  if (p.violations != 0) {
+    // Overshoot by the constraint tolerance: bisect back towards the grid point.
+    double good = out.torque_Nm, bad = x;
+    for (int it = 0; it < 60 && std::fabs(bad - good) > 1e-12; ++it) {
+      const double mid = 0.5 * (good + bad);
+      if (admissible(mid).violations == 0) good = mid;
+      else bad = mid;
+    }
+    x = good;
+    p = admissible(x);
+  }
+  // Polish: SLSQP stops within its round-off of an active constraint. While
+  // a small step up keeps the point admissible and raises J, take it
+  // (doubling); when it becomes inadmissible, bisect to the boundary. This
+  // lands on the binding limit to 1e-12 N*m; it never lowers J.
+  if (p.violations == 0) {
+    double d = 1e-4;
+    for (int it = 0; it < 60 && x < ub && d > 1e-12; ++it) {
+      const double x2 = std::min(ub, x + d);
+      const RegenPoint p2 = admissible(x2);
+      if (p2.violations == 0 && p2.objective_W > p.objective_W) {
+        x = x2;
+        p = p2;
+        d *= 2.0;
+      } else if (p2.violations != 0) {
+        d *= 0.5;  // bisection towards the boundary
+      } else {
+        break;  // J falls: an interior optimum
+      }
+    }
+  }
+  if (p.violations != 0 || p.objective_W < grid.optimum[c].objective_W) {
+    out.fell_back = true;
+    out.note = "solver result " + num(p.objective_W, 9) + " W is not better than the grid's " +
+               num(grid.optimum[c].objective_W, 9) + " W";
+    return out;
+  }
+  out.torque_Nm = x;
+  out.point = p;
+  return out;
+}
+
+}  // namespace
+
+RefinedTable refine_regen_table(const RegenProblem& pb, const RegenSweep& grid, const RefineOptions& o,
+                                unsigned threads) {
+  RefinedTable t;
+  t.cells.resize(grid.torque_Nm.size());
+  parallel_for(t.cells.size(), threads, [&](std::size_t c) { t.cells[c] = refine_cell(pb, grid, c, o); });
+  double sum_imp = 0;
+  for (std::size_t c = 0; c < t.cells.size(); ++c) {
+    const double imp = t.cells[c].point.objective_W - grid.optimum[c].objective_W;
+    t.improvement_max_W = std::max(t.improvement_max_W, imp);
+    sum_imp += imp;
+    t.objective_sum_W += t.cells[c].point.objective_W;
+    t.fallbacks += t.cells[c].fell_back;
+  }
+  t.improvement_mean_W = t.cells.empty() ? 0 : sum_imp / static_cast<double>(t.cells.size());
+  return t;
+}
+
+}  // namespace cf

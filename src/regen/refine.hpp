@@ -1,0 +1,53 @@
+// Continuous refinement of the regen table (issue 4, SPEC Part C.1).
+//
+// `refined`: per (SOC, speed) cell the torque is a real variable in
+// [0, tau_gen,max(w)], the admissibility conditions are explicit
+// constraints (charge current <= I_max, terminal voltage <= V_max; no regen
+// above SOC_max,regen) instead of the -1e9 penalty, and NLopt's SLSQP
+// maximises P_reg (thesis eq 2.17) from the grid optimum. Gradients: the
+// battery side analytic, dP_e/dtau by a central difference (checked against
+// the analytic P_e slope in the tests). The result is verified with the exact
+// admissibility test; a tiny constraint overshoot is pulled back by bisection
+// towards the (feasible) grid point, and a cell whose result would be worse
+// than the grid keeps the grid value and is reported, never silently.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "regen/grid_sweep.hpp"
+
+namespace cf {
+
+struct RefineOptions {
+  double xtol_abs_Nm = 1e-10;  // NLopt stopping tolerance on the torque
+  int max_evaluations = 200;   // per cell
+};
+
+struct RefinedCell {
+  double torque_Nm = 0;
+  RegenPoint point;     // evaluate_regen_point at torque_Nm (admissible)
+  bool fell_back = false;  // the solver's answer was not better: grid value kept
+  std::string note;        // why, when fell_back
+  int evaluations = 0;
+};
+
+struct RefinedTable {
+  std::vector<RefinedCell> cells;  // row-major, speed fastest (as RegenSweep)
+  double improvement_max_W = 0;    // largest J_refined - J_grid over the cells
+  double improvement_mean_W = 0;
+  double objective_sum_W = 0;      // sum of J over the cells
+  std::size_t fallbacks = 0;
+};
+
+RefinedTable refine_regen_table(const RegenProblem& problem, const RegenSweep& grid,
+                                const RefineOptions& options = {}, unsigned threads = 1);
+
+// P_e and dP_e/dtau at (tau, w): P_e = tau w eta_gen(w, tau) (W, W/(N*m)).
+struct PowerSlope {
+  double p_W = 0;
+  double dp_dtau = 0;
+};
+PowerSlope gen_power_and_slope(const Motor& motor, double tau_Nm, double w_rad_s);
+
+}  // namespace cf

@@ -1,0 +1,87 @@
+// NLopt refinement: never worse than the grid, always admissible, and on the
+// binding limit the closed forms predict.
+#include "regen/refine.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/config.hpp"
+#include "ev/ev_config.hpp"
+#include "regen/current_limit.hpp"
+#include "support/test_support.hpp"
+
+namespace cf {
+namespace {
+
+struct Thesis {
+  EvModel model = load_ev_config(test::calib_dir() / "ev_thesis.toml");
+  RegenProblem problem = make_regen_problem(model.motor, model.pack, model.config.regen);
+  RegenSweep grid = sweep_regen_grid(problem, 2);
+  RefinedTable refined = refine_regen_table(problem, grid, {}, 2);
+  CurrentLimitTables limits = current_limit_tables(problem);
+};
+const Thesis& thesis() {
+  static const Thesis t;
+  return t;
+}
+
+TEST(Refine, EveryCellFeasibleAndNeverWorseThanTheGrid) {
+  const Thesis& t = thesis();
+  ASSERT_EQ(t.refined.cells.size(), t.grid.optimum.size());
+  for (std::size_t c = 0; c < t.refined.cells.size(); ++c) {
+    const RefinedCell& r = t.refined.cells[c];
+    EXPECT_EQ(r.point.violations, 0) << c;
+    EXPECT_GE(r.point.objective_W, t.grid.optimum[c].objective_W) << c;
+    EXPECT_FALSE(r.fell_back) << c << ": " << r.note;
+  }
+  EXPECT_EQ(t.refined.fallbacks, 0u);
+  // The grid's 0.5 N*m step leaves up to one step of charge power on the
+  // table where the current binds (~0.5 N*m * w * eta, i.e. ~0.4 kW at 8500 rpm).
+  EXPECT_GT(t.refined.improvement_max_W, 50.0);
+  EXPECT_LT(t.refined.improvement_max_W, 600.0);
+  EXPECT_GT(t.refined.improvement_mean_W, 0.0);
+}
+
+TEST(Refine, SitsOnTheBindingLimit) {
+  const Thesis& t = thesis();
+  const std::size_t ns = t.problem.speed_rpm.size();
+  std::size_t current_cells = 0;
+  for (std::size_t c = 0; c < t.refined.cells.size(); ++c) {
+    const double w = t.problem.speed_rpm[c % ns] * config::kRpmToRadPerS;
+    const RefinedCell& r = t.refined.cells[c];
+    switch (t.grid.binding[c]) {
+      case RegenBinding::kCurrentLimit:
+        // The continuous optimum is the charge-current limit torque itself.
+        ++current_cells;
+        EXPECT_NEAR(r.torque_Nm, t.limits.torque_Nm[c], 1e-5) << c;
+        EXPECT_NEAR(r.point.current_A, t.model.pack.charge_current_max_A, 1e-5) << c;
+        break;
+      case RegenBinding::kTorqueLimit:
+        EXPECT_NEAR(r.torque_Nm, gen_torque_max(t.model.motor, w), 1e-9) << c;
+        break;
+      case RegenBinding::kVoltageLimit:
+        EXPECT_NEAR(r.point.terminal_V, t.model.pack.voltage_max_V, 1e-5) << c;
+        break;
+      default:
+        break;
+    }
+  }
+  EXPECT_GT(current_cells, 2000u);
+}
+
+TEST(Refine, PowerSlopeMatchesTheBilinearMap) {
+  const Thesis& t = thesis();
+  // Inside a map cell P_e = tau w (a + b tau) exactly (bilinear eta, fixed w),
+  // so the slope is w (a + 2 b tau); check against a wide secant.
+  const double w = 3000 * config::kRpmToRadPerS;
+  const double t0 = 150.0, t1 = 160.0;  // inside one cell of the 1.5-scaled axis (147..176.4)
+  const double e0 = t.model.motor.gen_efficiency.clamped(w, t0), e1 = t.model.motor.gen_efficiency.clamped(w, t1);
+  const double b = (e1 - e0) / (t1 - t0), a = e0 - b * t0;
+  for (double tau : {151.0, 155.5, 159.0}) {
+    PowerSlope s = gen_power_and_slope(t.model.motor, tau, w);
+    CF_EXPECT_CLOSE_REL(s.p_W, tau * w * (a + b * tau), 1e-12);
+    CF_EXPECT_CLOSE_REL(s.dp_dtau, w * (a + 2 * b * tau), 1e-7);
+  }
+}
+
+}  // namespace
+}  // namespace cf
