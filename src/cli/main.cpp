@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   cf::cli::add_regen_command(app);
   cf::cli::add_export_command(app);
   cf::cli::add_validate_command(app);
+  cf::cli::add_ems_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,321 @@
+#include "ems/report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/format.hpp"
+
+namespace cf {
+
+nlohmann::ordered_json run_json(const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["strategy"] = r.strategy;
+  j["cycle"] = r.cycle;
+  j["repeat"] = r.repeat;
+  j["grade_pct"] = r.grade_pct;
+  j["dt_s"] = r.dt_s;
+  j["duration_s"] = r.duration_s;
+  j["distance_km"] = r.distance_m / 1000.0;
+  j["fuel_g"] = r.fuel_g;
+  j["fuel_start_g"] = r.fuel_start_g;
+  j["fuel_soc_corrected_g"] = r.fuel_soc_corrected_g;
+  j["soc_start_pct"] = 100 * r.soc_start;
+  j["soc_end_pct"] = 100 * r.soc_end;
+  j["soc_mean_pct"] = 100 * r.soc_mean;
+  j["soc_std_pct"] = 100 * r.soc_std;
+  j["soc_min_pct"] = 100 * r.soc_min;
+  j["soc_max_pct"] = 100 * r.soc_max;
+  j["soc_outside_window_s"] = r.time_outside_window_s;
+  j["battery_current_min_A"] = r.battery_current_min_A;
+  j["battery_current_max_A"] = r.battery_current_max_A;
+  j["battery_current_rms_A"] = r.battery_current_rms_A;
+  j["battery_power_max_kW"] = r.battery_power_max_W / 1000.0;
+  j["genset_energy_kWh"] = r.energy.genset_electrical_J / 3.6e6;
+  j["genset_power_std_kW"] = r.genset_power_std_W / 1000.0;
+  j["genset_power_rate_mean_kW_s"] = r.genset_power_rate_mean_W_per_s / 1000.0;
+  j["genset_starts"] = r.genset_starts;
+  j["genset_on_time_s"] = r.genset_on_time_s;
+  j["bsfc_mean_g_kWh"] = r.bsfc_mean_g_per_kWh;
+  j["traction_energy_kWh"] = r.energy.motor_drive_J / 3.6e6;
+  j["regen_energy_kWh"] = r.energy.motor_regen_J / 3.6e6;
+  j["unmet_energy_J"] = r.energy.unmet_J;
+  j["unmet_steps"] = r.unmet_steps;
+  j["regen_cut_energy_J"] = r.energy.regen_cut_J;
+  j["curtailed_energy_J"] = r.energy.genset_curtailed_J;
+  j["curtailed_steps"] = r.curtailed_steps;
+  return j;
+}
+
+namespace {
+std::string fx(double v, int d) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", d, v);
+  return b;
+}
+std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s : std::string(w - s.size(), ' ') + s; }
+}  // namespace
+
+std::string runs_table_text(const std::vector<RunResult>& runs) {
+  struct Col {
+    const char* head;
+    std::string (*get)(const RunResult&);
+  };
+  static const Col cols[] = {
+      {"fuel_g", [](const RunResult& r) { return fx(r.fuel_g, 1); }},
+      {"fuel_corr_g", [](const RunResult& r) { return fx(r.fuel_soc_corrected_g, 1); }},
+      {"soc_end_%", [](const RunResult& r) { return fx(100 * r.soc_end, 2); }},
+      {"soc_min_%", [](const RunResult& r) { return fx(100 * r.soc_min, 2); }},
+      {"soc_max_%", [](const RunResult& r) { return fx(100 * r.soc_max, 2); }},
+      {"soc_std_%", [](const RunResult& r) { return fx(100 * r.soc_std, 2); }},
+      {"I_min_A", [](const RunResult& r) { return fx(r.battery_current_min_A, 1); }},
+      {"I_max_A", [](const RunResult& r) { return fx(r.battery_current_max_A, 1); }},
+      {"I_rms_A", [](const RunResult& r) { return fx(r.battery_current_rms_A, 1); }},
+      {"gen_kWh", [](const RunResult& r) { return fx(r.energy.genset_electrical_J / 3.6e6, 3); }},
+      {"gen_std_kW", [](const RunResult& r) { return fx(r.genset_power_std_W / 1000, 3); }},
+      {"gen_rate_kW/s", [](const RunResult& r) { return fx(r.genset_power_rate_mean_W_per_s / 1000, 3); }},
+      {"starts", [](const RunResult& r) { return std::to_string(r.genset_starts); }},
+      {"on_h", [](const RunResult& r) { return fx(r.genset_on_time_s / 3600, 2); }},
+      {"bsfc_g/kWh", [](const RunResult& r) { return fx(r.bsfc_mean_g_per_kWh, 1); }},
+      {"unmet_kJ", [](const RunResult& r) { return fx(r.energy.unmet_J / 1000, 1); }},
+  };
+  std::ostringstream o;
+  std::vector<std::vector<std::string>> cells;
+  std::vector<std::size_t> w;
+  w.push_back(std::string("strategy").size());
+  for (const auto& c : cols) w.push_back(std::string(c.head).size());
+  for (const auto& r : runs) {
+    std::vector<std::string> row{r.strategy};
+    for (const auto& c : cols) row.push_back(c.get(r));
+    for (std::size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
+    cells.push_back(std::move(row));
+  }
+  std::string head = "strategy";
+  head.resize(w[0], ' ');
+  o << head;
+  for (std::size_t i = 0; i < std::size(cols); ++i) o << "  " << pad(cols[i].head, w[i + 1]);
+  o << '\n';
+  for (const auto& row : cells) {
+    std::string s = row[0];
+    s.resize(w[0], ' ');
+    o << s;
+    for (std::size_t i = 1; i < row.size(); ++i) o << "  " << pad(row[i], w[i]);
+    o << '\n';
+  }
+  return o.str();
+}
+
+TableSet trace_table_set(const std::string& name, const Trace& t, const Provenance& provenance) {
+  TableSet s;
+  s.name = name;
+  s.description = "Scooter EMS time series (step ends, backward simulation)";
+  s.provenance = provenance;
+  const TableAxis time{"time_s", "s", "time at the end of each step", t.time_s};
+  auto add = [&](const char* n, const char* unit, const char* desc, const std::vector<double>& v) {
+    Table tb;
+    tb.name = n;
+    tb.unit = unit;
+    tb.description = desc;
+    tb.axes = {time};
+    tb.values = v;
+    s.tables.push_back(std::move(tb));
+  };
+  add("speed_kmh", "km/h", "mean vehicle speed over the step", t.speed_kmh);
+  add("wheel_power_W", "W", "required wheel power (> 0 traction)", t.wheel_power_W);
+  add("motor_power_W", "W", "electrical power into the traction drive as supplied (< 0 regeneration)", t.motor_power_W);
+  add("genset_power_W", "W", "generator electrical output delivered to the bus", t.genset_power_W);
+  add("genset_on", "-", "1 while the generator runs", t.genset_on);
+  add("battery_power_W", "W", "battery terminal power (> 0 discharge)", t.battery_power_W);
+  add("battery_current_A", "A", "battery current (> 0 discharge)", t.battery_current_A);
+  add("battery_voltage_V", "V", "battery terminal voltage", t.battery_voltage_V);
+  add("soc_pct", "%", "state of charge at the end of the step", t.soc_pct);
+  add("fuel_rate_g_per_s", "g/s", "fuel rate (running; starts not included)", t.fuel_rate_g_per_s);
+  add("fuel_g", "g", "cumulative fuel, starts included", t.fuel_g);
+  add("unmet_power_W", "W", "demand neither battery nor generator could supply", t.unmet_power_W);
+  add("brake_power_W", "W", "mechanical brake power at the motor shaft", t.brake_power_W);
+  return s;
+}
+
+DemandProfile make_profile(const ScooterModel& m, const RunSpec& spec) {
+  if (spec.repeat < 1) throw UserError("--repeat", std::to_string(spec.repeat) + ": must be >= 1");
+  if (!std::isfinite(spec.grade_pct)) throw UserError("--grade-pct", num(spec.grade_pct) + ": must be finite");
+  Cycle c = load_cycle(spec.cycle);
+  const std::string name = c.name;
+  Cycle run = with_grade(repeated(c, spec.repeat), spec.grade_pct);
+  run.name = name;
+  return make_demand_profile(m, run, spec.dt_s, spec.repeat, spec.grade_pct, "--grade-pct");
+}
+
+Experiments run_experiments(const ScooterModel& m, bool with_traces) {
+  const ExperimentParams& x = m.config.experiments;
+  Experiments e;
+  e.electric_spec = {x.electric_cycle, x.electric_repeat, x.electric_grade_pct, x.electric_soc0, m.config.ems.dt_s};
+  e.hybrid_spec = {x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0, m.config.ems.dt_s};
+  const DemandProfile pe = make_profile(m, e.electric_spec);
+  e.electric = simulate(m, pe, StrategyKind::electric, x.electric_soc0, with_traces ? &e.electric_trace : nullptr);
+  const DemandProfile ph = make_profile(m, e.hybrid_spec);
+  for (StrategyKind k : {StrategyKind::thermostat, StrategyKind::follower, StrategyKind::fuzzy}) {
+    Trace t;
+    e.hybrid.push_back(simulate(m, ph, k, x.hybrid_soc0, with_traces ? &t : nullptr));
+    if (with_traces) e.hybrid_traces.push_back(std::move(t));
+  }
+  return e;
+}
+
+nlohmann::ordered_json experiments_json(const Experiments& e) {
+  nlohmann::ordered_json j;
+  j["experiment_1_electric"] = run_json(e.electric);
+  nlohmann::ordered_json h = nlohmann::ordered_json::array();
+  for (const auto& r : e.hybrid) h.push_back(run_json(r));
+  j["experiment_2_hybrid"] = h;
+  return j;
+}
+
+std::string experiments_text(const Experiments& e) {
+  std::ostringstream o;
+  const auto& a = e.electric;
+  o << "experiment 1: electric, " << a.repeat << " x " << a.cycle << ", grade " << num(a.grade_pct) << " %, SOC0 "
+    << num(100 * a.soc_start) << " %: " << fx(a.distance_m / 1000, 2) << " km in " << fx(a.duration_s / 3600, 2)
+    << " h\n";
+  o << runs_table_text({a});
+  o << "  traction energy " << fx(a.energy.motor_drive_J / 3.6e6, 3) << " kWh, regenerated "
+    << fx(a.energy.motor_regen_J / 3.6e6, 3) << " kWh, battery peak " << fx(a.battery_power_max_W / 1000, 2)
+    << " kW\n";
+  if (!e.hybrid.empty()) {
+    const auto& h = e.hybrid.front();
+    o << "experiment 2: " << h.repeat << " x " << h.cycle << ", grade " << num(h.grade_pct) << " %, SOC0 "
+      << num(100 * h.soc_start) << " %: " << fx(h.distance_m / 1000, 2) << " km in " << fx(h.duration_s / 3600, 2)
+      << " h\n";
+    o << runs_table_text(e.hybrid);
+  }
+  return o.str();
+}
+
+TableSet scooter_table_set(const ScooterModel& m) {
+  TableSet s;
+  s.name = m.name;
+  s.description = "Range-extender scooter: generator optimal operating line, fuzzy energy manager (SPEC Part B)";
+  s.provenance = m.provenance;
+  const OptimalLine& L = m.genset.line;
+  std::vector<double> pk;
+  for (double p : L.power_elec_W) pk.push_back(p / 1000.0);
+  const TableAxis pax{"genset_power_kW", "kW", "generator electrical output", pk};
+  auto curve = [&](const char* n, const char* unit, const char* desc, std::vector<double> v, bool ecu) {
+    Table t;
+    t.name = n;
+    t.unit = unit;
+    t.description = desc;
+    t.axes = {pax};
+    t.values = std::move(v);
+    if (ecu) t.attributes["ecu"] = "yes";
+    s.tables.push_back(std::move(t));
+  };
+  std::vector<double> rpm, tq = L.torque_Nm;
+  for (double w : L.speed_rad_s) rpm.push_back(w / config::kRpmToRadPerS);
+  std::vector<double> shaft;
+  for (double p : L.power_shaft_W) shaft.push_back(p / 1000.0);
+  curve("genset_engine_speed_rpm", "rpm", "engine speed on the optimal operating line", rpm, true);
+  curve("genset_engine_torque_Nm", "N*m", "engine torque on the optimal operating line", tq, true);
+  curve("genset_shaft_power_kW", "kW", "engine shaft power (electrical / generator efficiency)", shaft, false);
+  curve("genset_fuel_rate_g_per_s", "g/s", "fuel rate on the optimal operating line", L.fuel_g_per_s, false);
+  curve("genset_bsfc_g_per_kWh", "g/kWh", "brake-specific fuel consumption at the shaft on the line", L.bsfc_g_per_kWh,
+        false);
+
+  const FuzzySystem& f = m.fuzzy;
+  const TableAxis soc_ax{"fuzzy_soc_pct", "%", "SOC set centres (ON .. SE)",
+                         std::vector<double>(f.soc_peaks_pct.begin(), f.soc_peaks_pct.end())};
+  const TableAxis pm_ax{"fuzzy_motor_power_kW", "kW", "motor electrical power set centres",
+                        std::vector<double>(f.pm_peaks_kW.begin(), f.pm_peaks_kW.end())};
+  Table map;
+  map.name = "fuzzy_battery_power_kW";
+  map.unit = "kW";
+  map.description = "battery power P_ba(SOC, P_m): the 42-rule fuzzy system as its exact bilinear map";
+  map.axes = {soc_ax, pm_ax};
+  for (std::size_t i = 0; i < kFuzzySocSets; ++i)
+    for (std::size_t j = 0; j < kFuzzyPmSets; ++j) map.values.push_back(f.consequent_kW(i, j));
+  map.attributes["ecu"] = "yes";
+  map.attributes["sign_convention"] = "> 0 battery discharges; generator P_re = P_m - P_ba, off below its minimum";
+  map.attributes["interpolation"] = "bilinear, clamped at the edges (identical to the rule form)";
+  s.tables.push_back(std::move(map));
+
+  std::vector<double> si, oi, pi;
+  for (std::size_t i = 0; i < kFuzzySocSets; ++i) si.push_back(static_cast<double>(i));
+  for (std::size_t i = 0; i < kFuzzyPmSets; ++i) pi.push_back(static_cast<double>(i));
+  for (std::size_t i = 0; i < kFuzzyOutputs; ++i) oi.push_back(static_cast<double>(i));
+  const TableAxis s_idx{"fuzzy_soc_set", "-", "SOC set index (0 ON .. 6 SE)", si};
+  const TableAxis p_idx{"fuzzy_pm_set", "-", "motor-power set index (0 .. 5)", pi};
+  const TableAxis o_idx{"fuzzy_output_set", "-", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", oi};
+  Table rules;
+  rules.name = "fuzzy_rule_consequent";
+  rules.unit = "-";
+  rules.description = "rule table: output singleton index of rule (SOC set, P_m set)";
+  rules.axes = {s_idx, p_idx};
+  for (int r : f.rules) rules.values.push_back(static_cast<double>(r));
+  s.tables.push_back(std::move(rules));
+  Table sing;
+  sing.name = "fuzzy_singletons_kW";
+  sing.unit = "kW";
+  sing.description = "output singletons NLS .. PLS (battery power)";
+  sing.axes = {o_idx};
+  sing.values.assign(f.singletons_kW.begin(), f.singletons_kW.end());
+  s.tables.push_back(std::move(sing));
+
+  auto scalar = [&](const char* n, const char* unit, const char* desc, double v, bool ecu) {
+    Table t;
+    t.name = n;
+    t.unit = unit;
+    t.description = desc;
+    t.values = {v};
+    if (ecu) t.attributes["ecu"] = "yes";
+    s.tables.push_back(std::move(t));
+  };
+  scalar("genset_power_min_kW", "kW", "generator minimum electrical output when on", m.genset.power_min_W / 1000, true);
+  scalar("genset_power_max_kW", "kW", "generator effective maximum electrical output", m.genset.power_max_W / 1000, true);
+  scalar("genset_best_shaft_power_kW", "kW", "least-BSFC point of the line, shaft power", L.best_power_shaft_W / 1000,
+         false);
+  scalar("genset_best_bsfc_g_per_kWh", "g/kWh", "least BSFC on the line", L.best_bsfc_g_per_kWh, false);
+  scalar("thermostat_power_kW", "kW", "thermostat generator power", m.thermostat_power_W / 1000, true);
+  scalar("soc_low_pct", "%", "SOC window low", 100 * m.config.ems.soc_low, true);
+  scalar("soc_high_pct", "%", "SOC window high", 100 * m.config.ems.soc_high, true);
+  return s;
+}
+
+std::string scooter_summary(const ScooterModel& m, const Experiments& e) {
+  std::ostringstream o;
+  const auto& d = m.drivetrain;
+  o << "scooter: m0 " << num(m.config.vehicle.mass_kg) << " kg, A " << num(road_load_A_N(m.config.vehicle), 4)
+    << " N, B " << num(road_load_B_N_per_kmh2(m.config.vehicle), 4) << " N/(km/h)^2; drivetrain ratio "
+    << fx(d.ratio, 4) << ", efficiency " << fx(d.efficiency, 3) << ", wheel radius " << num(d.wheel_radius_m, 4)
+    << " m\n";
+  o << "top speed at " << num(m.motor.speed_max_rad_s / config::kRpmToRadPerS) << " rpm: "
+    << fx(scooter_top_speed_mps(m) * 3.6, 1) << " km/h (the paper prints 71 km/h)\n";
+  o << "motor envelope: " << num(m.motor.torque_max_Nm) << " N*m to " << fx(m.motor.corner_speed_rad_s / config::kRpmToRadPerS, 0)
+    << " rpm, then " << num(m.motor.power_max_W / 1000) << " kW to " << num(m.motor.speed_max_rad_s / config::kRpmToRadPerS)
+    << " rpm; regeneration " << (m.motor.regen ? "on" : "off") << "\n";
+  o << "battery: V_oc " << (m.battery.voc_constant ? num(m.battery.voc_const_V) + " V" : std::string("curve")) << ", R "
+    << num(m.battery.r_ohm) << " ohm, " << num(m.battery.capacity_As / 3600) << " Ah, P_max "
+    << fx(m.battery.voc(0.5) * m.battery.voc(0.5) / (4 * m.battery.r_ohm) / 1000, 2) << " kW\n";
+  const OptimalLine& L = m.genset.line;
+  o << "genset optimal operating line (" << m.genset.line.power_elec_W.size() << " levels, "
+    << num(m.genset.power_min_W / 1000) << " .. " << fx(m.genset.power_max_W / 1000, 3)
+    << " kW electrical; engine peak " << fx(L.engine_power_max_W / 1000, 3) << " kW at the shaft, generator efficiency "
+    << num(m.genset.efficiency) << "):\n";
+  o << "  best point: " << fx(L.best_power_shaft_W / 1000, 3) << " kW at the shaft ("
+    << fx(L.best_power_shaft_W * m.genset.efficiency / 1000, 3) << " kW electrical), "
+    << fx(L.best_speed_rad_s / config::kRpmToRadPerS, 0) << " rpm, " << fx(L.best_torque_Nm, 2) << " N*m, BSFC "
+    << fx(L.best_bsfc_g_per_kWh, 1) << " g/kWh (paper: 3 kW, 3000-3200 rpm, ~250 g/kWh)\n";
+  o << "  P_elec_kW  P_shaft_kW  speed_rpm  torque_Nm  fuel_g/s  bsfc_g/kWh\n";
+  for (std::size_t k = 0; k < L.power_elec_W.size(); ++k) {
+    const double pe = L.power_elec_W[k];
+    const bool last = k + 1 == L.power_elec_W.size();
+    if (!last && std::fmod(std::round(pe), 500.0) != 0.0) continue;  // every 0.5 kW and the end
+    o << "  " << pad(fx(pe / 1000, 3), 9) << "  " << pad(fx(L.power_shaft_W[k] / 1000, 3), 10) << "  "
+      << pad(fx(L.speed_rad_s[k] / config::kRpmToRadPerS, 0), 9) << "  " << pad(fx(L.torque_Nm[k], 3), 9) << "  "
+      << pad(fx(L.fuel_g_per_s[k], 4), 8) << "  " << pad(fx(L.bsfc_g_per_kWh[k], 1), 10) << "\n";
+  }
+  o << "thermostat power " << fx(m.thermostat_power_W / 1000, 3) << " kW; SOC window "
+    << num(100 * m.config.ems.soc_low) << " .. " << num(100 * m.config.ems.soc_high) << " %\n";
+  o << experiments_text(e);
+  return o.str();
+}
+
+}  // namespace cf

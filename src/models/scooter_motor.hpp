@@ -1,0 +1,54 @@
+// The scooter's traction motor (SPEC B.1, B.5): the paper's envelope
+// (torque_max up to the speed where it makes power_max, then constant power
+// up to speed_max; the same envelope limits generating torque) and the
+// efficiency map of a published motor scaled the ADVISOR way (models/motor.hpp):
+// PM8 with its speed axis x1.6 (5000 -> 8000 rpm) and its torque axis
+// x16.5/18.36 (its peak -> 16.5 N*m).
+#pragma once
+
+#include <filesystem>
+
+#include "core/config.hpp"
+#include "models/motor.hpp"
+
+namespace cf {
+
+// [motor] of a scooter config.
+struct ScooterMotorParams {
+  std::filesystem::path map;     // efficiency map component file
+  double torque_scale = 1;       // multiplies the map's torque axis
+  double speed_scale = 1;        // multiplies the map's speed axis
+  double torque_max_Nm = 0;      // envelope: low-speed torque (paper 16.5)
+  double power_max_W = 0;        // envelope: constant-power region (paper 5 kW)
+  double speed_max_rad_s = 0;    // envelope: top speed (paper 8000 rpm)
+  bool regen = true;             // regenerate while braking (SPEC B.5: default on)
+};
+const config::Schema<ScooterMotorParams>& scooter_motor_schema();
+
+struct ScooterMotor {
+  Motor map;  // scaled efficiency maps (drive: mech/elec; gen: 2 - 1/eta, see motor.hpp)
+  double torque_max_Nm = 0;
+  double power_max_W = 0;
+  double speed_max_rad_s = 0;
+  double corner_speed_rad_s = 0;  // power_max / torque_max (2894 rpm with the paper's values)
+  bool regen = true;
+};
+
+// Throws UserError (where = `where`) if the map's scaled speed axis does not
+// reach speed_max (the map would be clamped where the motor runs).
+ScooterMotor make_scooter_motor(const MotorMapData& map, const ScooterMotorParams& p, const std::string& where);
+
+// Envelope torque (N*m, >= 0) at speed w (rad/s): torque_max below the corner
+// speed, power_max / w above it, 0 beyond speed_max. Same for generating.
+inline double envelope_torque_Nm(const ScooterMotor& m, double w_rad_s) {
+  if (w_rad_s > m.speed_max_rad_s * (1.0 + 1e-12)) return 0.0;
+  return w_rad_s <= m.corner_speed_rad_s ? m.torque_max_Nm : m.power_max_W / w_rad_s;
+}
+
+// Electrical power drawn (W, > 0) to give shaft torque tau (> 0) at speed w:
+// tau w / eta_drive(w, tau). Limits are not checked here.
+inline double drive_electrical_power_W(const ScooterMotor& m, double tau_Nm, double w_rad_s) {
+  return tau_Nm * w_rad_s / m.map.drive_efficiency.clamped(w_rad_s, tau_Nm);
+}
+
+}  // namespace cf
