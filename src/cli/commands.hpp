@@ -14,6 +14,7 @@ void add_export_command(CLI::App& app);    // calforge export
 void add_regen_command(CLI::App& app);     // calforge regen build
 void add_validate_command(CLI::App& app);  // calforge validate
 void add_run_command(CLI::App& app);       // calforge run
+void add_ev_command(CLI::App& app);        // calforge ev simulate|experiments
 void add_ems_command(CLI::App& app);       // calforge ems simulate|compare|experiments
 
 }  // namespace cf::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cf::cli::add_run_command(app);
   cf::cli::add_cycle_command(app);
   cf::cli::add_regen_command(app);
+  cf::cli::add_ev_command(app);
   cf::cli::add_export_command(app);
   cf::cli::add_validate_command(app);
   cf::cli::add_ems_command(app);

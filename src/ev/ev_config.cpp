@@ -15,7 +15,11 @@ const config::Schema<EvConfig>& ev_config_schema() {
         .table("drivetrain", &EvConfig::drivetrain, drivetrain_schema())
         .table("motor", &EvConfig::motor, motor_schema())
         .table("battery", &EvConfig::battery, battery_schema())
-        .table("regen", &EvConfig::regen, regen_grid_schema(), /*required=*/false);
+        .table("regen", &EvConfig::regen, regen_grid_schema(), /*required=*/false)
+        .table("simulation", &EvConfig::simulation, simulation_schema(), /*required=*/false)
+        .table("driver", &EvConfig::driver, driver_schema(), /*required=*/false)
+        .table("brake", &EvConfig::brake, friction_brake_schema(), /*required=*/false)
+        .table("blending", &EvConfig::blending, blend_schema(), /*required=*/false);
     return d;
   }();
   return s;

@@ -8,6 +8,9 @@
 #include <string>
 
 #include "core/table_set.hpp"
+#include "ev/sim_params.hpp"
+#include "models/brake_blend.hpp"
+#include "models/driver.hpp"
 #include "models/battery.hpp"
 #include "models/motor.hpp"
 #include "models/vehicle.hpp"
@@ -23,6 +26,10 @@ struct EvConfig {
   MotorParams motor;
   BatteryParams battery;
   RegenGridParams regen;
+  SimulationParams simulation;  // [simulation]: step, initial SOC (issue 3)
+  DriverParams driver;          // [driver]: PI gains, feed-forward
+  FrictionBrakeParams brake;    // [brake]: pedal -> friction force curve
+  BlendParams blending;         // [blending]: regen command hold and rate limit
 };
 const config::Schema<EvConfig>& ev_config_schema();
 

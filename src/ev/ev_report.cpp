@@ -1,0 +1,132 @@
+#include "ev/ev_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace cf {
+
+namespace {
+constexpr double kKmh = 3.6;
+
+std::string num_sci(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2e", v);
+  return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+}  // namespace
+
+nlohmann::ordered_json sim_result_json(const SimResult& r) {
+  const EnergyLedger& L = r.ledger;
+  const auto wheel = L.wheel_balance();
+  const auto pt = L.powertrain_balance();
+  nlohmann::ordered_json j;
+  j["cycle"] = r.cycle;
+  j["braking"] = braking_name(r.braking);
+  j["dt_s"] = r.dt_s;
+  j["steps"] = r.steps;
+  j["duration_s"] = r.duration_s;
+  j["distance_km"] = r.distance_m / 1000.0;
+  j["e_dis_J"] = L.e_dis_J;
+  j["e_reg_J"] = L.e_reg_J;
+  j["err_pct"] = L.err_pct();
+  j["e_traction_J"] = L.e_traction_J;
+  j["e_kin_start_J"] = L.e_kin_start_J;
+  j["e_kin_end_J"] = L.e_kin_end_J;
+  j["e_kin_stops_J"] = r.e_kin_stops_J;
+  j["stops"] = r.stops.size();
+  j["e_aero_J"] = L.e_aero_J;
+  j["e_roll_J"] = L.e_roll_J;
+  j["e_grade_J"] = L.e_grade_J;
+  j["e_brake_friction_J"] = L.e_brake_friction_J;
+  j["e_brake_regen_wheel_J"] = L.e_brake_regen_wheel_J;
+  j["e_drivetrain_loss_J"] = L.e_drivetrain_loss_J;
+  j["e_motor_loss_J"] = L.e_motor_loss_J;
+  j["e_battery_out_J"] = L.e_battery_out_J;
+  j["e_battery_in_J"] = L.e_battery_in_J;
+  j["e_battery_i2r_loss_J"] = L.e_i2r_loss_J;
+  j["e_connection_loss_J"] = L.e_connection_loss_J;
+  j["e_battery_chemical_J"] = L.e_chemical_J;
+  j["e_coulombic_loss_J"] = L.e_coulombic_loss_J;
+  j["soc_start_pct"] = r.soc_start * 100.0;
+  j["soc_end_pct"] = r.soc_end * 100.0;
+  j["delta_soc_pct"] = (r.soc_end - r.soc_start) * 100.0;
+  j["speed_error_rms_kmh"] = r.speed_error_rms_mps * kKmh;
+  j["speed_error_max_kmh"] = r.speed_error_max_mps * kKmh;
+  j["tracking_ok"] = r.speed_error_rms_mps * kKmh <= kTrackingRmsLimit_kmh;
+  j["energy_balance_rel_error"] = wheel.rel_error;
+  j["powertrain_balance_rel_error"] = pt.rel_error;
+  j["flagged_steps"] = L.flagged_steps;
+  return j;
+}
+
+std::string sim_result_text(const SimResult& r, const std::string& config_name) {
+  const EnergyLedger& L = r.ledger;
+  std::ostringstream o;
+  auto kj = [](double J) { return fixed(J / 1000.0, 1) + " kJ"; };
+  o << "ev simulate: " << config_name << ", cycle " << r.cycle << ", " << braking_name(r.braking) << " braking, dt "
+    << fixed(r.dt_s, 4) << " s (" << r.steps << " steps)\n";
+  o << "duration " << fixed(r.duration_s, 1) << " s, distance " << fixed(r.distance_m / 1000.0, 3) << " km, "
+    << r.stops.size() << " stops\n";
+  o << "E_dis " << kj(L.e_dis_J) << ", E_reg " << kj(L.e_reg_J) << ", ERR " << fixed(L.err_pct(), 2) << " %\n";
+  o << "at the wheels: traction " << kj(L.e_traction_J) << ", aero " << kj(L.e_aero_J) << ", rolling "
+    << kj(L.e_roll_J) << ", grade " << kj(L.e_grade_J) << ", friction brake " << kj(L.e_brake_friction_J)
+    << ", regen brake " << kj(L.e_brake_regen_wheel_J) << ", dE_kin " << kj(L.delta_kinetic_J()) << "\n";
+  o << "kinetic energy at the start of the stops: " << kj(r.e_kin_stops_J) << "\n";
+  o << "losses: drivetrain " << kj(L.e_drivetrain_loss_J) << ", motor+inverter " << kj(L.e_motor_loss_J)
+    << ", battery I^2R " << kj(L.e_i2r_loss_J) << ", connection " << kj(L.e_connection_loss_J) << "\n";
+  o << "battery terminals: out " << kj(L.e_battery_out_J) << ", in " << kj(L.e_battery_in_J) << "; SOC "
+    << fixed(r.soc_start * 100.0, 3) << " -> " << fixed(r.soc_end * 100.0, 3) << " %\n";
+  o << "speed error: RMS " << fixed(r.speed_error_rms_mps * kKmh, 3) << " km/h, max "
+    << fixed(r.speed_error_max_mps * kKmh, 3) << " km/h\n";
+  o << "energy balance: wheel " << num_sci(L.wheel_balance().rel_error) << ", powertrain "
+    << num_sci(L.powertrain_balance().rel_error) << " of the largest term; flagged steps " << L.flagged_steps << "\n";
+  if (r.speed_error_rms_mps * kKmh > kTrackingRmsLimit_kmh)
+    o << "WARNING: speed-tracking RMS error above " << fixed(kTrackingRmsLimit_kmh, 1)
+      << " km/h: the driver does not follow the cycle and these energies are not to be trusted\n";
+  if (L.flagged_steps > 0)
+    o << "WARNING: " << L.flagged_steps << " steps asked more power than the battery can give (delivered P_max)\n";
+  return o.str();
+}
+
+TableSet trace_table_set(const SimResult& r, const Provenance& provenance) {
+  const SimTrace& t = r.trace;
+  if (t.time_s.size() != r.steps) throw std::logic_error("trace_table_set: the run recorded no trace");
+  TableSet set;
+  set.name = "ev_trace";
+  set.description = "EV run: cycle " + r.cycle + ", " + braking_name(r.braking) + " braking, dt " +
+                    fixed(r.dt_s, 6) + " s; values at the start of each step (forces, torques and battery "
+                    "quantities are the step's)";
+  set.provenance = provenance;
+  const TableAxis time{"time_s", "s", "time at the start of the step", t.time_s};
+  auto add = [&](const char* name, const char* unit, const char* desc, const std::vector<double>& v) {
+    Table tb;
+    tb.name = name;
+    tb.unit = unit;
+    tb.description = desc;
+    tb.axes = {time};
+    tb.values = v;
+    set.tables.push_back(std::move(tb));
+  };
+  add("speed_ref_kmh", "km/h", "reference (cycle) speed", t.speed_ref_kmh);
+  add("speed_kmh", "km/h", "actual vehicle speed", t.speed_kmh);
+  add("motor_torque_Nm", "N*m", "motor torque (> 0 driving, < 0 regenerating)", t.motor_torque_Nm);
+  add("motor_speed_rpm", "rpm", "motor speed", t.motor_speed_rpm);
+  add("regen_force_N", "N", "regenerative braking force at the wheels", t.regen_force_N);
+  add("friction_force_N", "N", "friction braking force at the wheels", t.friction_force_N);
+  add("regen_limit_Nm", "N*m", "regen torque limit tau*(SOC, speed) looked up (0 when not braking)",
+      t.regen_limit_Nm);
+  add("battery_power_W", "W", "battery terminal power (> 0 discharging)", t.battery_power_W);
+  add("battery_current_A", "A", "battery current (> 0 discharging)", t.battery_current_A);
+  add("battery_voltage_V", "V", "battery terminal voltage", t.battery_voltage_V);
+  add("soc_pct", "%", "battery state of charge", t.soc_pct);
+  return set;
+}
+
+}  // namespace cf

@@ -1,0 +1,86 @@
+// The EV forward simulator (SPEC A.2-A.7): the driver follows a drive cycle,
+// the motor drives or regenerates, the friction brake and the regen motor are
+// blended by the runtime's C code (runtime/cf_regen_blend.h), the battery
+// integrates SOC; fixed step dt. Every step's quantities feed the energy
+// ledger (ev/energy_ledger.hpp), which therefore closes.
+//
+// One step k, from t_k to t_k + dt (forces at the start, works at the mean
+// speed, see models/longitudinal.hpp):
+//   1. reference V_ref(t_k), V_ref(t_k + dt) (linear in the cycle's samples);
+//      feed-forward force m_eq dV_ref/dt + road load at V_ref
+//   2. driver -> accelerator / brake pedal
+//   3. accelerator: tau = min(G_mtr alpha, tau_max(w_k), battery discharge
+//      limit), F_drv = tau n eta / R_w
+//      brake pedal: F_cmd = G_brk alpha; tau*(SOC_k, w_k) from the regen
+//      table; cf_blend_step -> regen torque and friction force
+//   4. longitudinal step -> V_{k+1} (stopping inside the step if need be)
+//   5. motor electrical power at the mean motor speed; battery step at
+//      P_e = P_dis - P_reg -> SOC_{k+1}
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cycle.hpp"
+#include "ev/energy_ledger.hpp"
+#include "ev/ev_config.hpp"
+#include "ev/regen_limit.hpp"
+#include "models/brake_blend.hpp"
+
+namespace cf {
+
+struct SimOptions {
+  Braking braking = Braking::kActive;
+  std::optional<double> dt_s;         // absent: [simulation] dt_s
+  std::optional<double> initial_soc;  // fraction; absent: [simulation] initial_soc_pct
+  bool trace = false;                 // record the time series
+};
+
+// One stop of the reference: its final strictly decreasing run of samples
+// down to standstill, [t_start, t_end].
+struct StopRecord {
+  double t_start_s = 0, t_end_s = 0;
+  double speed_start_mps = 0;   // actual speed at t_start
+  double e_kin_start_J = 0;     // 1/2 m_eq V^2 at t_start (thesis "total kinetic energy")
+  double e_roll_J = 0, e_aero_J = 0;  // over the stop
+  double e_brake_friction_J = 0, e_brake_regen_wheel_J = 0;
+  double e_reg_J = 0;           // electrical, over the stop
+  double recoverable_J() const { return e_kin_start_J - e_roll_J - e_aero_J; }  // SPEC A.7
+};
+
+// Time series, one row per step (values at the start of the step; forces,
+// torques and battery quantities are the step's).
+struct SimTrace {
+  std::vector<double> time_s, speed_ref_kmh, speed_kmh, motor_torque_Nm, motor_speed_rpm, regen_force_N,
+      friction_force_N, regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct;
+};
+
+struct SimResult {
+  std::string cycle;
+  Braking braking = Braking::kActive;
+  double dt_s = 0;
+  std::size_t steps = 0;
+  double duration_s = 0;
+  double distance_m = 0;
+  double soc_start = 0, soc_end = 0;  // fractions
+  EnergyLedger ledger;
+  double speed_error_rms_mps = 0, speed_error_max_mps = 0;
+  std::vector<StopRecord> stops;
+  double e_kin_stops_J = 0;  // sum of the stops' E_kin
+  SimTrace trace;
+};
+
+// Stops of a cycle (in the cycle's own samples).
+std::vector<StopRecord> find_stops(const Cycle& cycle);
+
+// The top speed (m/s) the motor's speed range allows through the drivetrain.
+double top_speed_mps(const EvModel& model);
+// UserError naming `where` (e.g. "--cycle") if the cycle is faster than top_speed_mps.
+void check_cycle_reachable(const EvModel& model, const Cycle& cycle, const std::string& where);
+
+// Runs the cycle. `limit` is the regen table both strategies are limited by
+// (SPEC A.6: F_reg <= F_reg,max(V, SOC)). Throws UserError on a bad dt.
+SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& options);
+
+}  // namespace cf

@@ -1,0 +1,184 @@
+#include "ev/experiments.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace cf {
+
+namespace {
+constexpr double kKmh = 3.6;
+constexpr double kStopFromKmh[] = {30.0, 60.0, 90.0};
+constexpr double kStopDurationS[] = {10.0, 15.0, 20.0};  // SPEC A.9.4
+const char* const kCycles[] = {"ftp75", "ece15"};
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+double round_to(double v, double q) { return std::round(v / q) * q; }
+double r_J(double v) { return round_to(v, 1e-3); }
+double r_pct(double v) { return round_to(v, 1e-6); }
+
+// Right-aligned cell of width w.
+std::string cell(const std::string& s, std::size_t w) { return s.size() >= w ? s : std::string(w - s.size(), ' ') + s; }
+std::string kj(double J) { return fixed(J / 1000.0, 2) + " kJ"; }
+}  // namespace
+
+Cycle constant_slope_stop(double v0, double stop_s, double run_s) {
+  Cycle c;
+  c.name = "stop_" + fixed(v0 * kKmh, 0) + "kmh_" + fixed(stop_s, 0) + "s";
+  c.time_s = {0.0, run_s - stop_s, run_s};
+  c.speed_mps = {v0, v0, 0.0};
+  c.grade_rad = {0.0, 0.0, 0.0};
+  return c;
+}
+
+std::optional<double> EvCycleExperiment::e_reg_ratio() const {
+  if (!(passive.ledger.e_reg_J > 0.0)) return std::nullopt;
+  return active.ledger.e_reg_J / passive.ledger.e_reg_J;
+}
+
+EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit) {
+  EvExperiments e;
+  e.config = model.name;
+  for (double v0_kmh : kStopFromKmh) {
+    for (double T : kStopDurationS) {
+      const Cycle c = constant_slope_stop(v0_kmh / kKmh, T);
+      for (Braking b : {Braking::kPassive, Braking::kActive}) {
+        SimOptions o;
+        o.braking = b;
+        const SimResult r = simulate_ev(model, limit, c, o);
+        EvStopExperiment s;
+        s.v0_kmh = v0_kmh;
+        s.stop_s = T;
+        s.braking = b;
+        const StopRecord& st = r.stops.at(0);
+        s.e_kin_J = st.e_kin_start_J;
+        s.e_aero_J = st.e_aero_J;
+        s.e_roll_J = st.e_roll_J;
+        s.e_recoverable_J = st.recoverable_J();
+        s.e_reg_stop_J = st.e_reg_J;
+        s.e_reg_J = r.ledger.e_reg_J;
+        s.e_dis_J = r.ledger.e_dis_J;
+        s.err_pct = r.ledger.err_pct();
+        s.speed_error_max_kmh = r.speed_error_max_mps * kKmh;
+        e.stops.push_back(s);
+      }
+    }
+  }
+  for (const char* name : kCycles) {
+    const Cycle c = load_cycle(name);
+    check_cycle_reachable(model, c, name);
+    EvCycleExperiment ce;
+    ce.cycle = name;
+    SimOptions o;
+    o.braking = Braking::kPassive;
+    ce.passive = simulate_ev(model, limit, c, o);
+    o.braking = Braking::kActive;
+    ce.active = simulate_ev(model, limit, c, o);
+    e.cycles.push_back(std::move(ce));
+  }
+  const Cycle udds = load_cycle("udds");
+  check_cycle_reachable(model, udds, "udds");
+  SimOptions o;
+  o.braking = Braking::kPassive;
+  const SimResult r = simulate_ev(model, limit, udds, o);
+  e.udds.e_brake_friction_J = r.ledger.e_brake_friction_J;
+  e.udds.e_brake_regen_wheel_J = r.ledger.e_brake_regen_wheel_J;
+  e.udds.e_brake_total_wheel_J = r.ledger.e_brake_friction_J + r.ledger.e_brake_regen_wheel_J;
+  e.udds.e_kin_stops_J = r.e_kin_stops_J;
+  e.udds.stops = r.stops.size();
+  e.udds.distance_km = r.distance_m / 1000.0;
+  e.udds.speed_error_rms_kmh = r.speed_error_rms_mps * kKmh;
+  return e;
+}
+
+nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
+  nlohmann::ordered_json j;
+  j["config"] = e.config;
+  j["stops"] = nlohmann::ordered_json::array();
+  for (const auto& s : e.stops) {
+    nlohmann::ordered_json row;
+    row["from_speed_kmh"] = s.v0_kmh;
+    row["stop_duration_s"] = s.stop_s;
+    row["braking"] = braking_name(s.braking);
+    row["e_kin_J"] = r_J(s.e_kin_J);
+    row["e_aero_J"] = r_J(s.e_aero_J);
+    row["e_roll_J"] = r_J(s.e_roll_J);
+    row["e_recoverable_J"] = r_J(s.e_recoverable_J);
+    row["e_reg_stop_J"] = r_J(s.e_reg_stop_J);
+    row["e_reg_J"] = r_J(s.e_reg_J);
+    row["e_dis_J"] = r_J(s.e_dis_J);
+    row["err_pct"] = r_pct(s.err_pct);
+    row["speed_error_max_kmh"] = r_pct(s.speed_error_max_kmh);
+    j["stops"].push_back(row);
+  }
+  j["cycles"] = nlohmann::ordered_json::array();
+  for (const auto& c : e.cycles) {
+    for (const SimResult* r : {&c.passive, &c.active}) {
+      nlohmann::ordered_json row;
+      row["cycle"] = c.cycle;
+      row["braking"] = braking_name(r->braking);
+      row["e_reg_J"] = r_J(r->ledger.e_reg_J);
+      row["e_dis_J"] = r_J(r->ledger.e_dis_J);
+      row["err_pct"] = r_pct(r->ledger.err_pct());
+      const auto ratio = c.e_reg_ratio();
+      if (ratio) row["e_reg_active_over_passive"] = round_to(*ratio, 1e-9);
+      else row["e_reg_active_over_passive"] = nullptr;  // passive recovers nothing
+      row["speed_error_rms_kmh"] = r_pct(r->speed_error_rms_mps * kKmh);
+      j["cycles"].push_back(row);
+    }
+  }
+  nlohmann::ordered_json u;
+  u["cycle"] = "udds";
+  u["braking"] = "passive";
+  u["e_brake_total_wheel_J"] = r_J(e.udds.e_brake_total_wheel_J);
+  u["e_brake_friction_J"] = r_J(e.udds.e_brake_friction_J);
+  u["e_brake_regen_wheel_J"] = r_J(e.udds.e_brake_regen_wheel_J);
+  u["e_kin_stops_J"] = r_J(e.udds.e_kin_stops_J);
+  u["stops"] = e.udds.stops;
+  u["distance_km"] = round_to(e.udds.distance_km, 1e-9);
+  u["speed_error_rms_kmh"] = r_pct(e.udds.speed_error_rms_kmh);
+  j["udds_braking"] = u;
+  return j;
+}
+
+std::string ev_experiments_text(const EvExperiments& e) {
+  std::ostringstream o;
+  o << e.config << ": the thesis's experiments (SPEC A.11)\n\n";
+  o << "1. constant-slope stops ending at t = 100 s of a 100 s run (energies over the stop; ERR = E_reg/E_dis "
+       "over the run)\n";
+  const std::size_t w = 12;
+  o << cell("from", 10) << cell("stop", 7) << cell("braking", 9) << cell("E_kin", w) << cell("E_aero", w)
+    << cell("E_roll", w) << cell("recoverable", w) << cell("E_reg(stop)", w) << cell("E_reg", w) << cell("E_dis", w)
+    << cell("ERR", 9) << cell("max err", 12) << "\n";
+  for (const auto& s : e.stops) {
+    o << cell(fixed(s.v0_kmh, 0) + " km/h", 10) << cell(fixed(s.stop_s, 0) + " s", 7)
+      << cell(braking_name(s.braking), 9) << cell(kj(s.e_kin_J), w) << cell(kj(s.e_aero_J), w)
+      << cell(kj(s.e_roll_J), w) << cell(kj(s.e_recoverable_J), w) << cell(kj(s.e_reg_stop_J), w)
+      << cell(kj(s.e_reg_J), w) << cell(kj(s.e_dis_J), w) << cell(fixed(s.err_pct, 2) + " %", 9)
+      << cell(fixed(s.speed_error_max_kmh, 2) + " km/h", 12) << "\n";
+  }
+  o << "\n2. drive cycles\n";
+  o << cell("cycle", 7) << cell("braking", 9) << cell("E_reg", w) << cell("E_dis", w) << cell("ERR", 9)
+    << cell("active/passive E_reg", 22) << cell("RMS speed err", 15) << "\n";
+  for (const auto& c : e.cycles) {
+    for (const SimResult* r : {&c.passive, &c.active}) {
+      const auto ratio = c.e_reg_ratio();
+      std::string rs = r == &c.passive ? "" : (ratio ? fixed(*ratio, 3) + " x" : "n/a (passive 0 J)");
+      o << cell(c.cycle, 7) << cell(braking_name(r->braking), 9) << cell(kj(r->ledger.e_reg_J), w)
+        << cell(kj(r->ledger.e_dis_J), w) << cell(fixed(r->ledger.err_pct(), 2) + " %", 9) << cell(rs, 22)
+        << cell(fixed(r->speed_error_rms_mps * kKmh, 3) + " km/h", 15) << "\n";
+    }
+  }
+  o << "\n3. UDDS, passive braking: braking energy at the wheels " << kj(e.udds.e_brake_total_wheel_J)
+    << " (friction " << kj(e.udds.e_brake_friction_J) << ", regen " << kj(e.udds.e_brake_regen_wheel_J) << "); "
+    << "kinetic energy at the start of its " << e.udds.stops << " stops " << kj(e.udds.e_kin_stops_J) << "; "
+    << fixed(e.udds.distance_km, 3) << " km, RMS speed error " << fixed(e.udds.speed_error_rms_kmh, 3)
+    << " km/h\n";
+  return o.str();
+}
+
+}  // namespace cf

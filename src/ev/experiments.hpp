@@ -1,0 +1,62 @@
+// The thesis's experiment matrix (SPEC A.11) on one EV config:
+//   1. constant-slope stops from 30/60/90 km/h in 10/15/20 s, ending at
+//      t = 100 s of a 100 s run (constant speed before), both strategies:
+//      E_kin, E_aero, E_roll and recoverable energy over the stop, E_reg, ERR;
+//   2. FTP-75 and ECE-15, both strategies: E_reg, E_dis, ERR, active/passive;
+//   3. UDDS, passive: the total braking energy at the wheels.
+// Both strategies are limited by the same regen table (SPEC A.6).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ev/ev_sim.hpp"
+
+namespace cf {
+
+// A 100 s run (by default): v0 (m/s) until run_s - stop_s, then linear to 0 at run_s.
+Cycle constant_slope_stop(double v0_mps, double stop_s, double run_s = 100.0);
+
+struct EvStopExperiment {
+  double v0_kmh = 0, stop_s = 0;
+  Braking braking = Braking::kPassive;
+  double e_kin_J = 0, e_aero_J = 0, e_roll_J = 0, e_recoverable_J = 0;  // over the stop
+  double e_reg_stop_J = 0;  // recovered (electrical) over the stop
+  double e_reg_J = 0, e_dis_J = 0, err_pct = 0;  // over the whole run (ERR = E_reg / E_dis, eq 2.21)
+  double speed_error_max_kmh = 0;
+};
+
+struct EvCycleExperiment {
+  std::string cycle;
+  SimResult passive, active;  // without traces
+  // E_reg(active) / E_reg(passive); empty when passive recovers nothing.
+  std::optional<double> e_reg_ratio() const;
+};
+
+struct EvUddsBraking {
+  double e_brake_total_wheel_J = 0, e_brake_friction_J = 0, e_brake_regen_wheel_J = 0;
+  double e_kin_stops_J = 0;
+  std::size_t stops = 0;
+  double distance_km = 0, speed_error_rms_kmh = 0;
+};
+
+struct EvExperiments {
+  std::string config;  // config name, e.g. "ev_thesis"
+  std::vector<EvStopExperiment> stops;
+  std::vector<EvCycleExperiment> cycles;
+  EvUddsBraking udds;
+};
+
+// Runs the matrix; the shipped cycles are loaded by name.
+EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit);
+
+// `--json`: {"config", "stops": [...], "cycles": [...], "udds_braking": {...}};
+// numbers rounded to what the model resolves (mJ, 1e-6 %, 1e-6 km/h), so
+// the committed report is stable.
+nlohmann::ordered_json ev_experiments_json(const EvExperiments& e);
+// The readable table, units on every number.
+std::string ev_experiments_text(const EvExperiments& e);
+
+}  // namespace cf

@@ -1,0 +1,40 @@
+#include "ev/regen_limit.hpp"
+
+#include "core/format.hpp"
+#include "regen/grid_sweep.hpp"
+
+namespace cf {
+
+RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where) {
+  const Table* t = set.find(kRegenTorqueTable);
+  if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
+  if (t->axes.size() != 2 || t->axes[0].name != "soc_pct" || t->axes[1].name != "motor_speed_rpm")
+    throw UserError(where, std::string(kRegenTorqueTable) + ": must have axes (soc_pct, motor_speed_rpm)");
+  for (double v : t->values)
+    if (!(v >= 0.0)) throw UserError(where, std::string(kRegenTorqueTable) + ": holds " + num(v) + ": must be >= 0");
+  RegenLimit r;
+  r.torque_Nm = Lut2(Axis(t->axes[0].breakpoints, where + ": soc_pct"),
+                     Axis(t->axes[1].breakpoints, where + ": motor_speed_rpm"), t->values,
+                     where + ": " + kRegenTorqueTable);
+  return r;
+}
+
+void check_tables_match_config(const TableSet& set, const EvModel& model, const std::string& where) {
+  const std::string cfg = model.provenance.config_name;
+  if (set.provenance.inputs_sha256 != model.provenance.inputs_sha256)
+    throw UserError(where, "table set " + set.name + " was built from inputs sha256 " +
+                               set.provenance.inputs_sha256.substr(0, 16) + "... (config " +
+                               set.provenance.config_name + "), not from " + cfg + " (" +
+                               model.provenance.inputs_sha256.substr(0, 16) +
+                               "...): another vehicle or a changed config; rebuild it with calforge regen build --config " +
+                               cfg);
+  const Table* t = set.find(kRegenTorqueTable);
+  if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
+  const RegenProblem pb = make_regen_problem(model.motor, model.pack, model.config.regen);
+  if (t->axes.size() != 2 || t->axes[0].breakpoints != pb.soc_pct.values() ||
+      t->axes[1].breakpoints != pb.speed_rpm.values())
+    throw UserError(where, std::string(kRegenTorqueTable) + ": its axes are not the SOC x speed grid of " + cfg +
+                               "'s [regen]; rebuild it with calforge regen build --config " + cfg);
+}
+
+}  // namespace cf

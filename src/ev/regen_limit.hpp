@@ -1,0 +1,36 @@
+// The active strategy's regen limit: the optimal regen torque table
+// tau*(SOC %, motor speed rpm) of a regen TableSet (`calforge regen build`),
+// the same table a user would flash, looked up (clamped, bilinear) at the
+// present SOC and motor speed.
+#pragma once
+
+#include <string>
+
+#include "core/config.hpp"
+#include "core/lut.hpp"
+#include "core/table_set.hpp"
+#include "ev/ev_config.hpp"
+
+namespace cf {
+
+inline constexpr const char* kRegenTorqueTable = "regen_torque_opt_Nm";
+
+struct RegenLimit {
+  Lut2 torque_Nm;  // over (soc_pct, motor_speed_rpm); magnitudes >= 0
+  // tau* at SOC (fraction) and motor speed (rad/s), N*m.
+  double at(double soc, double w_rad_s) const {
+    return torque_Nm.clamped(soc * 100.0, w_rad_s * (1.0 / config::kRpmToRadPerS));
+  }
+};
+
+// From the table regen_torque_opt_Nm of `set` (axes soc_pct, motor_speed_rpm).
+// Throws UserError naming `where` if the table is missing or malformed.
+RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where);
+
+// Checks that a table set read from a file was built for this config: the
+// provenance's inputs hash (config and every file it names) and the SOC and
+// speed axes of the config's regen grid must match. Throws UserError naming
+// `where` (e.g. "--tables FILE") with one line saying what differs.
+void check_tables_match_config(const TableSet& set, const EvModel& model, const std::string& where);
+
+}  // namespace cf
