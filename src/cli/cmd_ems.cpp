@@ -21,8 +21,8 @@ struct RunOptions {
   bool json = false;
 };
 
-RunSpec spec_of(const ScooterModel& m, const RunOptions& o, const RunSpec& defaults) {
-  RunSpec s = defaults;
+EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec& defaults) {
+  EmsRunSpec s = defaults;
   if (!o.cycle.empty()) s.cycle = o.cycle;
   if (o.repeat) s.repeat = *o.repeat;
   if (o.grade_pct) s.grade_pct = *o.grade_pct;
@@ -37,49 +37,49 @@ RunSpec spec_of(const ScooterModel& m, const RunOptions& o, const RunSpec& defau
 void run_simulate(const RunOptions& o) {
   const StrategyKind kind = parse_strategy(o.strategy);
   const ScooterModel m = load_scooter_config(o.config);
-  const RunSpec s = spec_of(m, o, RunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
-  const DemandProfile prof = make_profile(m, s);
-  Trace trace;
-  const RunResult r = simulate(m, prof, kind, s.soc0, o.trace.empty() ? nullptr : &trace);
-  if (!o.trace.empty()) write_h5(o.trace, trace_table_set("trace_" + r.strategy, trace, m.provenance));
+  const EmsRunSpec s = spec_of(m, o, EmsRunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
+  const EmsDemandProfile prof = make_ems_profile(m, s);
+  EmsTrace trace;
+  const EmsResult r = simulate_ems(m, prof, kind, s.soc0, o.trace.empty() ? nullptr : &trace);
+  if (!o.trace.empty()) write_h5(o.trace, ems_trace_table_set("trace_" + r.strategy, trace, m.provenance));
   if (o.json) {
-    std::cout << run_json(r).dump(2) << '\n';
+    std::cout << ems_run_json(r).dump(2) << '\n';
     return;
   }
   std::cout << m.name << ": " << r.strategy << ", " << r.repeat << " x " << r.cycle << ", grade " << r.grade_pct
             << " %, SOC0 " << 100 * r.soc_start << " %, dt " << r.dt_s << " s: " << r.distance_m / 1000 << " km in "
             << r.duration_s << " s\n"
-            << runs_table_text({r});
+            << ems_runs_table_text({r});
   if (!o.trace.empty()) std::cout << "wrote " << o.trace << "\n";
 }
 
 void run_compare(const RunOptions& o) {
   const ScooterModel m = load_scooter_config(o.config);
   const ExperimentParams& x = m.config.experiments;
-  const RunSpec s = spec_of(m, o, RunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
+  const EmsRunSpec s = spec_of(m, o, EmsRunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
                                           m.config.ems.dt_s});
-  const DemandProfile prof = make_profile(m, s);
-  std::vector<RunResult> runs;
-  for (const auto& name : strategy_names()) runs.push_back(simulate(m, prof, parse_strategy(name), s.soc0));
+  const EmsDemandProfile prof = make_ems_profile(m, s);
+  std::vector<EmsResult> runs;
+  for (const auto& name : strategy_names()) runs.push_back(simulate_ems(m, prof, parse_strategy(name), s.soc0));
   if (o.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& r : runs) j.push_back(run_json(r));
+    for (const auto& r : runs) j.push_back(ems_run_json(r));
     std::cout << j.dump(2) << '\n';
     return;
   }
   std::cout << m.name << ": " << s.repeat << " x " << runs.front().cycle << ", grade " << s.grade_pct << " %, SOC0 "
             << 100 * s.soc0 << " %, dt " << s.dt_s << " s: " << runs.front().distance_m / 1000 << " km\n"
-            << runs_table_text(runs);
+            << ems_runs_table_text(runs);
 }
 
 void run_experiments_cmd(const RunOptions& o) {
   const ScooterModel m = load_scooter_config(o.config);
-  const Experiments e = run_experiments(m, false);
+  const ScooterExperiments e = run_scooter_experiments(m, false);
   if (o.json) {
-    std::cout << experiments_json(e).dump(2) << '\n';
+    std::cout << scooter_experiments_json(e).dump(2) << '\n';
     return;
   }
-  std::cout << experiments_text(e);
+  std::cout << scooter_experiments_text(e);
 }
 
 void add_run_options(CLI::App* c, RunOptions& o, bool cycle_required) {

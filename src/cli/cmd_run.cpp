@@ -1,10 +1,13 @@
 // calforge run [--out DIR]: the main job. Every table the toolchain makes, for
 // every shipped config, into DIR (default tables/).
+#include <algorithm>
 #include <iostream>
+#include <thread>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "core/paths.hpp"
+#include "ems/scooter_build.hpp"
 #include "regen/regen_build.hpp"
 
 namespace cf::cli {
@@ -16,16 +19,24 @@ struct RunOptions {
 
 // The shipped configs the main job runs, relative to the calib folder.
 const char* const kShippedEvConfigs[] = {"ev_thesis.toml"};
+const char* const kShippedScooterConfigs[] = {"scooter_rex.toml"};
 
 void run_main_job(const RunOptions& o) {
   // Compute everything first, then write: a failing config writes nothing.
   std::vector<RegenBuild> builds;
-  for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name));
+  for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name, {"smooth", std::max(1u, std::thread::hardware_concurrency()), false}));
+  std::vector<ScooterBuild> scooters;
+  for (const char* name : kShippedScooterConfigs) scooters.push_back(build_scooter(calib_dir() / name));
   for (const auto& b : builds) {
     OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
               << b.summary << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
               << f.summary.generic_string() << "\n";
+  }
+  for (const auto& b : scooters) {
+    std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary << "wrote";
+    for (const auto& f : write_scooter_outputs(o.out, b)) std::cout << " " << f.generic_string();
+    std::cout << "\n";
   }
 }
 }  // namespace

@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "core/cycle.hpp"
 #include "core/hdf5_io.hpp"
+#include "ems/scooter_config.hpp"
 #include "ev/ev_config.hpp"
 
 namespace cf::cli {
@@ -28,8 +29,14 @@ void validate_toml(const fs::path& file) {
               << " input files, inputs sha256 " << m.provenance.inputs_sha256.substr(0, 16) << ")\n";
     return;
   }
+  if (kind == "scooter_rex") {
+    ScooterModel m = load_scooter_config(file);
+    std::cout << file.generic_string() << ": ok (scooter_rex config; " << m.provenance.inputs.size()
+              << " input files, inputs sha256 " << m.provenance.inputs_sha256.substr(0, 16) << ")\n";
+    return;
+  }
   if (!kind.empty())
-    throw UserError(location(file), "kind = \"" + kind + "\": unknown config kind (known: ev)");
+    throw UserError(location(file), "kind = \"" + kind + "\": unknown config kind (known: ev, scooter_rex)");
   // Component files have no kind: recognise them by their tables.
   if (t.at_path("map.efficiency_quadrants")) {
     MotorMapData m = load_motor_map(file);

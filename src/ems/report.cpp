@@ -7,7 +7,7 @@
 
 namespace cf {
 
-nlohmann::ordered_json run_json(const RunResult& r) {
+nlohmann::ordered_json ems_run_json(const EmsResult& r) {
   nlohmann::ordered_json j;
   j["strategy"] = r.strategy;
   j["cycle"] = r.cycle;
@@ -55,28 +55,28 @@ std::string fx(double v, int d) {
 std::string pad(const std::string& s, std::size_t w) { return s.size() >= w ? s : std::string(w - s.size(), ' ') + s; }
 }  // namespace
 
-std::string runs_table_text(const std::vector<RunResult>& runs) {
+std::string ems_runs_table_text(const std::vector<EmsResult>& runs) {
   struct Col {
     const char* head;
-    std::string (*get)(const RunResult&);
+    std::string (*get)(const EmsResult&);
   };
   static const Col cols[] = {
-      {"fuel_g", [](const RunResult& r) { return fx(r.fuel_g, 1); }},
-      {"fuel_corr_g", [](const RunResult& r) { return fx(r.fuel_soc_corrected_g, 1); }},
-      {"soc_end_%", [](const RunResult& r) { return fx(100 * r.soc_end, 2); }},
-      {"soc_min_%", [](const RunResult& r) { return fx(100 * r.soc_min, 2); }},
-      {"soc_max_%", [](const RunResult& r) { return fx(100 * r.soc_max, 2); }},
-      {"soc_std_%", [](const RunResult& r) { return fx(100 * r.soc_std, 2); }},
-      {"I_min_A", [](const RunResult& r) { return fx(r.battery_current_min_A, 1); }},
-      {"I_max_A", [](const RunResult& r) { return fx(r.battery_current_max_A, 1); }},
-      {"I_rms_A", [](const RunResult& r) { return fx(r.battery_current_rms_A, 1); }},
-      {"gen_kWh", [](const RunResult& r) { return fx(r.energy.genset_electrical_J / 3.6e6, 3); }},
-      {"gen_std_kW", [](const RunResult& r) { return fx(r.genset_power_std_W / 1000, 3); }},
-      {"gen_rate_kW/s", [](const RunResult& r) { return fx(r.genset_power_rate_mean_W_per_s / 1000, 3); }},
-      {"starts", [](const RunResult& r) { return std::to_string(r.genset_starts); }},
-      {"on_h", [](const RunResult& r) { return fx(r.genset_on_time_s / 3600, 2); }},
-      {"bsfc_g/kWh", [](const RunResult& r) { return fx(r.bsfc_mean_g_per_kWh, 1); }},
-      {"unmet_kJ", [](const RunResult& r) { return fx(r.energy.unmet_J / 1000, 1); }},
+      {"fuel_g", [](const EmsResult& r) { return fx(r.fuel_g, 1); }},
+      {"fuel_corr_g", [](const EmsResult& r) { return fx(r.fuel_soc_corrected_g, 1); }},
+      {"soc_end_%", [](const EmsResult& r) { return fx(100 * r.soc_end, 2); }},
+      {"soc_min_%", [](const EmsResult& r) { return fx(100 * r.soc_min, 2); }},
+      {"soc_max_%", [](const EmsResult& r) { return fx(100 * r.soc_max, 2); }},
+      {"soc_std_%", [](const EmsResult& r) { return fx(100 * r.soc_std, 2); }},
+      {"I_min_A", [](const EmsResult& r) { return fx(r.battery_current_min_A, 1); }},
+      {"I_max_A", [](const EmsResult& r) { return fx(r.battery_current_max_A, 1); }},
+      {"I_rms_A", [](const EmsResult& r) { return fx(r.battery_current_rms_A, 1); }},
+      {"gen_kWh", [](const EmsResult& r) { return fx(r.energy.genset_electrical_J / 3.6e6, 3); }},
+      {"gen_std_kW", [](const EmsResult& r) { return fx(r.genset_power_std_W / 1000, 3); }},
+      {"gen_rate_kW/s", [](const EmsResult& r) { return fx(r.genset_power_rate_mean_W_per_s / 1000, 3); }},
+      {"starts", [](const EmsResult& r) { return std::to_string(r.genset_starts); }},
+      {"on_h", [](const EmsResult& r) { return fx(r.genset_on_time_s / 3600, 2); }},
+      {"bsfc_g/kWh", [](const EmsResult& r) { return fx(r.bsfc_mean_g_per_kWh, 1); }},
+      {"unmet_kJ", [](const EmsResult& r) { return fx(r.energy.unmet_J / 1000, 1); }},
   };
   std::ostringstream o;
   std::vector<std::vector<std::string>> cells;
@@ -104,7 +104,7 @@ std::string runs_table_text(const std::vector<RunResult>& runs) {
   return o.str();
 }
 
-TableSet trace_table_set(const std::string& name, const Trace& t, const Provenance& provenance) {
+TableSet ems_trace_table_set(const std::string& name, const EmsTrace& t, const Provenance& provenance) {
   TableSet s;
   s.name = name;
   s.description = "Scooter EMS time series (step ends, backward simulation)";
@@ -122,7 +122,8 @@ TableSet trace_table_set(const std::string& name, const Trace& t, const Provenan
   add("speed_kmh", "km/h", "mean vehicle speed over the step", t.speed_kmh);
   add("wheel_power_W", "W", "required wheel power (> 0 traction)", t.wheel_power_W);
   add("motor_power_W", "W", "electrical power into the traction drive as supplied (< 0 regeneration)", t.motor_power_W);
-  add("genset_power_W", "W", "generator electrical output delivered to the bus", t.genset_power_W);
+  add("genset_power_W", "W", "generator electrical output (its state; see curtailed_power_W)", t.genset_power_W);
+  add("curtailed_power_W", "W", "generator output the bus could not take", t.curtailed_power_W);
   add("genset_on", "-", "1 while the generator runs", t.genset_on);
   add("battery_power_W", "W", "battery terminal power (> 0 discharge)", t.battery_power_W);
   add("battery_current_A", "A", "battery current (> 0 discharge)", t.battery_current_A);
@@ -135,48 +136,48 @@ TableSet trace_table_set(const std::string& name, const Trace& t, const Provenan
   return s;
 }
 
-DemandProfile make_profile(const ScooterModel& m, const RunSpec& spec) {
+EmsDemandProfile make_ems_profile(const ScooterModel& m, const EmsRunSpec& spec) {
   if (spec.repeat < 1) throw UserError("--repeat", std::to_string(spec.repeat) + ": must be >= 1");
   if (!std::isfinite(spec.grade_pct)) throw UserError("--grade-pct", num(spec.grade_pct) + ": must be finite");
   Cycle c = load_cycle(spec.cycle);
   const std::string name = c.name;
   Cycle run = with_grade(repeated(c, spec.repeat), spec.grade_pct);
   run.name = name;
-  return make_demand_profile(m, run, spec.dt_s, spec.repeat, spec.grade_pct, "--grade-pct");
+  return make_ems_demand_profile(m, run, spec.dt_s, spec.repeat, spec.grade_pct, "--grade-pct");
 }
 
-Experiments run_experiments(const ScooterModel& m, bool with_traces) {
+ScooterExperiments run_scooter_experiments(const ScooterModel& m, bool with_traces) {
   const ExperimentParams& x = m.config.experiments;
-  Experiments e;
+  ScooterExperiments e;
   e.electric_spec = {x.electric_cycle, x.electric_repeat, x.electric_grade_pct, x.electric_soc0, m.config.ems.dt_s};
   e.hybrid_spec = {x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0, m.config.ems.dt_s};
-  const DemandProfile pe = make_profile(m, e.electric_spec);
-  e.electric = simulate(m, pe, StrategyKind::electric, x.electric_soc0, with_traces ? &e.electric_trace : nullptr);
-  const DemandProfile ph = make_profile(m, e.hybrid_spec);
+  const EmsDemandProfile pe = make_ems_profile(m, e.electric_spec);
+  e.electric = simulate_ems(m, pe, StrategyKind::electric, x.electric_soc0, with_traces ? &e.electric_trace : nullptr);
+  const EmsDemandProfile ph = make_ems_profile(m, e.hybrid_spec);
   for (StrategyKind k : {StrategyKind::thermostat, StrategyKind::follower, StrategyKind::fuzzy}) {
-    Trace t;
-    e.hybrid.push_back(simulate(m, ph, k, x.hybrid_soc0, with_traces ? &t : nullptr));
+    EmsTrace t;
+    e.hybrid.push_back(simulate_ems(m, ph, k, x.hybrid_soc0, with_traces ? &t : nullptr));
     if (with_traces) e.hybrid_traces.push_back(std::move(t));
   }
   return e;
 }
 
-nlohmann::ordered_json experiments_json(const Experiments& e) {
+nlohmann::ordered_json scooter_experiments_json(const ScooterExperiments& e) {
   nlohmann::ordered_json j;
-  j["experiment_1_electric"] = run_json(e.electric);
+  j["experiment_1_electric"] = ems_run_json(e.electric);
   nlohmann::ordered_json h = nlohmann::ordered_json::array();
-  for (const auto& r : e.hybrid) h.push_back(run_json(r));
+  for (const auto& r : e.hybrid) h.push_back(ems_run_json(r));
   j["experiment_2_hybrid"] = h;
   return j;
 }
 
-std::string experiments_text(const Experiments& e) {
+std::string scooter_experiments_text(const ScooterExperiments& e) {
   std::ostringstream o;
   const auto& a = e.electric;
   o << "experiment 1: electric, " << a.repeat << " x " << a.cycle << ", grade " << num(a.grade_pct) << " %, SOC0 "
     << num(100 * a.soc_start) << " %: " << fx(a.distance_m / 1000, 2) << " km in " << fx(a.duration_s / 3600, 2)
     << " h\n";
-  o << runs_table_text({a});
+  o << ems_runs_table_text({a});
   o << "  traction energy " << fx(a.energy.motor_drive_J / 3.6e6, 3) << " kWh, regenerated "
     << fx(a.energy.motor_regen_J / 3.6e6, 3) << " kWh, battery peak " << fx(a.battery_power_max_W / 1000, 2)
     << " kW\n";
@@ -185,7 +186,7 @@ std::string experiments_text(const Experiments& e) {
     o << "experiment 2: " << h.repeat << " x " << h.cycle << ", grade " << num(h.grade_pct) << " %, SOC0 "
       << num(100 * h.soc_start) << " %: " << fx(h.distance_m / 1000, 2) << " km in " << fx(h.duration_s / 3600, 2)
       << " h\n";
-    o << runs_table_text(e.hybrid);
+    o << ems_runs_table_text(e.hybrid);
   }
   return o.str();
 }
@@ -279,7 +280,7 @@ TableSet scooter_table_set(const ScooterModel& m) {
   return s;
 }
 
-std::string scooter_summary(const ScooterModel& m, const Experiments& e) {
+std::string scooter_summary(const ScooterModel& m, const ScooterExperiments& e) {
   std::ostringstream o;
   const auto& d = m.drivetrain;
   o << "scooter: m0 " << num(m.config.vehicle.mass_kg) << " kg, A " << num(road_load_A_N(m.config.vehicle), 4)
@@ -314,7 +315,7 @@ std::string scooter_summary(const ScooterModel& m, const Experiments& e) {
   }
   o << "thermostat power " << fx(m.thermostat_power_W / 1000, 3) << " kW; SOC window "
     << num(100 * m.config.ems.soc_low) << " .. " << num(100 * m.config.ems.soc_high) << " %\n";
-  o << experiments_text(e);
+  o << scooter_experiments_text(e);
   return o.str();
 }
 

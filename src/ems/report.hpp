@@ -14,41 +14,41 @@
 namespace cf {
 
 // The keys of issue 5 (and a few more), in a fixed order.
-nlohmann::ordered_json run_json(const RunResult& r);
+nlohmann::ordered_json ems_run_json(const EmsResult& r);
 
 // One row per run: strategy, fuel, SOC, current range, genset figures, unmet.
-std::string runs_table_text(const std::vector<RunResult>& runs);
+std::string ems_runs_table_text(const std::vector<EmsResult>& runs);
 
 // A trace as a TableSet named `name`: every signal a curve over time_s, with units.
-TableSet trace_table_set(const std::string& name, const Trace& t, const Provenance& provenance);
+TableSet ems_trace_table_set(const std::string& name, const EmsTrace& t, const Provenance& provenance);
 
 // One run of a cycle (by name or path) repeated, on a grade, with a strategy.
-struct RunSpec {
+struct EmsRunSpec {
   std::string cycle = "ece15";
   int repeat = 1;
   double grade_pct = 0;
   double soc0 = 0.65;
   double dt_s = 1;
 };
-DemandProfile make_profile(const ScooterModel& m, const RunSpec& spec);
+EmsDemandProfile make_ems_profile(const ScooterModel& m, const EmsRunSpec& spec);
 
 // SPEC B.4: (1) electric, (2) thermostat, follower, fuzzy, as the config's [experiments] says.
-struct Experiments {
-  RunSpec electric_spec, hybrid_spec;
-  RunResult electric;
-  std::vector<RunResult> hybrid;
-  std::vector<Trace> hybrid_traces;  // filled when traces are asked for
-  Trace electric_trace;
+struct ScooterExperiments {
+  EmsRunSpec electric_spec, hybrid_spec;
+  EmsResult electric;
+  std::vector<EmsResult> hybrid;
+  std::vector<EmsTrace> hybrid_traces;  // filled when traces are asked for
+  EmsTrace electric_trace;
 };
-Experiments run_experiments(const ScooterModel& m, bool with_traces);
-nlohmann::ordered_json experiments_json(const Experiments& e);
-std::string experiments_text(const Experiments& e);
+ScooterExperiments run_scooter_experiments(const ScooterModel& m, bool with_traces);
+nlohmann::ordered_json scooter_experiments_json(const ScooterExperiments& e);
+std::string scooter_experiments_text(const ScooterExperiments& e);
 
 // The scooter's TableSet: the optimal operating line (over genset_power_kW),
 // the fuzzy system (peaks, singletons, rule table, the 7 x 6 map), the motor
 // envelope; ECU tables carry attribute ecu = "yes".
 TableSet scooter_table_set(const ScooterModel& m);
 // Model checks (top speed), the optimal line and its best point, the experiments.
-std::string scooter_summary(const ScooterModel& m, const Experiments& e);
+std::string scooter_summary(const ScooterModel& m, const ScooterExperiments& e);
 
 }  // namespace cf

@@ -129,7 +129,7 @@ void read_rules(const toml::table& root, config::Context& ctx, std::array<int, k
 // Exact sizes of the fuzzy lists (the Schema checks order, not count).
 void check_fuzzy_sizes(const toml::table& root, const FuzzyParams& f, config::Context& ctx) {
   auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t want) {
-    if (v.size() == want) return;
+    if (v.size() == want || v.empty()) return;  // empty: the list itself was rejected (already reported)
     const toml::node* n = root.at_path(std::string("fuzzy.") + key).node();
     const std::string msg = std::string("fuzzy.") + key + ": has " + std::to_string(v.size()) + " values, must have " +
                             std::to_string(want);

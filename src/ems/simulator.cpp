@@ -4,21 +4,21 @@
 
 namespace cf {
 
-void Trace::reserve(std::size_t n) {
+void EmsTrace::reserve(std::size_t n) {
   for (auto* v : {&time_s, &speed_kmh, &wheel_power_W, &motor_power_W, &genset_power_W, &genset_on, &battery_power_W,
                   &battery_current_A, &battery_voltage_V, &soc_pct, &fuel_rate_g_per_s, &fuel_g, &unmet_power_W,
-                  &brake_power_W})
+                  &brake_power_W, &curtailed_power_W})
     v->reserve(n);
 }
 
-DemandProfile make_demand_profile(const ScooterModel& m, const Cycle& cycle_in, double dt, int repeat, double grade_pct,
+EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cycle_in, double dt, int repeat, double grade_pct,
                                   const std::string& where) {
   if (!(dt > 0) || !std::isfinite(dt)) throw UserError("--dt", "dt = " + num(dt) + " s: must be finite and > 0");
   const Cycle c = resampled(cycle_in, dt);
   const ScooterVehicleParams& v = m.config.vehicle;
   const ScooterDrivetrain& dr = m.drivetrain;
   const ScooterMotor& mo = m.motor;
-  DemandProfile p;
+  EmsDemandProfile p;
   p.cycle = cycle_in.name;
   p.repeat = repeat;
   p.grade_pct = grade_pct;
@@ -29,7 +29,7 @@ DemandProfile make_demand_profile(const ScooterModel& m, const Cycle& cycle_in, 
   const double vmax = road_speed_mps(dr, mo.speed_max_rad_s);
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c.speed_mps[k] > vmax * (1 + 1e-12))
-      throw UserError(where, "cycle " + cycle_in.name + " at t = " + num(c.time_s[k]) + " s: " +
+      throw UserError("--cycle", "cycle " + cycle_in.name + " at t = " + num(c.time_s[k]) + " s: " +
                                  num(c.speed_mps[k] * 3.6, 4) + " km/h is beyond the scooter's top speed " +
                                  num(vmax * 3.6, 4) + " km/h (motor " + num(mo.speed_max_rad_s / config::kRpmToRadPerS) +
                                  " rpm)");
@@ -40,7 +40,7 @@ DemandProfile make_demand_profile(const ScooterModel& m, const Cycle& cycle_in, 
     const double V = 0.5 * (v0 + v1), a = (v1 - v0) / dt;
     const double alpha = 0.5 * (c.grade_rad[k] + c.grade_rad[k + 1]);
     const double F = wheel_force_N(v, V, a, alpha);
-    DemandStep s;
+    EmsDemandStep s;
     s.speed_mps = V;
     s.wheel_W = F * V;
     p.distance_m += V * dt;
@@ -90,31 +90,31 @@ void check_soc0(const ScooterModel& m, double soc0) {
                                       " .. " + num(m.battery.soc_max * 100) + " % (battery.soc_min_pct/soc_max_pct)");
 }
 
-RunResult simulate(const ScooterModel& m, const DemandProfile& prof, StrategyKind kind, double soc0, Trace* trace) {
+EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, StrategyKind kind, double soc0, EmsTrace* trace) {
   check_soc0(m, soc0);
   const EmsParams& ems = m.config.ems;
-  RunResult r;
+  EmsResult r;
   switch (kind) {
     case StrategyKind::electric: {
       ElectricStrategy s;
-      r = simulate_with(m, prof, s, soc0, trace);
+      r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
     case StrategyKind::thermostat: {
       ThermostatStrategy s{ems.soc_low, ems.soc_high, m.thermostat_power_W};
       s.reset(soc0);
-      r = simulate_with(m, prof, s, soc0, trace);
+      r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
     case StrategyKind::follower: {
       FollowerStrategy s{ems.soc_low, ems.soc_high, m.config.follower.correction_power_max_W, m.genset.power_min_W,
                          m.genset.power_max_W};
-      r = simulate_with(m, prof, s, soc0, trace);
+      r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
     case StrategyKind::fuzzy: {
       FuzzyStrategy s{FuzzyMap(m.fuzzy), m.genset.power_min_W, m.genset.power_max_W};
-      r = simulate_with(m, prof, s, soc0, trace);
+      r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
   }

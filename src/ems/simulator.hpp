@@ -1,8 +1,8 @@
 // The scooter's backward simulator (SPEC B.2): the speed trace is followed
-// exactly. make_demand_profile turns a cycle into, per step of dt, the wheel
+// exactly. make_ems_demand_profile turns a cycle into, per step of dt, the wheel
 // power and what the traction drive draws from (or can return to) the DC bus;
 // that part does not depend on the strategy and is computed once per run.
-// simulate() then runs a strategy over the profile: generator command ->
+// simulate_ems() then runs a strategy over the profile: generator command ->
 // generator dynamics -> bus balance P_m = P_re + P_ba (eq 13) -> battery
 // (Rint, eq 11) -> SOC (eq 12).
 //
@@ -31,7 +31,7 @@
 
 namespace cf {
 
-struct DemandStep {
+struct EmsDemandStep {
   double speed_mps = 0;    // mean over the step
   double wheel_W = 0;      // wheel power, > 0 traction, < 0 braking
   double motor_W = 0;      // electrical: > 0 drawn for traction, < 0 regeneration available (after limits)
@@ -41,13 +41,13 @@ struct DemandStep {
   double motor_drive_loss_W = 0;    // >= 0, when driving
 };
 
-struct DemandProfile {
+struct EmsDemandProfile {
   std::string cycle;      // name, e.g. "ece15"
   int repeat = 1;
   double grade_pct = 0;
   double dt_s = 1;
   double t0_s = 0;
-  std::vector<DemandStep> steps;
+  std::vector<EmsDemandStep> steps;
   // Closed-form parts of the wheel work (J), for the energy balance.
   double distance_m = 0;
   double kinetic_J = 0;  // 1/2 m (v_end^2 - v_0^2)
@@ -61,17 +61,18 @@ struct DemandProfile {
 // "--grade-pct") if the motor cannot follow the trace: a speed beyond the
 // motor's top speed, or a torque beyond its envelope (names time, speed,
 // grade, needed and available torque).
-DemandProfile make_demand_profile(const ScooterModel& m, const Cycle& cycle, double dt_s, int repeat,
+EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cycle, double dt_s, int repeat,
                                   double grade_pct, const std::string& where);
 
 // Per-step record (optional). Times are step ends.
-struct Trace {
+struct EmsTrace {
   std::vector<double> time_s, speed_kmh, wheel_power_W, motor_power_W, genset_power_W, genset_on, battery_power_W,
-      battery_current_A, battery_voltage_V, soc_pct, fuel_rate_g_per_s, fuel_g, unmet_power_W, brake_power_W;
+      battery_current_A, battery_voltage_V, soc_pct, fuel_rate_g_per_s, fuel_g, unmet_power_W, brake_power_W,
+      curtailed_power_W;
   void reserve(std::size_t n);
 };
 
-struct EnergyAccount {  // J over the run
+struct EmsEnergyAccount {  // J over the run
   double wheel_traction_J = 0, wheel_braking_J = 0;  // positive / negative wheel work (magnitudes)
   double transmission_loss_J = 0, motor_loss_J = 0, brake_J = 0;  // brake: mechanical brakes at the shaft
   double motor_drive_J = 0, motor_regen_J = 0;  // electrical into / out of the drive (regen as used)
@@ -85,7 +86,7 @@ struct EnergyAccount {  // J over the run
   double unmet_J = 0;
 };
 
-struct RunResult {
+struct EmsResult {
   std::string strategy, cycle;
   int repeat = 1;
   double grade_pct = 0, dt_s = 1, duration_s = 0, distance_m = 0;
@@ -98,17 +99,17 @@ struct RunResult {
   double bsfc_mean_g_per_kWh = 0;  // running fuel / shaft energy (0 if it never ran)
   int unmet_steps = 0, curtailed_steps = 0, regen_cut_steps = 0;
   double time_outside_window_s = 0;  // SOC outside [soc_low, soc_high] at a step end
-  EnergyAccount energy;
+  EmsEnergyAccount energy;
 };
 
 // A strategy object as in ems/strategies.hpp (reset before calling).
 template <class Strategy>
-RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strategy& strategy, double soc0,
-                        Trace* trace = nullptr);
+EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof, Strategy& strategy, double soc0,
+                        EmsTrace* trace = nullptr);
 
 // Builds the named strategy from the model and runs it.
-RunResult simulate(const ScooterModel& m, const DemandProfile& prof, StrategyKind kind, double soc0,
-                   Trace* trace = nullptr);
+EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, StrategyKind kind, double soc0,
+                   EmsTrace* trace = nullptr);
 
 // Throws UserError (where "--soc0-pct") unless soc0 lies in the battery's SOC range.
 void check_soc0(const ScooterModel& m, double soc0);
@@ -129,8 +130,8 @@ struct Welford {
 }  // namespace detail
 
 template <class Strategy>
-RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strategy& strategy, double soc0,
-                        Trace* trace) {
+EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof, Strategy& strategy, double soc0,
+                        EmsTrace* trace) {
   const ScooterBattery& b = m.battery;
   const Genset& g = m.genset;
   const double dt = prof.dt_s;
@@ -138,7 +139,7 @@ RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strate
   const double inv_cap = dt / b.capacity_As;
   const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
 
-  RunResult r;
+  EmsResult r;
   r.cycle = prof.cycle;
   r.repeat = prof.repeat;
   r.grade_pct = prof.grade_pct;
@@ -146,7 +147,7 @@ RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strate
   r.duration_s = prof.duration_s();
   r.distance_m = prof.distance_m;
   r.soc_start = soc0;
-  EnergyAccount& e = r.energy;
+  EmsEnergyAccount& e = r.energy;
   detail::Welford soc_stats, gen_stats;
   soc_stats.add(soc0);
   double soc = soc0, soc_min = soc0, soc_max = soc0;
@@ -156,7 +157,7 @@ RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strate
   if (trace) trace->reserve(prof.steps.size());
 
   for (std::size_t k = 0; k < prof.steps.size(); ++k) {
-    const DemandStep& d = prof.steps[k];
+    const EmsDemandStep& d = prof.steps[k];
     const GensetCommand cmd = strategy(StrategyInput{soc, d.motor_W, gen});
     const GensetState next = genset_step(g, gen, cmd, dt, lag);
     if (next.on && !gen.on) {
@@ -230,12 +231,13 @@ RunResult simulate_with(const ScooterModel& m, const DemandProfile& prof, Strate
       r.genset_on_time_s += dt;
     }
     if (trace) {
-      Trace& t = *trace;
+      EmsTrace& t = *trace;
       t.time_s.push_back(prof.t0_s + static_cast<double>(k + 1) * dt);
       t.speed_kmh.push_back(d.speed_mps * 3.6);
       t.wheel_power_W.push_back(d.wheel_W);
       t.motor_power_W.push_back(p_drive - regen_used - unmet);
-      t.genset_power_W.push_back(p_re - curtailed);
+      t.genset_power_W.push_back(p_re);
+      t.curtailed_power_W.push_back(curtailed);
       t.genset_on.push_back(gen.on ? 1.0 : 0.0);
       t.battery_power_W.push_back(p_ba);
       t.battery_current_A.push_back(i);

@@ -1,0 +1,55 @@
+// Scooter EMS: 300 x ECE-15 at dt = 1 s (58,500 steps) per strategy (target
+// <= 2 ms), and the fuzzy system in map form (>= 100 M/s) and rule form
+// (>= 20 M/s). Run from a Release build.
+#include <benchmark/benchmark.h>
+
+#include "ems/report.hpp"
+
+namespace {
+
+const cf::ScooterModel& model() {
+  static const cf::ScooterModel m = cf::load_scooter_config(std::string(CF_SOURCE_DIR) + "/calib/scooter_rex.toml");
+  return m;
+}
+
+void BM_Strategy300xEce15(benchmark::State& st) {
+  const auto kind = static_cast<cf::StrategyKind>(st.range(0));
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  static const cf::EmsDemandProfile p = cf::make_ems_profile(model(), cf::EmsRunSpec{"ece15", 300, 5.0, 0.65, 1.0});
+  for (auto _ : st) {
+    cf::EmsResult r = cf::simulate_ems(model(), p, kind, 0.65);
+    benchmark::DoNotOptimize(r.fuel_g);
+  }
+  st.SetLabel(cf::strategy_name(kind) + ", " + std::to_string(p.steps.size()) + " steps");
+}
+BENCHMARK(BM_Strategy300xEce15)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+void BM_ProfileBuild300xEce15(benchmark::State& st) {
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  const cf::Cycle c = cf::with_grade(cf::repeated(cf::load_cycle("ece15"), 300), 5.0);
+  for (auto _ : st) {
+    auto p = cf::make_ems_demand_profile(model(), c, 1.0, 300, 5.0, "--grade-pct");
+    benchmark::DoNotOptimize(p.distance_m);
+  }
+}
+BENCHMARK(BM_ProfileBuild300xEce15)->Unit(benchmark::kMillisecond);
+
+template <bool kMap>
+void BM_Fuzzy(benchmark::State& st) {
+  const cf::FuzzySystem f = cf::FuzzySystem::paper_default();
+  const cf::FuzzyMap map(f);
+  double soc = 3.0, pm = -0.5, acc = 0;
+  for (auto _ : st) {
+    acc += kMap ? map.evaluate(soc, pm) : f.evaluate_rules(soc, pm);
+    soc += 0.731;
+    pm += 0.0573;
+    if (soc > 100) soc -= 100;
+    if (pm > 5.5) pm -= 6;
+  }
+  benchmark::DoNotOptimize(acc);
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_Fuzzy<true>)->Name("BM_FuzzyMapForm");
+BENCHMARK(BM_Fuzzy<false>)->Name("BM_FuzzyRuleForm");
+
+}  // namespace

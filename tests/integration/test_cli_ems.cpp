@@ -1,0 +1,128 @@
+// The real calforge binary: ems simulate / compare / experiments, --json and
+// --trace, validate of the scooter config, and the bad inputs of issue 5
+// (exit 1, one clear line each, nothing written).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "core/hdf5_io.hpp"
+#include "support/test_support.hpp"
+
+namespace cf {
+namespace {
+namespace fs = std::filesystem;
+using test::run_calforge;
+using test::shell_quote;
+
+std::string config() { return shell_quote((test::calib_dir() / "scooter_rex.toml").string()); }
+
+TEST(CliEms, SimulateJsonHasEveryKeyAndNothingElse) {
+  test::TempDir out;
+  const fs::path trace = out / "t.h5";
+  auto r = run_calforge("ems simulate --config " + config() +
+                        " --strategy fuzzy --cycle ece15 --repeat 3 --grade-pct 5 --soc0-pct 60 --json --trace " +
+                        shell_quote(trace.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // stdout is exactly one JSON object
+  for (const char* k : {"strategy", "cycle", "repeat", "grade_pct", "duration_s", "distance_km", "fuel_g",
+                        "fuel_soc_corrected_g", "soc_start_pct", "soc_end_pct", "soc_mean_pct", "soc_std_pct",
+                        "soc_min_pct", "soc_max_pct", "battery_current_min_A", "battery_current_max_A",
+                        "battery_current_rms_A", "genset_energy_kWh", "genset_power_std_kW",
+                        "genset_power_rate_mean_kW_s", "genset_starts", "genset_on_time_s", "bsfc_mean_g_kWh",
+                        "unmet_energy_J", "unmet_steps", "battery_power_max_kW"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["strategy"], "fuzzy");
+  EXPECT_EQ(j["repeat"], 3);
+  EXPECT_DOUBLE_EQ(j["soc_start_pct"].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(j["duration_s"].get<double>(), 585.0);
+  const TableSet t = read_h5_single(trace);
+  EXPECT_EQ(t.table("soc_pct").unit, "%");
+  EXPECT_EQ(t.table("battery_current_A").values.size(), 585u);
+  EXPECT_EQ(t.table("genset_power_W").axes.at(0).name, "time_s");
+}
+
+TEST(CliEms, CompareListsEveryAvailableStrategy) {
+  auto r = run_calforge("ems compare --config " + config() + " --cycle ece15 --repeat 5 --grade-pct 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 4u);
+  EXPECT_EQ(j[0]["strategy"], "electric");
+  EXPECT_EQ(j[3]["strategy"], "fuzzy");
+  auto t = run_calforge("ems compare --config " + config() + " --repeat 5");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("fuel_g"), std::string::npos);
+  EXPECT_NE(t.out.find("thermostat"), std::string::npos);
+}
+
+TEST(CliEms, StrategiesOfTheNextIssueAreNotAccepted) {
+  for (const char* s : {"tuned", "ecms", "dp"}) {
+    auto r = run_calforge("ems simulate --config " + config() + " --strategy " + s + " --cycle ece15");
+    EXPECT_EQ(r.exit_code, 1) << s;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+TEST(CliEms, ValidateAcceptsTheScooterConfig) {
+  auto r = run_calforge("validate " + config());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("ok (scooter_rex config"), std::string::npos) << r.out;
+}
+
+struct CalibCopy {
+  test::TempDir dir;
+  CalibCopy() { fs::copy(test::calib_dir(), dir.path(), fs::copy_options::recursive); }
+  fs::path config() const { return dir / "scooter_rex.toml"; }
+  void replace(const std::string& from, const std::string& to) const {
+    std::string t = test::read_text(config());
+    auto pos = t.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    t.replace(pos, from.size(), to);
+    test::write_text(config(), t);
+  }
+};
+
+struct Bad {
+  std::string name, edit_from, edit_to, args, expected;
+};
+void PrintTo(const Bad& b, std::ostream* os) { *os << b.name; }
+class CliEmsBadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(CliEmsBadInput, ExitsOneWithOneLineAndWritesNothing) {
+  const Bad& b = GetParam();
+  CalibCopy c;
+  if (!b.edit_from.empty()) c.replace(b.edit_from, b.edit_to);
+  const fs::path trace = c.dir / "trace.h5";
+  auto r = run_calforge("ems simulate --config " + shell_quote(c.config().string()) + " --strategy fuzzy " +
+                        (b.args.find("--cycle") == std::string::npos ? "--cycle ece15 " : "") + b.args + " --trace " + shell_quote(trace.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(b.expected))) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(trace));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Issue5, CliEmsBadInput,
+    ::testing::Values(
+        Bad{"soc0_above_100", "", "", "--soc0-pct 120", "--soc0-pct: 120: must be in \\[0, 100\\] %"},
+        Bad{"soc0_below_0", "", "", "--soc0-pct -5", "--soc0-pct: -5: must be in \\[0, 100\\] %"},
+        Bad{"grade_too_steep", "", "", "--grade-pct 30",
+            "--grade-pct: the motor cannot follow cycle ece15 at grade 30 %: at t = [0-9.]+ \\.\\. [0-9.]+ s .* needs "
+            "[0-9.]+ N\\*m, its envelope gives 16\\.5 N\\*m"},
+        Bad{"rules_wrong_shape", "  [0, 1, 2, 3, 4, 5],     # TW", "  [0, 1, 2, 3, 4],     # TW", "",
+            "scooter_rex\\.toml:[0-9]+:3: fuzzy\\.rules\\[1\\]: must have 6 output indices \\(one per P_m set\\), has 5"},
+        Bad{"rules_too_few_rows", "  [8, 9, 10, 11, 12, 12], # SE  (100 %)\n", "", "",
+            "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.rules: must be an array of 7 rows \\(one per SOC set\\), has 6 rows"},
+        Bad{"rule_index_out_of_range", "[3, 4, 5, 6, 7, 8],", "[3, 4, 5, 13, 7, 8],", "",
+            "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.rules\\[3\\]\\[3\\] = 13: output index out of range 0 \\.\\. 12"},
+        Bad{"centres_not_increasing", "pm_peaks_kW = [0.0, 1.0, 2.0, 3.0", "pm_peaks_kW = [0.0, 1.0, 2.0, 2.0", "",
+            "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.pm_peaks_kW\\[3\\] = 2(\\.0)?: must be greater than the previous "
+            "value \\(strictly increasing\\)"},
+        Bad{"wrong_number_of_sets", "pm_peaks_kW = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]", "pm_peaks_kW = [0.0, 1.0, 2.0, 3.0, 4.0]", "",
+            "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.pm_peaks_kW: has 5 values, must have 6"},
+        Bad{"above_top_speed", "", "", "--repeat 1 --cycle wmtc", "--cycle: cycle wmtc at t = [0-9]+ s: .* beyond the scooter's top speed 65\\.01 km/h"}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace cf
