@@ -58,7 +58,8 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   auto r2 = run_calforge("run --out " + shell_quote(b.path().string()));
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
-  for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt"}) {
+  for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
+                        "scooter_rex_experiments.json"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));
@@ -69,6 +70,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   }
   // The HDF5 file is deterministic too (same inputs, same bytes).
   EXPECT_EQ(test::read_text(a / "ev_thesis.h5"), test::read_text(b / "ev_thesis.h5"));
+  EXPECT_EQ(test::read_text(a / "scooter_rex.h5"), test::read_text(b / "scooter_rex.h5"));
 }
 
 struct BadInput {
