@@ -14,16 +14,18 @@ namespace {
 struct RegenOptions {
   std::string config;
   std::string out = "tables";
-  std::string method = "grid";
+  std::string method;  // empty: the config's regen.method
+  bool verbose = false;
   bool quiet = false;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
 void run_regen_build(const RegenOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  RegenBuild b = build_regen(o.config, o.jobs);
+  RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose});
   const auto t1 = std::chrono::steady_clock::now();
   OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
+  if (o.verbose && !b.final.solver_log.empty()) std::cerr << b.final.solver_log;
   if (o.quiet) return;
   std::cout << b.model.name << ": " << b.summary;
   std::cout << "swept in " << std::chrono::duration<double, std::milli>(t1 - t0).count()
@@ -39,9 +41,11 @@ void add_regen_command(CLI::App& app) {
   CLI::App* build = regen->add_subcommand("build", "Sweep the regen grid of an EV config and write its tables");
   build->add_option("--config", opts->config, "EV config (TOML), e.g. calib/ev_thesis.toml")->required();
   build->add_option("--out", opts->out, "Output folder (default tables/)");
-  // refined / smooth (NLopt, Ipopt) arrive with issue 4.
-  build->add_option("--method", opts->method, "Optimisation method: grid (the thesis's sweep)")
-      ->check(CLI::IsMember({"grid"}));
+  build->add_option("--method", opts->method,
+                    "grid (the thesis's sweep), refined (per-cell NLopt), smooth (whole-table Ipopt); "
+                    "default: the config's regen.method")
+      ->check(CLI::IsMember({"grid", "refined", "smooth"}));
+  build->add_flag("--verbose", opts->verbose, "Print the solver's log (Ipopt) on stderr");
   build->add_flag("--quiet", opts->quiet, "Print nothing on success");
   build->add_option("--jobs", opts->jobs, "Threads for the sweep (default: the core count); tables do not depend on it")
       ->check(CLI::Range(1u, 1024u));

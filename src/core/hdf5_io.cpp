@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kInputPrefix = "input_sha256:";
+constexpr const char* kSettingPrefix = "setting:";
 constexpr const char* kAttrPrefix = "attr:";
 
 // The serial HDF5 library is not thread-safe; calforge may build sets in threads.
@@ -197,6 +198,7 @@ void write_set(const Ctx& c, hid_t file, const TableSet& set) {
   write_string_attr(c, g, obj, "inputs_sha256", p.inputs_sha256);
   write_string_attr(c, g, obj, "content_sha256", set.content_sha256());
   for (const auto& [input, hash] : p.inputs) write_string_attr(c, g, obj, kInputPrefix + input, hash);
+  for (const auto& [key, value] : p.settings) write_string_attr(c, g, obj, kSettingPrefix + key, value);
 
   std::map<std::string, Hid> axes;  // written once per name, shared by the tables
   for (const Table& t : set.tables) {
@@ -399,6 +401,8 @@ TableSet read_set(const Ctx& c, hid_t file, const std::string& name) {
     if (an.compare(0, prefix.size(), prefix) == 0) {
       p.inputs[an.substr(prefix.size())] = read_string_attr(c, g, name, an);
     }
+    const std::string sprefix = kSettingPrefix;
+    if (an.compare(0, sprefix.size(), sprefix) == 0) p.settings[an.substr(sprefix.size())] = read_string_attr(c, g, name, an);
   }
 
   for (const auto& link : link_names(c, g, name)) {

@@ -4,7 +4,8 @@
 //   /<set>                         group, one per table set, in set order
 //     attributes: description, tool, tool_version, git_commit, config_name,
 //                 inputs_sha256, content_sha256 (TableSet::content_sha256()),
-//                 "input_sha256:<file>" for each Provenance::inputs entry
+//                 "input_sha256:<file>" for each Provenance::inputs entry,
+//                 "setting:<key>" for each Provenance::settings entry
 //     /<set>/<table>               float64 dataset, one per table, in table order;
 //                                  rank 0 (scalar), 1 (curve) or 2 (map [n0][n1],
 //                                  row-major, last axis fastest, as in TableSet)

@@ -50,6 +50,9 @@ struct Provenance {
   std::string inputs_sha256;
   // Each input: file name relative to the config's folder -> its SHA-256.
   std::map<std::string, std::string> inputs;
+  // How the tables were computed: method and its settings
+  // ("regen.method" = "smooth", "regen.smooth.lambda_W_per_Nm2" = "10", ...).
+  std::map<std::string, std::string> settings;
 };
 
 struct TableSet {

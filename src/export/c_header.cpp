@@ -140,6 +140,7 @@ class Writer {
     s_ += " *   table set:       " + set_.name + "\n";
     if (!p.config_name.empty()) s_ += " *   config:          " + one_line(p.config_name) + "\n";
     if (!p.inputs_sha256.empty()) s_ += " *   inputs SHA-256:  " + one_line(p.inputs_sha256) + "\n";
+    for (const auto& [key, value] : p.settings) s_ += " *   " + one_line(key) + " = " + one_line(value) + "\n";
     s_ += " *   content SHA-256: " + set_.content_sha256() + "\n";
     s_ += " *\n";
     s_ += " * Values are single-precision floats. 2-D tables are row-major with the\n";

@@ -71,6 +71,7 @@ std::string csv_text(const TableSet& set) {
   if (!p.config_name.empty()) s += " from config " + flat(p.config_name);
   s += "\n";
   if (!p.inputs_sha256.empty()) s += "# inputs SHA-256: " + flat(p.inputs_sha256) + "\n";
+  for (const auto& [key, value] : p.settings) s += "# " + flat(key) + " = " + flat(value) + "\n";
   s += "# content SHA-256: " + set.content_sha256() + "\n";
   s += "# 2-D tables: one row per breakpoint of the first axis, one column per breakpoint of the second\n";
   for (const Table& t : set.tables) {

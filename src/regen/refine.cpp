@@ -12,13 +12,18 @@
 namespace cf {
 
 PowerSlope gen_power_and_slope(const Motor& m, double tau, double w) {
-  // Central difference with a step far below the map's breakpoint spacing;
-  // one-sided at tau = 0.
-  const double h = 1e-6;
+  const Axis& ty = m.gen_efficiency.y();
+  double b = 0.0;  // d eta / d tau in the torque cell holding tau
+  if (ty.size() > 1 && tau >= ty.front() && tau < ty.back()) {
+    const Axis::Cell c = ty.locate_clamped(tau);
+    const double lo = ty[c.i], hi = ty[c.i + 1];
+    b = (m.gen_efficiency.clamped(w, hi) - m.gen_efficiency.clamped(w, lo)) / (hi - lo);
+  }
+  const double eta = m.gen_efficiency.clamped(w, tau);
   PowerSlope s;
-  s.p_W = gen_electrical_power(m, tau, w);
-  const double lo = std::max(0.0, tau - h), hi = tau + h;
-  s.dp_dtau = (gen_electrical_power(m, hi, w) - gen_electrical_power(m, lo, w)) / (hi - lo);
+  s.p_W = tau * w * eta;
+  s.dp_dtau = w * (eta + b * tau);  // d(tau eta)/d tau = eta + tau b
+  s.d2p_dtau2 = 2.0 * w * b;
   return s;
 }
 

@@ -5,8 +5,8 @@
 // constraints (charge current <= I_max, terminal voltage <= V_max; no regen
 // above SOC_max,regen) instead of the -1e9 penalty, and NLopt's SLSQP
 // maximises P_reg (thesis eq 2.17) from the grid optimum. Gradients: the
-// battery side analytic, dP_e/dtau by a central difference (checked against
-// the analytic P_e slope in the tests). The result is verified with the exact
+// battery side and dP_e/dtau analytic (the efficiency map is piecewise
+// linear in torque at a fixed speed). The result is verified with the exact
 // admissibility test; a tiny constraint overshoot is pulled back by bisection
 // towards the (feasible) grid point, and a cell whose result would be worse
 // than the grid keeps the grid value and is reported, never silently.
@@ -43,10 +43,15 @@ struct RefinedTable {
 RefinedTable refine_regen_table(const RegenProblem& problem, const RegenSweep& grid,
                                 const RefineOptions& options = {}, unsigned threads = 1);
 
-// P_e and dP_e/dtau at (tau, w): P_e = tau w eta_gen(w, tau) (W, W/(N*m)).
+// P_e and its first two derivatives in tau at (tau, w), analytic: at fixed w
+// the bilinear efficiency map is linear in tau within a torque cell,
+// eta = a + b tau, so P_e = tau w (a + b tau), P_e' = w (a + 2 b tau),
+// P_e'' = 2 w b (one-sided, from the cell above, at a breakpoint; b = 0
+// where the lookup clamps).
 struct PowerSlope {
   double p_W = 0;
-  double dp_dtau = 0;
+  double dp_dtau = 0;     // W / (N*m)
+  double d2p_dtau2 = 0;   // W / (N*m)^2
 };
 PowerSlope gen_power_and_slope(const Motor& motor, double tau_Nm, double w_rad_s);
 

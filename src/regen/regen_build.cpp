@@ -8,15 +8,23 @@
 namespace cf {
 namespace fs = std::filesystem;
 
-RegenBuild build_regen(const fs::path& config, unsigned threads) {
-  RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}};
-  b.problem = make_regen_problem(b.model.motor, b.model.pack, b.model.config.regen);
-  b.sweep = sweep_regen_grid(b.problem, threads);
+RegenBuild build_regen(const fs::path& config, const RegenBuildOptions& o) {
+  RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}, {}};
+  const RegenGridParams& rp = b.model.config.regen;
+  const RegenMethod method = parse_method(o.method.empty() ? rp.method : o.method, "--method");
+  b.problem = make_regen_problem(b.model.motor, b.model.pack, rp);
+  b.sweep = sweep_regen_grid(b.problem, o.threads);
+  SmoothOptions so;
+  so.lambda = rp.smooth_lambda_W_per_Nm2;
+  so.lambda_soc = rp.smooth_lambda_soc_W_per_Nm2;
+  so.max_step_Nm = rp.smooth_max_step_Nm;
+  so.verbose = o.verbose;
+  b.final = solve_regen_table(b.problem, b.sweep, method, so, o.threads);
   b.limits = current_limit_tables(b.problem);
   const WheelConversion wheel{b.model.config.drivetrain.gear_ratio, b.model.config.drivetrain.efficiency,
                               b.model.config.vehicle.wheel_radius_m};
-  b.tables = regen_table_set(b.model.name, b.problem, b.sweep, b.limits, wheel, b.model.provenance);
-  b.summary = regen_summary(b.problem, b.sweep);
+  b.tables = regen_table_set(b.model.name, b.problem, b.sweep, b.final, b.limits, wheel, b.model.provenance);
+  b.summary = regen_summary(b.problem, b.sweep, b.final);
   return b;
 }
 

@@ -9,21 +9,30 @@
 #include "ev/ev_config.hpp"
 #include "regen/current_limit.hpp"
 #include "regen/grid_sweep.hpp"
+#include "regen/regen_method.hpp"
 
 namespace cf {
+
+struct RegenBuildOptions {
+  std::string method;  // empty: the config's regen.method
+  unsigned threads = 1;
+  bool verbose = false;  // keep Ipopt's iteration log (RegenBuild::final.solver_log)
+};
 
 struct RegenBuild {
   EvModel model;
   RegenProblem problem;
   RegenSweep sweep;
+  RegenTable final;
   CurrentLimitTables limits;
   TableSet tables;
   std::string summary;  // regen_summary(); deterministic (no timings)
 };
 
 // Loads the EV config, sweeps the grid (production path), assembles tables.
-// `threads`: for the grid sweep (the tables do not depend on it).
-RegenBuild build_regen(const std::filesystem::path& config, unsigned threads = 1);
+// Loads the EV config, sweeps the grid, runs the method, assembles the
+// tables. The tables do not depend on options.threads.
+RegenBuild build_regen(const std::filesystem::path& config, const RegenBuildOptions& options = {});
 
 // Files written for a table set into `dir`: <name>.h5 (every table), <name>.h
 // (the ECU tables, C99) and, when `summary` is not empty, <name>_summary.txt.

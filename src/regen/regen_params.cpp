@@ -22,7 +22,16 @@ const config::Schema<RegenGridParams>& regen_grid_schema() {
         .real("soc_max_regen_pct", &P::soc_max_regen_pct,
               {.default_value = 95.0, .min = 0.0, .max = 100.0, .doc = "no regen charging above this SOC, %"})
         .real("soc_nominal_pct", &P::soc_nominal_pct,
-              {.default_value = 70.0, .min = 0.0, .max = 100.0, .doc = "SOC of the 1-D current-limit curve, %"});
+              {.default_value = 70.0, .min = 0.0, .max = 100.0, .doc = "SOC of the 1-D current-limit curve, %"})
+        .text("method", &P::method,
+              {.default_value = "smooth", .choices = {"grid", "refined", "smooth"}, .doc = "regen table method"})
+        .real("smooth_lambda_W_per_Nm2", &P::smooth_lambda_W_per_Nm2,
+              {.default_value = 10.0, .min = 0.0, .max = 1e9, .doc = "smooth: weight of speed-neighbour differences"})
+        .real("smooth_lambda_soc_W_per_Nm2", &P::smooth_lambda_soc_W_per_Nm2,
+              {.default_value = 0.0, .min = 0.0, .max = 1e9, .doc = "smooth: weight of SOC-neighbour differences"})
+        .real("smooth_max_step_Nm", &P::smooth_max_step_Nm,
+              {.default_value = 20.0, .min = 0.0, .max = 1e4, .min_exclusive = true,
+               .doc = "smooth: largest step between speed neighbours, N*m"});
     return d;
   }();
   return s;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "core/config.hpp"
 
@@ -17,6 +18,10 @@ struct RegenGridParams {
   std::optional<double> torque_max_Nm;  // absent: the motor's peak generating torque
   double soc_max_regen_pct = 95;        // above this SOC the battery takes no regen charge
   double soc_nominal_pct = 70;          // SOC of the 1-D current-limit curve
+  std::string method = "smooth";        // grid | refined | smooth (--method overrides)
+  double smooth_lambda_W_per_Nm2 = 10;      // weight of speed-neighbour differences
+  double smooth_lambda_soc_W_per_Nm2 = 0;   // weight of SOC-neighbour differences
+  double smooth_max_step_Nm = 20;           // bound on a step between speed neighbours
 };
 const config::Schema<RegenGridParams>& regen_grid_schema();
 

@@ -20,8 +20,11 @@ double WheelConversion::kmh_per_rpm() const {
   return config::kRpmToRadPerS / gear_ratio * wheel_radius_m * 3.6;
 }
 
-TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const RegenSweep& s,
-                         const CurrentLimitTables& lim, const WheelConversion& wheel, const Provenance& provenance) {
+TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const RegenSweep& grid,
+                         const RegenTable& fin, const CurrentLimitTables& lim, const WheelConversion& wheel,
+                         Provenance provenance) {
+  for (const auto& [k, v] : fin.settings) provenance.settings[k] = v;
+  const RegenSweep& s = grid;
   TableSet set;
   set.name = name;
   set.description = "Regenerative-braking tables: optimal regen torque (J = P_reg + alpha, SPEC A.10) and limits";
@@ -49,11 +52,19 @@ TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const 
     return v;
   };
   const std::string torque_step = num(pb.torque_Nm.size() > 1 ? pb.torque_Nm[1] - pb.torque_Nm[0] : 0, 17);
-  Table* tau = add("regen_torque_opt_Nm", "N*m", "optimal regen torque tau*(SOC, motor speed)", {soc, speed},
-                   s.torque_Nm, true);
+  Table* tau = add("regen_torque_opt_Nm", "N*m",
+                   std::string("optimal regen torque tau*(SOC, motor speed), method ") + method_name(fin.method),
+                   {soc, speed}, fin.torque_Nm, true);
   tau->attributes["sign_convention"] = "magnitude of the braking (generating) torque, >= 0";
-  tau->attributes["method"] = "grid";
-  tau->attributes["torque_step_Nm"] = torque_step;
+  tau->attributes["method"] = method_name(fin.method);
+  if (fin.method != RegenMethod::kGrid) {
+    Table* g = add("regen_torque_grid_Nm", "N*m", "tau* of the thesis's grid sweep, for comparison", {soc, speed},
+                   s.torque_Nm, false);
+    g->attributes["method"] = "grid";
+    g->attributes["torque_step_Nm"] = torque_step;
+  } else {
+    tau->attributes["torque_step_Nm"] = torque_step;
+  }
   Table* cl = add("current_limit_torque_Nm", "N*m",
                   "generating torque at which the battery charge current reaches its limit (TOMS 748 root)",
                   {soc, speed}, lim.torque_Nm, true);
@@ -62,20 +73,20 @@ TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const 
       cells([&](std::size_t c) { return static_cast<double>(lim.binding[c]); }), false)
       ->attributes["codes"] = kCurrentLimitCodes;
   add("binding_constraint", "-", "what stops tau* from rising (code)", {soc, speed},
-      cells([&](std::size_t c) { return static_cast<double>(s.binding[c]); }), false)
+      cells([&](std::size_t c) { return static_cast<double>(fin.binding[c]); }), false)
       ->attributes["codes"] = kBindingCodes;
   add("regen_objective_W", "W", "J* = P_reg + alpha at tau* (alpha = -1e9 if inadmissible)", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].objective_W; }), false);
+      cells([&](std::size_t c) { return fin.points[c].objective_W; }), false);
   add("optimal_regen_power_W", "W", "P_reg = V_b*I*eta_b at tau* (thesis eq 2.17)", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].p_reg_W; }), false);
+      cells([&](std::size_t c) { return fin.points[c].p_reg_W; }), false);
   add("stored_power_W", "W", "power stored V_oc*I*eta_b at tau*", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].p_stored_W; }), false);
+      cells([&](std::size_t c) { return fin.points[c].p_stored_W; }), false);
   add("regen_power_terminal_W", "W", "power into the battery terminals V_b*I at tau*", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].p_terminal_W; }), false);
+      cells([&](std::size_t c) { return fin.points[c].p_terminal_W; }), false);
   add("regen_charge_current_A", "A", "battery charge current at tau* (> 0 charging)", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].current_A; }), false);
+      cells([&](std::size_t c) { return fin.points[c].current_A; }), false);
   add("regen_terminal_voltage_V", "V", "battery terminal voltage at tau*", {soc, speed},
-      cells([&](std::size_t c) { return s.optimum[c].terminal_V; }), false);
+      cells([&](std::size_t c) { return fin.points[c].terminal_V; }), false);
 
   std::vector<double> gmax;
   for (double rpm : pb.speed_rpm.values()) gmax.push_back(gen_torque_max(pb.motor, rpm * config::kRpmToRadPerS));
@@ -87,7 +98,7 @@ TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const 
 
   const double k = wheel.force_per_torque();
   Table* f = add("regen_force_opt_N", "N", "tau* as braking force at the wheels (tau * n / (R_w * eta_trans))",
-                 {soc, vspeed}, cells([&](std::size_t c) { return s.torque_Nm[c] * k; }), true);
+                 {soc, vspeed}, cells([&](std::size_t c) { return fin.torque_Nm[c] * k; }), true);
   f->attributes["sign_convention"] = "magnitude of the braking force, >= 0";
   add("current_limit_force_N", "N", "current_limit_torque_Nm as braking force at the wheels", {soc, vspeed},
       cells([&](std::size_t c) { return lim.torque_Nm[c] * k; }), false);
@@ -104,32 +115,57 @@ TableSet ecu_subset(const TableSet& set) {
   return out;
 }
 
-std::string regen_summary(const RegenProblem& pb, const RegenSweep& s) {
+std::string regen_summary(const RegenProblem& pb, const RegenSweep& g, const RegenTable& fin) {
   std::ostringstream o;
-  o << "regen grid: " << s.n_soc << " SOC x " << s.n_speed << " speed x " << s.n_torque
-    << " torque = " << s.n_soc * s.n_speed * s.n_torque << " points; SOC " << num(pb.soc_pct.front()) << ".."
-    << num(pb.soc_pct.back()) << " %, speed " << num(pb.speed_rpm.front()) << ".." << num(pb.speed_rpm.back())
-    << " rpm, torque 0.." << num(pb.torque_Nm.back()) << " N*m\n";
-  const auto [mn, mx] = std::minmax_element(s.torque_Nm.begin(), s.torque_Nm.end());
-  double sum = 0;
-  for (double t : s.torque_Nm) sum += t;
-  o << "tau* range: " << num(*mn) << " .. " << num(*mx) << " N*m, mean " << num(sum / static_cast<double>(s.torque_Nm.size()), 4)
+  const std::size_t nk = g.n_soc, ns = g.n_speed;
+  o << "regen grid: " << nk << " SOC x " << ns << " speed x " << g.n_torque << " torque = " << nk * ns * g.n_torque
+    << " points; SOC " << num(pb.soc_pct.front()) << ".." << num(pb.soc_pct.back()) << " %, speed "
+    << num(pb.speed_rpm.front()) << ".." << num(pb.speed_rpm.back()) << " rpm, torque 0.." << num(pb.torque_Nm.back())
     << " N*m\n";
+  o << "method: " << method_name(fin.method) << "\n";
+  const auto [mn, mx] = std::minmax_element(fin.torque_Nm.begin(), fin.torque_Nm.end());
+  double sum = 0;
+  for (double t : fin.torque_Nm) sum += t;
+  o << "tau* range: " << num(*mn) << " .. " << num(*mx) << " N*m, mean "
+    << num(sum / static_cast<double>(fin.torque_Nm.size()), 4) << " N*m; sum J " << num(fin.objective_sum_W / 1e6, 7)
+    << " MW over the cells\n";
+  if (fin.method != RegenMethod::kGrid) {
+    double grid_sum = 0;
+    for (const auto& p : g.optimum) grid_sum += p.objective_W;
+    o << "vs grid: sum J " << num(grid_sum / 1e6, 7) << " MW; per-cell J change max " << num(fin.improvement_max_W, 4)
+      << " W, mean " << num(fin.improvement_mean_W, 4) << " W\n";
+  }
+  if (fin.method == RegenMethod::kRefined || fin.method == RegenMethod::kSmooth) {
+    o << "refined cells that kept the grid value: " << fin.fallbacks << "\n";
+    for (const auto& n : fin.fallback_notes) o << "  " << n << "\n";
+  }
+  if (fin.method == RegenMethod::kSmooth)
+    o << "smooth: J loss vs refined " << num(fin.smooth_loss_rel * 100, 3) << " %, largest step between speed neighbours "
+      << num(fin.max_speed_step_Nm, 4) << " N*m; Ipopt " << fin.solver_status << "\n";
   std::array<std::size_t, 7> count{};
-  for (auto b : s.binding) ++count[static_cast<std::size_t>(b)];
-  o << "binding limit (cells of " << s.binding.size() << "):";
+  for (auto b : fin.binding) ++count[static_cast<std::size_t>(b)];
+  o << "binding limit (cells of " << fin.binding.size() << "):";
   for (std::size_t b = 0; b < count.size(); ++b)
     if (count[b]) o << " " << binding_name(static_cast<RegenBinding>(b)) << " " << count[b] << ";";
   o << "\n";
-  // Where each limit binds: per SOC row, the speed span of each binding.
+  // The SOC where the charge current gives way to the terminal voltage, at
+  // the top speed (where the current binds at low SOC).
+  for (std::size_t k = 0; k < nk; ++k) {
+    if (fin.binding[k * ns + ns - 1] == RegenBinding::kVoltageLimit) {
+      o << "regime change at " << num(pb.speed_rpm[ns - 1]) << " rpm: charge-current limit up to SOC "
+        << (k > 0 ? num(pb.soc_pct[k - 1]) : std::string("-")) << " %, terminal-voltage limit from SOC "
+        << num(pb.soc_pct[k]) << " %\n";
+      break;
+    }
+  }
   o << "where the limits bind (speed spans in rpm, per SOC):\n";
-  for (std::size_t k = 0; k < s.n_soc; ++k) {
+  for (std::size_t k = 0; k < nk; ++k) {
     o << "  SOC " << num(pb.soc_pct[k]) << " %:";
     std::size_t j = 0;
-    while (j < s.n_speed) {
-      const RegenBinding b = s.binding[k * s.n_speed + j];
+    while (j < ns) {
+      const RegenBinding b = fin.binding[k * ns + j];
       std::size_t e = j;
-      while (e + 1 < s.n_speed && s.binding[k * s.n_speed + e + 1] == b) ++e;
+      while (e + 1 < ns && fin.binding[k * ns + e + 1] == b) ++e;
       if (b != RegenBinding::kZeroSpeed) {
         o << " " << binding_name(b) << " " << num(pb.speed_rpm[j]);
         if (e > j) o << "-" << num(pb.speed_rpm[e]);

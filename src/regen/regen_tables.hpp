@@ -7,6 +7,7 @@
 #include "core/table_set.hpp"
 #include "regen/current_limit.hpp"
 #include "regen/grid_sweep.hpp"
+#include "regen/regen_method.hpp"
 
 namespace cf {
 
@@ -40,14 +41,19 @@ struct WheelConversion {
 //   current_limit_force_N       tau_lim as braking force at the wheels
 // Tables marked [ECU] carry the attribute ecu = "yes": they go into the C
 // header of the main job.
-TableSet regen_table_set(const std::string& name, const RegenProblem& problem, const RegenSweep& sweep,
-                         const CurrentLimitTables& limits, const WheelConversion& wheel,
-                         const Provenance& provenance);
+// The per-cell optimum tables come from `final` (the chosen method); with a
+// method other than grid, regen_torque_grid_Nm keeps the grid table beside
+// it for comparison. The method and its settings go into the provenance.
+TableSet regen_table_set(const std::string& name, const RegenProblem& problem, const RegenSweep& grid,
+                         const RegenTable& final, const CurrentLimitTables& limits, const WheelConversion& wheel,
+                         Provenance provenance);
 
 // The tables with attribute ecu = "yes" (and the set's metadata).
 TableSet ecu_subset(const TableSet& set);
 
-// A few lines for people: sizes, range of tau*, where each limit binds.
-std::string regen_summary(const RegenProblem& problem, const RegenSweep& sweep);
+// A few lines for people: sizes, range of tau*, where each limit binds, the
+// SOC where the current limit gives way to the voltage limit, the method's
+// improvement over the grid and the smoothing's J loss.
+std::string regen_summary(const RegenProblem& problem, const RegenSweep& grid, const RegenTable& final);
 
 }  // namespace cf

@@ -62,7 +62,9 @@ class SmoothNlp : public Ipopt::TNLP {
     n = static_cast<Index>(ns_ * nk_);
     m = static_cast<Index>(ns_ * nk_ + nk_ * (ns_ - 1));
     nnz_jac = static_cast<Index>(ns_ * nk_ + 2 * nk_ * (ns_ - 1));
-    nnz_h = 0;  // limited-memory Hessian
+    // Exact Hessian of the Lagrangian (lower triangle): the diagonal, the
+    // speed-neighbour pairs and, when weighted, the SOC-neighbour pairs.
+    nnz_h = static_cast<Index>(ns_ * nk_ + nk_ * (ns_ - 1) + (o_.lambda_soc > 0 ? (nk_ - 1) * ns_ : 0));
     style = C_STYLE;
     return true;
   }
@@ -90,16 +92,56 @@ class SmoothNlp : public Ipopt::TNLP {
     return true;
   }
 
-  // P_stored and its slope for cell c at torque x.
-  void stored(std::size_t c, double x, double& p, double& dp) const {
+  // P_stored = V_oc eta_b I(P_e(tau)) and its first two derivatives for
+  // cell c, with I = 2P / (V_oc + sqrt(D)), D = V_oc^2 + 4 R P,
+  // I' = D^(-1/2), I'' = -2 R D^(-3/2).
+  void stored(std::size_t c, double x, double& p, double& dp, double* d2p = nullptr) const {
     const RegenBatteryState& b = battery_[c / ns_];
     const PowerSlope ps = gen_power_and_slope(pb_.motor, x, w_[c % ns_]);
     const double r = b.r_chg_ohm + b.r_conn_ohm;
     const double pe = std::max(0.0, ps.p_W);
-    const double sq = std::sqrt(b.voc_V * b.voc_V + 4.0 * r * pe);
+    const double d = b.voc_V * b.voc_V + 4.0 * r * pe;
+    const double sq = std::sqrt(d);
     const double i = 2.0 * pe / (b.voc_V + sq);
-    p = b.voc_V * i * b.eta_coulomb;
-    dp = b.voc_V * b.eta_coulomb / sq * ps.dp_dtau;  // dI/dP_e = 1 / sqrt(D)
+    const double k = b.voc_V * b.eta_coulomb;
+    p = k * i;
+    dp = k / sq * ps.dp_dtau;
+    if (d2p) *d2p = k * (-2.0 * r / (d * sq) * ps.dp_dtau * ps.dp_dtau + ps.d2p_dtau2 / sq);
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,
+              Index* row, Index* col, Number* v) override {
+    return guarded([&] {
+      const std::size_t cells = ns_ * nk_;
+      std::size_t e = 0;
+      if (v == nullptr) {
+        for (std::size_t c = 0; c < cells; ++c, ++e) row[e] = col[e] = static_cast<Index>(c);
+        for (std::size_t k = 0; k < nk_; ++k)
+          for (std::size_t j = 0; j + 1 < ns_; ++j, ++e) {
+            row[e] = static_cast<Index>(k * ns_ + j + 1);
+            col[e] = static_cast<Index>(k * ns_ + j);
+          }
+        if (o_.lambda_soc > 0)
+          for (std::size_t c = 0; c + ns_ < cells; ++c, ++e) {
+            row[e] = static_cast<Index>(c + ns_);
+            col[e] = static_cast<Index>(c);
+          }
+        return;
+      }
+      for (std::size_t c = 0; c < cells; ++c, ++e) {
+        double p, dp, d2p;
+        stored(c, x[c], p, dp, &d2p);
+        const std::size_t j = c % ns_, k = c / ns_;
+        const double speed_nbrs = (j > 0) + (j + 1 < ns_), soc_nbrs = (k > 0) + (k + 1 < nk_);
+        const double f2 = -d2p + 2.0 * o_.lambda * speed_nbrs + 2.0 * o_.lambda_soc * soc_nbrs;
+        const double g2 = gen_power_and_slope(pb_.motor, x[c], w_[j]).d2p_dtau2;
+        v[e] = obj_factor * f2 + lambda[c] * g2;
+      }
+      for (std::size_t k = 0; k < nk_; ++k)
+        for (std::size_t j = 0; j + 1 < ns_; ++j, ++e) v[e] = obj_factor * (-2.0 * o_.lambda);
+      if (o_.lambda_soc > 0)
+        for (std::size_t c = 0; c + ns_ < cells; ++c, ++e) v[e] = obj_factor * (-2.0 * o_.lambda_soc);
+    });
   }
 
   template <class F>
@@ -235,7 +277,6 @@ SmoothTable smooth_regen_table(const RegenProblem& pb, const std::vector<double>
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);  // nothing on the console
   app->Options()->SetStringValue("sb", "yes");         // no banner
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetStringValue("mu_strategy", "adaptive");

@@ -51,6 +51,7 @@ TableSet sample_set(const std::string& name = "ev_thesis") {
   s.provenance.git_commit = "0123456789ab";
   s.provenance.config_name = "ev_thesis.toml";
   s.provenance.inputs_sha256 = std::string(64, 'a');
+  s.provenance.settings = {{"regen.method", "smooth"}, {"regen.smooth.lambda_W_per_Nm2", "10"}};
   s.provenance.inputs = {{"ev_thesis.toml", std::string(64, 'b')},
                          {"cycles/wltp class 3.csv", std::string(64, 'c')}};
   Table map{"regen_torque_opt_Nm", "N*m", "optimal regen torque (°, ü: UTF-8)", {soc, speed}, {}, {}};
@@ -79,6 +80,7 @@ void expect_same_set(const TableSet& a, const TableSet& b) {
   EXPECT_EQ(a.provenance.config_name, b.provenance.config_name);
   EXPECT_EQ(a.provenance.inputs_sha256, b.provenance.inputs_sha256);
   EXPECT_EQ(a.provenance.inputs, b.provenance.inputs);
+  EXPECT_EQ(a.provenance.settings, b.provenance.settings);
   ASSERT_EQ(a.tables.size(), b.tables.size());
   for (std::size_t t = 0; t < a.tables.size(); ++t) {
     const Table& x = a.tables[t];
