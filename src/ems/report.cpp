@@ -308,7 +308,7 @@ std::string scooter_summary(const ScooterModel& m, const ScooterExperiments& e) 
   for (std::size_t k = 0; k < L.power_elec_W.size(); ++k) {
     const double pe = L.power_elec_W[k];
     const bool last = k + 1 == L.power_elec_W.size();
-    if (!last && std::fmod(std::round(pe), 500.0) != 0.0) continue;  // every 0.5 kW and the end
+    if (!last && k % 10 != 0) continue;  // every 10th level and the end
     o << "  " << pad(fx(pe / 1000, 3), 9) << "  " << pad(fx(L.power_shaft_W[k] / 1000, 3), 10) << "  "
       << pad(fx(L.speed_rad_s[k] / config::kRpmToRadPerS, 0), 9) << "  " << pad(fx(L.torque_Nm[k], 3), 9) << "  "
       << pad(fx(L.fuel_g_per_s[k], 4), 8) << "  " << pad(fx(L.bsfc_g_per_kWh[k], 1), 10) << "\n";

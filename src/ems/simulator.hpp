@@ -117,15 +117,28 @@ void check_soc0(const ScooterModel& m, double soc0);
 // ---------------------------------------------------------------------------
 
 namespace detail {
-struct Welford {
-  double n = 0, mean = 0, m2 = 0;
+// Mean and population standard deviation from sums shifted by a reference
+// value (the first sample), which keeps the cancellation small: no division
+// per sample in the hot loop.
+struct ShiftedMoments {
+  double ref = 0, n = 0, s1 = 0, s2 = 0;
+  bool has_ref = false;
   void add(double x) {
+    if (!has_ref) {
+      ref = x;
+      has_ref = true;
+    }
+    const double d = x - ref;
     n += 1;
-    const double d = x - mean;
-    mean += d / n;
-    m2 += d * (x - mean);
+    s1 += d;
+    s2 += d * d;
   }
-  double std_pop() const { return n > 0 ? std::sqrt(m2 / n) : 0.0; }
+  double mean() const { return n > 0 ? ref + s1 / n : 0.0; }
+  double std_pop() const {
+    if (n <= 0) return 0.0;
+    const double m = s1 / n, v = s2 / n - m * m;
+    return v > 0 ? std::sqrt(v) : 0.0;
+  }
 };
 }  // namespace detail
 
@@ -137,6 +150,9 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   const double dt = prof.dt_s;
   const double lag = genset_lag_factor(g, dt);
   const double inv_cap = dt / b.capacity_As;
+  const double cap_per_dt = b.capacity_As / dt;
+  const double half_inv_r = 0.5 / b.r_ohm;
+  auto i_pmax_of = [half_inv_r](double v) { return v * half_inv_r; };
   const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
 
   EmsResult r;
@@ -148,7 +164,7 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   r.distance_m = prof.distance_m;
   r.soc_start = soc0;
   EmsEnergyAccount& e = r.energy;
-  detail::Welford soc_stats, gen_stats;
+  detail::ShiftedMoments soc_stats, gen_stats;
   soc_stats.add(soc0);
   double soc = soc0, soc_min = soc0, soc_max = soc0;
   double i_min = 0, i_max = 0, i_sq = 0, rate_sum = 0, fuel_run = 0;
@@ -174,8 +190,14 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
     double regen = d.motor_W < 0 ? -d.motor_W : 0.0;
     double p_ba = p_drive - regen - p_re;
     double unmet = 0, curtailed = 0, cut = 0;
-    const double dis_max = battery_discharge_power_max_W(b, soc, dt);
-    const double chg_max = battery_charge_power_max_W(b, soc, dt);
+    const double voc = b.voc(soc);
+    // The battery's power limits over this step (as battery_*_power_max_W, inlined).
+    double i_dis = (soc - b.soc_min) * cap_per_dt;
+    i_dis = i_dis < 0 ? 0 : (i_dis > b.discharge_current_max_A ? b.discharge_current_max_A : i_dis);
+    const double dis_max = i_dis >= i_pmax_of(voc) ? voc * voc / (4.0 * b.r_ohm) : voc * i_dis - b.r_ohm * i_dis * i_dis;
+    double i_chg = (b.soc_max - soc) * cap_per_dt;
+    i_chg = i_chg < 0 ? 0 : (i_chg > b.charge_current_max_A ? b.charge_current_max_A : i_chg);
+    const double chg_max = voc * i_chg + b.r_ohm * i_chg * i_chg;
     if (p_ba > dis_max) {
       unmet = p_ba - dis_max;
       p_ba = dis_max;
@@ -194,7 +216,6 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
     // Regeneration actually used, its mechanical share at the full point's efficiency.
     const double regen_used = regen - cut;
     const double mech_used = regen > 0 ? d.regen_mech_W * (regen_used / regen) : 0.0;
-    const double voc = b.voc(soc);
     const RintSolution sol = rint_solve(voc, b.r_ohm, p_ba);
     const double i = sol.current_A;
     const double fuel_rate = gen.on ? g.fuel_rate_g_per_s.clamped(p_re) : 0.0;
@@ -251,7 +272,7 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   }
   const double n = static_cast<double>(prof.steps.size());
   r.soc_end = soc;
-  r.soc_mean = soc_stats.mean;
+  r.soc_mean = soc_stats.mean();
   r.soc_std = soc_stats.std_pop();
   r.soc_min = soc_min;
   r.soc_max = soc_max;

@@ -135,12 +135,12 @@ Genset make_genset(const EngineMapData& map, const GensetParams& p, const std::s
                       " .. " + num(g.power_max_W / 1000, 4) + " kW");
   pr.throw_if_any();
 
-  // The table: power_min, power_min + step, ..., and power_max_effective.
-  for (std::size_t k = 0;; ++k) {
-    const double P = p.power_min_W + static_cast<double>(k) * p.line_power_step_W;
-    if (P >= g.power_max_W - 1e-9 * p.line_power_step_W) break;
-    L.power_elec_W.push_back(P);
-  }
+  // The table: power_min .. power_max_effective in equal steps no wider than
+  // line_power_step (a uniform axis: the simulator's lookup is arithmetic).
+  const double span = g.power_max_W - p.power_min_W;
+  const auto n_int = static_cast<std::size_t>(std::max(1.0, std::ceil(span / p.line_power_step_W - 1e-9)));
+  for (std::size_t k = 0; k < n_int; ++k)
+    L.power_elec_W.push_back(p.power_min_W + span * static_cast<double>(k) / static_cast<double>(n_int));
   L.power_elec_W.push_back(g.power_max_W);
   for (double pe : L.power_elec_W) {
     const double ps = pe / p.efficiency;

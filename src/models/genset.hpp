@@ -38,7 +38,7 @@ struct GensetParams {
   double rate_limit_W_per_s = 0;       // 0 = no rate limit
   double time_constant_s = 0;          // 0 = no lag
   double start_fuel_g = 0;             // fuel per start
-  double line_power_step_W = 50;       // spacing of the optimal-line table
+  double line_power_step_W = 50;       // largest spacing of the optimal-line table (equal steps)
   double line_speed_step_rpm = 2;      // resolution of the speed search
   std::vector<double> fuel_curve_power_W;  // optional measured curve (electrical power)
   std::vector<double> fuel_curve_g_per_s;  // its fuel rates
