@@ -1,6 +1,7 @@
 #include "regen/grid_sweep.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/config.hpp"
@@ -22,29 +23,57 @@ const char* binding_name(RegenBinding b) {
   return "?";
 }
 
-RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p) {
+namespace {
+constexpr double kMaxSpeedTorquePoints = 5e7;
+constexpr double kMaxCells = 1e7;
+}  // namespace
+
+RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p,
+                                const std::string& where) {
   // The sweep starts at tau = 0 (always admissible, J = 0): the production
   // path's shortcuts rely on it.
   Problems pr;
   auto axis = [&](double a, double b, double step, const char* what) {
     if (!(b >= a)) {
-      pr.add("regen", std::string(what) + ": last breakpoint " + num(b) + " is below the first " + num(a));
+      pr.add(where, std::string("regen.") + what + " = " + num(b) + ": below the first breakpoint " + num(a));
       return Axis();
     }
     return Axis::range(a, b, step, std::string("regen.") + what);
   };
   RegenProblem rp{motor, pack, {}, {}, {}, p.soc_max_regen_pct * config::kPctToFraction,
                   p.soc_nominal_pct * config::kPctToFraction};
-  rp.soc_pct = axis(p.soc_min_pct, p.soc_max_pct, p.soc_step_pct, "soc");
-  rp.speed_rpm = axis(p.speed_min_rpm, p.speed_max_rpm, p.speed_step_rpm, "speed");
+  rp.soc_pct = axis(p.soc_min_pct, p.soc_max_pct, p.soc_step_pct, "soc_max_pct");
+  rp.speed_rpm = axis(p.speed_min_rpm, p.speed_max_rpm, p.speed_step_rpm, "speed_max_rpm");
   const double tmax = p.torque_max_Nm.value_or(motor.gen_torque_max_Nm.values().empty()
                                                    ? 0.0
                                                    : *std::max_element(motor.gen_torque_max_Nm.values().begin(),
                                                                        motor.gen_torque_max_Nm.values().end()));
   if (!(tmax >= p.torque_step_Nm))
-    pr.add("regen.torque_max_Nm", "= " + num(tmax) + ": must be at least one torque step (" + num(p.torque_step_Nm) + " N*m)");
-  else
-    rp.torque_Nm = Axis::range(0.0, tmax, p.torque_step_Nm, "regen.torque");
+    pr.add(where, "regen.torque_step_Nm = " + num(p.torque_step_Nm) + ": larger than the torque range 0.." + num(tmax) +
+                                       " N*m (regen.torque_max_Nm or the motor's peak generating torque)");
+  // Memory bound: the production sweep keeps P_e for every (speed, torque)
+  // pair (8 bytes each) and one record per (SOC, speed) cell (~100 bytes).
+  const double n_soc = std::floor((p.soc_max_pct - p.soc_min_pct) / p.soc_step_pct + 1e-9) + 1;
+  const double n_speed = std::floor((p.speed_max_rpm - p.speed_min_rpm) / p.speed_step_rpm + 1e-9) + 1;
+  const double n_torque = std::floor(tmax / p.torque_step_Nm + 1e-9) + 1;
+  if (n_speed * n_torque > kMaxSpeedTorquePoints)
+    pr.add(where, "regen: speed x torque grid of " + num(n_speed) + " x " + num(n_torque) + " points exceeds the bound of " +
+                        num(kMaxSpeedTorquePoints) + " (400 MB); use coarser steps");
+  if (n_soc * n_speed > kMaxCells)
+    pr.add(where, "regen: SOC x speed table of " + num(n_soc) + " x " + num(n_speed) + " cells exceeds the bound of " +
+                        num(kMaxCells) + "; use coarser steps");
+  pr.throw_if_any();
+  rp.torque_Nm = Axis::range(0.0, tmax, p.torque_step_Nm, "regen.torque");
+  // The terminal-voltage limit must leave room to charge at the low end of
+  // the SOC grid, or the whole table is zero: a config mistake, not a table.
+  const double soc_lo = p.soc_min_pct * config::kPctToFraction;
+  const double voc_lo = pack.voc_V.clamped(soc_lo);
+  if (!(pack.voltage_max_V > voc_lo))
+    pr.add(where, "battery.cell_voltage_max_V = " + num(pack.voltage_max_V / pack.cells_series) + ": pack voltage limit " + num(pack.voltage_max_V) + " V (" +
+                                             std::to_string(pack.cells_series) + " cells) is not above the open-circuit voltage " +
+                                             num(voc_lo) + " V at SOC " + num(p.soc_min_pct) + " %: no regen is possible");
+  if (!(pack.charge_current_max_A > 0))
+    pr.add(where, "battery.charge_current_max_A = " + num(pack.charge_current_max_A) + ": must be > 0");
   pr.throw_if_any();
   return rp;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/lut.hpp"
@@ -36,8 +37,11 @@ struct RegenProblem {
   double soc_max_regen;  // fraction
   double soc_nominal;    // fraction: the 1-D current-limit curve
 };
-// Builds the grid from [regen]; throws UserError on an empty or inverted grid.
-RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p);
+// Builds the grid from [regen]; throws UserError (naming `where`, the config
+// file) on an inverted grid, a torque step larger than the range, a grid over
+// the memory bound, a voltage limit with no room to charge.
+RegenProblem make_regen_problem(const Motor& motor, const BatteryPack& pack, const RegenGridParams& p,
+                                const std::string& where = "regen");
 
 // Per (SOC, speed) cell, row-major with speed fastest: index k * n_speed + j.
 struct RegenSweep {

@@ -1,6 +1,7 @@
 #include "regen/regen_build.hpp"
 
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "core/hdf5_io.hpp"
 #include "export/c_header.hpp"
 #include "regen/regen_tables.hpp"
@@ -12,7 +13,7 @@ RegenBuild build_regen(const fs::path& config, const RegenBuildOptions& o) {
   RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}, {}};
   const RegenGridParams& rp = b.model.config.regen;
   const RegenMethod method = parse_method(o.method.empty() ? rp.method : o.method, "--method");
-  b.problem = make_regen_problem(b.model.motor, b.model.pack, rp);
+  b.problem = make_regen_problem(b.model.motor, b.model.pack, rp, location(config));
   b.sweep = sweep_regen_grid(b.problem, o.threads);
   SmoothOptions so;
   so.lambda = rp.smooth_lambda_W_per_Nm2;

@@ -38,3 +38,30 @@ void BM_RegenSweepReference(benchmark::State& state) {
 BENCHMARK(BM_RegenSweepReference)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+#include "regen/refine.hpp"
+#include "regen/smooth.hpp"
+
+namespace {
+
+const cf::RegenSweep& grid() {
+  static const cf::RegenSweep g = cf::sweep_regen_grid(problem(), 1);
+  return g;
+}
+
+// Whole-table refinement, one thread (target <= 1 s).
+void BM_RegenRefined(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(cf::refine_regen_table(problem(), grid(), {}, 1));
+}
+BENCHMARK(BM_RegenRefined)->Unit(benchmark::kMillisecond);
+
+// Whole-table Ipopt smoothing from the refined table (target <= 5 s).
+void BM_RegenSmooth(benchmark::State& state) {
+  const cf::RefinedTable r = cf::refine_regen_table(problem(), grid(), {}, 1);
+  std::vector<double> start;
+  for (const auto& c : r.cells) start.push_back(c.torque_Nm);
+  for (auto _ : state) benchmark::DoNotOptimize(cf::smooth_regen_table(problem(), start, {}));
+}
+BENCHMARK(BM_RegenSmooth)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -179,3 +179,53 @@ TEST(CliValidate, ShippedFilesAreValid) {
 
 }  // namespace
 }  // namespace cf
+
+namespace cf {
+namespace {
+
+// Issue 4: the three methods from the command line, and infeasible settings.
+TEST(CliRegenMethods, RefinedAndSmoothBuildAndReport) {
+  for (const char* method : {"refined", "smooth"}) {
+    SCOPED_TRACE(method);
+    test::TempDir out;
+    auto r = run_calforge(std::string("regen build --method ") + method + " --config " +
+                          shell_quote((test::calib_dir() / "ev_thesis.toml").string()) + " --out " +
+                          shell_quote(out.path().string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string("method: ") + method), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("refined cells that kept the grid value: 0"), std::string::npos) << r.out;
+    EXPECT_TRUE(r.err.empty()) << "solver output must be captured: " << r.err;
+    TableSet set = read_h5_single(out / "ev_thesis.h5");
+    EXPECT_EQ(set.provenance.settings.at("regen.method"), method);
+    EXPECT_NE(set.find("regen_torque_grid_Nm"), nullptr);  // the grid table kept beside it
+    EXPECT_EQ(set.table("regen_torque_opt_Nm").attributes.at("method"), method);
+  }
+}
+
+TEST(CliRegenMethods, InfeasibleSettingsExitOne) {
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* expected;
+  } cases[] = {
+      {"charge_current_max_A = 150.0", "charge_current_max_A = 0.0", "battery.charge_current_max_A = 0: must be > 0"},
+      {"cell_voltage_max_V = 3.9 ", "cell_voltage_max_V = 3.0 ", "no regen is possible"},
+      {"torque_step_Nm = 0.5", "torque_step_Nm = 0.0", "regen.torque_step_Nm = 0: must be > 0"},
+      {"torque_step_Nm = 0.5", "torque_step_Nm = 300.0", "regen.torque_step_Nm = 300: larger than the torque range"},
+      {"speed_step_rpm = 50.0", "speed_step_rpm = 0.01", "exceeds the bound"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.to);
+    CalibCopy calib;
+    calib.replace(calib.config(), c.from, c.to);
+    test::TempDir out;
+    auto r = run_calforge("regen build --method grid --config " + shell_quote(calib.config().string()) + " --out " +
+                          shell_quote((out / "t").string()));
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out / "t"));
+  }
+}
+
+}  // namespace
+}  // namespace cf

@@ -85,3 +85,38 @@ TEST(Refine, PowerSlopeMatchesTheBilinearMap) {
 
 }  // namespace
 }  // namespace cf
+
+namespace cf {
+namespace {
+
+TEST(RegenPhysics, CurrentRegimeRisesWithSocVoltageRegimeFallsToZero) {
+  const Thesis& t = thesis();
+  const std::size_t ns = t.problem.speed_rpm.size();
+  const std::size_t j = 120;  // 6000 rpm
+  ASSERT_EQ(t.problem.speed_rpm[j], 6000.0);
+  double prev = 0;
+  std::size_t k = 0;
+  // Charge current binds: a higher V_oc passes more power at the same current.
+  for (; t.grid.binding[k * ns + j] == RegenBinding::kCurrentLimit; ++k) {
+    EXPECT_GT(t.refined.cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
+    prev = t.refined.cells[k * ns + j].torque_Nm;
+  }
+  EXPECT_GE(k, 17u);  // up to 85 % at least
+  // Terminal voltage binds: tau* falls steeply towards full charge ...
+  ASSERT_EQ(t.grid.binding[k * ns + j], RegenBinding::kVoltageLimit);
+  const double peak = prev;
+  for (; k < t.problem.soc_pct.size() && t.grid.binding[k * ns + j] == RegenBinding::kVoltageLimit; ++k) {
+    EXPECT_LT(t.refined.cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
+    prev = t.refined.cells[k * ns + j].torque_Nm;
+  }
+  // 85 -> 95 % SOC: V_oc rises ~12 V towards the 374.4 V limit, the allowed
+  // current falls from 150 A to ~66 A ((374.4 - 370.7) V / 0.056 ohm).
+  EXPECT_LT(prev, 0.6 * peak);
+  // ... and is zero at full charge.
+  EXPECT_EQ(t.refined.cells[(t.problem.soc_pct.size() - 1) * ns + j].torque_Nm, 0.0);
+  // At low speed the motor's torque limit binds whatever the SOC below 90 %.
+  for (std::size_t kk = 0; kk < 18; ++kk) EXPECT_EQ(t.grid.binding[kk * ns + 20], RegenBinding::kTorqueLimit);
+}
+
+}  // namespace
+}  // namespace cf
