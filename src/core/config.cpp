@@ -125,6 +125,18 @@ std::optional<double> read_real(const toml::node& n, const std::string& dotted, 
   return v;
 }
 
+std::optional<double> read_bounded_real(const toml::node& n, const std::string& dotted, const Real& spec,
+                                        Context& ctx) {
+  auto v = read_real(n, dotted, ctx);
+  if (!v) return std::nullopt;
+  const std::string rule = check_bounds(*v, spec.min, spec.min_exclusive, spec.max, spec.max_exclusive);
+  if (!rule.empty()) {
+    ctx.error(n.source(), dotted + " = " + render(n) + ": " + rule);
+    return std::nullopt;
+  }
+  return *v * spec.scale;
+}
+
 std::optional<long long> read_integer(const toml::node& n, const std::string& dotted, Context& ctx) {
   if (auto* i = n.as_integer()) return i->get();
   ctx.error(n.source(), dotted + " = " + render(n) + ": must be an integer");

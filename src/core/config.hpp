@@ -166,6 +166,9 @@ void report_unknown_keys(const toml::table& t, const std::string& prefix,
 void missing(const std::string& dotted, const std::string& doc, const toml::source_region& table_src,
              Context& ctx);
 std::optional<double> read_real(const toml::node& n, const std::string& dotted, Context& ctx);
+// read_real + the spec's bounds; returns the value converted to SI.
+std::optional<double> read_bounded_real(const toml::node& n, const std::string& dotted, const Real& spec,
+                                        Context& ctx);
 std::optional<long long> read_integer(const toml::node& n, const std::string& dotted, Context& ctx);
 std::optional<std::filesystem::path> read_path(const toml::node& n, const std::string& dotted,
                                                bool must_exist, Context& ctx);
@@ -186,15 +189,7 @@ Schema<S>& Schema<S>::real(std::string key, double S::*member, Real spec) {
                          else detail::missing(dotted, spec.doc, tsrc, ctx);
                          return;
                        }
-                       auto v = detail::read_real(*n, dotted, ctx);
-                       if (!v) return;
-                       std::string rule = check_bounds(*v, spec.min, spec.min_exclusive, spec.max,
-                                                       spec.max_exclusive);
-                       if (!rule.empty()) {
-                         ctx.error(n->source(), dotted + " = " + render(*n) + ": " + rule);
-                         return;
-                       }
-                       out.*member = *v * spec.scale;
+                       if (auto v = detail::read_bounded_real(*n, dotted, spec, ctx)) out.*member = *v;
                      }});
   return *this;
 }
@@ -205,15 +200,7 @@ Schema<S>& Schema<S>::optional_real(std::string key, std::optional<double> S::*m
                                                    const toml::source_region&, S& out, Context& ctx) {
                        out.*member = std::nullopt;
                        if (n == nullptr) return;
-                       auto v = detail::read_real(*n, dotted, ctx);
-                       if (!v) return;
-                       std::string rule = check_bounds(*v, spec.min, spec.min_exclusive, spec.max,
-                                                       spec.max_exclusive);
-                       if (!rule.empty()) {
-                         ctx.error(n->source(), dotted + " = " + render(*n) + ": " + rule);
-                         return;
-                       }
-                       out.*member = *v * spec.scale;
+                       if (auto v = detail::read_bounded_real(*n, dotted, spec, ctx)) out.*member = *v;
                      }});
   return *this;
 }

@@ -17,14 +17,19 @@ double charge_power_at_current_limit(const RegenBatteryState& b) {
   return i * (v_b + i * b.r_conn_ohm);
 }
 
+namespace {
+// Both methods start from the motor's limit; at standstill that is the answer.
+bool start_at_motor_limit(CurrentLimit& out, double tmax, double w) {
+  out.torque_Nm = tmax;
+  out.binding = w <= 0.0 ? CurrentLimitBinding::kZeroSpeed : CurrentLimitBinding::kMotorTorque;
+  return w <= 0.0;
+}
+}  // namespace
+
 CurrentLimit current_limit_torque(const Motor& m, const RegenBatteryState& b, double w, double tol_Nm) {
   CurrentLimit out;
   const double tmax = gen_torque_max(m, w);
-  out.torque_Nm = tmax;
-  if (w <= 0.0) {
-    out.binding = CurrentLimitBinding::kZeroSpeed;
-    return out;
-  }
+  if (start_at_motor_limit(out, tmax, w)) return out;
   const double target = charge_power_at_current_limit(b);
   auto f = [&](double tau) { return gen_electrical_power(m, tau, w) - target; };
   // Bracket: walk the efficiency map's torque breakpoints (P_e is smooth in
@@ -63,11 +68,7 @@ CurrentLimit current_limit_torque_stepping(const Motor& m, const RegenBatterySta
                                            double tol_Nm) {
   CurrentLimit out;
   const double tmax = gen_torque_max(m, w);
-  out.torque_Nm = tmax;
-  if (w <= 0.0) {
-    out.binding = CurrentLimitBinding::kZeroSpeed;
-    return out;
-  }
+  if (start_at_motor_limit(out, tmax, w)) return out;
   const double target = charge_power_at_current_limit(b);
   int n = 0;
   for (double guess = step_Nm; guess <= tmax; guess += step_Nm) {

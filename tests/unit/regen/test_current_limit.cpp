@@ -7,19 +7,13 @@
 #include "core/config.hpp"
 #include "ev/ev_config.hpp"
 #include "support/test_support.hpp"
+#include "unit/regen/thesis_fixture.hpp"
 
 namespace cf {
 namespace {
 
-struct Thesis {
-  EvModel model = load_ev_config(test::calib_dir() / "ev_thesis.toml");
-  RegenProblem problem = make_regen_problem(model.motor, model.pack, model.config.regen);
-  CurrentLimitTables limits = current_limit_tables(problem);
-};
-const Thesis& thesis() {
-  static const Thesis t;
-  return t;
-}
+using test::Thesis;
+using test::thesis;
 
 TEST(CurrentLimit, RootSatisfiesTheCurrentEquationAndAgreesWithStepping) {
   const Thesis& t = thesis();

@@ -5,49 +5,38 @@
 #include <gtest/gtest.h>
 
 #include "core/config.hpp"
-#include "ev/ev_config.hpp"
-#include "regen/current_limit.hpp"
-#include "support/test_support.hpp"
+#include "unit/regen/thesis_fixture.hpp"
 
 namespace cf {
 namespace {
 
-struct Thesis {
-  EvModel model = load_ev_config(test::calib_dir() / "ev_thesis.toml");
-  RegenProblem problem = make_regen_problem(model.motor, model.pack, model.config.regen);
-  RegenSweep grid = sweep_regen_grid(problem, 2);
-  RefinedTable refined = refine_regen_table(problem, grid, {}, 2);
-  CurrentLimitTables limits = current_limit_tables(problem);
-};
-const Thesis& thesis() {
-  static const Thesis t;
-  return t;
-}
+using test::Thesis;
+using test::thesis;
 
 TEST(Refine, EveryCellFeasibleAndNeverWorseThanTheGrid) {
   const Thesis& t = thesis();
-  ASSERT_EQ(t.refined.cells.size(), t.grid.optimum.size());
-  for (std::size_t c = 0; c < t.refined.cells.size(); ++c) {
-    const RefinedCell& r = t.refined.cells[c];
+  ASSERT_EQ(t.refined().cells.size(), t.grid.optimum.size());
+  for (std::size_t c = 0; c < t.refined().cells.size(); ++c) {
+    const RefinedCell& r = t.refined().cells[c];
     EXPECT_EQ(r.point.violations, 0) << c;
     EXPECT_GE(r.point.objective_W, t.grid.optimum[c].objective_W) << c;
     EXPECT_FALSE(r.fell_back) << c << ": " << r.note;
   }
-  EXPECT_EQ(t.refined.fallbacks, 0u);
+  EXPECT_EQ(t.refined().fallbacks, 0u);
   // The grid's 0.5 N*m step leaves up to one step of charge power on the
   // table where the current binds (~0.5 N*m * w * eta, i.e. ~0.4 kW at 8500 rpm).
-  EXPECT_GT(t.refined.improvement_max_W, 50.0);
-  EXPECT_LT(t.refined.improvement_max_W, 600.0);
-  EXPECT_GT(t.refined.improvement_mean_W, 0.0);
+  EXPECT_GT(t.refined().improvement_max_W, 50.0);
+  EXPECT_LT(t.refined().improvement_max_W, 600.0);
+  EXPECT_GT(t.refined().improvement_mean_W, 0.0);
 }
 
 TEST(Refine, SitsOnTheBindingLimit) {
   const Thesis& t = thesis();
   const std::size_t ns = t.problem.speed_rpm.size();
   std::size_t current_cells = 0;
-  for (std::size_t c = 0; c < t.refined.cells.size(); ++c) {
+  for (std::size_t c = 0; c < t.refined().cells.size(); ++c) {
     const double w = t.problem.speed_rpm[c % ns] * config::kRpmToRadPerS;
-    const RefinedCell& r = t.refined.cells[c];
+    const RefinedCell& r = t.refined().cells[c];
     switch (t.grid.binding[c]) {
       case RegenBinding::kCurrentLimit:
         // The continuous optimum is the charge-current limit torque itself.
@@ -98,22 +87,22 @@ TEST(RegenPhysics, CurrentRegimeRisesWithSocVoltageRegimeFallsToZero) {
   std::size_t k = 0;
   // Charge current binds: a higher V_oc passes more power at the same current.
   for (; t.grid.binding[k * ns + j] == RegenBinding::kCurrentLimit; ++k) {
-    EXPECT_GT(t.refined.cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
-    prev = t.refined.cells[k * ns + j].torque_Nm;
+    EXPECT_GT(t.refined().cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
+    prev = t.refined().cells[k * ns + j].torque_Nm;
   }
   EXPECT_GE(k, 17u);  // up to 85 % at least
   // Terminal voltage binds: tau* falls steeply towards full charge ...
   ASSERT_EQ(t.grid.binding[k * ns + j], RegenBinding::kVoltageLimit);
   const double peak = prev;
   for (; k < t.problem.soc_pct.size() && t.grid.binding[k * ns + j] == RegenBinding::kVoltageLimit; ++k) {
-    EXPECT_LT(t.refined.cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
-    prev = t.refined.cells[k * ns + j].torque_Nm;
+    EXPECT_LT(t.refined().cells[k * ns + j].torque_Nm, prev) << "SOC " << t.problem.soc_pct[k];
+    prev = t.refined().cells[k * ns + j].torque_Nm;
   }
   // 85 -> 95 % SOC: V_oc rises ~12 V towards the 374.4 V limit, the allowed
   // current falls from 150 A to ~66 A ((374.4 - 370.7) V / 0.056 ohm).
   EXPECT_LT(prev, 0.6 * peak);
   // ... and is zero at full charge.
-  EXPECT_EQ(t.refined.cells[(t.problem.soc_pct.size() - 1) * ns + j].torque_Nm, 0.0);
+  EXPECT_EQ(t.refined().cells[(t.problem.soc_pct.size() - 1) * ns + j].torque_Nm, 0.0);
   // At low speed the motor's torque limit binds whatever the SOC below 90 %.
   for (std::size_t kk = 0; kk < 18; ++kk) EXPECT_EQ(t.grid.binding[kk * ns + 20], RegenBinding::kTorqueLimit);
 }

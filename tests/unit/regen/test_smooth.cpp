@@ -10,25 +10,13 @@
 #include "ev/ev_config.hpp"
 #include "regen/refine.hpp"
 #include "support/test_support.hpp"
+#include "unit/regen/thesis_fixture.hpp"
 
 namespace cf {
 namespace {
 
-struct Thesis {
-  EvModel model = load_ev_config(test::calib_dir() / "ev_thesis.toml");
-  RegenProblem problem = make_regen_problem(model.motor, model.pack, model.config.regen);
-  RegenSweep grid = sweep_regen_grid(problem, 2);
-  RefinedTable refined = refine_regen_table(problem, grid, {}, 2);
-  std::vector<double> refined_torque() const {
-    std::vector<double> v;
-    for (const auto& c : refined.cells) v.push_back(c.torque_Nm);
-    return v;
-  }
-};
-const Thesis& thesis() {
-  static const Thesis t;
-  return t;
-}
+using test::Thesis;
+using test::thesis;
 
 TEST(Smooth, LambdaZeroReproducesRefined) {
   const Thesis& t = thesis();
@@ -37,10 +25,10 @@ TEST(Smooth, LambdaZeroReproducesRefined) {
   o.max_step_Nm = 1e4;  // no step bound either: the cells decouple
   SmoothTable s = smooth_regen_table(t.problem, t.grid.torque_Nm, o);
   EXPECT_EQ(s.pulled_back, 0u) << s.status;
-  CF_EXPECT_CLOSE_REL(s.objective_sum_W, t.refined.objective_sum_W, 1e-3);
+  CF_EXPECT_CLOSE_REL(s.objective_sum_W, t.refined().objective_sum_W, 1e-3);
   for (std::size_t c = 0; c < s.points.size(); ++c) {
     EXPECT_EQ(s.points[c].violations, 0) << c;
-    const double jr = t.refined.cells[c].point.objective_W;
+    const double jr = t.refined().cells[c].point.objective_W;
     EXPECT_NEAR(s.points[c].objective_W, jr, 1e-3 * jr + 1.0) << c;
   }
 }
@@ -51,7 +39,7 @@ TEST(Smooth, DefaultLambdaIsSmoothAndLosesLittle) {
   SmoothTable s = smooth_regen_table(t.problem, t.refined_torque(), o);
   for (const auto& p : s.points) ASSERT_EQ(p.violations, 0);
   EXPECT_LE(s.max_speed_step_Nm, o.max_step_Nm + 1e-6);
-  const double loss = 1.0 - s.objective_sum_W / t.refined.objective_sum_W;
+  const double loss = 1.0 - s.objective_sum_W / t.refined().objective_sum_W;
   EXPECT_GE(loss, 0.0);
   EXPECT_LE(loss, 0.005) << "smoothing costs more than 0.5 % of sum J";
   std::cout << "smooth: " << s.status << ", " << s.iterations << " iterations, J loss " << loss * 100
