@@ -6,8 +6,10 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/paths.hpp"
 #include "ems/scooter_build.hpp"
+#include "ev/experiments.hpp"
 #include "regen/regen_build.hpp"
 
 namespace cf::cli {
@@ -18,7 +20,7 @@ struct RunOptions {
 };
 
 // The shipped configs the main job runs, relative to the calib folder.
-const char* const kShippedEvConfigs[] = {"ev_thesis.toml"};
+const char* const kShippedEvConfigs[] = {"ev_thesis.toml", "ev_realistic.toml"};
 const char* const kShippedScooterConfigs[] = {"scooter_rex.toml"};
 
 void run_main_job(const RunOptions& o) {
@@ -27,11 +29,22 @@ void run_main_job(const RunOptions& o) {
   for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name, {"smooth", std::max(1u, std::thread::hardware_concurrency()), false}));
   std::vector<ScooterBuild> scooters;
   for (const char* name : kShippedScooterConfigs) scooters.push_back(build_scooter(calib_dir() / name));
+  // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
+  std::vector<EvExperiments> experiments;
+  for (const auto& b : builds)
+    experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
   for (const auto& b : builds) {
     OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
               << b.summary << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
               << f.summary.generic_string() << "\n";
+  }
+  for (const auto& e : experiments) {
+    const std::filesystem::path json = std::filesystem::path(o.out) / (e.config + "_experiments.json");
+    const std::filesystem::path text = std::filesystem::path(o.out) / (e.config + "_experiments.txt");
+    write_file_atomic(json, ev_experiments_json(e).dump(2) + "\n");
+    write_file_atomic(text, ev_experiments_text(e));
+    std::cout << "wrote " << json.generic_string() << ", " << text.generic_string() << "\n";
   }
   for (const auto& b : scooters) {
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary << "wrote";

@@ -17,9 +17,11 @@ std::string fixed(double v, int decimals) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
-double round_to(double v, double q) { return std::round(v / q) * q; }
-double r_J(double v) { return round_to(v, 1e-3); }
-double r_pct(double v) { return round_to(v, 1e-6); }
+// v rounded to 1/per: dividing by the power of ten (not multiplying by its
+// inverse) gives the double nearest the decimal, which prints short.
+double round_to(double v, double per) { return std::round(v * per) / per; }
+double r_J(double v) { return round_to(v, 1e3); }
+double r_pct(double v) { return round_to(v, 1e6); }
 
 // Right-aligned cell of width w.
 std::string cell(const std::string& s, std::size_t w) { return s.size() >= w ? s : std::string(w - s.size(), ' ') + s; }
@@ -125,7 +127,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
       row["e_dis_J"] = r_J(r->ledger.e_dis_J);
       row["err_pct"] = r_pct(r->ledger.err_pct());
       const auto ratio = c.e_reg_ratio();
-      if (ratio) row["e_reg_active_over_passive"] = round_to(*ratio, 1e-9);
+      if (ratio) row["e_reg_active_over_passive"] = round_to(*ratio, 1e9);
       else row["e_reg_active_over_passive"] = nullptr;  // passive recovers nothing
       row["speed_error_rms_kmh"] = r_pct(r->speed_error_rms_mps * kKmh);
       j["cycles"].push_back(row);
@@ -139,7 +141,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
   u["e_brake_regen_wheel_J"] = r_J(e.udds.e_brake_regen_wheel_J);
   u["e_kin_stops_J"] = r_J(e.udds.e_kin_stops_J);
   u["stops"] = e.udds.stops;
-  u["distance_km"] = round_to(e.udds.distance_km, 1e-9);
+  u["distance_km"] = round_to(e.udds.distance_km, 1e9);
   u["speed_error_rms_kmh"] = r_pct(e.udds.speed_error_rms_kmh);
   j["udds_braking"] = u;
   return j;

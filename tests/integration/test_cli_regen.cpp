@@ -59,7 +59,9 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   auto r2 = run_calforge("run --out " + shell_quote(b.path().string()));
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
-                        "scooter_rex_experiments.json"}) {
+                        "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
+                        "ev_realistic.h", "ev_realistic_summary.txt", "ev_realistic_experiments.json",
+                        "ev_realistic_experiments.txt"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));

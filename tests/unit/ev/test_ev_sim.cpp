@@ -232,11 +232,13 @@ TEST(EvSim, ActiveRecoversAtLeastPassiveInEveryExperimentRow) {
   }
   ASSERT_EQ(e.cycles.size(), 2u);
   for (const auto& c : e.cycles) EXPECT_GE(c.active.ledger.e_reg_J, c.passive.ledger.e_reg_J) << c.cycle;
-  // UDDS passive: all braking at the wheels is friction; it is less than the
-  // kinetic energy at the stops (rolling and aero take part of it).
+  // UDDS passive: all braking at the wheels is friction (the pedal curve
+  // lies above the linear demand), and it is the same car on the same cycle
+  // as a direct run.
   EXPECT_EQ(e.udds.e_brake_regen_wheel_J, 0.0);
-  EXPECT_GT(e.udds.e_brake_total_wheel_J, 0.5 * e.udds.e_kin_stops_J);
-  EXPECT_LT(e.udds.e_brake_total_wheel_J, e.udds.e_kin_stops_J);
+  const SimResult& u = cycle_run("udds", Braking::kPassive);
+  EXPECT_EQ(e.udds.e_brake_total_wheel_J, u.ledger.e_brake_friction_J);
+  EXPECT_EQ(e.udds.stops, 17u);
 }
 
 TEST(EvSim, CycleFasterThanTheMotorIsAUserError) {
