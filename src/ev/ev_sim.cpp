@@ -24,9 +24,14 @@ class CycleCursor {
   // Sets the segment for t; then speed() and grade() read it.
   void seek(double t) {
     const std::size_t n = c_.time_s.size();
-    while (j_ + 2 < n && c_.time_s[j_ + 1] <= t) ++j_;
+    bool moved = inv_ == 0.0;
+    while (j_ + 2 < n && c_.time_s[j_ + 1] <= t) {
+      ++j_;
+      moved = true;
+    }
     const double t0 = c_.time_s[j_], t1 = c_.time_s[j_ + 1];
-    f_ = t <= t0 ? 0.0 : (t >= t1 ? 1.0 : (t - t0) / (t1 - t0));
+    if (moved) inv_ = 1.0 / (t1 - t0);  // one division per cycle segment, not per step
+    f_ = t <= t0 ? 0.0 : (t >= t1 ? 1.0 : (t - t0) * inv_);
   }
   double speed() const { return (1.0 - f_) * c_.speed_mps[j_] + f_ * c_.speed_mps[j_ + 1]; }
   double grade() const { return (1.0 - f_) * c_.grade_rad[j_] + f_ * c_.grade_rad[j_ + 1]; }
@@ -35,6 +40,7 @@ class CycleCursor {
   const Cycle& c_;
   std::size_t j_ = 0;
   double f_ = 0.0;
+  double inv_ = 0.0;  // 1 / duration of segment j_ (0: not yet computed)
 };
 
 void reserve_trace(SimTrace& t, std::size_t n) {
@@ -92,6 +98,8 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   if (!(soc0 >= 0.0 && soc0 <= 1.0)) throw UserError("", "initial SOC " + num(soc0 * 100) + " %: must be in 0 .. 100 %");
 
   const double m_eq = equivalent_mass_kg(veh);
+  const double inv_m_eq = 1.0 / m_eq;
+  const double m_eq_over_dt = m_eq / dt;
   const double fpt_drive = drive_force_per_torque(veh, dtr);
   const auto& tmax_values = model.motor.drive_torque_max_Nm.values();
   const double g_mtr = *std::max_element(tmax_values.begin(), tmax_values.end());  // G_mtr: peak torque
@@ -141,7 +149,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
 
     // 1-2. Feed-forward of the reference and the driver.
     const RoadLoad rl_ref = road_load(veh, v_ref, grade);
-    const double f_ff = m_eq * (v_ref_next - v_ref) / dt + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
+    const double f_ff = m_eq_over_dt * (v_ref_next - v_ref) + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
     const DriverOutput drv = driver_step(cfg.driver, ds, {v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt});
     ds = drv.next;
 
@@ -165,7 +173,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
 
     // 4. Dynamics.
     const LongitudinalStep ls =
-        longitudinal_step(veh, m_eq, v, {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, grade, dt});
+        longitudinal_step(veh, m_eq, inv_m_eq, v, {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, grade, dt});
 
     // 5. Motor power at the mean speed, battery.
     EvStepQuantities q;

@@ -52,8 +52,9 @@ inline DriverOutput driver_step(const DriverParams& p, const DriverState& s, con
   DriverOutput o;
   const double err = in.speed_ref_mps - in.speed_mps;
   double ff = 0.0;
-  if (p.feed_forward) ff = in.feed_forward_N >= 0.0 ? in.feed_forward_N / in.drive_force_full_N
-                                                     : in.feed_forward_N / in.brake_force_full_N;
+  // Multiplying by the inverse lets a loop hoist it (the full forces are constant).
+  if (p.feed_forward) ff = in.feed_forward_N >= 0.0 ? in.feed_forward_N * (1.0 / in.drive_force_full_N)
+                                                     : in.feed_forward_N * (1.0 / in.brake_force_full_N);
   const bool standing = in.speed_ref_mps == 0.0 && in.speed_ref_next_mps == 0.0;
   double integral = standing ? 0.0 : s.integral_m + err * in.dt_s;
   double u = p.kp_per_mps * err + p.ki_per_m * integral + ff;

@@ -82,8 +82,9 @@ struct LongitudinalStep {
   RoadLoad road;
 };
 
-// m_eq: equivalent_mass_kg(v), passed in so that the loop does not recompute it.
-inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, double speed_mps,
+// m_eq: equivalent_mass_kg(v), and inv_m_eq = 1 / m_eq, passed in so that
+// the loop neither recomputes them nor divides on its critical path.
+inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, double inv_m_eq, double speed_mps,
                                           const LongitudinalInput& in) {
   LongitudinalStep st;
   st.road = road_load(v, speed_mps, in.grade_rad);
@@ -91,7 +92,7 @@ inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, d
   st.friction_N = in.friction_N;
   st.regen_N = in.regen_N;
   const double net = in.drive_N - in.friction_N - in.regen_N - st.road.roll_N - st.road.aero_N - st.road.grade_N;
-  double v_end = speed_mps + in.dt_s * net / m_eq;
+  double v_end = speed_mps + in.dt_s * net * inv_m_eq;
   if (v_end < 0.0) {
     // Propulsive and resisting sums (a downhill grade propels).
     const double prop = in.drive_N + (st.road.grade_N < 0.0 ? -st.road.grade_N : 0.0);

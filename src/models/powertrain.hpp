@@ -55,8 +55,14 @@ struct BatteryStep {
 // discharging).
 inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bus_W, double dt_s) {
   BatteryStep b;
-  b.voc_V = pack.voc_V.clamped(soc);
-  b.r_ohm = p_bus_W < 0.0 ? pack.r_chg_ohm.clamped(soc) : pack.r_dis_ohm.clamped(soc);
+  // The pack's tables share one SOC axis (make_battery_pack): locate once and
+  // interpolate each with Lut1::clamped's formula (identical results).
+  const Axis::Cell c = pack.voc_V.axis().locate_clamped(soc);
+  const std::vector<double>& voc = pack.voc_V.values();
+  const std::vector<double>& r = p_bus_W < 0.0 ? pack.r_chg_ohm.values() : pack.r_dis_ohm.values();
+  const std::size_t i1 = voc.size() > 1 ? c.i + 1 : c.i;
+  b.voc_V = (1.0 - c.t) * voc[c.i] + c.t * voc[i1];
+  b.r_ohm = (1.0 - c.t) * r[c.i] + c.t * r[i1];
   const RintSolution s = rint_solve(b.voc_V, b.r_ohm + pack.connection_resistance_ohm, p_bus_W);
   b.current_A = s.current_A;
   b.power_limited = s.power_limited;
@@ -68,7 +74,8 @@ inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bu
   b.loss_connection_W = s.current_A * s.current_A * pack.connection_resistance_ohm;
   const double eta = s.current_A < 0.0 ? pack.coulombic_eff : 1.0;
   b.p_stored_W = -b.p_chemical_W * eta;
-  b.soc_end = soc - s.current_A * eta * dt_s / (3600.0 * pack.capacity_Ah);
+  // dt / 3600 Q is loop-invariant: written so that the compiler hoists it.
+  b.soc_end = soc - s.current_A * eta * (dt_s / (3600.0 * pack.capacity_Ah));
   return b;
 }
 
