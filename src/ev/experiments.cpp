@@ -143,7 +143,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
   u["stops"] = e.udds.stops;
   u["distance_km"] = round_to(e.udds.distance_km, 1e9);
   u["speed_error_rms_kmh"] = r_pct(e.udds.speed_error_rms_kmh);
-  j["udds_braking"] = u;
+  j["udds_braking"] = nlohmann::ordered_json::array({u});  // one row, like stops and cycles
   return j;
 }
 

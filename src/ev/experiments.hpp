@@ -52,7 +52,8 @@ struct EvExperiments {
 // Runs the matrix; the shipped cycles are loaded by name.
 EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit);
 
-// `--json`: {"config", "stops": [...], "cycles": [...], "udds_braking": {...}};
+// `--json`: {"config", "stops": [...], "cycles": [...], "udds_braking": [{...}]},
+// one object per row;
 // numbers rounded to what the model resolves (mJ, 1e-6 %, 1e-6 km/h), so
 // the committed report is stable.
 nlohmann::ordered_json ev_experiments_json(const EvExperiments& e);

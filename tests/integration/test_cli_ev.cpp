@@ -124,7 +124,9 @@ TEST(CliEv, ExperimentsJsonAndText) {
   for (std::size_t i = 0; i < 18; i += 2)
     EXPECT_GE(j["stops"][i + 1]["e_reg_J"].get<double>(), j["stops"][i]["e_reg_J"].get<double>());
   EXPECT_EQ(j["cycles"][0]["cycle"], "ftp75");
-  EXPECT_TRUE(j["udds_braking"]["e_brake_total_wheel_J"].get<double>() > 1e6);
+  ASSERT_EQ(j["udds_braking"].size(), 1u);
+  EXPECT_GT(j["udds_braking"][0]["e_brake_total_wheel_J"].get<double>(), 1e6);
+  EXPECT_EQ(j["udds_braking"][0]["braking"], "passive");
   auto t = run_calforge(args);
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("1. constant-slope stops"), std::string::npos);
