@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cf_regen_blend.h"
 #include "core/table_set.hpp"
 #include "regen/current_limit.hpp"
 #include "regen/grid_sweep.hpp"
@@ -18,7 +19,8 @@ struct WheelConversion {
   double gear_ratio = 1;
   double efficiency = 1;
   double wheel_radius_m = 1;
-  double force_per_torque() const { return gear_ratio / (wheel_radius_m * efficiency); }
+  // The one statement of the convention lives in the runtime (ECU) code.
+  double force_per_torque() const { return cf_regen_force_per_torque(gear_ratio, wheel_radius_m, efficiency); }
   double kmh_per_rpm() const;
 };
 
