@@ -6,12 +6,14 @@ static float cf_lerp(float a, float b, float f) { return (1.0f - f) * a + f * b;
 
 size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
   size_t lo, len;
-  if (n < 2 || !(xq > x[0])) { /* also catches NaN: clamps to the first point */
-    *f = 0.0f;
+  float dummy;
+  float *fo = (f != NULL) ? f : &dummy;
+  if (x == NULL || n < 2 || !(xq > x[0])) { /* also catches NaN: clamps to the first point */
+    *fo = 0.0f;
     return 0;
   }
   if (xq >= x[n - 1]) {
-    *f = 1.0f;
+    *fo = 1.0f;
     return n - 2;
   }
   /* Binary search for the largest lo in [0, n-2] with x[lo] <= xq, keeping
@@ -24,13 +26,15 @@ size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
     lo = (x[lo + half] <= xq) ? lo + half : lo;
     len -= half;
   }
-  *f = (xq - x[lo]) / (x[lo + 1] - x[lo]);
+  *fo = (xq - x[lo]) / (x[lo + 1] - x[lo]);
   return lo;
 }
 
 float cf_lut1(const float *x, size_t n, const float *y, float xq) {
   float f;
-  size_t i = cf_lut_locate(x, n, xq, &f);
+  size_t i;
+  if (x == NULL || y == NULL || n == 0) return 0.0f; /* nothing to read: never out of bounds */
+  i = cf_lut_locate(x, n, xq, &f);
   if (n < 2) return y[0];
   return cf_lerp(y[i], y[i + 1], f);
 }
@@ -38,11 +42,15 @@ float cf_lut1(const float *x, size_t n, const float *y, float xq) {
 float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float *z, float xq,
               float yq) {
   float fx, fy;
-  size_t ix = cf_lut_locate(x, nx, xq, &fx);
-  size_t iy = cf_lut_locate(y, ny, yq, &fy);
-  size_t ix1 = nx > 1 ? ix + 1 : ix;
-  size_t iy1 = ny > 1 ? iy + 1 : iy;
+  size_t ix, iy, ix1, iy1;
+  if (x == NULL || y == NULL || z == NULL || nx == 0 || ny == 0) return 0.0f;
+  ix = cf_lut_locate(x, nx, xq, &fx);
+  iy = cf_lut_locate(y, ny, yq, &fy);
+  ix1 = nx > 1 ? ix + 1 : ix;
+  iy1 = ny > 1 ? iy + 1 : iy;
+  {
   float z00 = z[ix * ny + iy], z01 = z[ix * ny + iy1];
   float z10 = z[ix1 * ny + iy], z11 = z[ix1 * ny + iy1];
   return cf_lerp(cf_lerp(z00, z01, fy), cf_lerp(z10, z11, fy), fx);
+  }
 }

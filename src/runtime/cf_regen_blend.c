@@ -44,15 +44,17 @@ void cf_blend_reset(cf_blend_state *s) {
 
 double cf_blend_friction_force(const cf_blend_params *p, double pedal) {
   size_t i;
-  const size_t n = p->curve_n;
+  size_t n;
   double f;
+  if (p == NULL || p->curve_n < 1 || p->curve_n > CF_BLEND_CURVE_MAX) return 0.0; /* never out of bounds */
+  n = p->curve_n;
   if (!(pedal > p->curve_pedal[0])) {
     f = p->curve_force_N[0];
   } else if (pedal >= p->curve_pedal[n - 1]) {
     f = p->curve_force_N[n - 1];
   } else {
     i = 0;
-    while (pedal >= p->curve_pedal[i + 1]) ++i; /* n <= 16: a scan is cheapest */
+    while (i + 2 < n && pedal >= p->curve_pedal[i + 1]) ++i; /* n <= 16: a scan is cheapest */
     {
       const double t = (pedal - p->curve_pedal[i]) / (p->curve_pedal[i + 1] - p->curve_pedal[i]);
       f = (1.0 - t) * p->curve_force_N[i] + t * p->curve_force_N[i + 1];

@@ -32,15 +32,17 @@
 
 #include <stddef.h>
 
+#include "cf_status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Return codes. */
-#define CF_BLEND_OK 0
-#define CF_BLEND_EBADPARAM (-1) /* a parameter is not finite or out of range */
-#define CF_BLEND_EBADINPUT (-2) /* an input is not finite or out of range */
-#define CF_BLEND_ENULL (-3)     /* a null pointer */
+/* Return codes: the runtime's shared codes (cf_status.h, cf_strerror). */
+#define CF_BLEND_OK CF_OK
+#define CF_BLEND_EBADPARAM CF_ERR_BADPARAM /* a parameter is not finite or out of range */
+#define CF_BLEND_EBADINPUT CF_ERR_BADINPUT /* an input is not finite or out of range */
+#define CF_BLEND_ENULL CF_ERR_NULL         /* a null pointer */
 
 /* Most breakpoints of the pedal -> friction-force curve. */
 #define CF_BLEND_CURVE_MAX 16
@@ -97,7 +99,8 @@ int cf_blend_check_params(const cf_blend_params *p);
 void cf_blend_reset(cf_blend_state *s);
 
 /* Friction force of the (scaled) curve at a pedal position, clamped to the
- * capacity. */
+ * capacity. 0 for a NULL or malformed (curve_n outside 1..CF_BLEND_CURVE_MAX)
+ * parameter struct: never reads outside the curve arrays. */
 double cf_blend_friction_force(const cf_blend_params *p, double pedal);
 
 /* One call per control step. The first call samples. On an error code the

@@ -1,0 +1,75 @@
+/* calforge runtime: bound lookup tables.
+ *
+ * A table is bound once (at start-up, from flash or from a file) and looked up
+ * many times (every control step). Binding checks everything a lookup relies
+ * on, so a lookup can never read outside the arrays:
+ *   - no null pointers, every axis has >= 1 breakpoint,
+ *   - the value count equals the product of the axis sizes (no overflow),
+ *   - breakpoints finite and strictly increasing, values finite.
+ * The structs are caller-owned and hold only pointers and sizes: binding does
+ * not copy, the arrays must outlive the table. Nothing here allocates.
+ *
+ * Lookups interpolate linearly (bilinearly) and CLAMP outside an axis, as
+ * cf_lut1/cf_lut2 (cf_lut.h) do, with which they agree bit for bit. A NaN
+ * query clamps to the first breakpoint. A lookup on a struct that was never
+ * bound successfully returns 0 (and cf_table*_check() says why).
+ *
+ * 2-D layout: z[ix * ny + iy] is the value at (x[ix], y[iy]) (second axis
+ * fastest, as in the generated headers and the HDF5 files).
+ */
+#ifndef CF_TABLE_H
+#define CF_TABLE_H
+
+#include <stddef.h>
+
+#include "cf_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Most breakpoints of one axis and most values of one table: bounds the size
+ * arithmetic (no size_t overflow) and rejects absurd inputs. */
+#define CF_TABLE_AXIS_MAX 65535u
+#define CF_TABLE_VALUES_MAX 16777216u
+
+typedef struct {
+  const float *x; /* nx breakpoints */
+  const float *v; /* nx values */
+  size_t nx;
+  unsigned long tag; /* CF_TABLE_TAG_1 once bound */
+} cf_table1;
+
+typedef struct {
+  const float *x; /* nx breakpoints */
+  const float *y; /* ny breakpoints */
+  const float *z; /* nx * ny values, y fastest */
+  size_t nx;
+  size_t ny;
+  unsigned long tag; /* CF_TABLE_TAG_2 once bound */
+} cf_table2;
+
+/* Checks the arrays and, on CF_OK, points the table at them. On an error the
+ * table is left unbound (every field zeroed); CF_ERR_NULL if t is NULL. */
+int cf_table1_bind(cf_table1 *t, const float *x, size_t nx, const float *v, size_t nv);
+int cf_table2_bind(cf_table2 *t, const float *x, size_t nx, const float *y, size_t ny,
+                   const float *z, size_t nz);
+
+/* CF_OK if the struct is a bound table, CF_ERR_NULL / CF_ERR_UNBOUND else. */
+int cf_table1_check(const cf_table1 *t);
+int cf_table2_check(const cf_table2 *t);
+
+/* Clamped linear / bilinear lookup; 0 on a table that is not bound. */
+float cf_table1_lookup(const cf_table1 *t, float xq);
+float cf_table2_lookup(const cf_table2 *t, float xq, float yq);
+
+/* Checks one axis (finite, strictly increasing, 1 .. CF_TABLE_AXIS_MAX
+ * points): CF_OK or the code of the first problem; *bad_index (if not NULL)
+ * gets the index of the offending breakpoint. */
+int cf_axis_check(const float *x, size_t n, size_t *bad_index);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CF_TABLE_H */
