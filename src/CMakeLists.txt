@@ -32,3 +32,6 @@ file(GLOB CF_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(calforge ${CF_CLI_SOURCES})
 target_compile_options(calforge PRIVATE ${CALFORGE_WARNINGS})
 target_link_libraries(calforge PRIVATE calforge_lib)
+
+# ---- calforge-rt: the runtime simulator (C99, outside the calforge_lib glob) ----
+add_subdirectory(rt)

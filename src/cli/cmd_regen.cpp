@@ -24,7 +24,7 @@ void run_regen_build(const RegenOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose});
   const auto t1 = std::chrono::steady_clock::now();
-  OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
+  OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
   if (o.verbose && !b.final.solver_log.empty()) std::cerr << b.final.solver_log;
   if (o.quiet) return;
   std::cout << b.model.name << ": " << b.summary;

@@ -34,7 +34,7 @@ void run_main_job(const RunOptions& o) {
   for (const auto& b : builds)
     experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
   for (const auto& b : builds) {
-    OutputFiles f = write_table_outputs(o.out, b.tables, b.summary);
+    OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
               << b.summary << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
               << f.summary.generic_string() << "\n";

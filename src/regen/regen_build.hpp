@@ -26,6 +26,7 @@ struct RegenBuild {
   RegenTable final;
   CurrentLimitTables limits;
   TableSet tables;
+  TableSet plant;       // ev/plant_tables.hpp: the car for calforge-rt, written into <name>.h5
   std::string summary;  // regen_summary(); deterministic (no timings)
 };
 
@@ -34,13 +35,15 @@ struct RegenBuild {
 // tables. The tables do not depend on options.threads.
 RegenBuild build_regen(const std::filesystem::path& config, const RegenBuildOptions& options = {});
 
-// Files written for a table set into `dir`: <name>.h5 (every table), <name>.h
-// (the ECU tables, C99) and, when `summary` is not empty, <name>_summary.txt.
+// Files written for a table set into `dir`: <name>.h5 (every table, then the
+// tables of `plant` if it has any), <name>.h (the ECU tables, C99), when
+// `summary` is not empty <name>_summary.txt, and when `plant` has tables
+// <plant.name>.h (the plant as C99, for the embedded calforge-rt).
 // Everything is generated in memory first; each file is written atomically.
 struct OutputFiles {
-  std::filesystem::path h5, header, summary;
+  std::filesystem::path h5, header, summary, plant_header;
 };
 OutputFiles write_table_outputs(const std::filesystem::path& dir, const TableSet& set,
-                                const std::string& summary = "");
+                                const std::string& summary = "", const TableSet& plant = {});
 
 }  // namespace cf

@@ -1,0 +1,132 @@
+/* calforge-rt, embedded build: the model from the emitted C headers compiled
+ * in — tables/<set>.h (the ECU's regen table, as flashed) and
+ * tables/<set>_plant.h (the plant, written by calforge beside it). No HDF5,
+ * no file. CF_RT_SET / CF_RT_SET_UC name the set (lower / upper case).
+ *
+ * The headers hold single-precision floats: the plant is widened back to
+ * double here, so its parameters carry float rounding (~6e-8 relative); the
+ * regen table is exactly the flashed one either way.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "rt_load.h"
+
+#define RT_STR_(a) #a
+#define RT_STR(a) RT_STR_(a)
+#define RT_CAT_(a, b) a##b
+#define RT_CAT(a, b) RT_CAT_(a, b)
+#define RT_HEADER(suffix) RT_STR(RT_CAT(CF_RT_SET, suffix))
+
+#include RT_HEADER(.h)
+#include RT_HEADER(_plant.h)
+
+/* ECU table: <set>_<name>, macro <SET>_<NAME>_N. */
+#define RT_T(name) RT_CAT(CF_RT_SET, RT_CAT(_, name))
+#define RT_TN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_, RT_CAT(NAME, _N)))
+/* Plant: set <set>_plant, tables plant_<name>: <set>_plant_plant_<name>. */
+#define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
+#define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
+
+#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
+#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
+#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
+#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
+#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
+
+static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
+static double rt_tmax[RT_NW], rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG];
+static double rt_voc[RT_NSOC], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
+
+static void rt_widen(double *d, const float *f, size_t n) {
+  size_t i;
+  for (i = 0; i < n; ++i) d[i] = (double)f[i];
+}
+
+int rt_load_reads_files(void) { return 0; }
+
+int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+  rt_plant *p = &out->model.plant;
+  const char *problem;
+  size_t i;
+  int rc;
+  (void)path;
+  memset(out, 0, sizeof *out);
+  snprintf(out->model.name, sizeof out->model.name, "%s", RT_STR(CF_RT_SET));
+  rc = cf_table2_bind(&out->model.regen, RT_T(soc_pct), RT_TN(SOC_PCT), RT_T(motor_speed_rpm),
+                      RT_TN(MOTOR_SPEED_RPM), RT_T(regen_torque_opt_Nm), RT_TN(SOC_PCT) * RT_TN(MOTOR_SPEED_RPM));
+  if (rc != CF_OK) {
+    snprintf(err, errlen, "compiled-in table %s_regen_torque_opt_Nm rejected by the runtime: %s", RT_STR(CF_RT_SET),
+             cf_strerror(rc));
+    return -1;
+  }
+  p->mass_kg = RT_P(vehicle_mass_kg);
+  p->wheel_mass_kg = RT_P(wheel_mass_kg);
+  p->frontal_area_m2 = RT_P(frontal_area_m2);
+  p->drag_coefficient = RT_P(drag_coefficient);
+  p->wheel_radius_m = RT_P(wheel_radius_m);
+  p->rolling_resistance = RT_P(rolling_resistance);
+  p->air_density_kg_m3 = RT_P(air_density_kg_m3);
+  p->gravity_mps2 = RT_P(gravity_mps2);
+  p->gear_ratio = RT_P(gear_ratio);
+  p->drivetrain_efficiency = RT_P(drivetrain_efficiency);
+  p->kp_per_mps = RT_P(driver_kp_per_mps);
+  p->ki_per_m = RT_P(driver_ki_per_m);
+  p->feed_forward = RT_P(driver_feed_forward) == 1.0f;
+  p->brake_capacity_N = RT_P(brake_capacity_N);
+  p->brake_pedal_gain_N = RT_P(brake_pedal_gain_N);
+  p->blend_sample_time_s = RT_P(blend_sample_time_s);
+  p->blend_torque_rate_limit_Nm = RT_P(blend_torque_rate_limit_Nm);
+  p->dt_s = RT_P(sim_dt_s);
+  p->initial_soc = RT_P(sim_initial_soc_frac);
+  p->battery_capacity_Ah = RT_P(battery_capacity_Ah);
+  p->battery_coulombic_eff = RT_P(battery_coulombic_efficiency);
+  p->battery_voltage_min_V = RT_P(battery_voltage_min_V);
+  p->battery_discharge_current_max_A = RT_P(battery_discharge_current_max_A);
+  p->battery_connection_resistance_ohm = RT_P(battery_connection_resistance_ohm);
+  if (RT_NPEDAL > CF_BLEND_CURVE_MAX) {
+    snprintf(err, errlen, "compiled-in brake curve has more than %d points", CF_BLEND_CURVE_MAX);
+    return -1;
+  }
+  p->brake_n = RT_NPEDAL;
+  for (i = 0; i < (size_t)RT_NPEDAL; ++i) {
+    p->brake_pedal[i] = RT_P(brake_pedal_frac)[i];
+    p->brake_force_N[i] = RT_P(brake_force_N)[i];
+  }
+  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
+  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
+  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
+  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
+  rt_widen(rt_tmax, RT_P(motor_drive_torque_max_Nm), RT_NW);
+  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
+  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
+  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
+  rt_widen(rt_rdis, RT_P(battery_r_dis_ohm), RT_NSOC);
+  rt_widen(rt_rchg, RT_P(battery_r_chg_ohm), RT_NSOC);
+  p->motor_drive_torque_max_Nm.x.x = rt_w;
+  p->motor_drive_torque_max_Nm.x.n = RT_NW;
+  p->motor_drive_torque_max_Nm.v = rt_tmax;
+  p->motor_drive_efficiency.x = p->motor_drive_torque_max_Nm.x;
+  p->motor_drive_efficiency.y.x = rt_td;
+  p->motor_drive_efficiency.y.n = RT_NTD;
+  p->motor_drive_efficiency.z = rt_eta_d;
+  p->motor_gen_efficiency.x = p->motor_drive_torque_max_Nm.x;
+  p->motor_gen_efficiency.y.x = rt_tg;
+  p->motor_gen_efficiency.y.n = RT_NTG;
+  p->motor_gen_efficiency.z = rt_eta_g;
+  p->battery_voc_V.x.x = rt_bsoc;
+  p->battery_voc_V.x.n = RT_NSOC;
+  p->battery_voc_V.v = rt_voc;
+  p->battery_r_dis_ohm.x = p->battery_voc_V.x;
+  p->battery_r_dis_ohm.v = rt_rdis;
+  p->battery_r_chg_ohm.x = p->battery_voc_V.x;
+  p->battery_r_chg_ohm.v = rt_rchg;
+  problem = rt_plant_problem(p);
+  if (problem != NULL) {
+    snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
+    return -1;
+  }
+  return 0;
+}
+
+void rt_loaded_free(rt_loaded *l) { l->n_owned = 0; }

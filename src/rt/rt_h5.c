@@ -1,0 +1,417 @@
+/* calforge-rt: the model from a calforge table file (layout: core/hdf5_io.hpp;
+ * plant tables: ev/plant_tables.hpp). Every dataset is checked for presence,
+ * shape, unit, finiteness and (axes) strict increase, and the axes must be
+ * the dimension scales the file itself attaches to each table. A Fletcher-32
+ * checksum failure is reported as such. */
+#include <hdf5.h>
+#include <hdf5_hl.h>
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rt_load.h"
+
+typedef struct {
+  const char *file;
+  char set[64];
+  hid_t group;
+  rt_loaded *out;
+  char *err;
+  size_t errlen;
+} rt_ctx;
+
+int rt_load_reads_files(void) { return 1; }
+
+static herr_t rt_err_walk(unsigned n, const H5E_error2_t *e, void *data) {
+  int *checksum = (int *)data;
+  const char *d = e->desc ? e->desc : "";
+  size_t i, len = strlen(d);
+  (void)n;
+  for (i = 0; i + 8 <= len; ++i) {
+    char w[9];
+    size_t k;
+    for (k = 0; k < 8; ++k) w[k] = (char)tolower((unsigned char)d[i + k]);
+    w[8] = '\0';
+    if (strcmp(w, "checksum") == 0) *checksum = 1;
+  }
+  return 0;
+}
+
+/* Right after a failed HDF5 call: was it a checksum failure? */
+static int rt_checksum_failed(void) {
+  int checksum = 0;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, rt_err_walk, &checksum);
+  return checksum;
+}
+
+static void *rt_own(rt_ctx *c, size_t bytes) {
+  void *p;
+  if (c->out->n_owned >= RT_LOAD_MAX_OWNED) return NULL;
+  p = malloc(bytes > 0 ? bytes : 1);
+  if (p != NULL) c->out->owned[c->out->n_owned++] = p;
+  return p;
+}
+
+static int rt_fail(rt_ctx *c, const char *what) {
+  snprintf(c->err, c->errlen, "%s: %s", c->file, what);
+  return -1;
+}
+
+/* The string attribute `unit` of a dataset into buf ("" if absent). */
+static void rt_unit(hid_t ds, char *buf, size_t len) {
+  hid_t a, t;
+  buf[0] = '\0';
+  if (H5Aexists(ds, "unit") <= 0) return;
+  a = H5Aopen(ds, "unit", H5P_DEFAULT);
+  if (a < 0) return;
+  t = H5Aget_type(a);
+  if (t >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0) {
+    size_t n = H5Tget_size(t);
+    char *tmp = (char *)malloc(n + 1);
+    if (tmp != NULL) {
+      if (H5Aread(a, t, tmp) >= 0) {
+        tmp[n] = '\0';
+        snprintf(buf, len, "%s", tmp);
+      }
+      free(tmp);
+    }
+  }
+  if (t >= 0) H5Tclose(t);
+  H5Aclose(a);
+}
+
+/* Reads dataset `name` (rank `rank`, unit `unit`) as doubles; dims out.
+ * Checks: present, numeric, rank, unit, readable (checksum), finite. */
+static int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values) {
+  char msg[512], got[64];
+  hid_t ds, space, type;
+  int r;
+  hssize_t npts;
+  size_t i;
+  H5T_class_t cls;
+  double *v;
+  if (H5Lexists(c->group, name, H5P_DEFAULT) <= 0) {
+    snprintf(msg, sizeof msg, "missing dataset %s/%s: calforge-rt needs it (rebuild the file with calforge run or calforge regen build)", c->set, name);
+    return rt_fail(c, msg);
+  }
+  ds = H5Dopen2(c->group, name, H5P_DEFAULT);
+  if (ds < 0) {
+    snprintf(msg, sizeof msg, "%s/%s is not a readable dataset%s", c->set, name,
+             rt_checksum_failed() ? ": checksum mismatch (file corrupted)" : "");
+    return rt_fail(c, msg);
+  }
+  type = H5Dget_type(ds);
+  cls = type >= 0 ? H5Tget_class(type) : H5T_NO_CLASS;
+  if (type >= 0) H5Tclose(type);
+  space = H5Dget_space(ds);
+  r = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
+  dims[0] = dims[1] = 0;
+  if (r >= 1 && r <= 2) H5Sget_simple_extent_dims(space, dims, NULL);
+  npts = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+  if (space >= 0) H5Sclose(space);
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
+    H5Dclose(ds);
+    snprintf(msg, sizeof msg, "dataset %s/%s is not numeric", c->set, name);
+    return rt_fail(c, msg);
+  }
+  if (r != rank) {
+    H5Dclose(ds);
+    snprintf(msg, sizeof msg, "dataset %s/%s has rank %d: expected rank %d (%s)", c->set, name, r, rank,
+             rank == 0 ? "a scalar" : (rank == 1 ? "a curve" : "a map"));
+    return rt_fail(c, msg);
+  }
+  rt_unit(ds, got, sizeof got);
+  if (strcmp(got, unit) != 0) {
+    H5Dclose(ds);
+    snprintf(msg, sizeof msg, "dataset %s/%s has unit \"%s\": calforge-rt expects \"%s\"", c->set, name, got, unit);
+    return rt_fail(c, msg);
+  }
+  if (npts < 1 || npts > 16777216) {
+    H5Dclose(ds);
+    snprintf(msg, sizeof msg, "dataset %s/%s has %ld values: expected 1 .. 16777216", c->set, name, (long)npts);
+    return rt_fail(c, msg);
+  }
+  v = (double *)rt_own(c, (size_t)npts * sizeof *v);
+  if (v == NULL) {
+    H5Dclose(ds);
+    return rt_fail(c, "out of memory");
+  }
+  if (H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0) {
+    const int cs = rt_checksum_failed();
+    H5Dclose(ds);
+    snprintf(msg, sizeof msg, "cannot read dataset %s/%s%s", c->set, name,
+             cs ? ": checksum mismatch (file corrupted)" : "");
+    return rt_fail(c, msg);
+  }
+  H5Dclose(ds);
+  for (i = 0; i < (size_t)npts; ++i) {
+    if (!isfinite(v[i])) {
+      snprintf(msg, sizeof msg, "dataset %s/%s holds %g at index %lu: every value must be finite", c->set, name, v[i],
+               (unsigned long)i);
+      return rt_fail(c, msg);
+    }
+  }
+  *values = v;
+  return 0;
+}
+
+static int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
+  hsize_t dims[2];
+  double *v;
+  if (rt_read(c, name, 0, unit, dims, &v) != 0) return -1;
+  *out = v[0];
+  return 0;
+}
+
+/* An axis: rank 1, strictly increasing. */
+static int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
+  char msg[512];
+  hsize_t dims[2];
+  double *v;
+  size_t i;
+  if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
+  for (i = 1; i < (size_t)dims[0]; ++i) {
+    if (!(v[i] > v[i - 1])) {
+      snprintf(msg, sizeof msg, "axis %s/%s is not strictly increasing: [%lu] = %.17g after %.17g", c->set, name,
+               (unsigned long)i, v[i], v[i - 1]);
+      return rt_fail(c, msg);
+    }
+  }
+  a->x = v;
+  a->n = (size_t)dims[0];
+  return 0;
+}
+
+/* The table's dimension d must have axis `axis` attached (H5DS), and sizes agree. */
+static int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+  char msg[512];
+  hid_t ds, sc;
+  htri_t att = -1;
+  if (got != (hsize_t)want) {
+    snprintf(msg, sizeof msg, "dataset %s/%s has %lu points in dimension %u: its axis %s has %lu", c->set, table,
+             (unsigned long)got, d, axis, (unsigned long)want);
+    return rt_fail(c, msg);
+  }
+  ds = H5Dopen2(c->group, table, H5P_DEFAULT);
+  sc = H5Dopen2(c->group, axis, H5P_DEFAULT);
+  if (ds >= 0 && sc >= 0) att = H5DSis_attached(ds, sc, d);
+  if (sc >= 0) H5Dclose(sc);
+  if (ds >= 0) H5Dclose(ds);
+  if (att <= 0) {
+    snprintf(msg, sizeof msg, "dimension %u of dataset %s/%s is not the axis %s (no such dimension scale attached)", d,
+             c->set, table, axis);
+    return rt_fail(c, msg);
+  }
+  return 0;
+}
+
+static int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
+                         rt_curve *out) {
+  hsize_t dims[2];
+  double *v;
+  if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
+  if (rt_check_dim(c, name, 0, xname, dims[0], x->n) != 0) return -1;
+  out->x = *x;
+  out->v = v;
+  return 0;
+}
+
+static int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
+                       const rt_axis *y, const char *yname, rt_map *out) {
+  hsize_t dims[2];
+  double *v;
+  if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
+  if (rt_check_dim(c, name, 0, xname, dims[0], x->n) != 0) return -1;
+  if (rt_check_dim(c, name, 1, yname, dims[1], y->n) != 0) return -1;
+  out->x = *x;
+  out->y = *y;
+  out->z = v;
+  return 0;
+}
+
+static int rt_load_group(rt_ctx *c) {
+  rt_plant *p = &c->out->model.plant;
+  char msg[512];
+  rt_axis soc, rpm, w, td, tg, bsoc, pedal;
+  hsize_t dims[2];
+  double *tau, ff;
+  float *fsoc, *frpm, *ftau;
+  size_t i, n;
+  int rc;
+  /* The ECU's regen table. */
+  if (rt_axis_read(c, "soc_pct", "%", &soc) || rt_axis_read(c, "motor_speed_rpm", "rpm", &rpm)) return -1;
+  if (rt_read(c, "regen_torque_opt_Nm", 2, "N*m", dims, &tau)) return -1;
+  if (rt_check_dim(c, "regen_torque_opt_Nm", 0, "soc_pct", dims[0], soc.n) ||
+      rt_check_dim(c, "regen_torque_opt_Nm", 1, "motor_speed_rpm", dims[1], rpm.n))
+    return -1;
+  n = soc.n * rpm.n;
+  for (i = 0; i < n; ++i) {
+    if (!(tau[i] >= 0.0) || tau[i] > 3.0e38) {
+      snprintf(msg, sizeof msg, "dataset %s/regen_torque_opt_Nm holds %.17g at index %lu: a regen torque magnitude must be in 0 .. 3e38 N*m", c->set, tau[i], (unsigned long)i);
+      return rt_fail(c, msg);
+    }
+  }
+  /* As flashed: single precision (the generated header's float arrays). */
+  fsoc = (float *)rt_own(c, soc.n * sizeof(float));
+  frpm = (float *)rt_own(c, rpm.n * sizeof(float));
+  ftau = (float *)rt_own(c, n * sizeof(float));
+  if (!fsoc || !frpm || !ftau) return rt_fail(c, "out of memory");
+  for (i = 0; i < soc.n; ++i) fsoc[i] = (float)soc.x[i];
+  for (i = 0; i < rpm.n; ++i) frpm[i] = (float)rpm.x[i];
+  for (i = 0; i < n; ++i) ftau[i] = (float)tau[i];
+  rc = cf_table2_bind(&c->out->model.regen, fsoc, soc.n, frpm, rpm.n, ftau, n);
+  if (rc != CF_OK) {
+    snprintf(msg, sizeof msg, "table %s/regen_torque_opt_Nm rejected by the runtime (in single precision): %s", c->set,
+             cf_strerror(rc));
+    return rt_fail(c, msg);
+  }
+  /* The plant (ev/plant_tables.cpp). */
+  if (rt_scalar(c, "plant_vehicle_mass_kg", "kg", &p->mass_kg) ||
+      rt_scalar(c, "plant_wheel_mass_kg", "kg", &p->wheel_mass_kg) ||
+      rt_scalar(c, "plant_frontal_area_m2", "m^2", &p->frontal_area_m2) ||
+      rt_scalar(c, "plant_drag_coefficient", "-", &p->drag_coefficient) ||
+      rt_scalar(c, "plant_wheel_radius_m", "m", &p->wheel_radius_m) ||
+      rt_scalar(c, "plant_rolling_resistance", "-", &p->rolling_resistance) ||
+      rt_scalar(c, "plant_air_density_kg_m3", "kg/m^3", &p->air_density_kg_m3) ||
+      rt_scalar(c, "plant_gravity_mps2", "m/s^2", &p->gravity_mps2) ||
+      rt_scalar(c, "plant_gear_ratio", "-", &p->gear_ratio) ||
+      rt_scalar(c, "plant_drivetrain_efficiency", "-", &p->drivetrain_efficiency) ||
+      rt_scalar(c, "plant_driver_kp_per_mps", "1/(m/s)", &p->kp_per_mps) ||
+      rt_scalar(c, "plant_driver_ki_per_m", "1/m", &p->ki_per_m) ||
+      rt_scalar(c, "plant_driver_feed_forward", "-", &ff) ||
+      rt_scalar(c, "plant_brake_capacity_N", "N", &p->brake_capacity_N) ||
+      rt_scalar(c, "plant_brake_pedal_gain_N", "N", &p->brake_pedal_gain_N) ||
+      rt_scalar(c, "plant_blend_sample_time_s", "s", &p->blend_sample_time_s) ||
+      rt_scalar(c, "plant_blend_torque_rate_limit_Nm", "N*m", &p->blend_torque_rate_limit_Nm) ||
+      rt_scalar(c, "plant_sim_dt_s", "s", &p->dt_s) ||
+      rt_scalar(c, "plant_sim_initial_soc_frac", "-", &p->initial_soc) ||
+      rt_scalar(c, "plant_battery_capacity_Ah", "A*h", &p->battery_capacity_Ah) ||
+      rt_scalar(c, "plant_battery_coulombic_efficiency", "-", &p->battery_coulombic_eff) ||
+      rt_scalar(c, "plant_battery_voltage_min_V", "V", &p->battery_voltage_min_V) ||
+      rt_scalar(c, "plant_battery_discharge_current_max_A", "A", &p->battery_discharge_current_max_A) ||
+      rt_scalar(c, "plant_battery_connection_resistance_ohm", "ohm", &p->battery_connection_resistance_ohm))
+    return -1;
+  if (ff != 0.0 && ff != 1.0) {
+    snprintf(msg, sizeof msg, "dataset %s/plant_driver_feed_forward = %g: must be 0 or 1", c->set, ff);
+    return rt_fail(c, msg);
+  }
+  p->feed_forward = ff == 1.0;
+  {
+    rt_curve brake;
+    if (rt_axis_read(c, "plant_brake_pedal_frac", "-", &pedal) ||
+        rt_curve_read(c, "plant_brake_force_N", "N", &pedal, "plant_brake_pedal_frac", &brake))
+      return -1;
+    if (pedal.n < 2 || pedal.n > CF_BLEND_CURVE_MAX) {
+      snprintf(msg, sizeof msg, "axis %s/plant_brake_pedal_frac has %lu points: the runtime takes 2 .. %d", c->set,
+               (unsigned long)pedal.n, CF_BLEND_CURVE_MAX);
+      return rt_fail(c, msg);
+    }
+    p->brake_n = pedal.n;
+    for (i = 0; i < pedal.n; ++i) {
+      p->brake_pedal[i] = pedal.x[i];
+      p->brake_force_N[i] = brake.v[i];
+    }
+  }
+  if (rt_axis_read(c, "plant_motor_speed_rad_s", "rad/s", &w) ||
+      rt_axis_read(c, "plant_motor_drive_torque_Nm", "N*m", &td) ||
+      rt_axis_read(c, "plant_motor_gen_torque_Nm", "N*m", &tg) ||
+      rt_curve_read(c, "plant_motor_drive_torque_max_Nm", "N*m", &w, "plant_motor_speed_rad_s",
+                    &p->motor_drive_torque_max_Nm) ||
+      rt_map_read(c, "plant_motor_drive_efficiency", "-", &w, "plant_motor_speed_rad_s", &td,
+                  "plant_motor_drive_torque_Nm", &p->motor_drive_efficiency) ||
+      rt_map_read(c, "plant_motor_gen_efficiency", "-", &w, "plant_motor_speed_rad_s", &tg,
+                  "plant_motor_gen_torque_Nm", &p->motor_gen_efficiency) ||
+      rt_axis_read(c, "plant_battery_soc_frac", "-", &bsoc) ||
+      rt_curve_read(c, "plant_battery_voc_V", "V", &bsoc, "plant_battery_soc_frac", &p->battery_voc_V) ||
+      rt_curve_read(c, "plant_battery_r_dis_ohm", "ohm", &bsoc, "plant_battery_soc_frac", &p->battery_r_dis_ohm) ||
+      rt_curve_read(c, "plant_battery_r_chg_ohm", "ohm", &bsoc, "plant_battery_soc_frac", &p->battery_r_chg_ohm))
+    return -1;
+  {
+    const char *problem = rt_plant_problem(p);
+    cf_blend_params bp;
+    if (problem != NULL) {
+      snprintf(msg, sizeof msg, "plant of %s: %s", c->set, problem);
+      return rt_fail(c, msg);
+    }
+    memset(&bp, 0, sizeof bp);
+    bp.strategy = CF_BRAKING_ACTIVE;
+    bp.curve_n = p->brake_n;
+    for (i = 0; i < p->brake_n; ++i) {
+      bp.curve_pedal[i] = p->brake_pedal[i];
+      bp.curve_force_N[i] = p->brake_force_N[i];
+    }
+    bp.friction_capacity_N = p->brake_capacity_N;
+    bp.sample_time_s = p->blend_sample_time_s;
+    bp.torque_rate_limit_Nm = p->blend_torque_rate_limit_Nm;
+    bp.force_per_torque = cf_regen_force_per_torque(p->gear_ratio, p->wheel_radius_m, p->drivetrain_efficiency);
+    rc = cf_blend_check_params(&bp);
+    if (rc != CF_OK) {
+      snprintf(msg, sizeof msg, "brake/blending tables of %s rejected by cf_blend_check_params: %s", c->set,
+               cf_strerror(rc));
+      return rt_fail(c, msg);
+    }
+  }
+  return 0;
+}
+
+int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+  rt_ctx c;
+  FILE *probe;
+  hid_t file;
+  H5G_info_t info;
+  ssize_t len;
+  int rc;
+  memset(out, 0, sizeof *out);
+  memset(&c, 0, sizeof c);
+  c.file = path;
+  c.out = out;
+  c.err = err;
+  c.errlen = errlen;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* we report errors ourselves */
+  probe = fopen(path, "rb");
+  if (probe == NULL) {
+    snprintf(err, errlen, "%s: cannot open the table file: %s", path, strerror(errno));
+    return -1;
+  }
+  fclose(probe);
+  file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) {
+    snprintf(err, errlen, "%s: not an HDF5 file or truncated%s", path,
+             rt_checksum_failed() ? " (checksum mismatch: file corrupted)" : "");
+    return -1;
+  }
+  if (H5Gget_info(file, &info) < 0 || info.nlinks != 1) {
+    H5Fclose(file);
+    snprintf(err, errlen, "%s: expected exactly one table set (group) in the file", path);
+    return -1;
+  }
+  len = H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, 0, c.set, sizeof c.set, H5P_DEFAULT);
+  if (len < 0 || (size_t)len >= sizeof c.set) {
+    H5Fclose(file);
+    snprintf(err, errlen, "%s: cannot read the table set's name (or longer than 63 characters)", path);
+    return -1;
+  }
+  c.group = H5Gopen2(file, c.set, H5P_DEFAULT);
+  if (c.group < 0) {
+    H5Fclose(file);
+    snprintf(err, errlen, "%s: %s is not a readable group%s", path, c.set,
+             rt_checksum_failed() ? " (checksum mismatch: file corrupted)" : "");
+    return -1;
+  }
+  snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
+  rc = rt_load_group(&c);
+  H5Gclose(c.group);
+  H5Fclose(file);
+  if (rc != 0) rt_loaded_free(out);
+  return rc;
+}
+
+void rt_loaded_free(rt_loaded *l) {
+  size_t i;
+  for (i = 0; i < l->n_owned; ++i) free(l->owned[i]);
+  l->n_owned = 0;
+}

@@ -1,0 +1,85 @@
+/* calforge-rt: the data of one runtime run — the ECU's regen table (as the
+ * ECU holds it: single-precision floats, bound through the runtime's
+ * cf_table2) and the plant (SPEC A.1-A.6: car, driver, friction brake,
+ * motor, Rint battery) in double precision, the numbers of the C++ models.
+ *
+ * Plain C99. The structs only point at arrays; whoever loads the model
+ * (rt_h5.c from a table file, rt_embedded.c from compiled-in headers) owns
+ * them. Nothing here allocates.
+ */
+#ifndef RT_MODEL_H
+#define RT_MODEL_H
+
+#include <stddef.h>
+
+#include "cf_regen_blend.h"
+#include "cf_table.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* rpm -> rad/s (2 pi / 60), as the C++ toolchain's config::kRpmToRadPerS. */
+#define RT_RPM_TO_RAD_PER_S 0.10471975511965977
+
+/* A double-precision plant curve y(x) / map z(x, y) on strictly increasing
+ * axes, clamped like the toolchain's Lut1/Lut2 (core/lut.hpp). */
+typedef struct {
+  const double *x;
+  size_t n;
+} rt_axis;
+typedef struct {
+  rt_axis x;
+  const double *v; /* x.n values */
+} rt_curve;
+typedef struct {
+  rt_axis x, y;
+  const double *z; /* x.n * y.n values, y fastest */
+} rt_map;
+
+typedef struct {
+  /* vehicle and drivetrain (SI) */
+  double mass_kg, wheel_mass_kg, frontal_area_m2, drag_coefficient, wheel_radius_m;
+  double rolling_resistance, air_density_kg_m3, gravity_mps2;
+  double gear_ratio, drivetrain_efficiency;
+  /* PI driver: pedal fraction per m/s and per m; feed-forward on (1) / off (0) */
+  double kp_per_mps, ki_per_m;
+  int feed_forward;
+  /* friction brake (scaled) and regen blending */
+  size_t brake_n;
+  double brake_pedal[CF_BLEND_CURVE_MAX]; /* fraction, strictly increasing */
+  double brake_force_N[CF_BLEND_CURVE_MAX];
+  double brake_capacity_N, brake_pedal_gain_N;
+  double blend_sample_time_s, blend_torque_rate_limit_Nm;
+  /* simulation defaults */
+  double dt_s, initial_soc;
+  /* motor + inverter: speed in rad/s, torque magnitudes in N*m */
+  rt_curve motor_drive_torque_max_Nm;
+  rt_map motor_drive_efficiency, motor_gen_efficiency;
+  /* Rint pack over SOC (fraction): all three share one axis */
+  rt_curve battery_voc_V, battery_r_dis_ohm, battery_r_chg_ohm;
+  double battery_capacity_Ah, battery_coulombic_eff, battery_voltage_min_V;
+  double battery_discharge_current_max_A, battery_connection_resistance_ohm;
+} rt_plant;
+
+typedef struct {
+  char name[64];       /* table set name ("ev_thesis") */
+  cf_table2 regen;     /* tau*(soc_pct, motor_speed_rpm), N*m, bound */
+  rt_plant plant;
+} rt_model;
+
+/* Clamped lookups (the two-weight form of core/lut.hpp: exact at the ends). */
+double rt_curve_at(const rt_curve *c, double x);
+double rt_map_at(const rt_map *m, double x, double y);
+
+/* Checks the plant for what the simulator divides by or indexes: positive
+ * masses, radii, ratios, capacities; curves bound (n >= 1, arrays present,
+ * axes increasing, values finite). Returns NULL if fine, else a static
+ * sentence naming the first problem. */
+const char *rt_plant_problem(const rt_plant *p);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RT_MODEL_H */

@@ -1,0 +1,111 @@
+#include "rt_model.h"
+
+/* Interval i and fraction t of x in an axis, clamped: below the first point
+ * (or NaN) {0, 0}, at or above the last {n-2, 1}, one point {0, 0}; inside
+ * x_i <= x < x_{i+1}. The toolchain's Axis::locate_clamped, same arithmetic. */
+static size_t rt_locate(const rt_axis *a, double x, double *t) {
+  size_t lo = 0, len;
+  const size_t n = a->n;
+  if (n < 2 || !(x > a->x[0])) {
+    *t = 0.0;
+    return 0;
+  }
+  if (x >= a->x[n - 1]) {
+    *t = 1.0;
+    return n - 2;
+  }
+  len = n - 1;
+  while (len > 1) {
+    const size_t half = len / 2;
+    lo = (a->x[lo + half] <= x) ? lo + half : lo;
+    len -= half;
+  }
+  *t = (x - a->x[lo]) / (a->x[lo + 1] - a->x[lo]);
+  return lo;
+}
+
+double rt_curve_at(const rt_curve *c, double x) {
+  double t;
+  const size_t i = rt_locate(&c->x, x, &t);
+  const size_t next = c->x.n > 1 ? 1 : 0;
+  return (1.0 - t) * c->v[i] + t * c->v[i + next];
+}
+
+double rt_map_at(const rt_map *m, double x, double y) {
+  double tx, ty, lo, hi;
+  const size_t ix = rt_locate(&m->x, x, &tx);
+  const size_t iy = rt_locate(&m->y, y, &ty);
+  const size_t ny = m->y.n;
+  const size_t next_x = m->x.n > 1 ? ny : 0, next_y = ny > 1 ? 1 : 0;
+  const double *z = m->z + ix * ny + iy;
+  lo = (1.0 - ty) * z[0] + ty * z[next_y];
+  hi = (1.0 - ty) * z[next_x] + ty * z[next_x + next_y];
+  return (1.0 - tx) * lo + tx * hi;
+}
+
+static int rt_finite(double x) { return x == x && x <= 1.7976931348623157e308 && x >= -1.7976931348623157e308; }
+static int rt_pos(double x) { return rt_finite(x) && x > 0.0; }
+static int rt_nonneg(double x) { return rt_finite(x) && x >= 0.0; }
+
+static int rt_axis_ok(const rt_axis *a) {
+  size_t i;
+  if (a->x == NULL || a->n == 0) return 0;
+  for (i = 0; i < a->n; ++i) {
+    if (!rt_finite(a->x[i])) return 0;
+    if (i > 0 && !(a->x[i] > a->x[i - 1])) return 0;
+  }
+  return 1;
+}
+static int rt_values_ok(const double *v, size_t n) {
+  size_t i;
+  if (v == NULL) return 0;
+  for (i = 0; i < n; ++i)
+    if (!rt_finite(v[i])) return 0;
+  return 1;
+}
+static int rt_curve_ok(const rt_curve *c) { return rt_axis_ok(&c->x) && rt_values_ok(c->v, c->x.n); }
+static int rt_map_ok(const rt_map *m) {
+  return rt_axis_ok(&m->x) && rt_axis_ok(&m->y) && rt_values_ok(m->z, m->x.n * m->y.n);
+}
+static int rt_positive_values(const double *v, size_t n) {
+  size_t i;
+  for (i = 0; i < n; ++i)
+    if (!(v[i] > 0.0)) return 0;
+  return 1;
+}
+
+const char *rt_plant_problem(const rt_plant *p) {
+  if (!rt_pos(p->mass_kg) || !rt_nonneg(p->wheel_mass_kg)) return "vehicle mass must be > 0 kg (wheel mass >= 0)";
+  if (!rt_nonneg(p->frontal_area_m2) || !rt_nonneg(p->drag_coefficient) || !rt_nonneg(p->air_density_kg_m3))
+    return "aerodynamic parameters must be finite and >= 0";
+  if (!rt_pos(p->wheel_radius_m)) return "wheel radius must be > 0 m";
+  if (!rt_nonneg(p->rolling_resistance) || !rt_pos(p->gravity_mps2)) return "rolling resistance / gravity out of range";
+  if (!rt_pos(p->gear_ratio)) return "gear ratio must be > 0";
+  if (!rt_pos(p->drivetrain_efficiency) || p->drivetrain_efficiency > 1.0)
+    return "drivetrain efficiency must be in (0, 1]";
+  if (!rt_nonneg(p->kp_per_mps) || !rt_nonneg(p->ki_per_m)) return "driver gains must be finite and >= 0";
+  if (p->feed_forward != 0 && p->feed_forward != 1) return "driver feed-forward flag must be 0 or 1";
+  if (!rt_pos(p->brake_pedal_gain_N)) return "brake pedal gain must be > 0 N";
+  if (!rt_pos(p->dt_s)) return "simulation step must be > 0 s";
+  if (!(p->initial_soc >= 0.0 && p->initial_soc <= 1.0)) return "initial SOC must be in 0 .. 1";
+  if (!rt_curve_ok(&p->motor_drive_torque_max_Nm) || !rt_map_ok(&p->motor_drive_efficiency) ||
+      !rt_map_ok(&p->motor_gen_efficiency))
+    return "motor tables must have increasing finite axes and finite values";
+  if (!rt_positive_values(p->motor_drive_efficiency.z, p->motor_drive_efficiency.x.n * p->motor_drive_efficiency.y.n))
+    return "motoring efficiencies must be > 0";
+  if (!rt_curve_ok(&p->battery_voc_V) || !rt_curve_ok(&p->battery_r_dis_ohm) || !rt_curve_ok(&p->battery_r_chg_ohm))
+    return "battery tables must have increasing finite axes and finite values";
+  if (!rt_positive_values(p->battery_voc_V.v, p->battery_voc_V.x.n) ||
+      !rt_positive_values(p->battery_r_dis_ohm.v, p->battery_r_dis_ohm.x.n) ||
+      !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
+    return "battery voltage and resistances must be > 0";
+  if (p->battery_r_dis_ohm.x.n != p->battery_voc_V.x.n || p->battery_r_chg_ohm.x.n != p->battery_voc_V.x.n)
+    return "battery tables must share one SOC axis";
+  if (!rt_pos(p->battery_capacity_Ah)) return "battery capacity must be > 0 A*h";
+  if (!rt_pos(p->battery_coulombic_eff) || p->battery_coulombic_eff > 1.0)
+    return "coulombic efficiency must be in (0, 1]";
+  if (!rt_nonneg(p->battery_voltage_min_V) || !rt_pos(p->battery_discharge_current_max_A) ||
+      !rt_nonneg(p->battery_connection_resistance_ohm))
+    return "battery limits out of range";
+  return NULL;
+}

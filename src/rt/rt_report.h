@@ -1,0 +1,25 @@
+/* calforge-rt: the run's result as JSON (the keys and order of
+ * `calforge ev simulate --json`, ev/ev_report.cpp) or as text. */
+#ifndef RT_REPORT_H
+#define RT_REPORT_H
+
+#include <stdio.h>
+
+#include "rt_sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Speed-tracking RMS error above which a run is not to be trusted, km/h
+ * (ev/ev_report.hpp kTrackingRmsLimit_kmh). */
+#define RT_TRACKING_RMS_LIMIT_KMH 1.0
+
+void rt_write_json(FILE *out, const char *cycle, const rt_result *r);
+void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RT_REPORT_H */

@@ -1,0 +1,83 @@
+/* calforge-rt: the EV forward simulation (SPEC A.2-A.7), the C port of the
+ * C++ simulator (src/ev/ev_sim.cpp) over the runtime: the regen limit is
+ * looked up in the ECU's float table with cf_table2_lookup and the brakes are
+ * blended by cf_regen_blend, the code an ECU runs; the plant (longitudinal
+ * car, PI + feed-forward driver, motor maps, Rint battery) follows the C++
+ * models formula for formula, so both give the same energies.
+ *
+ * One step k, from t_k to t_k + dt: reference and feed-forward, driver,
+ * motor torque or brake blending, longitudinal step (stopping inside the
+ * step if need be), motor power at the mean speed, battery step; every
+ * step's quantities go into the ledger, which therefore closes.
+ *
+ * No heap: the caller passes a buffer for the cycle's stops.
+ */
+#ifndef RT_SIM_H
+#define RT_SIM_H
+
+#include <stddef.h>
+
+#include "cf_regen_blend.h"
+#include "rt_cycle.h"
+#include "rt_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The energy ledger (J), as ev/energy_ledger.hpp. */
+typedef struct {
+  double e_traction_J, e_roll_J, e_aero_J, e_grade_J, e_brake_friction_J, e_brake_regen_wheel_J;
+  double e_kin_start_J, e_kin_end_J;
+  double e_shaft_drive_J, e_shaft_regen_J, e_drivetrain_loss_J, e_motor_loss_J;
+  double e_dis_J, e_reg_J;
+  double e_bus_out_J, e_bus_in_J, e_battery_out_J, e_battery_in_J;
+  double e_i2r_loss_J, e_connection_loss_J, e_chemical_J, e_stored_change_J, e_coulombic_loss_J, e_unmet_J;
+  size_t flagged_steps;
+} rt_ledger;
+
+/* One stop of the reference: its final strictly decreasing run of samples
+ * down to standstill, [t_start, t_end]. */
+typedef struct {
+  double t_start_s, t_end_s;
+  double e_kin_start_J; /* 1/2 m_eq V^2 of the car at t_start */
+} rt_stop;
+
+typedef struct {
+  cf_braking_t braking;
+  double dt_s;
+  size_t steps;
+  double duration_s, distance_m;
+  double soc_start, soc_end; /* fractions */
+  rt_ledger ledger;
+  double speed_error_rms_mps, speed_error_max_mps;
+  size_t stops;
+  double e_kin_stops_J;
+} rt_result;
+
+/* Stops of a cycle, written to buf (at most cap; the cycle has at most n/2).
+ * Returns how many there are (may exceed cap: then only cap are written). */
+size_t rt_find_stops(const rt_cycle *c, rt_stop *buf, size_t cap);
+
+/* Top speed (m/s) the motor's speed range allows through the drivetrain. */
+double rt_top_speed_mps(const rt_plant *p);
+
+/* Runs the cycle at step dt_s from SOC soc0 (fraction) with `braking`.
+ * `stops` must hold rt_find_stops(c, NULL, 0) entries. Returns CF_OK, or
+ * CF_ERR_BADPARAM (plant, dt, SOC, cycle unusable), CF_ERR_UNBOUND (regen
+ * table), CF_ERR_BADINPUT (the blending step rejected an input). */
+int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt_s, double soc0,
+                rt_stop *stops, size_t stops_cap, rt_result *r);
+
+/* ERR = E_reg / E_dis in % (0 when nothing was driven); the balances'
+ * relative errors |lhs - rhs| / largest term (wheel: SPEC A.7; powertrain:
+ * from the cells' EMF to the road). */
+double rt_err_pct(const rt_ledger *l);
+double rt_wheel_balance_rel_error(const rt_ledger *l);
+double rt_powertrain_balance_rel_error(const rt_ledger *l);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RT_SIM_H */
