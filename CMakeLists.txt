@@ -32,6 +32,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # SHA-256 for provenance
 find_package(Boost 1.74 REQUIRED)                   # Boost.Math (header-only) root finding
 find_package(Threads REQUIRED)
+find_package(LibXml2 REQUIRED)                      # CDFX reader (export/cdfx_reader)
 
 # ---- version and git commit (provenance) ------------------------------------
 set(CALFORGE_GIT_COMMIT "")

@@ -16,8 +16,10 @@ PACKAGES=(
   nlohmann-json3-dev     # JSON output
   libboost-math-dev      # Boost.Math: bracketed root finding
   libssl-dev             # OpenSSL libcrypto: SHA-256 provenance
+  libxml2-dev            # libxml2: CDFX (ASAM CDF 2.0 XML) reader
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  libxml2-utils          # xmllint: the CDFX well-formedness test
 )
 
 missing=()

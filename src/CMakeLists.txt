@@ -25,7 +25,7 @@ target_link_libraries(calforge_lib PUBLIC
   cf_runtime Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
   ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
-  OpenSSL::Crypto Boost::headers Threads::Threads)
+  OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2)
 
 # ---- the calforge program ------------------------------------------------------
 file(GLOB CF_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

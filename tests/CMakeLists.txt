@@ -23,6 +23,9 @@ target_compile_definitions(calforge_integration_tests PRIVATE
 gtest_discover_tests(calforge_integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "CALFORGE_CALIB_DIR=${CMAKE_SOURCE_DIR}/calib")
 
+# libFuzzer harnesses (clang, built by the test itself).
+add_subdirectory(fuzz)
+
 if(CALFORGE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/paths.hpp"
 #include "ems/scooter_build.hpp"
+#include "export/ecu_exports.hpp"
 #include "ev/experiments.hpp"
 #include "regen/regen_build.hpp"
 
@@ -33,6 +34,10 @@ void run_main_job(const RunOptions& o) {
   std::vector<EvExperiments> experiments;
   for (const auto& b : builds)
     experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
+  // DCM, A2L, CDFX, calibratable header and CSV of every set, generated before anything is written.
+  std::vector<EcuExports> ecu;
+  for (const auto& b : builds) ecu.push_back(ecu_exports(b.tables));
+  for (const auto& b : scooters) ecu.push_back(ecu_exports(b.tables));
   for (const auto& b : builds) {
     OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
@@ -49,6 +54,11 @@ void run_main_job(const RunOptions& o) {
   for (const auto& b : scooters) {
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary << "wrote";
     for (const auto& f : write_scooter_outputs(o.out, b)) std::cout << " " << f.generic_string();
+    std::cout << "\n";
+  }
+  for (const auto& e : ecu) {
+    std::cout << "wrote";
+    for (const auto& f : write_ecu_exports(o.out, e)) std::cout << " " << f.generic_string();
     std::cout << "\n";
   }
 }

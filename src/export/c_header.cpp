@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "export/ecu_naming.hpp"
 
 namespace cf {
 
@@ -60,28 +61,42 @@ class Writer {
   std::string run() {
     check_floats();
     banner();
-    s_ += "#ifndef " + claim("CALFORGE_" + upper(set_.name) + "_H") + "\n";
-    s_ += "#define CALFORGE_" + upper(set_.name) + "_H\n\n";
+    const std::string guard = "CALFORGE_" + upper(set_.name) + (calib() ? "_CALIB_H" : "_H");
+    s_ += "#ifndef " + claim(guard) + "\n";
+    s_ += "#define " + guard + "\n\n";
     s_ += "#include \"cf_lut.h\"\n\n";
     s_ += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
     s_ += "/* Marks arrays and scalars a translation unit may leave unused. */\n";
     s_ += "#ifndef CF_GEN_UNUSED\n#if defined(__GNUC__)\n#define CF_GEN_UNUSED __attribute__((unused))\n";
     s_ += "#else\n#define CF_GEN_UNUSED\n#endif\n#endif\n";
+    if (calib()) calib_section_macro();
     axes();
-    tables();
+    if (calib()) {
+      calib_tables();
+    } else {
+      tables();
+    }
     problems_.throw_if_any();
     s_ += "\n#ifdef __cplusplus\n}  /* extern \"C\" */\n#endif\n\n";
-    s_ += "#endif /* CALFORGE_" + upper(set_.name) + "_H */\n";
+    s_ += "#endif /* " + guard + " */\n";
     return s_;
   }
 
  private:
-  const char* storage() const {
-    switch (opt_.storage) {
-      case CStorage::static_const:
-        break;
-    }
-    return "static const";
+  bool calib() const { return opt_.storage == CStorage::calib; }
+  const char* storage() const { return "static const"; }
+  std::string define_macro() const { return macro_prefix_ + "CALIB_DEFINE"; }
+
+  void calib_section_macro() {
+    s_ += "\n/* Calibration memory: every table below is a const volatile object with\n";
+    s_ += " * external linkage, placed by CF_CALIB_SECTION (define it before the include\n";
+    s_ += " * to choose another section or compiler attribute). Exactly one .c file\n";
+    s_ += " * defines " + define_macro() + " before including this header; it holds the\n";
+    s_ += " * definitions, every other file sees extern declarations. The layout of each\n";
+    s_ += " * record is the RECORD_LAYOUT of the A2L fragment of the same tables. */\n";
+    s_ += "#ifndef CF_CALIB_SECTION\n#if defined(__GNUC__)\n";
+    s_ += "#define CF_CALIB_SECTION __attribute__((section(\".cf_calib\")))\n";
+    s_ += "#else\n#define CF_CALIB_SECTION\n#endif\n#endif\n";
   }
 
   // Records a generated identifier; a second use (e.g. table "x_lookup" next to
@@ -174,6 +189,7 @@ class Writer {
         if (!a.description.empty()) s_ += ": " + one_line(a.description);
         s_ += " */\n";
         s_ += "#define " + claim(axis_macro(a.name)) + " " + std::to_string(a.breakpoints.size()) + "\n";
+        if (calib()) continue;  // each calibration record carries its own axes
         s_ += storage() + std::string(" float ") + claim(axis_array(a.name)) + "[" + axis_macro(a.name) +
               "] CF_GEN_UNUSED = {\n";
         numbers(a.breakpoints, 0, a.breakpoints.size(), "    ");
@@ -236,6 +252,86 @@ class Writer {
       s_ += "};\n";
       lookup(t, array);
     }
+  }
+
+  // The records of CStorage::calib: declarations and lookups for every file,
+  // definitions (with the initialisers) under <SET>_CALIB_DEFINE.
+  void calib_tables() {
+    if (!set_.tables.empty()) s_ += "\n/* ---- tables (calibration records) ---- */\n";
+    std::string defs;
+    for (const Table& t : set_.tables) {
+      table_comment(t);
+      const std::string obj = claim(prefix_ + t.name);
+      if (t.axes.empty()) {
+        s_ += "extern const volatile float " + obj + ";\n";
+        defs += "CF_CALIB_SECTION const volatile float " + obj + " = " +
+                c_float_literal(static_cast<float>(t.values.at(0))) + ";\n";
+        continue;
+      }
+      const std::string rec = claim(obj + "_rec");
+      const TableAxis& x = ecu::x_axis(t);
+      s_ += "struct " + rec + " {\n";
+      s_ += "    float x[" + axis_macro(x.name) + "]; /* X: " + x.name + " [" + one_line(x.unit) + "] */\n";
+      std::string vdims = axis_macro(x.name);
+      if (t.axes.size() == 2) {
+        const TableAxis& y = ecu::y_axis(t);
+        s_ += "    float y[" + axis_macro(y.name) + "]; /* Y: " + y.name + " [" + one_line(y.unit) + "] */\n";
+        vdims = axis_macro(y.name) + " * " + axis_macro(x.name);
+        s_ += "    float v[" + vdims + "]; /* v[i*" + axis_macro(x.name) + " + j] at (y[i], x[j]): X fastest */\n";
+      } else {
+        s_ += "    float v[" + vdims + "]; /* v[i] at x[i] */\n";
+      }
+      s_ += "};\n";
+      s_ += "extern const volatile struct " + rec + " " + obj + ";\n";
+      calib_lookup(t, obj);
+      std::string saved;
+      saved.swap(s_);
+      s_ += "CF_CALIB_SECTION const volatile struct " + rec + " " + obj + " = {\n    {\n";
+      numbers(x.breakpoints, 0, x.breakpoints.size(), "        ");
+      s_ += "    },\n";
+      if (t.axes.size() == 2) {
+        const auto& y = ecu::y_axis(t).breakpoints;
+        s_ += "    {\n";
+        numbers(y, 0, y.size(), "        ");
+        s_ += "    },\n    {\n";
+        const std::size_t nx = x.breakpoints.size();
+        for (std::size_t i = 0; i < y.size(); ++i) {
+          s_ += "        /* i = " + std::to_string(i) + ": " + t.axes[0].name + " = " + g9(static_cast<float>(y[i])) +
+                " */\n";
+          numbers(t.values, i * nx, (i + 1) * nx, "        ");
+        }
+      } else {
+        s_ += "    {\n";
+        numbers(t.values, 0, t.values.size(), "        ");
+      }
+      s_ += "    }\n};\n";
+      saved.swap(s_);
+      defs += saved;
+    }
+    s_ += "\n/* ---- definitions: in the one file that defines " + define_macro() + " ---- */\n";
+    s_ += "#ifdef " + define_macro() + "\n" + defs + "#endif /* " + define_macro() + " */\n";
+  }
+
+  // Lookups over a record. The object is volatile so that the compiler never
+  // folds its values into code; cf_lut1/cf_lut2 take plain const pointers and,
+  // compiled in their own translation unit (cf_lut.c), read the memory on
+  // every call, so a value changed by the calibration tool is what they see.
+  void calib_lookup(const Table& t, const std::string& obj) {
+    const std::string fn = claim(obj + "_lookup");
+    const TableAxis& a0 = t.axes[0];
+    if (t.axes.size() == 1) {
+      s_ += "/* Linear interpolation over " + a0.name + ", clamped at the ends. */\n";
+      s_ += "static inline float " + fn + "(float " + a0.name + ") {\n";
+      s_ += "    return cf_lut1((const float *)" + obj + ".x, " + axis_macro(a0.name) + ", (const float *)" + obj +
+            ".v, " + a0.name + ");\n}\n";
+      return;
+    }
+    const TableAxis& a1 = t.axes[1];
+    s_ += "/* Bilinear interpolation over (" + a0.name + ", " + a1.name + "), clamped at the edges. */\n";
+    s_ += "static inline float " + fn + "(float " + a0.name + ", float " + a1.name + ") {\n";
+    s_ += "    return cf_lut2((const float *)" + obj + ".y, " + axis_macro(a0.name) + ", (const float *)" + obj +
+          ".x, " + axis_macro(a1.name) + ",\n                   (const float *)" + obj + ".v, " + a0.name + ", " +
+          a1.name + ");\n}\n";
   }
 
   void lookup(const Table& t, const std::string& array) {

@@ -20,10 +20,28 @@
 
 namespace cf {
 
-// Where the arrays live. Only `static_const` for now; a later option puts them
-// as `const volatile` in a named linker section (calibration memory that a
-// measurement tool can overwrite).
-enum class CStorage { static_const };
+// Where the tables live.
+//   static_const  (default) `static const` arrays, one per axis and table, as
+//                 above: constants the compiler may fold, for code that is
+//                 flashed and never calibrated.
+//   calib         calibration memory a measurement tool (INCA, CANape) reads
+//                 and overwrites at run time, laid out as the A2L fragment
+//                 (export/a2l.hpp) describes it:
+//                   struct <set>_<table>_rec { float x[NX]; float y[NY]; float v[NY * NX]; }
+//                 for a map (X = the table's 2nd axis, Y = its 1st, v row-major
+//                 as above, i.e. X fastest = A2L ROW_DIR), { x[NX]; v[NX]; } for a
+//                 curve and a plain float for a scalar: each table carries its
+//                 own axes (A2L STD_AXIS). The objects are `const volatile`
+//                 (the program never writes them; every read goes to memory, so
+//                 a calibration tool's change takes effect) with external
+//                 linkage, declared `extern` everywhere and defined in the one
+//                 translation unit that defines <SET>_CALIB_DEFINE before the
+//                 include, each marked CF_CALIB_SECTION: by default
+//                 __attribute__((section(".cf_calib"))) with GCC/Clang and
+//                 nothing elsewhere; define CF_CALIB_SECTION before the include
+//                 to place them in another section (or with another
+//                 compiler's pragma/attribute).
+enum class CStorage { static_const, calib };
 
 struct CHeaderOptions {
   CStorage storage = CStorage::static_const;

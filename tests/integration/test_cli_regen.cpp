@@ -61,7 +61,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
                         "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
                         "ev_realistic.h", "ev_realistic_summary.txt", "ev_realistic_experiments.json",
-                        "ev_realistic_experiments.txt"}) {
+                        "ev_realistic_experiments.txt", "ev_thesis_plant.h", "ev_realistic_plant.h"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));

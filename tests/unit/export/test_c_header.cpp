@@ -202,4 +202,51 @@ TEST(CHeader, Golden) {
   EXPECT_EQ(h, cf::test::read_text(golden));
 }
 
+// ---- CStorage::calib: calibration records ------------------------------------
+
+std::string calib_header(const TableSet& s) {
+  cf::CHeaderOptions o;
+  o.storage = cf::CStorage::calib;
+  return cf::c_header(s, o);
+}
+
+TEST(CHeaderCalib, RecordsWithTheirAxesXFirstInTheSection) {
+  const std::string h = calib_header(small_set());
+  EXPECT_NE(h.find("#ifndef CALFORGE_DEMO_CALIB_H\n#define CALFORGE_DEMO_CALIB_H\n"), std::string::npos);
+  EXPECT_NE(h.find("#ifndef CF_CALIB_SECTION\n#if defined(__GNUC__)\n"
+                   "#define CF_CALIB_SECTION __attribute__((section(\".cf_calib\")))\n#else\n#define CF_CALIB_SECTION\n"),
+            std::string::npos)
+      << h;
+  // Map record: X (second axis, speed) first, then Y (soc), then values X fastest.
+  EXPECT_NE(h.find("struct demo_torque_Nm_rec {\n    float x[DEMO_SPEED_RPM_N]; /* X: speed_rpm [rpm] */\n"
+                   "    float y[DEMO_SOC_PCT_N]; /* Y: soc_pct [%] */\n"
+                   "    float v[DEMO_SOC_PCT_N * DEMO_SPEED_RPM_N];"),
+            std::string::npos)
+      << h;
+  EXPECT_NE(h.find("extern const volatile struct demo_torque_Nm_rec demo_torque_Nm;\n"), std::string::npos);
+  EXPECT_NE(h.find("extern const volatile float demo_max_power_kW;\n"), std::string::npos);
+  EXPECT_NE(h.find("#ifdef DEMO_CALIB_DEFINE\nCF_CALIB_SECTION const volatile struct demo_torque_Nm_rec demo_torque_Nm = {\n"
+                   "    {\n        0.0f, 1500.0f, 6000.0f,\n    },\n    {\n        20.0f, 80.0f,\n    },\n    {\n"
+                   "        /* i = 0: soc_pct = 20 */\n        1.0f, 2.0f, 3.0f,\n"
+                   "        /* i = 1: soc_pct = 80 */\n        4.5f, 5.5f, 6.5f,\n    }\n};\n"),
+            std::string::npos)
+      << h;
+  EXPECT_NE(h.find("CF_CALIB_SECTION const volatile float demo_max_power_kW = 60.0f;\n"), std::string::npos);
+  EXPECT_NE(h.find("#endif /* DEMO_CALIB_DEFINE */\n"), std::string::npos);
+  // No shared axis arrays (each record carries its axes); lookups read the records.
+  EXPECT_EQ(h.find("demo_soc_pct["), std::string::npos);
+  EXPECT_EQ(h.find("static const"), std::string::npos);
+  EXPECT_NE(h.find("return cf_lut2((const float *)demo_torque_Nm.y, DEMO_SOC_PCT_N, (const float *)demo_torque_Nm.x, "
+                   "DEMO_SPEED_RPM_N,"),
+            std::string::npos)
+      << h;
+  EXPECT_EQ(h, calib_header(small_set()));
+}
+
+TEST(CHeaderCalib, DefaultStorageIsUnchanged) {
+  // The golden file (static const) is the default; calib is a different text.
+  EXPECT_EQ(cf::c_header(small_set()), cf::c_header(small_set(), cf::CHeaderOptions{}));
+  EXPECT_NE(cf::c_header(small_set()), calib_header(small_set()));
+}
+
 }  // namespace

@@ -1,0 +1,54 @@
+#include "export/ecu_exports.hpp"
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "export/a2l.hpp"
+#include "export/cdfx_writer.hpp"
+#include "export/csv.hpp"
+#include "export/dcm_writer.hpp"
+
+namespace cf {
+
+const std::vector<std::string>& export_formats() {
+  static const std::vector<std::string> f = {"c", "csv", "dcm", "a2l", "cdfx"};
+  return f;
+}
+
+bool export_format_takes_several_sets(const std::string& format) { return format == "c" || format == "csv"; }
+
+std::string export_text(const TableSet& set, const std::string& format, CStorage storage) {
+  if (format == "c") {
+    CHeaderOptions o;
+    o.storage = storage;
+    return c_header(set, o);
+  }
+  if (format == "csv") return csv_text(set);
+  if (format == "dcm") return dcm_text(set);
+  if (format == "a2l") return a2l_text(set);
+  if (format == "cdfx") return cdfx_text(set);
+  throw UserError("--format", "format = " + format + ": must be one of c, csv, dcm, a2l, cdfx");
+}
+
+EcuExports ecu_exports(const TableSet& set) {
+  EcuExports e;
+  e.files = {
+      {set.name + ".dcm", dcm_text(set)},
+      {set.name + ".a2l", a2l_text(set)},
+      {set.name + ".cdfx", cdfx_text(set)},
+      {set.name + "_calib.h", export_text(set, "c", CStorage::calib)},
+      {set.name + ".csv", csv_text(set)},
+  };
+  return e;
+}
+
+std::vector<std::filesystem::path> write_ecu_exports(const std::filesystem::path& dir, const EcuExports& exports) {
+  ensure_writable_dir(dir);
+  std::vector<std::filesystem::path> written;
+  for (const auto& [name, text] : exports.files) {
+    write_file_atomic(dir / name, text);
+    written.push_back(dir / name);
+  }
+  return written;
+}
+
+}  // namespace cf
