@@ -176,7 +176,8 @@ class Parser {
     throw UserError(location(source_, start), "FUNKTIONEN block has no END");
   }
 
-  void skip_block(const std::string& what) {
+  // `what` by value: it usually names a token, and next_line() replaces the tokens.
+  void skip_block(std::string what) {
     const long start = line_no_;
     while (next_line()) {
       if (tok_[0].text == "END" && !tok_[0].quoted) return;
