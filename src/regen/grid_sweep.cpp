@@ -117,16 +117,20 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
   const std::size_t ns = s.n_speed, nt = s.n_torque;
   // Motor side, independent of SOC: P_e(speed, torque) and the torque limit.
   std::vector<double> p_e(ns * nt), tau_max(ns), w(ns);
-  parallel_for(ns, threads, [&](std::size_t j) {
+  parallel_for_blocks(ns, 8, threads, [&](std::size_t j0, std::size_t j1) {
+   for (std::size_t j = j0; j < j1; ++j) {
     w[j] = speed_rad_s(pb, j);
     tau_max[j] = gen_torque_max(pb.motor, w[j]);
     for (std::size_t i = 0; i < nt; ++i) p_e[j * nt + i] = gen_electrical_power(pb.motor, pb.torque_Nm[i], w[j]);
+   }
   });
   std::vector<RegenBatteryState> battery(s.n_soc);
   for (std::size_t k = 0; k < s.n_soc; ++k)
     battery[k] = regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
-  // One work item per (SOC, speed) cell: fine-grained, so two threads share
-  // the work evenly (whole SOC rows would split 11/10 and idle a core).
+  // Work items are blocks of kCellsPerBlock neighbouring (SOC, speed)
+  // cells: fine enough that two threads share the work evenly (whole SOC
+  // rows would split 11/10 and idle a core), coarse enough that threads do
+  // not write the same cache lines of the result arrays.
   auto cell = [&](std::size_t c) {
     const std::size_t k = c / ns, j = c % ns;
     const RegenBatteryState& b = battery[k];
@@ -160,7 +164,10 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
     s.binding[c] = classify(w[j], s.torque_Nm[c], tau_max[j], next, has_next);
   };
   // Cells are independent and each writes only its own slots.
-  parallel_for(s.n_soc * ns, threads, cell);
+  constexpr std::size_t kCellsPerBlock = 32;
+  parallel_for_blocks(s.n_soc * ns, kCellsPerBlock, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) cell(c);
+  });
   return s;
 }
 

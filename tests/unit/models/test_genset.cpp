@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
+#include "components/engine_map.hpp"
+#include "core/error.hpp"
 #include "ems/scooter_config.hpp"
 #include "support/test_support.hpp"
 
@@ -94,6 +98,73 @@ TEST(Genset, DynamicsStartRateLimitAndLag) {
   GensetState v{true, 1000};
   v = genset_step(g, v, {true, 4321}, 1.0, genset_lag_factor(g, 1.0));
   EXPECT_EQ(v.power_W, 4321.0);
+}
+
+// The optional measured curve (genset.fuel_curve_power_kW / _g_per_s)
+// replaces the optimal line as the power -> fuel-rate curve: linear between
+// its nodes, best point = least fuel per electrical energy at a node.
+TEST(Genset, MeasuredFuelCurveReplacesTheLine) {
+  const EngineMapData map = load_engine_map(test::calib_dir() / "components/engine_si41_geo1l.toml");
+  GensetParams p = model().config.genset;
+  p.fuel_curve_power_W = {0.0, 2000.0, 4000.0, 6000.0};
+  p.fuel_curve_g_per_s = {0.05, 0.30, 0.55, 0.85};
+  const Genset g = make_genset(map, p, "test");
+  EXPECT_TRUE(g.measured_curve);
+  CF_EXPECT_CLOSE(g.fuel_rate_g_per_s.clamped(3000.0), 0.425, 1e-15);
+  CF_EXPECT_CLOSE(g.fuel_rate_g_per_s.clamped(5000.0), 0.70, 1e-15);
+  EXPECT_EQ(g.fuel_rate_g_per_s.clamped(4000.0), 0.55);
+  // 0.30/2000, 0.55/4000, 0.85/6000 g/J: the 4 kW node is the best.
+  EXPECT_EQ(g.best_fuel_per_elec_g_per_J, 0.55 / 4000.0);
+  // The optimal line is still computed (for the summary), but not used.
+  EXPECT_FALSE(model().genset.measured_curve);
+  EXPECT_NE(g.fuel_rate_g_per_s.clamped(3000.0), model().genset.fuel_rate_g_per_s.clamped(3000.0));
+
+  // Given the line's own nodes, the measured curve is the same curve.
+  GensetParams q = model().config.genset;
+  q.fuel_curve_power_W = model().genset.line.power_elec_W;
+  q.fuel_curve_g_per_s = model().genset.line.fuel_g_per_s;
+  const Genset same = make_genset(map, q, "test");
+  for (double pw = 1000.0; pw <= model().genset.power_max_W; pw += 37.0)
+    EXPECT_EQ(same.fuel_rate_g_per_s.clamped(pw), model().genset.fuel_rate_g_per_s.clamped(pw)) << pw;
+}
+
+TEST(Genset, MeasuredFuelCurveMustCoverTheRangeAndMatchInLength) {
+  const EngineMapData map = load_engine_map(test::calib_dir() / "components/engine_si41_geo1l.toml");
+  GensetParams p = model().config.genset;
+  p.fuel_curve_power_W = {1500.0, 6000.0};  // starts above power_min (1 kW)
+  p.fuel_curve_g_per_s = {0.2, 0.8};
+  try {
+    make_genset(map, p, "cfg.toml");
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("must cover the generator's range"), std::string::npos) << e.what();
+  }
+  p.fuel_curve_power_W = {0.0, 3000.0, 6000.0};
+  p.fuel_curve_g_per_s = {0.2, 0.8};
+  try {
+    make_genset(map, p, "cfg.toml");
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("has 2 values, must have one per genset.fuel_curve_power_kW (3)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Through the config file: kW in TOML, W inside.
+TEST(Genset, MeasuredFuelCurveFromTheConfigInKilowatts) {
+  test::TempDir dir;
+  std::filesystem::copy(test::calib_dir(), dir.path(), std::filesystem::copy_options::recursive);
+  std::string text = test::read_text(dir / "scooter_rex.toml");
+  const std::string key = "[genset]\n";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + key.size(), "fuel_curve_power_kW = [0.5, 3.0, 6.0]\nfuel_curve_g_per_s = [0.06, 0.33, 0.70]\n");
+  test::write_text(dir / "scooter_rex.toml", text);
+  const ScooterModel m = load_scooter_config(dir / "scooter_rex.toml");
+  EXPECT_TRUE(m.genset.measured_curve);
+  CF_EXPECT_CLOSE(m.genset.fuel_rate_g_per_s.clamped(3000.0), 0.33, 1e-15);
+  CF_EXPECT_CLOSE(m.genset.fuel_rate_g_per_s.clamped(4500.0), 0.515, 1e-12);
 }
 
 }  // namespace
