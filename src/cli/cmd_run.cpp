@@ -12,6 +12,7 @@
 #include "export/ecu_exports.hpp"
 #include "ev/experiments.hpp"
 #include "regen/regen_build.hpp"
+#include "regen/regen_tables.hpp"
 
 namespace cf::cli {
 
@@ -36,8 +37,8 @@ void run_main_job(const RunOptions& o) {
     experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
   // DCM, A2L, CDFX, calibratable header and CSV of every set, generated before anything is written.
   std::vector<EcuExports> ecu;
-  for (const auto& b : builds) ecu.push_back(ecu_exports(b.tables));
-  for (const auto& b : scooters) ecu.push_back(ecu_exports(b.tables));
+  for (const auto& b : builds) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
+  for (const auto& b : scooters) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
   for (const auto& b : builds) {
     OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"

@@ -29,14 +29,15 @@ std::string export_text(const TableSet& set, const std::string& format, CStorage
   throw UserError("--format", "format = " + format + ": must be one of c, csv, dcm, a2l, cdfx");
 }
 
-EcuExports ecu_exports(const TableSet& set) {
+EcuExports ecu_exports(const TableSet& ecu_set, const TableSet& full_set) {
+  const std::string& n = full_set.name;
   EcuExports e;
   e.files = {
-      {set.name + ".dcm", dcm_text(set)},
-      {set.name + ".a2l", a2l_text(set)},
-      {set.name + ".cdfx", cdfx_text(set)},
-      {set.name + "_calib.h", export_text(set, "c", CStorage::calib)},
-      {set.name + ".csv", csv_text(set)},
+      {n + ".dcm", dcm_text(ecu_set)},
+      {n + ".a2l", a2l_text(ecu_set)},
+      {n + ".cdfx", cdfx_text(ecu_set)},
+      {n + "_calib.h", export_text(ecu_set, "c", CStorage::calib)},
+      {n + ".csv", csv_text(full_set)},
   };
   return e;
 }
