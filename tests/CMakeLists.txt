@@ -26,6 +26,19 @@ gtest_discover_tests(calforge_integration_tests DISCOVERY_TIMEOUT 60
 # libFuzzer harnesses (clang, built by the test itself).
 add_subdirectory(fuzz)
 
+# calforge-rt (src/rt/) in the integration tests, and the runtime's own checks:
+# cppcheck + MISRA add-on, strict host and Cortex-M4F builds, its fuzz harness.
+if(TARGET calforge-rt)
+  add_dependencies(calforge_integration_tests calforge-rt)
+  target_compile_definitions(calforge_integration_tests PRIVATE CF_CALFORGE_RT_EXE="$<TARGET_FILE:calforge-rt>")
+endif()
+if(TARGET calforge-rt-embedded)
+  add_dependencies(calforge_integration_tests calforge-rt-embedded)
+  target_compile_definitions(calforge_integration_tests PRIVATE
+    CF_CALFORGE_RT_EMBEDDED_EXE="$<TARGET_FILE:calforge-rt-embedded>")
+endif()
+add_subdirectory(runtime_checks)
+
 if(CALFORGE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -34,7 +34,8 @@ if(CALFORGE_RT_EMBED_SET AND EXISTS ${_embed_dir}/${CALFORGE_RT_EMBED_SET}.h
   add_executable(calforge-rt-embedded rt_main.c rt_embedded.c)
   target_include_directories(calforge-rt-embedded PRIVATE ${_embed_dir})
   target_compile_definitions(calforge-rt-embedded PRIVATE CF_RT_SET=${CALFORGE_RT_EMBED_SET}
-                             CF_RT_SET_UC=${_embed_uc})
+                             CF_RT_SET_UC=${_embed_uc} CF_RT_TABLES_HEADER="${CALFORGE_RT_EMBED_SET}.h"
+                             CF_RT_PLANT_HEADER="${CALFORGE_RT_EMBED_SET}_plant.h")
   target_compile_options(calforge-rt-embedded PRIVATE ${CF_RT_STRICT})
   set_target_properties(calforge-rt-embedded PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   target_link_libraries(calforge-rt-embedded PRIVATE cf_rt_core)

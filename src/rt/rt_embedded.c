@@ -1,13 +1,15 @@
 /* calforge-rt, embedded build: the model from the emitted C headers compiled
  * in — tables/<set>.h (the ECU's regen table, as flashed) and
  * tables/<set>_plant.h (the plant, written by calforge beside it). No HDF5,
- * no file. CF_RT_SET / CF_RT_SET_UC name the set (lower / upper case).
+ * no file. CF_RT_SET / CF_RT_SET_UC name the set (lower / upper case),
+ * CF_RT_TABLES_HEADER / CF_RT_PLANT_HEADER the two header files.
  *
  * The headers hold single-precision floats: the plant is widened back to
  * double here, so its parameters carry float rounding (~6e-8 relative); the
  * regen table is exactly the flashed one either way.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "rt_load.h"
@@ -16,10 +18,10 @@
 #define RT_STR(a) RT_STR_(a)
 #define RT_CAT_(a, b) a##b
 #define RT_CAT(a, b) RT_CAT_(a, b)
-#define RT_HEADER(suffix) RT_STR(RT_CAT(CF_RT_SET, suffix))
 
-#include RT_HEADER(.h)
-#include RT_HEADER(_plant.h)
+/* CF_RT_TABLES_HEADER / CF_RT_PLANT_HEADER: "<set>.h" and "<set>_plant.h". */
+#include CF_RT_TABLES_HEADER
+#include CF_RT_PLANT_HEADER
 
 /* ECU table: <set>_<name>, macro <SET>_<NAME>_N. */
 #define RT_T(name) RT_CAT(CF_RT_SET, RT_CAT(_, name))
@@ -38,9 +40,26 @@ static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
 static double rt_tmax[RT_NW], rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG];
 static double rt_voc[RT_NSOC], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
+/* A float of the header back to double: the shortest decimal that reads back
+ * as this float, then parsed as a double. The header's floats are doubles
+ * rounded once, so a parameter written as 0.2 or 9.525 comes back as exactly
+ * that double rather than as 0.200000003 (which would, e.g., make 20 steps of
+ * 0.01 s fall short of one 0.2 s blending sample and shift the hold). */
+static double rt_widen1(float f) {
+  char buf[32];
+  int digits;
+  for (digits = 1; digits <= 9; ++digits) {
+    double d;
+    snprintf(buf, sizeof buf, "%.*g", digits, (double)f);
+    d = strtod(buf, NULL);
+    if ((float)d == f) return d;
+  }
+  return (double)f;
+}
+
 static void rt_widen(double *d, const float *f, size_t n) {
   size_t i;
-  for (i = 0; i < n; ++i) d[i] = (double)f[i];
+  for (i = 0; i < n; ++i) d[i] = rt_widen1(f[i]);
 }
 
 int rt_load_reads_files(void) { return 0; }
@@ -60,38 +79,38 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
              cf_strerror(rc));
     return -1;
   }
-  p->mass_kg = RT_P(vehicle_mass_kg);
-  p->wheel_mass_kg = RT_P(wheel_mass_kg);
-  p->frontal_area_m2 = RT_P(frontal_area_m2);
-  p->drag_coefficient = RT_P(drag_coefficient);
-  p->wheel_radius_m = RT_P(wheel_radius_m);
-  p->rolling_resistance = RT_P(rolling_resistance);
-  p->air_density_kg_m3 = RT_P(air_density_kg_m3);
-  p->gravity_mps2 = RT_P(gravity_mps2);
-  p->gear_ratio = RT_P(gear_ratio);
-  p->drivetrain_efficiency = RT_P(drivetrain_efficiency);
-  p->kp_per_mps = RT_P(driver_kp_per_mps);
-  p->ki_per_m = RT_P(driver_ki_per_m);
+  p->mass_kg = rt_widen1(RT_P(vehicle_mass_kg));
+  p->wheel_mass_kg = rt_widen1(RT_P(wheel_mass_kg));
+  p->frontal_area_m2 = rt_widen1(RT_P(frontal_area_m2));
+  p->drag_coefficient = rt_widen1(RT_P(drag_coefficient));
+  p->wheel_radius_m = rt_widen1(RT_P(wheel_radius_m));
+  p->rolling_resistance = rt_widen1(RT_P(rolling_resistance));
+  p->air_density_kg_m3 = rt_widen1(RT_P(air_density_kg_m3));
+  p->gravity_mps2 = rt_widen1(RT_P(gravity_mps2));
+  p->gear_ratio = rt_widen1(RT_P(gear_ratio));
+  p->drivetrain_efficiency = rt_widen1(RT_P(drivetrain_efficiency));
+  p->kp_per_mps = rt_widen1(RT_P(driver_kp_per_mps));
+  p->ki_per_m = rt_widen1(RT_P(driver_ki_per_m));
   p->feed_forward = RT_P(driver_feed_forward) == 1.0f;
-  p->brake_capacity_N = RT_P(brake_capacity_N);
-  p->brake_pedal_gain_N = RT_P(brake_pedal_gain_N);
-  p->blend_sample_time_s = RT_P(blend_sample_time_s);
-  p->blend_torque_rate_limit_Nm = RT_P(blend_torque_rate_limit_Nm);
-  p->dt_s = RT_P(sim_dt_s);
-  p->initial_soc = RT_P(sim_initial_soc_frac);
-  p->battery_capacity_Ah = RT_P(battery_capacity_Ah);
-  p->battery_coulombic_eff = RT_P(battery_coulombic_efficiency);
-  p->battery_voltage_min_V = RT_P(battery_voltage_min_V);
-  p->battery_discharge_current_max_A = RT_P(battery_discharge_current_max_A);
-  p->battery_connection_resistance_ohm = RT_P(battery_connection_resistance_ohm);
+  p->brake_capacity_N = rt_widen1(RT_P(brake_capacity_N));
+  p->brake_pedal_gain_N = rt_widen1(RT_P(brake_pedal_gain_N));
+  p->blend_sample_time_s = rt_widen1(RT_P(blend_sample_time_s));
+  p->blend_torque_rate_limit_Nm = rt_widen1(RT_P(blend_torque_rate_limit_Nm));
+  p->dt_s = rt_widen1(RT_P(sim_dt_s));
+  p->initial_soc = rt_widen1(RT_P(sim_initial_soc_frac));
+  p->battery_capacity_Ah = rt_widen1(RT_P(battery_capacity_Ah));
+  p->battery_coulombic_eff = rt_widen1(RT_P(battery_coulombic_efficiency));
+  p->battery_voltage_min_V = rt_widen1(RT_P(battery_voltage_min_V));
+  p->battery_discharge_current_max_A = rt_widen1(RT_P(battery_discharge_current_max_A));
+  p->battery_connection_resistance_ohm = rt_widen1(RT_P(battery_connection_resistance_ohm));
   if (RT_NPEDAL > CF_BLEND_CURVE_MAX) {
     snprintf(err, errlen, "compiled-in brake curve has more than %d points", CF_BLEND_CURVE_MAX);
     return -1;
   }
   p->brake_n = RT_NPEDAL;
   for (i = 0; i < (size_t)RT_NPEDAL; ++i) {
-    p->brake_pedal[i] = RT_P(brake_pedal_frac)[i];
-    p->brake_force_N[i] = RT_P(brake_force_N)[i];
+    p->brake_pedal[i] = rt_widen1(RT_P(brake_pedal_frac)[i]);
+    p->brake_force_N[i] = rt_widen1(RT_P(brake_force_N)[i]);
   }
   rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
   rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);

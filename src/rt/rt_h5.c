@@ -186,16 +186,23 @@ static int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *
   return 0;
 }
 
-/* The table's dimension d must have axis `axis` attached (H5DS), and sizes agree. */
-static int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+/* The table's dimension d has as many points as its axis. */
+static int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
   char msg[512];
-  hid_t ds, sc;
-  htri_t att = -1;
   if (got != (hsize_t)want) {
     snprintf(msg, sizeof msg, "dataset %s/%s has %lu points in dimension %u: its axis %s has %lu", c->set, table,
              (unsigned long)got, d, axis, (unsigned long)want);
     return rt_fail(c, msg);
   }
+  return 0;
+}
+
+/* The table's dimension d must have axis `axis` attached (H5DS). */
+static int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+  char msg[512];
+  hid_t ds, sc;
+  htri_t att = -1;
+  if (rt_check_size(c, table, d, axis, got, want) != 0) return -1;
   ds = H5Dopen2(c->group, table, H5P_DEFAULT);
   sc = H5Dopen2(c->group, axis, H5P_DEFAULT);
   if (ds >= 0 && sc >= 0) att = H5DSis_attached(ds, sc, d);
@@ -225,6 +232,7 @@ static int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_a
   hsize_t dims[2];
   double *v;
   if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
+  if (rt_check_size(c, name, 0, xname, dims[0], x->n) || rt_check_size(c, name, 1, yname, dims[1], y->n)) return -1;
   if (rt_check_dim(c, name, 0, xname, dims[0], x->n) != 0) return -1;
   if (rt_check_dim(c, name, 1, yname, dims[1], y->n) != 0) return -1;
   out->x = *x;
@@ -245,6 +253,9 @@ static int rt_load_group(rt_ctx *c) {
   /* The ECU's regen table. */
   if (rt_axis_read(c, "soc_pct", "%", &soc) || rt_axis_read(c, "motor_speed_rpm", "rpm", &rpm)) return -1;
   if (rt_read(c, "regen_torque_opt_Nm", 2, "N*m", dims, &tau)) return -1;
+  if (rt_check_size(c, "regen_torque_opt_Nm", 0, "soc_pct", dims[0], soc.n) ||
+      rt_check_size(c, "regen_torque_opt_Nm", 1, "motor_speed_rpm", dims[1], rpm.n))
+    return -1;
   if (rt_check_dim(c, "regen_torque_opt_Nm", 0, "soc_pct", dims[0], soc.n) ||
       rt_check_dim(c, "regen_torque_opt_Nm", 1, "motor_speed_rpm", dims[1], rpm.n))
     return -1;

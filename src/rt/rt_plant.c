@@ -1,5 +1,7 @@
 #include "rt_model.h"
 
+#include <math.h>
+
 /* Interval i and fraction t of x in an axis, clamped: below the first point
  * (or NaN) {0, 0}, at or above the last {n-2, 1}, one point {0, 0}; inside
  * x_i <= x < x_{i+1}. The toolchain's Axis::locate_clamped, same arithmetic. */
@@ -43,7 +45,7 @@ double rt_map_at(const rt_map *m, double x, double y) {
   return (1.0 - tx) * lo + tx * hi;
 }
 
-static int rt_finite(double x) { return x == x && x <= 1.7976931348623157e308 && x >= -1.7976931348623157e308; }
+static int rt_finite(double x) { return isfinite(x) ? 1 : 0; }
 static int rt_pos(double x) { return rt_finite(x) && x > 0.0; }
 static int rt_nonneg(double x) { return rt_finite(x) && x >= 0.0; }
 

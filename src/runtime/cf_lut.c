@@ -6,7 +6,7 @@ static float cf_lerp(float a, float b, float f) { return (1.0f - f) * a + f * b;
 
 size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
   size_t lo, len;
-  float dummy;
+  float dummy = 0.0f;
   float *fo = (f != NULL) ? f : &dummy;
   if (x == NULL || n < 2 || !(xq > x[0])) { /* also catches NaN: clamps to the first point */
     *fo = 0.0f;

@@ -1,8 +1,9 @@
 #include "cf_regen_blend.h"
 
-/* Finite without <math.h>'s isfinite (C99 has it, but this keeps the file
- * free of libm): NaN fails x == x, +-inf fails the bound. */
-static int cf_finite(double x) { return x == x && x <= 1.7976931348623157e308 && x >= -1.7976931348623157e308; }
+#include <math.h>
+
+/* C99's isfinite: a classification macro (no libm call). */
+static int cf_finite(double x) { return isfinite(x) ? 1 : 0; }
 
 static double cf_min(double a, double b) { return a < b ? a : b; }
 static double cf_max(double a, double b) { return a > b ? a : b; }

@@ -1,5 +1,7 @@
 #include "cf_table.h"
 
+#include <math.h>
+
 #include "cf_lut.h"
 
 /* Marks a bound struct. An unbound (e.g. uninitialised) struct is very
@@ -7,8 +9,8 @@
 #define CF_TABLE_TAG_1 0x43465431UL /* "CFT1" */
 #define CF_TABLE_TAG_2 0x43465432UL /* "CFT2" */
 
-/* Finite without <math.h>: NaN fails x == x, +-inf fails the bounds. */
-static int cf_finite_f(float x) { return (x == x) && (x <= 3.402823466e38f) && (x >= -3.402823466e38f); }
+/* C99's isfinite: a classification macro (no libm call). */
+static int cf_finite_f(float x) { return isfinite(x) ? 1 : 0; }
 
 const char *cf_strerror(int code) {
   const char *m;

@@ -1,0 +1,360 @@
+// calforge-rt, the C runtime simulator, against the C++ EV simulator and
+// against broken table files.
+//
+// Cross-check: on FTP-75 and UDDS, both braking strategies, calforge-rt (C
+// plant + the runtime's float regen lookup and cf_regen_blend) and
+// `calforge ev simulate` (C++ plant) agree on E_reg, E_dis and ERR to 0.1 %
+// and print the same JSON keys in the same order. The embedded build (tables
+// compiled in from tables/ev_thesis.h and tables/ev_thesis_plant.h, float
+// plant) agrees with the file-reading build to 0.1 %.
+//
+// Bad input: every way a table file can be wrong (missing dataset, wrong
+// dims, NaN, a failed Fletcher-32 checksum, an axis not increasing, a unit
+// not the runtime's) ends with exit 1, exactly one line on stderr naming the
+// file and the dataset, and nothing on stdout.
+#include <hdf5.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+#ifdef CF_CALFORGE_RT_EXE
+
+namespace {
+
+namespace fs = std::filesystem;
+using cf::test::run_calforge;
+using cf::test::run_shell;
+using cf::test::shell_quote;
+using cf::test::TempDir;
+
+cf::test::RunResult run_rt(const std::string& args, const char* exe = CF_CALFORGE_RT_EXE) {
+  return run_shell(shell_quote(exe) + " " + args);
+}
+
+std::string cycle_file(const std::string& name) { return (cf::test::calib_dir() / "cycles" / (name + ".csv")).string(); }
+
+// One regen build of ev_thesis for the whole suite (the table file with its plant).
+class CalforgeRt : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    const auto r = run_calforge("regen build --quiet --config " + shell_quote((cf::test::calib_dir() / "ev_thesis.toml").string()) +
+                                " --out " + shell_quote(dir_->path().string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path tables() { return dir_->path() / "ev_thesis.h5"; }
+  static TempDir* dir_;
+};
+TempDir* CalforgeRt::dir_ = nullptr;
+
+nlohmann::ordered_json parse(const cf::test::RunResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::ordered_json::parse(r.out);
+}
+
+TEST_F(CalforgeRt, AgreesWithTheCppSimulatorOnFtp75AndUddsBothStrategies) {
+  for (const char* cycle : {"ftp75", "udds"}) {
+    for (const char* braking : {"active", "passive"}) {
+      SCOPED_TRACE(std::string(cycle) + " " + braking);
+      const std::string common = " --cycle " + shell_quote(cycle_file(cycle)) + " --braking " + braking + " --json";
+      const auto cpp = parse(run_calforge("ev simulate --config " +
+                                          shell_quote((cf::test::calib_dir() / "ev_thesis.toml").string()) +
+                                          " --tables " + shell_quote(tables().string()) + common));
+      const auto rt = parse(run_rt("--tables " + shell_quote(tables().string()) + common));
+      // Same keys, same order: a consumer reads either.
+      std::vector<std::string> kc, kr;
+      for (auto it = cpp.begin(); it != cpp.end(); ++it) kc.push_back(it.key());
+      for (auto it = rt.begin(); it != rt.end(); ++it) kr.push_back(it.key());
+      EXPECT_EQ(kc, kr);
+      EXPECT_EQ(rt["cycle"], cpp["cycle"]);
+      EXPECT_EQ(rt["braking"], cpp["braking"]);
+      EXPECT_EQ(rt["steps"], cpp["steps"]);
+      const double scale = cpp["e_dis_J"].get<double>();  // the yardstick for a zero E_reg
+      ASSERT_GT(scale, 1e6);
+      for (const char* key : {"e_reg_J", "e_dis_J"}) {
+        const double a = rt[key].get<double>(), b = cpp[key].get<double>();
+        EXPECT_TRUE(cf::test::IsClose(a, b, 1e-9 * scale, 1e-3)) << key;
+      }
+      EXPECT_TRUE(cf::test::IsClose(rt["err_pct"].get<double>(), cpp["err_pct"].get<double>(), 1e-9, 1e-3));
+      // The rest of the ledger follows the same physics.
+      for (const char* key : {"e_traction_J", "e_brake_friction_J", "e_brake_regen_wheel_J", "soc_end_pct",
+                              "distance_km", "e_battery_chemical_J"}) {
+        EXPECT_TRUE(cf::test::IsClose(rt[key].get<double>(), cpp[key].get<double>(), 1e-9 * scale, 1e-3)) << key;
+      }
+      EXPECT_LT(rt["energy_balance_rel_error"].get<double>(), 1e-9);
+      EXPECT_LT(rt["powertrain_balance_rel_error"].get<double>(), 1e-9);
+      EXPECT_TRUE(rt["tracking_ok"].get<bool>());
+    }
+  }
+}
+
+TEST_F(CalforgeRt, ActiveBrakingRecoversEnergyPassiveLess) {
+  const std::string t = "--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(cycle_file("udds"));
+  const auto a = parse(run_rt(t + " --braking active --json"));
+  const auto p = parse(run_rt(t + " --braking passive --json"));
+  EXPECT_GT(a["e_reg_J"].get<double>(), 1e5);
+  EXPECT_GT(a["e_reg_J"].get<double>(), p["e_reg_J"].get<double>());
+  // Text report without --json.
+  const auto txt = run_rt(t + " --braking active");
+  EXPECT_EQ(txt.exit_code, 0) << txt.err;
+  EXPECT_NE(txt.out.find("ERR"), std::string::npos);
+}
+
+#ifdef CF_CALFORGE_RT_EMBEDDED_EXE
+TEST_F(CalforgeRt, EmbeddedBuildAgreesWithTheTableFile) {
+  // The committed header tables/ev_thesis.h is the main job's: the same config as the file built here.
+  for (const char* braking : {"active", "passive"}) {
+    const std::string common = " --cycle " + shell_quote(cycle_file("ftp75")) + " --braking " + braking + " --json";
+    const auto file = parse(run_rt("--tables " + shell_quote(tables().string()) + common));
+    const auto emb = parse(run_rt(common, CF_CALFORGE_RT_EMBEDDED_EXE));
+    const double scale = file["e_dis_J"].get<double>();
+    for (const char* key : {"e_reg_J", "e_dis_J", "err_pct", "soc_end_pct"})
+      EXPECT_TRUE(cf::test::IsClose(emb[key].get<double>(), file[key].get<double>(), 1e-9 * scale, 1e-3)) << key;
+  }
+  const auto r = run_rt("--tables x.h5 --cycle " + shell_quote(cycle_file("ftp75")), CF_CALFORGE_RT_EMBEDDED_EXE);
+  EXPECT_EQ(r.exit_code, 1);
+}
+#endif
+
+// ---- broken table files -------------------------------------------------------
+
+// Opens a copy of the table file read-write for surgery with the HDF5 C API.
+class H5Edit {
+ public:
+  explicit H5Edit(const fs::path& file) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    f_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_GE(f_, 0);
+    g_ = H5Gopen2(f_, "ev_thesis", H5P_DEFAULT);
+    EXPECT_GE(g_, 0);
+  }
+  ~H5Edit() {
+    H5Gclose(g_);
+    H5Fclose(f_);
+  }
+  H5Edit(const H5Edit&) = delete;
+  H5Edit& operator=(const H5Edit&) = delete;
+  void remove(const char* name) { EXPECT_GE(H5Ldelete(g_, name, H5P_DEFAULT), 0); }
+  std::vector<double> read(const char* name) {
+    hid_t ds = H5Dopen2(g_, name, H5P_DEFAULT);
+    hid_t sp = H5Dget_space(ds);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp)));
+    EXPECT_GE(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    H5Sclose(sp);
+    H5Dclose(ds);
+    return v;
+  }
+  void write(const char* name, const std::vector<double>& v) {
+    hid_t ds = H5Dopen2(g_, name, H5P_DEFAULT);
+    EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    H5Dclose(ds);
+  }
+  // Replaces `name` by a plain dataset of other dims (no axes attached).
+  void replace(const char* name, std::vector<hsize_t> dims) {
+    remove(name);
+    hsize_t n = 1;
+    for (hsize_t d : dims) n *= d;
+    std::vector<double> v(n, 1.0);
+    hid_t sp = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+    hid_t ds = H5Dcreate2(g_, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    set_unit(ds, "N*m");
+    H5Dclose(ds);
+    H5Sclose(sp);
+  }
+  void set_unit(const char* name, const std::string& unit) {
+    hid_t ds = H5Dopen2(g_, name, H5P_DEFAULT);
+    EXPECT_GE(H5Adelete(ds, "unit"), 0);
+    set_unit(ds, unit);
+    H5Dclose(ds);
+  }
+  // File offset of the (single) chunk of a chunked dataset.
+  haddr_t chunk_address(const char* name) {
+    hid_t ds = H5Dopen2(g_, name, H5P_DEFAULT);
+    hid_t sp = H5Dget_space(ds);
+    unsigned mask = 0;
+    haddr_t addr = HADDR_UNDEF;
+    hsize_t size = 0;
+    std::vector<hsize_t> offset(2, 0);
+    EXPECT_GE(H5Dget_chunk_info(ds, sp, 0, offset.data(), &mask, &addr, &size), 0);
+    H5Sclose(sp);
+    H5Dclose(ds);
+    return addr;
+  }
+
+ private:
+  static void set_unit(hid_t ds, const std::string& unit) {
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, unit.size() + 1);
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(ds, "unit", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(H5Awrite(a, t, unit.c_str()), 0);
+    H5Aclose(a);
+    H5Sclose(sp);
+    H5Tclose(t);
+  }
+  hid_t f_ = -1, g_ = -1;
+};
+
+// Runs calforge-rt on a broken copy: exit 1, one line naming the file, `expected` in it.
+void expect_rejected(const fs::path& file, const std::string& expected) {
+  const auto r = run_rt("--tables " + shell_quote(file.string()) + " --cycle " + shell_quote(cycle_file("udds")) +
+                        " --braking active --json");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line:\n" << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;
+}
+
+class CalforgeRtBadTables : public CalforgeRt {
+ protected:
+  fs::path copy(const std::string& name) {
+    const fs::path p = tmp_ / (name + ".h5");
+    fs::copy_file(tables(), p);
+    return p;
+  }
+  TempDir tmp_;
+};
+
+TEST_F(CalforgeRtBadTables, MissingDataset) {
+  const fs::path f = copy("missing");
+  H5Edit(f).remove("plant_battery_voc_V");
+  expect_rejected(f, "missing dataset ev_thesis/plant_battery_voc_V");
+  const fs::path g = copy("missing_regen");
+  H5Edit(g).remove("regen_torque_opt_Nm");
+  expect_rejected(g, "missing dataset ev_thesis/regen_torque_opt_Nm");
+}
+
+TEST_F(CalforgeRtBadTables, WrongDims) {
+  const fs::path f = copy("dims");
+  H5Edit(f).replace("regen_torque_opt_Nm", {21, 170});
+  expect_rejected(f, "regen_torque_opt_Nm has 170 points in dimension 1: its axis motor_speed_rpm has 171");
+  const fs::path g = copy("rank");
+  H5Edit(g).replace("regen_torque_opt_Nm", {21 * 171});
+  expect_rejected(g, "has rank 1: expected rank 2");
+}
+
+TEST_F(CalforgeRtBadTables, NaNInATableOrTheRegenMap) {
+  const fs::path f = copy("nan");
+  {
+    H5Edit e(f);
+    auto v = e.read("regen_torque_opt_Nm");
+    v[500] = std::numeric_limits<double>::quiet_NaN();
+    e.write("regen_torque_opt_Nm", v);
+  }
+  expect_rejected(f, "regen_torque_opt_Nm holds nan at index 500: every value must be finite");
+  const fs::path g = copy("nan_plant");
+  {
+    H5Edit e(g);
+    auto v = e.read("plant_motor_gen_efficiency");
+    v[3] = std::numeric_limits<double>::infinity();
+    e.write("plant_motor_gen_efficiency", v);
+  }
+  expect_rejected(g, "plant_motor_gen_efficiency holds inf at index 3");
+  const fs::path h = copy("negative");
+  {
+    H5Edit e(h);
+    auto v = e.read("regen_torque_opt_Nm");
+    v[7] = -1.0;
+    e.write("regen_torque_opt_Nm", v);
+  }
+  expect_rejected(h, "regen_torque_opt_Nm holds -1 at index 7");
+}
+
+TEST_F(CalforgeRtBadTables, FailedChecksum) {
+  const fs::path f = copy("checksum");
+  haddr_t addr;
+  {
+    H5Edit e(f);
+    addr = e.chunk_address("regen_torque_opt_Nm");
+  }
+  ASSERT_NE(addr, HADDR_UNDEF);
+  {
+    std::fstream io(f, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekg(static_cast<std::streamoff>(addr + 1000));
+    char c = 0;
+    io.read(&c, 1);
+    c = static_cast<char>(c ^ 0x5A);
+    io.seekp(static_cast<std::streamoff>(addr + 1000));
+    io.write(&c, 1);
+  }
+  expect_rejected(f, "cannot read dataset ev_thesis/regen_torque_opt_Nm: checksum mismatch (file corrupted)");
+}
+
+TEST_F(CalforgeRtBadTables, AxisNotIncreasing) {
+  const fs::path f = copy("axis");
+  {
+    H5Edit e(f);
+    auto v = e.read("soc_pct");
+    std::swap(v[3], v[4]);
+    e.write("soc_pct", v);
+  }
+  expect_rejected(f, "axis ev_thesis/soc_pct is not strictly increasing: [4] = 15 after 20");
+  const fs::path g = copy("axis_plant");
+  {
+    H5Edit e(g);
+    auto v = e.read("plant_battery_soc_frac");
+    v[1] = v[0];
+    e.write("plant_battery_soc_frac", v);
+  }
+  expect_rejected(g, "axis ev_thesis/plant_battery_soc_frac is not strictly increasing: [1]");
+}
+
+TEST_F(CalforgeRtBadTables, UnitNotTheRuntimes) {
+  const fs::path f = copy("unit");
+  H5Edit(f).set_unit("motor_speed_rpm", "rad/s");
+  expect_rejected(f, "ev_thesis/motor_speed_rpm has unit \"rad/s\": calforge-rt expects \"rpm\"");
+  const fs::path g = copy("unit_plant");
+  H5Edit(g).set_unit("plant_vehicle_mass_kg", "lb");
+  expect_rejected(g, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
+}
+
+TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {
+  expect_rejected(tmp_ / "absent.h5", "cannot open the table file");
+  cf::test::write_text(tmp_ / "text.h5", "not an HDF5 file\n");
+  expect_rejected(tmp_ / "text.h5", "not an HDF5 file or truncated");
+  const fs::path t = copy("truncated");
+  fs::resize_file(t, fs::file_size(t) / 2);
+  const auto r = run_rt("--tables " + shell_quote(t.string()) + " --cycle " + shell_quote(cycle_file("udds")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+TEST_F(CalforgeRtBadTables, BadCycleAndOptions) {
+  cf::test::write_text(tmp_ / "neg.csv", "time_s,speed_kmh\n0,0\n1,-3\n2,0\n");
+  auto r = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote((tmp_ / "neg.csv").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("neg.csv:3:3: speed_kmh = -3: must be >= 0"), std::string::npos) << r.err;
+  cf::test::write_text(tmp_ / "fast.csv", "time_s,speed_kmh\n0,0\n10,300\n20,0\n");
+  r = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote((tmp_ / "fast.csv").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("reaches 300 km/h"), std::string::npos) << r.err;
+  r = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(cycle_file("udds")) +
+             " --braking sideways");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--braking = sideways: must be active or passive"), std::string::npos) << r.err;
+  r = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(cycle_file("udds")) + " --dt 0");
+  EXPECT_EQ(r.exit_code, 1);
+  r = run_rt("--cycle " + shell_quote(cycle_file("udds")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--tables FILE.h5 is required"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+#endif  // CF_CALFORGE_RT_EXE
