@@ -20,6 +20,9 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils          # xmllint: the CDFX well-formedness test
+  # the C99 runtime's checks (tests/runtime_checks): static analysis, ECU build
+  cppcheck               # cppcheck over src/runtime/ and its MISRA C:2012 add-on
+  gcc-arm-none-eabi libnewlib-arm-none-eabi   # Cortex-M4F build of the runtime
 )
 
 missing=()
