@@ -183,7 +183,10 @@ class Writer {
     for (const Table& t : set_.tables) {
       for (const TableAxis& a : t.axes) {
         if (!done.insert(a.name).second) continue;
-        if (first) s_ += "\n/* ---- axes (breakpoints, strictly increasing) ---- */\n";
+        if (first) {
+          s_ += calib() ? "\n/* ---- axis sizes (each record below holds its own breakpoints) ---- */\n"
+                        : "\n/* ---- axes (breakpoints, strictly increasing) ---- */\n";
+        }
         first = false;
         s_ += "\n/* " + a.name + " [" + one_line(a.unit) + "]";
         if (!a.description.empty()) s_ += ": " + one_line(a.description);

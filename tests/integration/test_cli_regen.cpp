@@ -61,7 +61,12 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
                         "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
                         "ev_realistic.h", "ev_realistic_summary.txt", "ev_realistic_experiments.json",
-                        "ev_realistic_experiments.txt", "ev_thesis_plant.h", "ev_realistic_plant.h"}) {
+                        "ev_realistic_experiments.txt", "ev_thesis_plant.h", "ev_realistic_plant.h",
+                        // ECU exports (export/ecu_exports.hpp) of every set
+                        "ev_thesis.dcm", "ev_thesis.a2l", "ev_thesis.cdfx", "ev_thesis_calib.h", "ev_thesis.csv",
+                        "ev_realistic.dcm", "ev_realistic.a2l", "ev_realistic.cdfx", "ev_realistic_calib.h",
+                        "ev_realistic.csv", "scooter_rex.dcm", "scooter_rex.a2l", "scooter_rex.cdfx",
+                        "scooter_rex_calib.h", "scooter_rex.csv"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));
