@@ -20,6 +20,8 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils          # xmllint: the CDFX well-formedness test
+  # figures and the HTML report (scripts/plots/, scripts/report.py)
+  python3-matplotlib python3-h5py python3-numpy
   # the C99 runtime's checks (tests/runtime_checks): static analysis, ECU build
   cppcheck               # cppcheck over src/runtime/ and its MISRA C:2012 add-on
   gcc-arm-none-eabi libnewlib-arm-none-eabi   # Cortex-M4F build of the runtime

@@ -1,0 +1,83 @@
+"""Test inputs for scripts/report.py that a clean clone does not have (the
+committed tables/ hold text only; their *.h5 are written by calforge run):
+small HDF5 files in calforge's layouts, written with h5py into DIR.
+
+  - <scooter>.h5: the SPEC B.5 default fuzzy system (peaks, singletons, rules,
+    the 7 x 6 map), as calforge's scooter tables hold it;
+  - <scooter>_fuzzy.h5: a tuned system (peaks and singletons moved), the
+    layout of calforge's tuned-system TableSet;
+  - <scooter>_traces.h5: 600 s of SOC, generator power and battery current of
+    every strategy named in DIR/<scooter>_experiments.json;
+  - study_small.h5: a /cases table of a 3 x 4 study (parameters and metrics
+    with unit and role attributes).
+
+usage: report_inputs.py DIR [--no-tuned] [--no-study]
+"""
+import json
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+SCOOTER = "scooter_rex"
+
+
+def units(d, unit, desc):
+    d.attrs["unit"] = unit
+    d.attrs["description"] = desc
+
+
+def default_fuzzy(g):
+    soc = np.linspace(0.0, 100.0, 7)
+    pm = np.arange(6, dtype=float)
+    sing = np.arange(-6.0, 7.0)
+    rules = np.array([[min(max(round(p - 3 + 1.5 * (s - 3)), -6), 6) + 6 for p in range(6)] for s in range(7)], float)
+    units(g.create_dataset("fuzzy_soc_pct", data=soc), "%", "SOC set centres (ON .. SE)")
+    units(g.create_dataset("fuzzy_motor_power_kW", data=pm), "kW", "motor electrical power set centres")
+    units(g.create_dataset("fuzzy_singletons_kW", data=sing), "kW", "output singletons NLS .. PLS (battery power)")
+    units(g.create_dataset("fuzzy_rule_consequent", data=rules), "-", "rule table")
+    units(g.create_dataset("fuzzy_battery_power_kW", data=sing[rules.astype(int)]), "kW", "battery power P_ba(SOC, P_m)")
+    return soc, pm, sing, rules
+
+
+def main():
+    out = Path(sys.argv[1])
+    with h5py.File(out / f"{SCOOTER}.h5", "w") as f:
+        soc, pm, sing, rules = default_fuzzy(f.create_group(SCOOTER))
+    if "--no-tuned" not in sys.argv:
+        with h5py.File(out / f"{SCOOTER}_fuzzy.h5", "w") as f:
+            g = f.create_group(f"{SCOOTER}_fuzzy")
+            units(g.create_dataset("fuzzy_soc_peaks_pct", data=np.array([0, 28, 44, 55, 63, 76, 100.0])), "%", "SOC peaks")
+            units(g.create_dataset("fuzzy_pm_peaks_kW", data=np.array([0, 0.6, 1.7, 2.6, 3.7, 5.2])), "kW", "P_m peaks")
+            units(g.create_dataset("fuzzy_singletons_kW", data=0.85 * sing + 0.2), "kW", "singletons")
+            units(g.create_dataset("fuzzy_rule_consequent", data=rules), "-", "rule table")
+    exp = out / f"{SCOOTER}_experiments.json"
+    strategies = [r["strategy"] for r in json.loads(exp.read_text())["experiment_2_hybrid"]] if exp.is_file() else []
+    t = np.arange(1.0, 601.0)
+    with h5py.File(out / f"{SCOOTER}_traces.h5", "w") as f:
+        for k, s in enumerate(strategies):
+            g = f.create_group(s)
+            g.attrs["description"] = "Scooter EMS time series (test input) (experiment 2)"
+            units(g.create_dataset("time_s", data=t), "s", "time at the end of each step")
+            units(g.create_dataset("soc_pct", data=65 + (3 + k) * np.sin(t / (60.0 + 10 * k))), "%", "SOC")
+            units(g.create_dataset("genset_power_W", data=np.where(np.sin(t / 40.0 + k) > 0, 2000.0 + 300 * k, 0.0)),
+                  "W", "generator electrical output")
+            units(g.create_dataset("battery_current_A", data=30 * np.sin(t / 13.0 + k)), "A", "battery current")
+    if "--no-study" not in sys.argv:
+        m = np.repeat([1200.0, 1600.0, 2000.0], 4)
+        i = np.tile([100.0, 150.0, 200.0, 250.0], 3)
+        with h5py.File(out / "study_small.h5", "w") as f:
+            g = f.create_group("cases")
+            g["case_id"] = np.arange(m.size, dtype=np.int64)
+            for name, v, unit, role in (("vehicle.mass_kg", m, "kg", "parameter"),
+                                        ("battery.charge_current_max_A", i, "A", "parameter"),
+                                        ("err_ftp75_pct", 12 + 0.002 * m * np.minimum(i, 180) / 180, "%", "metric"),
+                                        ("e_reg_ftp75_kJ", 0.9 * m * np.minimum(i, 180) / 180, "kJ", "metric")):
+                g[name] = v
+                g[name].attrs["unit"] = unit
+                g[name].attrs["role"] = role
+
+
+if __name__ == "__main__":
+    main()
