@@ -1,10 +1,14 @@
 // calforge run [--out DIR]: the main job. Every table the toolchain makes, for
 // every shipped config, into DIR (default tables/).
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <sys/wait.h>
 #include <thread>
 #include <memory>
 
+#include "calforge/version.hpp"
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/paths.hpp"
@@ -24,6 +28,69 @@ struct RunOptions {
 // The shipped configs the main job runs, relative to the calib folder.
 const char* const kShippedEvConfigs[] = {"ev_thesis.toml", "ev_realistic.toml"};
 const char* const kShippedScooterConfigs[] = {"scooter_rex.toml"};
+
+// The last step: scripts/report.py writes <out>/report.html (figures and summary
+// tables, one offline page). Optional: without a python3 that has matplotlib,
+// h5py and numpy, or with CALFORGE_NO_REPORT=1 (the determinism test under the
+// sanitizers sets it), one line says it was skipped and the job still succeeds.
+// The script is found in the source tree beside calib/ (CALFORGE_SCRIPTS_DIR
+// overrides); the interpreter is $CALFORGE_PYTHON, else python3 on PATH, else
+// /usr/bin/python3 (the first whose --check passes).
+std::string sh_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int shell_status(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
+}
+
+void write_report(const std::string& out) {
+  if (const char* no = std::getenv("CALFORGE_NO_REPORT"); no != nullptr && std::string(no) == "1") {
+    std::cout << "report skipped: CALFORGE_NO_REPORT=1" << std::endl;
+    return;
+  }
+  const char* sdir = std::getenv("CALFORGE_SCRIPTS_DIR");
+  const std::filesystem::path script =
+      (sdir != nullptr && *sdir != '\0' ? std::filesystem::path(sdir)
+                                         : std::filesystem::path(kDefaultCalibDir).parent_path() / "scripts") /
+      "report.py";
+  if (!std::filesystem::is_regular_file(script)) {
+    std::cout << "report skipped: " << script.generic_string() << " not found" << std::endl;
+    return;
+  }
+  std::vector<std::string> candidates;
+  if (const char* py = std::getenv("CALFORGE_PYTHON"); py != nullptr && *py != '\0') {
+    candidates.emplace_back(py);
+  } else {
+    candidates = {"python3", "/usr/bin/python3"};
+  }
+  std::string python;
+  for (const auto& c : candidates) {
+    if (shell_status(sh_quote(c) + " " + sh_quote(script.string()) + " --check >/dev/null 2>&1") == 0) {
+      python = c;
+      break;
+    }
+  }
+  if (python.empty()) {
+    std::string tried;
+    for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
+    std::cout << "report skipped: no python3 with matplotlib, h5py and numpy (tried " << tried
+              << "; Debian: apt-get install python3-matplotlib python3-h5py python3-numpy)" << std::endl;
+    return;
+  }
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::string cmd = sh_quote(python) + " " + sh_quote(script.string()) + " --tables " + sh_quote(out) + " --calib " +
+                    sh_quote(calib_dir().string());
+  if (!ec) cmd += " --calforge " + sh_quote(self.string());  // to simulate the EV trace it draws
+  std::cout.flush();
+  if (const int rc = shell_status(cmd); rc != 0)
+    std::cerr << "report: " << script.generic_string() << " failed (exit " << rc
+              << "); every table is written, " << out << "/report.html is not" << std::endl;
+}
 
 void run_main_job(const RunOptions& o) {
   // Compute everything first, then write: a failing config writes nothing.
@@ -62,6 +129,7 @@ void run_main_job(const RunOptions& o) {
     for (const auto& f : write_ecu_exports(o.out, e)) std::cout << " " << f.generic_string();
     std::cout << "\n";
   }
+  write_report(o.out);
 }
 }  // namespace
 

@@ -54,10 +54,14 @@ TEST(CliRegen, BuildWritesTablesAndHeader) {
 
 TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   test::TempDir a, b;
+  // The HTML report step (scripts/report.py) is not what this compares and costs
+  // seconds per run under the sanitizers; tests/integration/test_report.cpp covers it.
+  ::setenv("CALFORGE_NO_REPORT", "1", 1);
   auto r1 = run_calforge("run --out " + shell_quote(a.path().string()));
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   auto r2 = run_calforge("run --out " + shell_quote(b.path().string()));
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  ::unsetenv("CALFORGE_NO_REPORT");
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
                         "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
                         "ev_realistic.h", "ev_realistic_summary.txt", "ev_realistic_experiments.json",
