@@ -125,7 +125,6 @@ def build(args) -> str:
     from plots import ev_trace as ev_plot, fuzzy, regen_map, scooter, study
 
     tables = Path(args.tables)
-    names = sorted(p.stem for p in tables.glob("*.h5"))
     ev = list(EV_CONFIGS)
     sc = list(SCOOTER_CONFIGS)
     sections = []
@@ -150,7 +149,8 @@ def build(args) -> str:
                          tables / f"{c}_fuzzy.h5", c))
         sections.append((f"Range-extender scooter {c}", figs))
 
-    studies = [tables / f"{n}.h5" for n in names if study.is_study(tables / f"{n}.h5")]
+    # A study output is any HDF5 file with a /cases group, in DIR or a folder below it (sorted paths).
+    studies = sorted((p for p in tables.rglob("*.h5") if study.is_study(p)), key=lambda p: p.relative_to(tables).as_posix())
     if studies:
         figs = [safe(study.make, "study-" + p.stem, f"Study {p.stem}", p) for p in studies]
     else:

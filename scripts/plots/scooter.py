@@ -53,7 +53,7 @@ def make_traces(traces: Path, experiments: Path, name: str):
     title = f"{name}: strategies over time"
     fig_ids = (f"{name}-traces", f"{name}-traces-zoom")
     if not traces.is_file():
-        reason = f"{traces.name} not found (calforge run / calforge ems compare writes it)"
+        reason = f"{traces.name} not found (calforge run writes it)"
         return [skipped(fig_ids[0], title, reason), skipped(fig_ids[1], title + " (detail)", reason)]
     wanted = [r["strategy"] for r in hybrid_rows(experiments)]
     tr = _traces(traces, wanted)
