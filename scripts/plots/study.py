@@ -1,7 +1,8 @@
 """Study results: every metric of a `calforge study` output against the varied
 parameters. The file's /cases group holds one 1-D dataset per column (one row
 per case), each with string attributes `unit` and `role` ("parameter" or
-"metric"), and /cases/case_id."""
+"metric"; calforge's writer names it `attr:role`, and a parameter's dotted
+config key `attr:key`), and /cases/case_id."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -34,10 +35,12 @@ def read_cases(path: Path):
             d = g[name]
             if name == "case_id" or not isinstance(d, h5py.Dataset) or d.ndim != 1:
                 continue
-            role = attr(d, "role", "")
+            # calforge's TableSet writer stores extra attributes as "attr:<name>"; plain names accepted too.
+            role = attr(d, "role", "") or attr(d, "attr:role", "")
             if role not in ("parameter", "metric") or d.dtype.kind not in "fiu":
                 continue
-            cols[name] = (role, np.asarray(d[()], dtype=float), attr(d, "unit", "-"))
+            shown = attr(d, "attr:key", "") or attr(d, "key", "") or name  # the dotted config key of a parameter
+            cols[shown] = (role, np.asarray(d[()], dtype=float), attr(d, "unit", "-"))
     n = {v[1].size for v in cols.values()} | ({ids.size} if ids is not None else set())
     if len(n) > 1:
         raise ValueError(f"{path.name}: /cases columns differ in length {sorted(n)}")

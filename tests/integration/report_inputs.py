@@ -9,7 +9,9 @@ small HDF5 files in calforge's layouts, written with h5py into DIR.
   - <scooter>_traces.h5: 600 s of SOC, generator power and battery current of
     every strategy named in DIR/<scooter>_experiments.json;
   - study_small.h5: a /cases table of a 3 x 4 study (parameters and metrics
-    with unit and role attributes).
+    with unit and role attributes), and studies/study_tableset.h5, the same
+    table the way calforge study writes it (attr:role, attr:key, byte strings,
+    real case_id, rows out of case order).
 
 usage: report_inputs.py DIR [--no-tuned] [--no-study]
 """
@@ -67,16 +69,31 @@ def main():
     if "--no-study" not in sys.argv:
         m = np.repeat([1200.0, 1600.0, 2000.0], 4)
         i = np.tile([100.0, 150.0, 200.0, 250.0], 3)
+        cols = (("vehicle.mass_kg", m, "kg", "parameter"),
+                ("battery.charge_current_max_A", i, "A", "parameter"),
+                ("err_ftp75_pct", 12 + 0.002 * m * np.minimum(i, 180) / 180, "%", "metric"),
+                ("e_reg_ftp75_kJ", 0.9 * m * np.minimum(i, 180) / 180, "kJ", "metric"))
+        # The layout of the issue: plain `unit` and `role` attributes, integer case_id ...
         with h5py.File(out / "study_small.h5", "w") as f:
             g = f.create_group("cases")
             g["case_id"] = np.arange(m.size, dtype=np.int64)
-            for name, v, unit, role in (("vehicle.mass_kg", m, "kg", "parameter"),
-                                        ("battery.charge_current_max_A", i, "A", "parameter"),
-                                        ("err_ftp75_pct", 12 + 0.002 * m * np.minimum(i, 180) / 180, "%", "metric"),
-                                        ("e_reg_ftp75_kJ", 0.9 * m * np.minimum(i, 180) / 180, "kJ", "metric")):
+            for name, v, unit, role in cols:
                 g[name] = v
                 g[name].attrs["unit"] = unit
                 g[name].attrs["role"] = role
+        # ... and the one calforge study writes (TableSet: `attr:role`, `attr:key`, byte strings, real case_id),
+        # rows stored out of case order.
+        perm = np.roll(np.arange(m.size), 5)
+        (out / "studies").mkdir(exist_ok=True)
+        with h5py.File(out / "studies" / "study_tableset.h5", "w") as f:
+            g = f.create_group("cases")
+            g["case_id"] = perm.astype(float)
+            for name, v, unit, role in cols:
+                ds = g.create_dataset(name.replace(".", "_"), data=v[perm])
+                ds.attrs["unit"] = np.bytes_(unit)
+                ds.attrs["attr:role"] = np.bytes_(role)
+                if role == "parameter":
+                    ds.attrs["attr:key"] = np.bytes_(name)
 
 
 if __name__ == "__main__":

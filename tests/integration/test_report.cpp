@@ -46,7 +46,7 @@ cf::test::RunResult python(const std::string& py, const fs::path& script, const 
 std::string figures(bool with_realistic) {
   return std::string("regen-map-ev_thesis=drawn regen-map-ev_realistic=") + (with_realistic ? "drawn" : "skipped") +
          " ev-trace=drawn scooter_rex-traces=drawn scooter_rex-traces-zoom=drawn scooter_rex-fuel=drawn"
-         " scooter_rex-fuzzy=drawn study-study_small=drawn";
+         " scooter_rex-fuzzy=drawn study-study_small=drawn study-study_tableset=drawn";
 }
 
 }  // namespace
