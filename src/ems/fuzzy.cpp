@@ -83,12 +83,11 @@ double FuzzySystem::evaluate_rules(double soc_pct, double pm_kW) const {
 FuzzyMap::FuzzyMap(const FuzzySystem& f) {
   auto problems = f.check("fuzzy system");
   if (!problems.empty()) throw UserError(problems);
-  std::vector<double> z;
+  std::array<double, kFuzzyRules> z{};
   for (std::size_t s = 0; s < kFuzzySocSets; ++s)
-    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) z.push_back(f.consequent_kW(s, p));
-  map_ = Lut2(Axis(std::vector<double>(f.soc_peaks_pct.begin(), f.soc_peaks_pct.end()), "fuzzy.soc_peaks_pct"),
-              Axis(std::vector<double>(f.pm_peaks_kW.begin(), f.pm_peaks_kW.end()), "fuzzy.pm_peaks_kW"), z,
-              "fuzzy map");
+    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) z[s * kFuzzyPmSets + p] = f.consequent_kW(s, p);
+  const int rc = cf_fuzzy_map_bind(&map_, f.soc_peaks_pct.data(), f.pm_peaks_kW.data(), z.data());
+  if (rc != CF_FUZZY_OK) throw UserError("fuzzy system", std::string("cf_fuzzy_map_bind: ") + cf_fuzzy_map_message(rc));
 }
 
 }  // namespace cf

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "cf_fuzzy_map.h"
 #include "core/error.hpp"
-#include "core/lut.hpp"
 
 namespace cf {
 
@@ -34,6 +34,7 @@ inline constexpr std::size_t kFuzzySocSets = 7;
 inline constexpr std::size_t kFuzzyPmSets = 6;
 inline constexpr std::size_t kFuzzyOutputs = 13;
 inline constexpr std::size_t kFuzzyRules = kFuzzySocSets * kFuzzyPmSets;
+static_assert(kFuzzySocSets == CF_FUZZY_SOC_SETS && kFuzzyPmSets == CF_FUZZY_PM_SETS, "runtime map shape");
 
 // Set names, for tables and reports.
 extern const std::array<const char*, kFuzzySocSets> kFuzzySocSetNames;      // ON .. SE
@@ -69,16 +70,18 @@ struct FuzzySystem {
 // (x is clamped to [peaks.front(), peaks.back()] first; end sets are shoulders).
 double strong_partition_membership(const double* peaks, std::size_t n, std::size_t i, double x);
 
-// The equivalent 7 x 6 bilinear map over (soc_pct, pm_kW), clamped at the edges.
+// The equivalent 7 x 6 bilinear map over (soc_pct, pm_kW), clamped at the
+// edges: a thin owner of the C99 runtime's cf_fuzzy_map (src/runtime/
+// cf_fuzzy_map.h), so the simulator evaluates exactly the ECU's code.
 class FuzzyMap {
  public:
   FuzzyMap() = default;
   explicit FuzzyMap(const FuzzySystem& f);  // throws UserError if !f.check("").empty()
-  double evaluate(double soc_pct, double pm_kW) const { return map_.clamped(soc_pct, pm_kW); }
-  const Lut2& lut() const { return map_; }
+  double evaluate(double soc_pct, double pm_kW) const { return cf_fuzzy_map_eval(&map_, soc_pct, pm_kW); }
+  const cf_fuzzy_map& runtime() const { return map_; }
 
  private:
-  Lut2 map_;
+  cf_fuzzy_map map_{};
 };
 
 }  // namespace cf

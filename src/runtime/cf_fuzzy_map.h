@@ -1,0 +1,73 @@
+/* calforge runtime: the scooter's fuzzy energy manager in map form (SPEC B.3,
+ * B.5), as an ECU runs it.
+ *
+ * The 42-rule zero-order Sugeno system of calforge (7 SOC sets x 6 motor-power
+ * sets in strong triangular partitions, product inference, centre-average
+ * defuzzification) is EXACTLY the bilinear interpolation of its 7 x 6 grid of
+ * rule consequents on the set peaks, clamped at the end peaks. This file holds
+ * that map and its evaluation; calforge's offline simulator calls this same
+ * code, so an offline result is a runtime result.
+ *
+ * Plain C99, no heap, no globals: the caller owns the cf_fuzzy_map struct;
+ * cf_fuzzy_map_bind() copies the peaks and the map into it after checking
+ * them, and precomputes the reciprocal interval widths so that an evaluation
+ * does no division.
+ *
+ * Units: SOC in % (the peaks' unit), motor electrical power P_m in kW, output
+ * the battery power P_ba in kW (> 0: the battery discharges). The generator
+ * is then commanded P_re = P_m - P_ba (see calforge's docs/physics.md).
+ *
+ * Precision: double throughout (the offline simulator and the rule/map
+ * equivalence test need 1e-12; an ECU port to float loses ~1e-7 relative).
+ *
+ * Layout: map_kW[s * CF_FUZZY_PM_SETS + p] is the consequent at
+ * (soc_peaks_pct[s], pm_peaks_kW[p]): the SECOND axis varies fastest, as in
+ * cf_lut.h.
+ */
+#ifndef CF_FUZZY_MAP_H
+#define CF_FUZZY_MAP_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CF_FUZZY_SOC_SETS 7
+#define CF_FUZZY_PM_SETS 6
+#define CF_FUZZY_MAP_SIZE (CF_FUZZY_SOC_SETS * CF_FUZZY_PM_SETS)
+
+/* Return codes of cf_fuzzy_map_bind(). */
+#define CF_FUZZY_OK 0
+#define CF_FUZZY_ENULL (-1)           /* a null pointer */
+#define CF_FUZZY_ESOC_NOT_FINITE (-2) /* an SOC peak is NaN or infinite */
+#define CF_FUZZY_ESOC_ORDER (-3)      /* SOC peaks not strictly increasing */
+#define CF_FUZZY_EPM_NOT_FINITE (-4)  /* a P_m peak is NaN or infinite */
+#define CF_FUZZY_EPM_ORDER (-5)       /* P_m peaks not strictly increasing */
+#define CF_FUZZY_EMAP_NOT_FINITE (-6) /* a map value is NaN or infinite */
+
+typedef struct {
+  double soc_peaks_pct[CF_FUZZY_SOC_SETS];
+  double pm_peaks_kW[CF_FUZZY_PM_SETS];
+  double map_kW[CF_FUZZY_MAP_SIZE];
+  /* 1 / (peak[i+1] - peak[i]), filled by bind. */
+  double soc_inv_width[CF_FUZZY_SOC_SETS - 1];
+  double pm_inv_width[CF_FUZZY_PM_SETS - 1];
+} cf_fuzzy_map;
+
+/* Checks and copies the 7 SOC peaks (%), the 6 P_m peaks (kW) and the 42 map
+ * values (kW) into *m. Returns CF_FUZZY_OK or a negative code; on error *m is
+ * left unchanged. */
+int cf_fuzzy_map_bind(cf_fuzzy_map *m, const double *soc_peaks_pct, const double *pm_peaks_kW,
+                      const double *map_kW);
+
+/* P_ba (kW) at (soc_pct, pm_kW); both inputs clamped to the end peaks first
+ * (the end sets are shoulders). A NaN input returns NaN. m must be bound. */
+double cf_fuzzy_map_eval(const cf_fuzzy_map *m, double soc_pct, double pm_kW);
+
+/* A short English text for a return code of cf_fuzzy_map_bind(). */
+const char *cf_fuzzy_map_message(int code);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CF_FUZZY_MAP_H */
