@@ -3,6 +3,9 @@
 #include "components/engine_map.hpp"
 #include "components/motor_map.hpp"
 #include "components/ocv_curve.hpp"
+#include <algorithm>
+
+#include "core/cycle.hpp"
 #include "core/format.hpp"
 #include "core/provenance.hpp"
 
@@ -87,6 +90,114 @@ const config::Schema<ExperimentParams>& experiments_schema() {
   return s;
 }
 
+const config::Schema<DpParams>& dp_schema() {
+  static const config::Schema<DpParams> s = [] {
+    config::Schema<DpParams> d;
+    d.real("soc_step_pct", &DpParams::soc_step,
+           {.scale = config::kPctToFraction, .default_value = 0.1, .min = 0.0, .max = 10.0, .min_exclusive = true,
+            .doc = "SOC grid step of the DP, %"})
+        .real("power_step_kW", &DpParams::power_step_W,
+              {.scale = config::kKwToW, .default_value = 0.1, .min = 0.0, .max = 10.0, .min_exclusive = true,
+               .doc = "generator power step of the DP, kW"});
+    return d;
+  }();
+  return s;
+}
+
+const config::Schema<EcmsParams>& ecms_schema() {
+  static const config::Schema<EcmsParams> s = [] {
+    config::Schema<EcmsParams> d;
+    d.real("power_step_kW", &EcmsParams::power_step_W,
+           {.scale = config::kKwToW, .default_value = 0.1, .min = 0.0, .max = 10.0, .min_exclusive = true,
+            .doc = "candidate generator power step, kW"})
+        .real("soc_tolerance_pct", &EcmsParams::soc_tolerance,
+              {.scale = config::kPctToFraction, .default_value = 0.01, .min = 0.0, .max = 10.0, .min_exclusive = true,
+               .doc = "charge-sustaining tolerance of the equivalence-factor search, %"})
+        .integer("iterations_max", &EcmsParams::iterations_max, {.default_value = 60, .min = 2, .max = 1000})
+        .real("switch_horizon_s", &EcmsParams::switch_horizon_s,
+              {.default_value = 30.0, .min = 0.0, .max = 1e6, .doc = "start fuel spread over this time, s"})
+        .real("soc_gain", &EcmsParams::soc_gain, {.default_value = 1.0, .min = 0.0, .max = 100.0});
+    return d;
+  }();
+  return s;
+}
+
+const config::Schema<TuneRunParams>& tune_run_schema() {
+  static const config::Schema<TuneRunParams> s = [] {
+    config::Schema<TuneRunParams> d;
+    d.text("cycle", &TuneRunParams::cycle, {.doc = "cycle name or CSV path (relative to the config)"})
+        .integer("repeat", &TuneRunParams::repeat, {.default_value = 1, .min = 1, .max = 100000})
+        .real("grade_pct", &TuneRunParams::grade_pct, {.default_value = 0.0, .min = -30.0, .max = 30.0})
+        .real("soc0_pct", &TuneRunParams::soc0, {.scale = config::kPctToFraction, .default_value = 65.0, .min = 0.0, .max = 100.0});
+    return d;
+  }();
+  return s;
+}
+
+const config::Schema<TuneParams>& tune_schema() {
+  static const config::Schema<TuneParams> s = [] {
+    config::Schema<TuneParams> d;
+    d.optional_real("fuel_ref_g", &TuneParams::fuel_ref_g, {.min = 0.0, .min_exclusive = true, .doc = "fuel reference, g"})
+        .optional_real("soc_variance_ref_pct2", &TuneParams::soc_var_ref_pct2,
+                       {.min = 0.0, .min_exclusive = true, .doc = "SOC variance reference, %^2"})
+        .real("weight_soc_variance", &TuneParams::weight_soc_variance, {.default_value = 0.1, .min = 0.0, .max = 1e6})
+        .real("weight_window", &TuneParams::weight_window, {.default_value = 10.0, .min = 0.0, .max = 1e6})
+        .real("weight_soc_end", &TuneParams::weight_soc_end, {.default_value = 1.0, .min = 0.0, .max = 1e6})
+        .real("soc_end_tolerance_pct", &TuneParams::soc_end_tolerance,
+              {.scale = config::kPctToFraction, .default_value = 1.0, .min = 0.0, .max = 100.0, .min_exclusive = true})
+        .real("weight_current", &TuneParams::weight_current, {.default_value = 10.0, .min = 0.0, .max = 1e6})
+        .text("global_algorithm", &TuneParams::global_algorithm,
+              {.default_value = "GN_CRS2_LM", .choices = {"GN_CRS2_LM", "GN_ISRES", "GN_ESCH"}})
+        .text("local_algorithm", &TuneParams::local_algorithm,
+              {.default_value = "LN_BOBYQA", .choices = {"LN_BOBYQA", "LN_SBPLX"}})
+        .integer("starts", &TuneParams::starts, {.default_value = 4, .min = 1, .max = 256})
+        .integer("global_evaluations", &TuneParams::global_evaluations, {.default_value = 3000, .min = 0, .max = 100000000})
+        .integer("local_evaluations", &TuneParams::local_evaluations, {.default_value = 1500, .min = 0, .max = 100000000})
+        .real("time_cap_s", &TuneParams::time_cap_s, {.default_value = 300.0, .min = 0.0, .max = 1e7, .min_exclusive = true})
+        .integer("seed", &TuneParams::seed, {.default_value = 1, .min = 0, .max = 2147483647})
+        .ignore("training")
+        .ignore("validation");
+    return d;
+  }();
+  return s;
+}
+
+// [[tune.training]] / [[tune.validation]]: arrays of run tables; defaults (issue 6)
+// when absent. A cycle that is not a known name resolves against the config's folder.
+void read_tune_runs(const toml::table& root, config::Context& ctx, const char* key, std::vector<TuneRunParams>& out,
+                    std::vector<TuneRunParams> defaults) {
+  const toml::node* n = root.at_path(std::string("tune.") + key).node();
+  if (n == nullptr) {
+    out = std::move(defaults);
+    return;
+  }
+  const toml::array* a = n->as_array();
+  const std::string dk = std::string("tune.") + key;
+  if (a == nullptr || a->empty()) {
+    ctx.error(n->source(), dk + ": must be a non-empty array of tables ([[" + dk + "]] with cycle, repeat, grade_pct, soc0_pct)");
+    return;
+  }
+  out.clear();
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table* t = (*a)[i].as_table();
+    const std::string k = dk + "[" + std::to_string(i) + "]";
+    if (t == nullptr) {
+      ctx.error((*a)[i].source(), k + ": must be a table (cycle, repeat, grade_pct, soc0_pct)");
+      continue;
+    }
+    TuneRunParams r;
+    tune_run_schema().read(t, k, t->source(), r, ctx);
+    const auto& names = known_cycle_names();
+    if (!r.cycle.empty() && std::find(names.begin(), names.end(), r.cycle) == names.end()) {
+      const std::filesystem::path p = ctx.dir / r.cycle;
+      if (!std::filesystem::exists(p)) ctx.error(t->source(), k + ".cycle = \"" + r.cycle + "\": neither a known cycle nor a file (" + p.generic_string() + ")");
+      else ctx.named_files.push_back({k + ".cycle", p});
+      r.cycle = p.generic_string();
+    }
+    out.push_back(r);
+  }
+}
+
 // [fuzzy] rules: 7 rows (SOC sets ON..SE) of 6 integers (P_m sets), each an
 // output index 0 .. 12. Absent: the SPEC B.5 default.
 void read_rules(const toml::table& root, config::Context& ctx, std::array<int, kFuzzyRules>& out) {
@@ -157,7 +268,10 @@ const config::Schema<ScooterConfig>& scooter_config_schema() {
         .table("thermostat", &ScooterConfig::thermostat, thermostat_schema(), false)
         .table("follower", &ScooterConfig::follower, follower_schema(), false)
         .table("fuzzy", &ScooterConfig::fuzzy, fuzzy_schema(), false)
-        .table("experiments", &ScooterConfig::experiments, experiments_schema(), false);
+        .table("experiments", &ScooterConfig::experiments, experiments_schema(), false)
+        .table("dp", &ScooterConfig::dp, dp_schema(), false)
+        .table("ecms", &ScooterConfig::ecms, ecms_schema(), false)
+        .table("tune", &ScooterConfig::tune, tune_schema(), false);
     return d;
   }();
   return s;
@@ -172,6 +286,9 @@ ScooterModel load_scooter_config(const std::filesystem::path& file) {
   scooter_config_schema().read(&root, "", root.source(), m.config, ctx);
   read_rules(root, ctx, m.config.fuzzy.rules);
   check_fuzzy_sizes(root, m.config.fuzzy, ctx);
+  read_tune_runs(root, ctx, "training", m.config.tune.training, {{"ece15", 300, 5.0, 0.65}});
+  read_tune_runs(root, ctx, "validation", m.config.tune.validation,
+                 {{"ece15", 300, 0.0, 0.65}, {"ece15", 150, 2.0, 0.60}});
   const ScooterConfig& c = m.config;
   if (!(c.ems.soc_high > c.ems.soc_low))
     ctx.problems.add(location(file), "ems.soc_high_pct = " + num(c.ems.soc_high * 100) +

@@ -48,6 +48,48 @@ struct ExperimentParams {
   double hybrid_soc0 = 0.65;
 };
 
+// [dp]: the dynamic-programming benchmark's grids (ems/dp.hpp).
+struct DpParams {
+  double soc_step = 0.001;      // fraction (file: soc_step_pct, default 0.1 %)
+  double power_step_W = 100.0;  // generator power step (file: power_step_kW, default 0.1 kW)
+};
+// [ecms]: the equivalent-consumption strategy (ems/ecms.hpp).
+struct EcmsParams {
+  double power_step_W = 100.0;  // candidate generator powers
+  double soc_tolerance = 1e-4;  // charge-sustaining tolerance of the s search, fraction
+  int iterations_max = 60;      // simulations of the s search
+  double switch_horizon_s = 30; // a generator switch's start fuel is spread over it
+  double soc_gain = 1;          // SOC feedback on the equivalence factor
+};
+// One run of the tuner's training or validation list ([[tune.training]]).
+struct TuneRunParams {
+  std::string cycle = "ece15";  // a known cycle name, or a CSV path relative to the config's folder
+  int repeat = 1;
+  double grade_pct = 0;
+  double soc0 = 0.65;  // fraction (file: soc0_pct)
+};
+// [tune]: the fuzzy tuner (ems/tuner.hpp, SPEC C.2).
+struct TuneParams {
+  std::vector<TuneRunParams> training, validation;
+  // Objective = sum over training runs of
+  //   fuel_corr / fuel_ref + w_var var(SOC) / var_ref + w_window t_out / T
+  //   + w_end max(0, |SOC_end - SOC_0| - tol) / tol + w_current n_limit / n
+  std::optional<double> fuel_ref_g;         // absent: the default fuzzy system's SOC-corrected fuel on that run
+  std::optional<double> soc_var_ref_pct2;   // absent: the default fuzzy system's SOC variance on that run, %^2
+  double weight_soc_variance = 0.1;
+  double weight_window = 10.0;              // per share of time outside the SOC window
+  double weight_soc_end = 1.0;              // per tolerance beyond the tolerance
+  double soc_end_tolerance = 0.01;          // fraction (file: soc_end_tolerance_pct)
+  double weight_current = 10.0;             // per share of steps at a battery current limit
+  std::string global_algorithm = "GN_CRS2_LM";
+  std::string local_algorithm = "LN_BOBYQA";
+  int starts = 4;                // seeded starts (start 0 from the config's system)
+  int global_evaluations = 3000; // per start
+  int local_evaluations = 1500;  // per start
+  double time_cap_s = 300;       // per start and stage: a safety cap (reported when it, not the budget, ends a stage)
+  int seed = 1;
+};
+
 struct ScooterConfig {
   std::string kind;  // "scooter_rex"
   std::string description;
@@ -61,6 +103,9 @@ struct ScooterConfig {
   FollowerParams follower;
   FuzzyParams fuzzy;
   ExperimentParams experiments;
+  DpParams dp;
+  EcmsParams ecms;
+  TuneParams tune;
 };
 const config::Schema<ScooterConfig>& scooter_config_schema();
 
@@ -73,6 +118,8 @@ struct ScooterModel {
   ScooterBattery battery;
   Genset genset;
   FuzzySystem fuzzy;
+  // The tuned system (`--strategy tuned`), when one was loaded (ems/tuned_io.hpp).
+  std::optional<FuzzySystem> tuned_fuzzy;
   double thermostat_power_W = 0;
   Provenance provenance;
 };

@@ -1,6 +1,8 @@
 #include "ems/simulator.hpp"
 
 #include "core/format.hpp"
+#include "ems/dp.hpp"
+#include "ems/ecms.hpp"
 
 namespace cf {
 
@@ -112,9 +114,33 @@ EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, Stra
       r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
-    case StrategyKind::fuzzy: {
-      FuzzyStrategy s{FuzzyMap(m.fuzzy), m.genset.power_min_W, m.genset.power_max_W};
+    case StrategyKind::fuzzy:
+    case StrategyKind::tuned: {
+      if (kind == StrategyKind::tuned && !m.tuned_fuzzy)
+        throw UserError("--strategy", "tuned: no tuned fuzzy system is loaded (give --tables FILE, or run `calforge ems tune`)");
+      FuzzyStrategy s{FuzzyMap(kind == StrategyKind::tuned ? *m.tuned_fuzzy : m.fuzzy), m.genset.power_min_W,
+                      m.genset.power_max_W};
       r = simulate_ems_with(m, prof, s, soc0, trace);
+      break;
+    }
+    case StrategyKind::ecms:
+      r = run_ecms(m, prof, soc0, EcmsSettings{m.config.ecms.power_step_W, m.config.ecms.soc_tolerance,
+                                               m.config.ecms.iterations_max, m.config.ecms.switch_horizon_s,
+                                               m.config.ecms.soc_gain}, trace).run;
+      break;
+    case StrategyKind::dp: {
+      DpResult d = solve_dp(m, prof, soc0, DpSettings{m.config.dp.soc_step, m.config.dp.power_step_W});
+      if (trace) {  // the schedule replayed once more, recorded
+        ScooterModel mi = m;
+        mi.genset = ideal_genset(m.genset);
+        std::size_t k = 0;
+        auto replay = [&](const StrategyInput&) {
+          const double p = d.genset_power_W[k++];
+          return GensetCommand{p > 0, p};
+        };
+        simulate_ems_with(mi, prof, replay, soc0, trace, true);
+      }
+      r = d.run;
       break;
     }
   }

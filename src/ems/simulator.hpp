@@ -103,9 +103,12 @@ struct EmsResult {
 };
 
 // A strategy object as in ems/strategies.hpp (reset before calling).
+// ideal_generator: the generator's output is its command clamped into
+// [power_min, power_max] from the first step on (no lag, rate limit or start
+// ramp; the DP's generator), instead of genset_step().
 template <class Strategy>
 EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof, Strategy& strategy, double soc0,
-                        EmsTrace* trace = nullptr);
+                        EmsTrace* trace = nullptr, bool ideal_generator = false);
 
 // Builds the named strategy from the model and runs it.
 EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, StrategyKind kind, double soc0,
@@ -140,11 +143,40 @@ struct ShiftedMoments {
     return v > 0 ? std::sqrt(v) : 0.0;
   }
 };
+
+// The battery's power limits over a step from `soc` (as
+// battery_*_power_max_W, inlined; one formula for the simulator, DP and ECMS
+// so their SOC trajectories agree bit for bit). cap_per_dt = 3600 Q / dt (A),
+// half_inv_r = 1 / (2 R).
+struct BatteryLimits {
+  double discharge_W = 0, charge_W = 0;  // magnitudes, >= 0
+};
+inline BatteryLimits battery_limits(const ScooterBattery& b, double soc, double voc, double cap_per_dt,
+                                    double half_inv_r) {
+  double i_dis = (soc - b.soc_min) * cap_per_dt;
+  i_dis = i_dis < 0 ? 0 : (i_dis > b.discharge_current_max_A ? b.discharge_current_max_A : i_dis);
+  BatteryLimits l;
+  l.discharge_W = i_dis >= voc * half_inv_r ? voc * voc / (4.0 * b.r_ohm) : voc * i_dis - b.r_ohm * i_dis * i_dis;
+  double i_chg = (b.soc_max - soc) * cap_per_dt;
+  i_chg = i_chg < 0 ? 0 : (i_chg > b.charge_current_max_A ? b.charge_current_max_A : i_chg);
+  l.charge_W = voc * i_chg + b.r_ohm * i_chg * i_chg;
+  return l;
+}
+
+// The Rint current (A, > 0 discharge) for terminal power p_W (W), as
+// rint_solve() but inlined and without its division: I = (V_oc - sqrt(V_oc^2
+// - 4 R P)) / (2 R), and the Rint maximum-power current V_oc / (2 R) when P
+// exceeds V_oc^2 / 4R (callers keep P inside the limits, so that branch is a
+// guard). One formula for the simulator, DP and ECMS.
+inline double rint_current(double voc, double r_ohm, double half_inv_r, double p_W) {
+  const double disc = voc * voc - 4.0 * r_ohm * p_W;
+  return (voc - (disc > 0.0 ? std::sqrt(disc) : 0.0)) * half_inv_r;
+}
 }  // namespace detail
 
 template <class Strategy>
 EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof, Strategy& strategy, double soc0,
-                        EmsTrace* trace) {
+                        EmsTrace* trace, bool ideal_generator) {
   const ScooterBattery& b = m.battery;
   const Genset& g = m.genset;
   const double dt = prof.dt_s;
@@ -152,7 +184,6 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   const double inv_cap = dt / b.capacity_As;
   const double cap_per_dt = b.capacity_As / dt;
   const double half_inv_r = 0.5 / b.r_ohm;
-  auto i_pmax_of = [half_inv_r](double v) { return v * half_inv_r; };
   const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
 
   EmsResult r;
@@ -175,13 +206,18 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   for (std::size_t k = 0; k < prof.steps.size(); ++k) {
     const EmsDemandStep& d = prof.steps[k];
     const GensetCommand cmd = strategy(StrategyInput{soc, d.motor_W, gen});
-    const GensetState next = genset_step(g, gen, cmd, dt, lag);
+    const GensetState next =
+        ideal_generator ? (cmd.on ? GensetState{true, cmd.power_W < g.power_min_W
+                                                          ? g.power_min_W
+                                                          : (cmd.power_W > g.power_max_W ? g.power_max_W : cmd.power_W)}
+                                  : GensetState{false, 0.0})
+                        : genset_step(g, gen, cmd, dt, lag);
     if (next.on && !gen.on) {
       ++r.genset_starts;
       r.fuel_start_g += g.start_fuel_g;
     }
     if (next.on && gen.on) {
-      rate_sum += std::fabs(next.power_W - gen.power_W) / dt;
+      rate_sum += std::fabs(next.power_W - gen.power_W);  // W per step; / dt after the loop
       ++rate_n;
     }
     gen = next;
@@ -191,13 +227,8 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
     double p_ba = p_drive - regen - p_re;
     double unmet = 0, curtailed = 0, cut = 0;
     const double voc = b.voc(soc);
-    // The battery's power limits over this step (as battery_*_power_max_W, inlined).
-    double i_dis = (soc - b.soc_min) * cap_per_dt;
-    i_dis = i_dis < 0 ? 0 : (i_dis > b.discharge_current_max_A ? b.discharge_current_max_A : i_dis);
-    const double dis_max = i_dis >= i_pmax_of(voc) ? voc * voc / (4.0 * b.r_ohm) : voc * i_dis - b.r_ohm * i_dis * i_dis;
-    double i_chg = (b.soc_max - soc) * cap_per_dt;
-    i_chg = i_chg < 0 ? 0 : (i_chg > b.charge_current_max_A ? b.charge_current_max_A : i_chg);
-    const double chg_max = voc * i_chg + b.r_ohm * i_chg * i_chg;
+    const detail::BatteryLimits lim = detail::battery_limits(b, soc, voc, cap_per_dt, half_inv_r);
+    const double dis_max = lim.discharge_W, chg_max = lim.charge_W;
     if (p_ba > dis_max) {
       unmet = p_ba - dis_max;
       p_ba = dis_max;
@@ -216,28 +247,28 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
     // Regeneration actually used, its mechanical share at the full point's efficiency.
     const double regen_used = regen - cut;
     const double mech_used = regen > 0 ? d.regen_mech_W * (regen_used / regen) : 0.0;
-    const RintSolution sol = rint_solve(voc, b.r_ohm, p_ba);
-    const double i = sol.current_A;
+    const double i = detail::rint_current(voc, b.r_ohm, half_inv_r, p_ba);
+    const double terminal_V = voc - b.r_ohm * i;
     const double fuel_rate = gen.on ? g.fuel_rate_g_per_s.clamped(p_re) : 0.0;
     fuel_run += fuel_rate * dt;
     soc -= i * inv_cap;
 
-    // Accounting.
-    e.wheel_traction_J += (d.wheel_W > 0 ? d.wheel_W : 0.0) * dt;
-    e.wheel_braking_J += (d.wheel_W < 0 ? -d.wheel_W : 0.0) * dt;
-    e.transmission_loss_J += d.transmission_loss_W * dt;
-    e.motor_loss_J += (d.motor_drive_loss_W + (mech_used - regen_used)) * dt;
-    e.brake_J += (d.shaft_brake_W - mech_used) * dt;
-    e.motor_drive_J += p_drive * dt;
-    e.motor_regen_J += regen_used * dt;
-    e.regen_cut_J += cut * dt;
-    e.battery_chemical_J += voc * i * dt;
-    e.battery_terminal_J += sol.terminal_V * i * dt;
-    e.battery_loss_J += i * i * b.r_ohm * dt;
-    e.genset_electrical_J += (p_re - curtailed) * dt;
-    e.genset_curtailed_J += curtailed * dt;
-    e.genset_shaft_J += p_re / g.efficiency * dt;
-    e.unmet_J += unmet * dt;
+    // Accounting: powers summed here (W x steps), scaled by dt once after the loop.
+    e.wheel_traction_J += (d.wheel_W > 0 ? d.wheel_W : 0.0);
+    e.wheel_braking_J += (d.wheel_W < 0 ? -d.wheel_W : 0.0);
+    e.transmission_loss_J += d.transmission_loss_W;
+    e.motor_loss_J += (d.motor_drive_loss_W + (mech_used - regen_used));
+    e.brake_J += (d.shaft_brake_W - mech_used);
+    e.motor_drive_J += p_drive;
+    e.motor_regen_J += regen_used;
+    e.regen_cut_J += cut;
+    e.battery_chemical_J += voc * i;
+    e.battery_terminal_J += terminal_V * i;
+    e.battery_loss_J += i * i * b.r_ohm;
+    e.genset_electrical_J += (p_re - curtailed);
+    e.genset_curtailed_J += curtailed;
+    e.genset_shaft_J += p_re / g.efficiency;
+    e.unmet_J += unmet;
 
     soc_stats.add(soc);
     soc_min = soc < soc_min ? soc : soc_min;
@@ -262,7 +293,7 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
       t.genset_on.push_back(gen.on ? 1.0 : 0.0);
       t.battery_power_W.push_back(p_ba);
       t.battery_current_A.push_back(i);
-      t.battery_voltage_V.push_back(sol.terminal_V);
+      t.battery_voltage_V.push_back(terminal_V);
       t.soc_pct.push_back(100.0 * soc);
       t.fuel_rate_g_per_s.push_back(fuel_rate);
       t.fuel_g.push_back(fuel_run + r.fuel_start_g);
@@ -280,7 +311,14 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   r.battery_current_max_A = i_max;
   r.battery_current_rms_A = n > 0 ? std::sqrt(i_sq / n) : 0.0;
   r.genset_power_std_W = gen_stats.std_pop();
-  r.genset_power_rate_mean_W_per_s = rate_n ? rate_sum / static_cast<double>(rate_n) : 0.0;
+  r.genset_power_rate_mean_W_per_s = rate_n ? rate_sum / dt / static_cast<double>(rate_n) : 0.0;
+  for (double EmsEnergyAccount::*f :
+       {&EmsEnergyAccount::wheel_traction_J, &EmsEnergyAccount::wheel_braking_J, &EmsEnergyAccount::transmission_loss_J,
+        &EmsEnergyAccount::motor_loss_J, &EmsEnergyAccount::brake_J, &EmsEnergyAccount::motor_drive_J,
+        &EmsEnergyAccount::motor_regen_J, &EmsEnergyAccount::regen_cut_J, &EmsEnergyAccount::battery_chemical_J,
+        &EmsEnergyAccount::battery_terminal_J, &EmsEnergyAccount::battery_loss_J, &EmsEnergyAccount::genset_electrical_J,
+        &EmsEnergyAccount::genset_curtailed_J, &EmsEnergyAccount::genset_shaft_J, &EmsEnergyAccount::unmet_J})
+    e.*f *= dt;
   r.fuel_g = fuel_run + r.fuel_start_g;
   r.bsfc_mean_g_per_kWh = e.genset_shaft_J > 0 ? fuel_run / (e.genset_shaft_J / 3.6e6) : 0.0;
   r.fuel_soc_corrected_g = r.fuel_g + battery_energy_between_J(b, soc0, soc) * g.best_fuel_per_elec_g_per_J;

@@ -19,9 +19,12 @@ struct StrategyInput {
   GensetState genset;    // output over the previous step
 };
 
-// The strategies that exist today (issue 6 adds tuned, ecms, dp).
-enum class StrategyKind { electric, thermostat, follower, fuzzy };
-const std::vector<std::string>& strategy_names();  // "electric", "thermostat", "follower", "fuzzy"
+// Every strategy: the causal ones, the tuned fuzzy system (needs
+// ScooterModel::tuned_fuzzy), and the two benchmarks of issue 6: ECMS
+// (ems/ecms.hpp) and the DP optimum (ems/dp.hpp, a non-causal lower bound).
+enum class StrategyKind { electric, thermostat, follower, fuzzy, tuned, ecms, dp };
+// "electric", "thermostat", "follower", "fuzzy", "tuned", "ecms", "dp"
+const std::vector<std::string>& strategy_names();
 std::string strategy_name(StrategyKind k);
 StrategyKind parse_strategy(const std::string& name);  // throws UserError (where "--strategy")
 

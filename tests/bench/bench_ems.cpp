@@ -1,9 +1,12 @@
 // Scooter EMS: 300 x ECE-15 at dt = 1 s (58,500 steps) per strategy (target
-// <= 2 ms), and the fuzzy system in map form (>= 100 M/s) and rule form
-// (>= 20 M/s). Run from a Release build.
+// <= 2 ms; the fuzzy one is also the tuner's evaluation), the fuzzy system in
+// map form (>= 100 M/s) and rule form (>= 20 M/s), the DP optimum on the same
+// run (target <= 10 s) and one tuner objective evaluation. Run from a Release build.
 #include <benchmark/benchmark.h>
 
+#include "ems/dp.hpp"
 #include "ems/report.hpp"
+#include "ems/tuner.hpp"
 
 namespace {
 
@@ -33,6 +36,29 @@ void BM_ProfileBuild300xEce15(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ProfileBuild300xEce15)->Unit(benchmark::kMillisecond);
+
+void BM_Dp300xEce15(benchmark::State& st) {
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  const cf::EmsDemandProfile p = cf::make_ems_profile(model(), cf::EmsRunSpec{"ece15", 300, 5.0, 0.65, 1.0});
+  const cf::DpSettings s{model().config.dp.soc_step, model().config.dp.power_step_W};
+  double fuel = 0;
+  for (auto _ : st) {
+    const cf::DpResult r = cf::solve_dp(model(), p, 0.65, s);
+    fuel = r.run.fuel_soc_corrected_g;
+    benchmark::DoNotOptimize(fuel);
+  }
+  st.SetLabel("58500 stages x 301 SOC x 47 powers x on/off, fuel " + std::to_string(fuel) + " g");
+}
+BENCHMARK(BM_Dp300xEce15)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_TunerObjectiveEvaluation(benchmark::State& st) {
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  static const cf::TuneObjective obj(model(), model().config.tune.training);
+  const cf::FuzzySystem f = cf::FuzzySystem::paper_default();
+  for (auto _ : st) benchmark::DoNotOptimize(obj(f));
+  st.SetLabel("default training run: 300 x ece15, 5 %");
+}
+BENCHMARK(BM_TunerObjectiveEvaluation)->Unit(benchmark::kMillisecond);
 
 template <bool kMap>
 void BM_Fuzzy(benchmark::State& st) {

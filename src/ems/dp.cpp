@@ -1,0 +1,226 @@
+#include "ems/dp.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/format.hpp"
+
+namespace cf {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Generator control levels (W): 0 = off, then power_min, power_min + step, ...
+// up to the effective maximum (a level beyond it by rounding only is kept at it).
+std::vector<double> control_levels(const Genset& g, double step_W) {
+  std::vector<double> u{0.0};
+  for (int k = 0;; ++k) {
+    const double p = g.power_min_W + step_W * k;
+    if (p > g.power_max_W * (1 + 1e-12)) break;
+    u.push_back(std::min(p, g.power_max_W));
+  }
+  return u;
+}
+
+// Cost-to-go at grid coordinate o (0 .. n-1) by linear interpolation, or +inf
+// if o leaves the grid or a neighbour it needs is infeasible.
+template <class T>
+double interp(const T* J, std::size_t n, double o) {
+  if (!(o >= 0.0) || o > static_cast<double>(n - 1)) return kInf;
+  const auto t = static_cast<std::size_t>(o);
+  const double w = o - static_cast<double>(t);
+  const double a = J[t];
+  if (w == 0.0) return a;
+  const double b = J[t + 1];
+  if (a == kInf || b == kInf) return kInf;
+  return a + w * (b - a);
+}
+}  // namespace
+
+Genset ideal_genset(const Genset& g) {
+  Genset i = g;
+  i.rate_limit_W_per_s = 0;
+  i.time_constant_s = 0;
+  return i;
+}
+
+namespace {
+// Replays a schedule (one generator power per step, 0 = off).
+struct ReplayStrategy {
+  const std::vector<double>* power_W = nullptr;
+  std::size_t k = 0;
+  GensetCommand operator()(const StrategyInput&) {
+    const double p = (*power_W)[k++];
+    return {p > 0, p};
+  }
+};
+}  // namespace
+
+DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, const DpSettings& s) {
+  const ScooterBattery& b = m.battery;
+  const Genset g = ideal_genset(m.genset);
+  const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
+  if (!(s.soc_step > 0) || !(s.power_step_W > 0) || !std::isfinite(s.soc_step) || !std::isfinite(s.power_step_W))
+    throw UserError("dp", "soc_step_pct = " + num(100 * s.soc_step) + ", power_step_kW = " + num(s.power_step_W / 1000) +
+                              ": must be finite and > 0");
+  if (soc0 < lo || soc0 > hi)
+    throw UserError("--soc0-pct", num(100 * soc0) + ": the DP keeps SOC in the window " + num(100 * lo) + " .. " +
+                                      num(100 * hi) + " %, so SOC0 must lie in it");
+  const double h = s.soc_step, dt = prof.dt_s;
+  const std::size_t n = static_cast<std::size_t>(std::floor((hi - lo) / h + 1e-9)) + 1;
+  const std::size_t K = prof.steps.size();
+  const std::vector<double> u = control_levels(g, s.power_step_W);
+  const std::size_t nu = u.size();
+  std::vector<double> fuel(nu);  // stage cost per control, g
+  for (std::size_t c = 0; c < nu; ++c) fuel[c] = c == 0 ? 0.0 : g.fuel_rate_g_per_s.clamped(u[c]) * dt;
+  const double cap_per_dt = b.capacity_As / dt, inv_cap = dt / b.capacity_As, half_inv_r = 0.5 / b.r_ohm;
+
+  // State-independent quantities of the grid: V_oc and the limits.
+  std::vector<double> soc(n), voc(n), dis(n), chg(n);
+  bool uniform = b.voc_constant;
+  for (std::size_t i = 0; i < n; ++i) {
+    soc[i] = lo + h * static_cast<double>(i);
+    voc[i] = b.voc(soc[i]);
+    const auto l = detail::battery_limits(b, soc[i], voc[i], cap_per_dt, half_inv_r);
+    dis[i] = l.discharge_W;
+    chg[i] = l.charge_W;
+    uniform = uniform && dis[i] == dis[0] && chg[i] == chg[0];
+  }
+  // SOC change of battery power p at state i (fraction, > 0 = discharge).
+  auto dsoc = [&](std::size_t i, double p_ba) {
+    if (p_ba < -chg[i]) p_ba = -chg[i];
+    return detail::rint_current(voc[i], b.r_ohm, half_inv_r, p_ba) * inv_cap;
+  };
+
+  DpResult res;
+  res.soc_points = n;
+  res.power_levels = nu;
+  res.stages = K;
+  res.fast_path = uniform;
+  const double start_g = g.start_fuel_g;
+  // Cost-to-go of stages 1 .. K (float; row k-1 is stage k), for the forward
+  // pass: one table with the generator on over the previous step, one off.
+  std::vector<float> Jon(K * n), Joff(K * n);
+  std::vector<double> next_on(n), next_off(n), cur_on(n), cur_off(n), best_on(n), off_val(n);
+  for (std::size_t i = 0; i < n; ++i) next_on[i] = next_off[i] = soc[i] >= soc0 - 1e-12 ? 0.0 : kInf;
+  auto store = [&](std::size_t row) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Jon[row * n + i] = static_cast<float>(next_on[i]);
+      Joff[row * n + i] = static_cast<float>(next_off[i]);
+    }
+  };
+  store(K - 1);
+  const double inv_h = 1.0 / h;
+  for (std::size_t k = K; k-- > 0;) {
+    const double pm = prof.steps[k].motor_W;
+    std::fill(best_on.begin(), best_on.end(), kInf);
+    std::fill(off_val.begin(), off_val.end(), kInf);
+    if (uniform) {
+      for (std::size_t c = 0; c < nu; ++c) {
+        const double p_ba = pm - u[c];
+        if (p_ba > dis[0]) continue;  // the battery cannot give it: infeasible at every state
+        const double off = -dsoc(0, p_ba) * inv_h;  // grid shift of the next state
+        const double fl = std::floor(off);
+        const double w = off - fl;
+        const long j = static_cast<long>(fl);
+        const long last = static_cast<long>(n) - 1 - (w > 0 ? 1 : 0);  // largest usable t
+        const long i0 = std::max(0L, -j), i1 = std::min(static_cast<long>(n) - 1, last - j);
+        const double f = fuel[c];
+        const double* Jn = c == 0 ? next_off.data() : next_on.data();
+        double* out = c == 0 ? off_val.data() : best_on.data();
+        for (long i = i0; i <= i1; ++i) {
+          const double a = Jn[i + j];
+          double v;
+          if (w == 0.0) {
+            v = a;
+          } else {
+            const double bb = Jn[i + j + 1];
+            if (a == kInf || bb == kInf) continue;
+            v = a + w * (bb - a);
+          }
+          v += f;
+          if (v < out[i]) out[i] = v;
+        }
+      }
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < nu; ++c) {
+          const double p_ba = pm - u[c];
+          if (p_ba > dis[i]) continue;
+          const double o = (soc[i] - dsoc(i, p_ba) - lo) * inv_h;
+          double& out = c == 0 ? off_val[i] : best_on[i];
+          const double v = fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o);
+          if (v < out) out = v;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double start = best_on[i] == kInf ? kInf : start_g + best_on[i];
+      cur_on[i] = std::min(off_val[i], best_on[i]);  // stopping is free
+      cur_off[i] = std::min(off_val[i], start);      // starting costs the start fuel
+    }
+    next_on.swap(cur_on);
+    next_off.swap(cur_off);
+    if (k > 0) store(k - 1);
+  }
+  // The generator is off before the run (as in the simulator).
+  res.optimal_fuel_g = interp(next_off.data(), n, (soc0 - lo) * inv_h);
+  if (res.optimal_fuel_g == kInf)
+    throw UserError("dp", "no generator schedule keeps SOC inside " + num(100 * lo) + " .. " + num(100 * hi) +
+                              " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " + std::to_string(prof.repeat) +
+                              " x " + prof.cycle + " (grade " + num(prof.grade_pct) + " %)");
+
+  // Forward pass from the exact SOC_0, generator off.
+  res.genset_power_W.resize(K);
+  double x = soc0;
+  bool on = false;
+  for (std::size_t k = 0; k < K; ++k) {
+    const double pm = prof.steps[k].motor_W;
+    const double v = b.voc(x);
+    const auto l = detail::battery_limits(b, x, v, cap_per_dt, half_inv_r);
+    const float* Jn_on = Jon.data() + k * n;
+    const float* Jn_off = Joff.data() + k * n;
+    double best = kInf, best_near = kInf;
+    std::size_t bc = nu, bc_near = nu;
+    for (std::size_t c = 0; c < nu; ++c) {
+      double p_ba = pm - u[c];
+      if (p_ba > l.discharge_W) continue;
+      if (p_ba < -l.charge_W) p_ba = -l.charge_W;
+      const double xn = x - detail::rint_current(v, b.r_ohm, half_inv_r, p_ba) * inv_cap;
+      const double o = (xn - lo) * inv_h;
+      const float* Jn = c == 0 ? Jn_off : Jn_on;
+      const double stage = fuel[c] + (c > 0 && !on ? start_g : 0.0);
+      const double val = stage + interp(Jn, n, o);
+      if (val < best) {
+        best = val;
+        bc = c;
+      }
+      // Fallback: the nearest grid point, for a state between a feasible and an
+      // infeasible neighbour (the conservative rule above may leave no candidate).
+      if (o > -0.5 && o < static_cast<double>(n) - 0.5) {
+        const double near = stage + static_cast<double>(Jn[static_cast<std::size_t>(std::lround(o))]);
+        if (near < best_near) {
+          best_near = near;
+          bc_near = c;
+        }
+      }
+    }
+    if (bc == nu) bc = bc_near;
+    if (bc == nu)
+      throw UserError("dp", "the forward pass left the feasible set at step " + std::to_string(k) + " (SOC " +
+                                num(100 * x, 6) + " %): refine dp.soc_step_pct");
+    double p_ba = pm - u[bc];
+    if (p_ba < -l.charge_W) p_ba = -l.charge_W;
+    x -= detail::rint_current(v, b.r_ohm, half_inv_r, p_ba) * inv_cap;
+    res.genset_power_W[k] = u[bc];
+    on = bc > 0;
+  }
+
+  ScooterModel mi = m;
+  mi.genset = g;
+  ReplayStrategy replay{&res.genset_power_W, 0};
+  res.run = simulate_ems_with(mi, prof, replay, soc0, nullptr, /*ideal_generator=*/true);
+  res.run.strategy = "dp";
+  return res;
+}
+
+}  // namespace cf
