@@ -20,6 +20,7 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils          # xmllint: the CDFX well-formedness test
+  fuzzylite              # fuzzylite program: the FLL oracle test of the scooter fuzzy system (GPL-3, never linked)
   # figures and the HTML report (scripts/plots/, scripts/report.py)
   python3-matplotlib python3-h5py python3-numpy
   # the C99 runtime's checks (tests/runtime_checks): static analysis, ECU build

@@ -2,24 +2,54 @@
 // energy manager (SPEC Part B, Part D). --json prints one JSON object (or
 // list) on stdout and nothing else; --trace writes the time series as HDF5
 // (atomically, after everything is computed).
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/format.hpp"
 #include "core/hdf5_io.hpp"
+#include "core/paths.hpp"
+#include "ems/comparison.hpp"
+#include "ems/fuzzy_io.hpp"
 #include "ems/report.hpp"
+#include "ems/tuner.hpp"
+#include "regen/regen_build.hpp"
 
 namespace cf::cli {
 
 namespace {
 
 struct RunOptions {
-  std::string config, strategy, cycle, trace;
+  std::string config, strategy, cycle, trace, tables;
   std::optional<int> repeat;
   std::optional<double> grade_pct, soc0_pct, dt_s;
   bool json = false;
 };
+
+// The shipped tuned system: tables/<config stem>_fuzzy.fll beside the calib folder.
+std::filesystem::path shipped_tuned(const ScooterModel& m) {
+  return calib_dir().parent_path() / "tables" / (m.name + "_fuzzy.fll");
+}
+
+// Loads the tuned system into m: from --tables, or the shipped one. `required`:
+// a missing shipped file is an error (strategy tuned) rather than skipped (compare).
+void load_tuned(ScooterModel& m, const std::string& tables, bool required) {
+  if (!tables.empty()) {
+    m.tuned_fuzzy = read_fuzzy_tables(tables);
+    return;
+  }
+  const auto p = shipped_tuned(m);
+  if (std::filesystem::exists(p)) m.tuned_fuzzy = read_fuzzy_tables(p);
+  else if (required)
+    throw UserError("--tables", "no tuned system given and the shipped " + p.generic_string() +
+                                    " does not exist (run `calforge ems tune` or `calforge run`)");
+}
 
 EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec& defaults) {
   EmsRunSpec s = defaults;
@@ -36,7 +66,8 @@ EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec&
 
 void run_simulate(const RunOptions& o) {
   const StrategyKind kind = parse_strategy(o.strategy);
-  const ScooterModel m = load_scooter_config(o.config);
+  ScooterModel m = load_scooter_config(o.config);
+  if (kind == StrategyKind::tuned) load_tuned(m, o.tables, true);
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
   const EmsDemandProfile prof = make_ems_profile(m, s);
   EmsTrace trace;
@@ -54,22 +85,75 @@ void run_simulate(const RunOptions& o) {
 }
 
 void run_compare(const RunOptions& o) {
-  const ScooterModel m = load_scooter_config(o.config);
+  ScooterModel m = load_scooter_config(o.config);
+  load_tuned(m, o.tables, !o.tables.empty());
   const ExperimentParams& x = m.config.experiments;
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
                                           m.config.ems.dt_s});
   const EmsDemandProfile prof = make_ems_profile(m, s);
-  std::vector<EmsResult> runs;
-  for (const auto& name : strategy_names()) runs.push_back(simulate_ems(m, prof, parse_strategy(name), s.soc0));
+  const EmsComparison c = compare_strategies(
+      m, prof, s.soc0,
+      std::to_string(s.repeat) + " x " + prof.cycle + ", grade " + num(s.grade_pct) + " %, SOC0 " + num(100 * s.soc0) + " %");
   if (o.json) {
-    nlohmann::ordered_json j = nlohmann::ordered_json::array();
-    for (const auto& r : runs) j.push_back(ems_run_json(r));
-    std::cout << j.dump(2) << '\n';
+    std::cout << comparison_json(c)["strategies"].dump(2) << '\n';
     return;
   }
-  std::cout << m.name << ": " << s.repeat << " x " << runs.front().cycle << ", grade " << s.grade_pct << " %, SOC0 "
-            << 100 * s.soc0 << " %, dt " << s.dt_s << " s: " << runs.front().distance_m / 1000 << " km\n"
-            << ems_runs_table_text(runs);
+  std::cout << m.name << ": dt " << s.dt_s << " s; " << comparison_text(c);
+}
+
+struct TuneCmdOptions {
+  std::string config, out = ".";
+  std::optional<unsigned> seed;
+  unsigned jobs = 0;
+};
+
+void run_tune(const TuneCmdOptions& o) {
+  ScooterModel m = load_scooter_config(o.config);
+  TuneOptions t;
+  t.seed = o.seed ? *o.seed : static_cast<unsigned>(m.config.tune.seed);
+  t.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  t.progress = isatty(fileno(stderr)) != 0;
+  const TuneResult r = tune_fuzzy(m, t);
+  m.tuned_fuzzy = r.tuned;
+  const std::string name = m.name + "_fuzzy";
+  const TableSet set = fuzzy_table_set(r.tuned, name, "Tuned fuzzy energy manager of " + m.name +
+                                                          " (calforge ems tune, SPEC C.2)", m.provenance);
+  // Validation runs: reported, never used by the tuner.
+  std::string val;
+  for (const auto& v : m.config.tune.validation) {
+    const EmsDemandProfile p = make_tune_run_profile(m, v);
+    const EmsResult d = simulate_ems(m, p, StrategyKind::fuzzy, v.soc0);
+    const EmsResult tu = simulate_ems(m, p, StrategyKind::tuned, v.soc0);
+    val += "  validation " + tune_run_label(v) + ": SOC-corrected fuel default " + num(d.fuel_soc_corrected_g, 6) +
+           " g, tuned " + num(tu.fuel_soc_corrected_g, 6) + " g\n";
+  }
+  const OutputFiles f = write_table_outputs(o.out, set);
+  const std::filesystem::path fll = std::filesystem::path(o.out) / (name + ".fll");
+  write_file_atomic(fll, fuzzy_to_fll(r.tuned, name));
+  std::cout << r.report() << val << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
+            << fll.generic_string() << "\n";
+}
+
+struct ExportCmdOptions {
+  std::string config, format, system = "tuned", tables, out;
+};
+
+void run_export_fuzzy(const ExportCmdOptions& o) {
+  ScooterModel m = load_scooter_config(o.config);
+  FuzzySystem f = m.fuzzy;
+  std::string name = m.name + "_fuzzy_default";
+  if (o.system == "tuned") {
+    load_tuned(m, o.tables, true);
+    f = *m.tuned_fuzzy;
+    name = m.name + "_fuzzy";
+  }
+  const std::string text = o.format == "fll" ? fuzzy_to_fll(f, name) : fuzzy_to_fis(f, name);
+  if (o.out.empty()) {
+    std::cout << text;
+    return;
+  }
+  write_file_atomic(o.out, text);
+  std::cout << "wrote " << o.out << "\n";
 }
 
 void run_experiments_cmd(const RunOptions& o) {
@@ -106,13 +190,33 @@ void add_ems_command(CLI::App& app) {
   sim->add_option("--strategy", so->strategy, "Strategy: " + names)->required()->check(CLI::IsMember(strategy_names()));
   add_run_options(sim, *so, true);
   sim->add_option("--trace", so->trace, "Write the time series to this HDF5 file");
+  sim->add_option("--tables", so->tables, "Tuned system for --strategy tuned (.fll or .h5; default tables/<config>_fuzzy.fll)");
   sim->callback([so] { run_simulate(*so); });
 
   auto co = std::make_shared<RunOptions>();
   CLI::App* cmp = ems->add_subcommand("compare", "Every strategy on the same run (default: experiment 2's run)");
   cmp->add_option("--config", co->config, "Scooter config (TOML)")->required();
   add_run_options(cmp, *co, false);
+  cmp->add_option("--tables", co->tables, "Tuned system (.fll or .h5; default: the shipped one if present)");
   cmp->callback([co] { run_compare(*co); });
+
+  auto to = std::make_shared<TuneCmdOptions>();
+  CLI::App* tu = ems->add_subcommand("tune", "Tune the fuzzy system's peaks and singletons (SPEC C.2)");
+  tu->add_option("--config", to->config, "Scooter config (TOML)")->required();
+  tu->add_option("--out", to->out, "Output folder for <config>_fuzzy.h5 / .h / .fll (default .)");
+  tu->add_option("--seed", to->seed, "Seed of the starts (default: the config's tune.seed)");
+  tu->add_option("--jobs", to->jobs, "Threads (default: all cores; the result does not depend on it)");
+  tu->callback([to] { run_tune(*to); });
+
+  auto xo = std::make_shared<ExportCmdOptions>();
+  CLI::App* xp = ems->add_subcommand("export", "The fuzzy system as FLL (fuzzylite) or FIS (MATLAB)");
+  xp->add_option("--config", xo->config, "Scooter config (TOML)")->required();
+  xp->add_option("--format", xo->format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
+  xp->add_option("--system", xo->system, "default (the config's) or tuned (default)")
+      ->check(CLI::IsMember({"default", "tuned"}));
+  xp->add_option("--tables", xo->tables, "Tuned system (.fll or .h5; default tables/<config>_fuzzy.fll)");
+  xp->add_option("--out", xo->out, "Output file (default: stdout)");
+  xp->callback([xo] { run_export_fuzzy(*xo); });
 
   auto eo = std::make_shared<RunOptions>();
   CLI::App* ex = ems->add_subcommand("experiments", "The paper's experiments (SPEC B.4)");

@@ -4,7 +4,9 @@
 #include <cstdlib>
 
 #include "core/atomic_file.hpp"
+#include "core/format.hpp"
 #include "core/hdf5_io.hpp"
+#include "ems/fuzzy_io.hpp"
 #include "regen/regen_build.hpp"
 
 namespace cf {
@@ -20,9 +22,44 @@ void round_json_numbers(nlohmann::ordered_json& j, int digits) {
   }
 }
 
-ScooterBuild build_scooter(const fs::path& config) {
+ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& opt) {
   ScooterBuild b;
   b.model = load_scooter_config(config);
+  if (opt.tuned_fuzzy.empty()) {
+    b.tune = tune_fuzzy(b.model, TuneOptions{opt.seed, opt.jobs, opt.progress});
+    b.model.tuned_fuzzy = b.tune->tuned;
+    b.tune_source = "tuned with seed " + std::to_string(opt.seed);
+  } else {
+    b.model.tuned_fuzzy = read_fuzzy_tables(opt.tuned_fuzzy);
+    b.tune_source = "reused from " + opt.tuned_fuzzy.generic_string();
+  }
+  b.tuned_tables = fuzzy_table_set(*b.model.tuned_fuzzy, b.model.name + "_fuzzy",
+                                   "Tuned fuzzy energy manager of " + b.model.name + " (calforge ems tune, SPEC C.2)",
+                                   b.model.provenance);
+  const TuneParams& tp = b.model.config.tune;
+  nlohmann::ordered_json cj;
+  std::string ct = "Every strategy on the tuner's runs (SOC-corrected fuel; gap_dp_% = gap to the DP optimum).\n"
+                   "training runs (the tuner's objective):\n";
+  nlohmann::ordered_json tj = nlohmann::ordered_json::array(), vj = nlohmann::ordered_json::array();
+  for (const auto& r : tp.training) {
+    b.training.push_back(compare_strategies(b.model, make_tune_run_profile(b.model, r), r.soc0, tune_run_label(r)));
+    ct += comparison_text(b.training.back());
+    tj.push_back(comparison_json(b.training.back()));
+  }
+  ct += "validation runs (never used in tuning):\n";
+  for (const auto& r : tp.validation) {
+    b.validation.push_back(compare_strategies(b.model, make_tune_run_profile(b.model, r), r.soc0, tune_run_label(r)));
+    ct += comparison_text(b.validation.back());
+    vj.push_back(comparison_json(b.validation.back()));
+  }
+  const TuneObjective obj(b.model, tp.training);
+  ct += "tuning objective on the training runs: config's system " + num(obj(b.model.fuzzy), 8) + ", tuned " +
+        num(obj(*b.model.tuned_fuzzy), 8) + "\n";
+  b.comparison_text = ct;
+  cj["training"] = tj;
+  cj["validation"] = vj;
+  round_json_numbers(cj, 6);
+  b.comparison_json = cj.dump(2) + "\n";
   b.experiments = run_scooter_experiments(b.model, true);
   b.tables = scooter_table_set(b.model);
   b.summary = scooter_summary(b.model, b.experiments);
@@ -45,7 +82,22 @@ std::vector<fs::path> write_scooter_outputs(const fs::path& dir, const ScooterBu
   const fs::path traces = dir / (name + "_traces.h5");
   write_file_atomic(json, b.scooter_experiments_json);
   write_h5(traces, b.traces);
-  return {f.h5, f.header, f.summary, json, traces};
+  std::vector<fs::path> out{f.h5, f.header, f.summary, json, traces};
+  const OutputFiles t = write_table_outputs(dir, b.tuned_tables);
+  out.push_back(t.h5);
+  out.push_back(t.header);
+  const std::string tn = name + "_fuzzy";
+  auto text = [&](const fs::path& p, const std::string& content) {
+    write_file_atomic(p, content);
+    out.push_back(p);
+  };
+  text(dir / (tn + ".fll"), fuzzy_to_fll(*b.model.tuned_fuzzy, tn));
+  text(dir / (tn + ".fis"), fuzzy_to_fis(*b.model.tuned_fuzzy, tn));
+  text(dir / (tn + "_default.fll"), fuzzy_to_fll(b.model.fuzzy, tn + "_default"));
+  text(dir / (tn + "_default.fis"), fuzzy_to_fis(b.model.fuzzy, tn + "_default"));
+  text(dir / (name + "_comparison.txt"), b.comparison_text);
+  text(dir / (name + "_comparison.json"), b.comparison_json);
+  return out;
 }
 
 }  // namespace cf

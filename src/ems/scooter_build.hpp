@@ -3,12 +3,26 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "ems/comparison.hpp"
 #include "ems/report.hpp"
+#include "ems/tuner.hpp"
 
 namespace cf {
+
+// How the main job gets the tuned fuzzy system: tune it (the config's [tune]
+// with `seed`), or reuse a committed one (`tuned_fuzzy`: .fll or .h5) — the
+// ASan golden test does the latter, since a full tune under the sanitizers
+// takes far too long; scripts/test.sh runs the real tune once in Release.
+struct ScooterBuildOptions {
+  std::filesystem::path tuned_fuzzy;  // empty: tune
+  unsigned seed = 1;
+  unsigned jobs = 1;
+  bool progress = false;
+};
 
 struct ScooterBuild {
   ScooterModel model;
@@ -17,12 +31,22 @@ struct ScooterBuild {
   std::vector<TableSet> traces;  // one per experiment run
   std::string summary;
   std::string scooter_experiments_json;  // committed: numbers rounded to 6 significant digits
+  // Issue 6: the tuned system, how it was obtained, and every strategy on the
+  // training and validation runs.
+  std::optional<TuneResult> tune;  // absent when reused
+  std::string tune_source;         // "tuned: ..." or "reused from FILE"
+  TableSet tuned_tables;
+  std::vector<EmsComparison> training, validation;
+  std::string comparison_text;           // committed
+  std::string comparison_json;           // committed: 6 significant digits
 };
 
-ScooterBuild build_scooter(const std::filesystem::path& config);
+ScooterBuild build_scooter(const std::filesystem::path& config, const ScooterBuildOptions& options = {});
 
 // Writes <name>.h5, <name>.h (ECU tables), <name>_summary.txt,
-// <name>_experiments.json and <name>_traces.h5 into `dir` (each atomically).
+// <name>_experiments.json and <name>_traces.h5, and the tuned system
+// <name>_fuzzy.h5 / .h / .fll / .fis, the default one's <name>_fuzzy_default.fll
+// / .fis, and <name>_comparison.txt / .json into `dir` (each atomically).
 std::vector<std::filesystem::path> write_scooter_outputs(const std::filesystem::path& dir, const ScooterBuild& b);
 
 // Rounds every floating-point number of `j` to `digits` significant digits

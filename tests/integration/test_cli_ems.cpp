@@ -17,6 +17,19 @@ using test::shell_quote;
 
 std::string config() { return shell_quote((test::calib_dir() / "scooter_rex.toml").string()); }
 
+struct CalibCopy {
+  test::TempDir dir;
+  CalibCopy() { fs::copy(test::calib_dir(), dir.path(), fs::copy_options::recursive); }
+  fs::path config() const { return dir / "scooter_rex.toml"; }
+  void replace(const std::string& from, const std::string& to) const {
+    std::string t = test::read_text(config());
+    auto pos = t.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    t.replace(pos, from.size(), to);
+    test::write_text(config(), t);
+  }
+};
+
 TEST(CliEms, SimulateJsonHasEveryKeyAndNothingElse) {
   test::TempDir out;
   const fs::path trace = out / "t.h5";
@@ -42,25 +55,90 @@ TEST(CliEms, SimulateJsonHasEveryKeyAndNothingElse) {
   EXPECT_EQ(t.table("genset_power_W").axes.at(0).name, "time_s");
 }
 
-TEST(CliEms, CompareListsEveryAvailableStrategy) {
-  auto r = run_calforge("ems compare --config " + config() + " --cycle ece15 --repeat 5 --grade-pct 5 --json");
+TEST(CliEms, CompareListsEveryStrategyWithTheGapToDp) {
+  auto r = run_calforge("ems compare --config " + config() + " --cycle ece15 --repeat 5 --grade-pct 5 --json --tables " +
+                        shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 4u);
-  EXPECT_EQ(j[0]["strategy"], "electric");
-  EXPECT_EQ(j[3]["strategy"], "fuzzy");
+  ASSERT_EQ(j.size(), 7u);
+  const char* names[] = {"electric", "thermostat", "follower", "fuzzy", "tuned", "ecms", "dp"};
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(j[i]["strategy"], names[i]);
+    ASSERT_TRUE(j[i].contains("gap_to_dp_pct"));
+    if (i > 0) EXPECT_GE(j[i]["gap_to_dp_pct"].get<double>(), 0.0) << names[i];  // DP is the lower bound
+  }
+  EXPECT_EQ(j[6]["gap_to_dp_pct"].get<double>(), 0.0);
   auto t = run_calforge("ems compare --config " + config() + " --repeat 5");
   ASSERT_EQ(t.exit_code, 0) << t.err;
-  EXPECT_NE(t.out.find("fuel_g"), std::string::npos);
-  EXPECT_NE(t.out.find("thermostat"), std::string::npos);
+  EXPECT_NE(t.out.find("gap_dp_%"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("ecms"), std::string::npos);
 }
 
-TEST(CliEms, StrategiesOfTheNextIssueAreNotAccepted) {
+TEST(CliEms, DpEcmsAndTunedSimulate) {
   for (const char* s : {"tuned", "ecms", "dp"}) {
-    auto r = run_calforge("ems simulate --config " + config() + " --strategy " + s + " --cycle ece15");
-    EXPECT_EQ(r.exit_code, 1) << s;
-    EXPECT_TRUE(r.out.empty());
+    auto r = run_calforge("ems simulate --config " + config() + " --strategy " + s + " --cycle ece15 --repeat 4 --json");
+    ASSERT_EQ(r.exit_code, 0) << s << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["strategy"], s);
+    EXPECT_GE(j["soc_end_pct"].get<double>(), 65.0 - 1e-9) << s;  // charge-sustaining by construction
   }
+}
+
+TEST(CliEms, TunedWithoutASystemOrWithABadOneIsAnError) {
+  test::TempDir d;
+  test::write_text(d / "bad.fll", "Engine: x\nInputVariable: SOC\n  term: ON Triangle 0 0 nope\n");
+  auto r = run_calforge("ems simulate --config " + config() + " --strategy tuned --cycle ece15 --tables " +
+                        shell_quote((d / "bad.fll").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.fll:3: "), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  auto m = run_calforge("ems simulate --config " + config() + " --strategy tuned --cycle ece15 --tables " +
+                        shell_quote((d / "missing.h5").string()));
+  EXPECT_EQ(m.exit_code, 1) << m.err;
+}
+
+TEST(CliEms, ExportFllAndFisOfBothSystemsReadBack) {
+  test::TempDir d;
+  for (const char* sys : {"default", "tuned"}) {
+    const fs::path fll = d / (std::string(sys) + ".fll");
+    auto r = run_calforge("ems export --config " + config() + " --format fll --system " + sys + " --out " +
+                          shell_quote(fll.string()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // The exported FLL drives the tuned strategy: same result as the shipped system.
+    auto a = run_calforge("ems simulate --config " + config() + " --strategy tuned --cycle ece15 --repeat 2 --json --tables " +
+                          shell_quote(fll.string()));
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    if (std::string(sys) == "default") {
+      auto b = run_calforge("ems simulate --config " + config() + " --strategy fuzzy --cycle ece15 --repeat 2 --json");
+      auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+      EXPECT_EQ(ja["fuel_g"], jb["fuel_g"]);  // exact numbers: the same system
+    }
+    auto f = run_calforge("ems export --config " + config() + " --format fis --system " + sys);
+    ASSERT_EQ(f.exit_code, 0) << f.err;
+    EXPECT_NE(f.out.find("Type='sugeno'"), std::string::npos);
+  }
+}
+
+TEST(CliEms, TuneWritesTheTableSetAndIsReproducible) {
+  CalibCopy c;
+  c.replace("[tune]", "[tune]\nstarts = 2\nglobal_evaluations = 30\nlocal_evaluations = 20");
+  c.replace("[[tune.training]]\ncycle = \"ece15\"\nrepeat = 300", "[[tune.training]]\ncycle = \"ece15\"\nrepeat = 4");
+  test::TempDir out1, out2;
+  auto a = run_calforge("ems tune --config " + shell_quote(c.config().string()) + " --seed 3 --jobs 1 --out " +
+                        shell_quote(out1.path().string()));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_NE(a.out.find("evaluations, seed 3"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("validation 300 x ece15"), std::string::npos) << a.out;
+  EXPECT_TRUE(a.err.empty()) << a.err;  // progress only on a terminal
+  auto b = run_calforge("ems tune --config " + shell_quote(c.config().string()) + " --seed 3 --jobs 2 --out " +
+                        shell_quote(out2.path().string()));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  for (const char* f : {"scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.h"}) {
+    EXPECT_EQ(test::read_text(out1 / f), test::read_text(out2 / f)) << f;
+  }
+  const TableSet t = read_h5_single(out1 / "scooter_rex_fuzzy.h5");
+  EXPECT_EQ(t.table("fuzzy_battery_power_dense_kW").values.size(), 101u * 61u);
+  EXPECT_EQ(t.table("fuzzy_battery_power_kW").values.size(), 42u);
 }
 
 TEST(CliEms, ValidateAcceptsTheScooterConfig) {
@@ -69,18 +147,6 @@ TEST(CliEms, ValidateAcceptsTheScooterConfig) {
   EXPECT_NE(r.out.find("ok (scooter_rex config"), std::string::npos) << r.out;
 }
 
-struct CalibCopy {
-  test::TempDir dir;
-  CalibCopy() { fs::copy(test::calib_dir(), dir.path(), fs::copy_options::recursive); }
-  fs::path config() const { return dir / "scooter_rex.toml"; }
-  void replace(const std::string& from, const std::string& to) const {
-    std::string t = test::read_text(config());
-    auto pos = t.find(from);
-    ASSERT_NE(pos, std::string::npos) << from;
-    t.replace(pos, from.size(), to);
-    test::write_text(config(), t);
-  }
-};
 
 struct Bad {
   std::string name, edit_from, edit_to, args, expected;

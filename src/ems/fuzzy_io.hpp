@@ -1,0 +1,46 @@
+// The fuzzy energy manager in the formats other tools read, and back:
+//   - FLL, the fuzzylite language (fuzzylite 6): 2 input variables (SOC %,
+//     Pm kW) with Triangle terms (the end sets as degenerate triangles,
+//     inputs locked to the range, which clamps them exactly as calforge
+//     does), a Takagi-Sugeno output of 13 Constant terms, WeightedAverage
+//     defuzzifier, AlgebraicProduct conjunction, one rule per (SOC set, Pm set);
+//   - FIS, MATLAB's Fuzzy Logic Toolbox text format (Type 'sugeno', trimf
+//     inputs, constant outputs, prod / wtaver). MATLAB does not clamp an
+//     input to its range: clamp SOC to [peak 1, peak 7] and Pm to [peak 1,
+//     peak 6] before evalfis for the same output as calforge.
+// Every number is written in the shortest form that reads back to the same
+// double (round-trip exact). read_fll() reads calforge's own FLL back
+// (strictly: the structure above, a strong partition), so a committed .fll
+// is an exact, reviewable text form of a tuned system.
+//
+// The tuned system's TableSet (`scooter_rex_fuzzy`): peaks, singletons, rule
+// table, the 7 x 6 map on the peaks and a dense 101 x 61 map (SOC 0 .. 100 %
+// step 1 %, P_m 0 .. 6 kW step 0.1 kW) with axes; read_fuzzy_tables() reads
+// the system back from an .h5 of it, or from an .fll.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/table_set.hpp"
+#include "ems/fuzzy.hpp"
+
+namespace cf {
+
+// Shortest "%.{15,16,17}g" text that strtod reads back to exactly v.
+std::string exact_number(double v);
+
+std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name);
+std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name);
+
+// Throws UserError (one Problem per issue, at "where:line") for anything that
+// is not calforge's FLL structure or not a valid system.
+FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where);
+FuzzySystem read_fll_file(const std::filesystem::path& file);
+
+TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const std::string& description,
+                         const Provenance& provenance);
+// An .fll file (by extension) or an .h5 holding a fuzzy_table_set.
+FuzzySystem read_fuzzy_tables(const std::filesystem::path& file);
+
+}  // namespace cf
