@@ -87,13 +87,18 @@ static rt_driver_out rt_driver_step(const rt_plant *p, double integral_m, double
   return o;
 }
 
+/* Interval hints of the plant's lookups (values as without them). */
+typedef struct {
+  size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_r, soc_lim_voc, soc_lim_r;
+} rt_hints;
+
 /* models/powertrain.hpp */
-static double rt_drive_power(const rt_plant *p, double tau, double w) {
+static double rt_drive_power(const rt_plant *p, double tau, double w, rt_hints *h) {
   if (tau <= 0.0 || w <= 0.0) return 0.0;
-  return tau * w / rt_map_at(&p->motor_drive_efficiency, w, tau);
+  return tau * w / rt_map_at_hint(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t);
 }
-static double rt_gen_power(const rt_plant *p, double tau, double w) {
-  return tau * w * rt_map_at(&p->motor_gen_efficiency, w, tau);
+static double rt_gen_power(const rt_plant *p, double tau, double w, rt_hints *h) {
+  return tau * w * rt_map_at_hint(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t);
 }
 static double rt_power_limit(const rt_plant *p, double voc, double r) {
   const double i_v = r > 0.0 ? (voc - p->battery_voltage_min_V) / r : p->battery_discharge_current_max_A;
@@ -102,8 +107,9 @@ static double rt_power_limit(const rt_plant *p, double voc, double r) {
   const double ii = r_tot > 0.0 ? rt_min(i, voc / (2.0 * r_tot)) : i;
   return voc * ii - ii * ii * r_tot;
 }
-static double rt_discharge_power_limit(const rt_plant *p, double soc) {
-  return rt_power_limit(p, rt_curve_at(&p->battery_voc_V, soc), rt_curve_at(&p->battery_r_dis_ohm, soc));
+static double rt_discharge_power_limit(const rt_plant *p, double soc, rt_hints *h) {
+  return rt_power_limit(p, rt_curve_at_hint(&p->battery_voc_V, soc, &h->soc_lim_voc),
+                        rt_curve_at_hint(&p->battery_r_dis_ohm, soc, &h->soc_lim_r));
 }
 static double rt_discharge_power_floor(const rt_plant *p) {
   size_t i;
@@ -120,12 +126,12 @@ typedef struct {
 } rt_battery_step;
 
 /* models/battery.hpp rint_solve + models/powertrain.hpp battery_step. */
-static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, double dt) {
+static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, double dt, rt_hints *h) {
   rt_battery_step b;
   double disc, r_tot, i, delivered, eta;
   const rt_curve *r = p_bus < 0.0 ? &p->battery_r_chg_ohm : &p->battery_r_dis_ohm;
-  b.voc_V = rt_curve_at(&p->battery_voc_V, soc);
-  b.r_ohm = rt_curve_at(r, soc);
+  b.voc_V = rt_curve_at_hint(&p->battery_voc_V, soc, &h->soc_voc);
+  b.r_ohm = rt_curve_at_hint(r, soc, &h->soc_r);
   r_tot = b.r_ohm + p->battery_connection_resistance_ohm;
   disc = b.voc_V * b.voc_V - 4.0 * r_tot * p_bus;
   if (disc < 0.0) { /* beyond P_max: deliver P_max, flagged */
@@ -277,6 +283,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   cf_blend_params bp;
   cf_blend_state bs;
   rt_cursor cur;
+  rt_hints hints;
   rt_ledger *L;
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, eta_drive_min,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, snap, kw_to_rpm;
@@ -284,6 +291,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   int in_stop = 0;
 
   memset(r, 0, sizeof *r);
+  memset(&hints, 0, sizeof hints);
   if (rt_plant_problem(p) != NULL) return CF_ERR_BADPARAM;
   if (cf_table2_check(&m->regen) != CF_OK) return CF_ERR_UNBOUND;
   if (c == NULL || c->n < 2) return CF_ERR_BADPARAM;
@@ -371,10 +379,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     /* 3. motor torque, or the brakes through the ECU's blending */
     w = v * p->gear_ratio / p->wheel_radius_m;
     if (drv.accelerator > 0.0) {
-      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at(&p->motor_drive_torque_max_Nm, w));
+      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w / eta_drive_min > p_limit_floor) {
-        const double p_lim = rt_discharge_power_limit(p, soc);
-        const double pw = rt_drive_power(p, tau_drive, w);
+        const double p_lim = rt_discharge_power_limit(p, soc, &hints);
+        const double pw = rt_drive_power(p, tau_drive, w, &hints);
         if (pw > p_lim) tau_drive *= p_lim / pw;
       }
     }
@@ -405,9 +413,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     q.motor_speed_mean_rad_s = ls.speed_mean_mps * p->gear_ratio / p->wheel_radius_m;
     q.drive_torque_Nm = tau_drive * ls.moving_fraction;
     q.regen_torque_Nm = bout.regen_torque_Nm * ls.moving_fraction;
-    q.p_dis_W = rt_drive_power(p, q.drive_torque_Nm, q.motor_speed_mean_rad_s);
-    q.p_reg_W = q.regen_torque_Nm > 0.0 ? rt_gen_power(p, q.regen_torque_Nm, q.motor_speed_mean_rad_s) : 0.0;
-    q.battery = rt_battery(p, soc, q.p_dis_W - q.p_reg_W, dt);
+    q.p_dis_W = rt_drive_power(p, q.drive_torque_Nm, q.motor_speed_mean_rad_s, &hints);
+    q.p_reg_W = q.regen_torque_Nm > 0.0 ? rt_gen_power(p, q.regen_torque_Nm, q.motor_speed_mean_rad_s, &hints) : 0.0;
+    q.battery = rt_battery(p, soc, q.p_dis_W - q.p_reg_W, dt, &hints);
     rt_ledger_add(L, &q);
     r->distance_m += ls.distance_m;
 

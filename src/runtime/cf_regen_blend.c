@@ -82,23 +82,36 @@ int cf_blend_step(const cf_blend_params *p, cf_blend_state *s, const cf_blend_in
 
   /* What the driver's demand asks of the motor now (N*m), per strategy. */
   f_mech_pedal = cf_blend_friction_force(p, in->pedal);
-  if (p->strategy == CF_BRAKING_PASSIVE) regen_wanted_N = cf_max(0.0, in->brake_force_cmd_N - f_mech_pedal);
-  else regen_wanted_N = in->brake_force_cmd_N;
+  if (p->strategy == CF_BRAKING_PASSIVE) {
+    regen_wanted_N = cf_max(0.0, in->brake_force_cmd_N - f_mech_pedal);
+  } else {
+    regen_wanted_N = in->brake_force_cmd_N;
+  }
   limit_Nm = in->regen_torque_max_Nm;
   wanted_Nm = cf_min(regen_wanted_N / p->force_per_torque, limit_Nm);
 
   /* Zero-order hold: sample when a period has passed (the first call always). */
   since = s->since_sample_s + in->dt_s;
-  sample = !s->sampled || since >= p->sample_time_s * (1.0 - CF_BLEND_SAMPLE_SLACK);
-  if (sample) {
-    const double prev = s->applied_Nm, lim = p->torque_rate_limit_Nm;
+  sample = ((s->sampled == 0) || (since >= (p->sample_time_s * (1.0 - CF_BLEND_SAMPLE_SLACK)))) ? 1 : 0;
+  if (sample != 0) {
+    const double prev = s->applied_Nm;
+    const double lim = p->torque_rate_limit_Nm;
     double held;
-    if (!s->sampled) since = 0.0;
-    else since -= p->sample_time_s;
-    if (since >= p->sample_time_s || since < 0.0) since = 0.0; /* dt longer than a period */
-    if (wanted_Nm - prev < lim && prev - wanted_Nm < lim) held = wanted_Nm;
-    else if (wanted_Nm > prev) held = prev + lim;
-    else held = prev - lim;
+    if (s->sampled == 0) {
+      since = 0.0;
+    } else {
+      since -= p->sample_time_s;
+    }
+    if ((since >= p->sample_time_s) || (since < 0.0)) {
+      since = 0.0; /* dt longer than a period */
+    }
+    if (((wanted_Nm - prev) < lim) && ((prev - wanted_Nm) < lim)) {
+      held = wanted_Nm;
+    } else if (wanted_Nm > prev) {
+      held = prev + lim;
+    } else {
+      held = prev - lim;
+    }
     s->held_Nm = held;
     s->sampled = 1;
     out->sampled_now = 1;

@@ -12,6 +12,68 @@
 /* C99's isfinite: a classification macro (no libm call). */
 static int cf_finite_f(float x) { return isfinite(x) ? 1 : 0; }
 
+/* The two-weight interpolation of cf_lut.c (exact at f = 0 and 1). */
+static float cf_lerp2(float a, float b, float f) { return ((1.0f - f) * a) + (f * b); }
+
+static void cf_axis_clear(cf_table_axis *a) {
+  a->x = NULL;
+  a->n = 0u;
+  a->inv_step = 0.0f;
+}
+
+/* A checked axis: notes whether its steps are equal to within 1e-4 of a step
+ * (then arithmetic finds the interval to within one, see cf_axis_locate). */
+static void cf_axis_set(cf_table_axis *a, const float *x, size_t n) {
+  size_t i;
+  int uniform = (n >= 2u) ? 1 : 0;
+  a->x = x;
+  a->n = n;
+  a->inv_step = 0.0f;
+  if (uniform != 0) {
+    const float step = (x[n - 1u] - x[0]) / (float)(n - 1u);
+    for (i = 1u; (i < n) && (uniform != 0); ++i) {
+      const float d = (x[i] - x[i - 1u]) - step;
+      if (((d > 0.0f) ? d : -d) > (1e-4f * step)) {
+        uniform = 0;
+      }
+    }
+    if ((uniform != 0) && (step > 0.0f) && ((1.0f / step) > 0.0f) && isfinite(1.0f / step)) {
+      a->inv_step = 1.0f / step;
+    }
+  }
+}
+
+/* cf_lut_locate's interval and fraction, bit for bit. On a uniform axis the
+ * guess (xq - x0) * inv_step is within one interval of the answer; the two
+ * loops move it onto the interval with x[i] <= xq < x[i+1] against the stored
+ * breakpoints, which is exactly what the binary search finds. */
+static size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) {
+  const float *x = a->x;
+  const size_t n = a->n;
+  size_t i = 0u;
+  float frac = 0.0f;
+  if ((n < 2u) || !(xq > x[0])) {
+    /* first point (also NaN) */
+  } else if (xq >= x[n - 1u]) {
+    i = n - 2u;
+    frac = 1.0f;
+  } else if (a->inv_step > 0.0f) {
+    const float g = (xq - x[0]) * a->inv_step; /* in [0, n-1] up to rounding */
+    i = (g < (float)(n - 2u)) ? (size_t)g : (n - 2u);
+    while ((i > 0u) && (xq < x[i])) {
+      --i;
+    }
+    while ((i < (n - 2u)) && (xq >= x[i + 1u])) {
+      ++i;
+    }
+    frac = (xq - x[i]) / (x[i + 1u] - x[i]);
+  } else {
+    i = cf_lut_locate(x, n, xq, &frac);
+  }
+  *f = frac;
+  return i;
+}
+
 const char *cf_strerror(int code) {
   const char *m;
   switch (code) {
@@ -75,9 +137,8 @@ int cf_table1_bind(cf_table1 *t, const float *x, size_t nx, const float *v, size
   if (t == NULL) {
     return CF_ERR_NULL;
   }
-  t->x = NULL;
+  cf_axis_clear(&t->x);
   t->v = NULL;
-  t->nx = 0u;
   t->tag = 0UL;
   rc = cf_axis_check(x, nx, NULL);
   if ((rc == CF_OK) && (v == NULL)) {
@@ -90,9 +151,8 @@ int cf_table1_bind(cf_table1 *t, const float *x, size_t nx, const float *v, size
     rc = cf_values_check(v, nv);
   }
   if (rc == CF_OK) {
-    t->x = x;
+    cf_axis_set(&t->x, x, nx);
     t->v = v;
-    t->nx = nx;
     t->tag = CF_TABLE_TAG_1;
   }
   return rc;
@@ -104,11 +164,9 @@ int cf_table2_bind(cf_table2 *t, const float *x, size_t nx, const float *y, size
   if (t == NULL) {
     return CF_ERR_NULL;
   }
-  t->x = NULL;
-  t->y = NULL;
+  cf_axis_clear(&t->x);
+  cf_axis_clear(&t->y);
   t->z = NULL;
-  t->nx = 0u;
-  t->ny = 0u;
   t->tag = 0UL;
   rc = cf_axis_check(x, nx, NULL);
   if (rc == CF_OK) {
@@ -125,11 +183,9 @@ int cf_table2_bind(cf_table2 *t, const float *x, size_t nx, const float *y, size
     rc = cf_values_check(z, nz);
   }
   if (rc == CF_OK) {
-    t->x = x;
-    t->y = y;
+    cf_axis_set(&t->x, x, nx);
+    cf_axis_set(&t->y, y, ny);
     t->z = z;
-    t->nx = nx;
-    t->ny = ny;
     t->tag = CF_TABLE_TAG_2;
   }
   return rc;
@@ -139,7 +195,7 @@ int cf_table1_check(const cf_table1 *t) {
   int rc = CF_OK;
   if (t == NULL) {
     rc = CF_ERR_NULL;
-  } else if ((t->tag != CF_TABLE_TAG_1) || (t->x == NULL) || (t->v == NULL) || (t->nx == 0u)) {
+  } else if ((t->tag != CF_TABLE_TAG_1) || (t->x.x == NULL) || (t->v == NULL) || (t->x.n == 0u)) {
     rc = CF_ERR_UNBOUND;
   } else {
     /* bound */
@@ -151,8 +207,8 @@ int cf_table2_check(const cf_table2 *t) {
   int rc = CF_OK;
   if (t == NULL) {
     rc = CF_ERR_NULL;
-  } else if ((t->tag != CF_TABLE_TAG_2) || (t->x == NULL) || (t->y == NULL) || (t->z == NULL) ||
-             (t->nx == 0u) || (t->ny == 0u)) {
+  } else if ((t->tag != CF_TABLE_TAG_2) || (t->x.x == NULL) || (t->y.x == NULL) || (t->z == NULL) ||
+             (t->x.n == 0u) || (t->y.n == 0u)) {
     rc = CF_ERR_UNBOUND;
   } else {
     /* bound */
@@ -163,7 +219,9 @@ int cf_table2_check(const cf_table2 *t) {
 float cf_table1_lookup(const cf_table1 *t, float xq) {
   float r = 0.0f;
   if (cf_table1_check(t) == CF_OK) {
-    r = cf_lut1(t->x, t->nx, t->v, xq);
+    float f;
+    const size_t i = cf_axis_locate(&t->x, xq, &f);
+    r = (t->x.n < 2u) ? t->v[0] : cf_lerp2(t->v[i], t->v[i + 1u], f);
   }
   return r;
 }
@@ -171,7 +229,17 @@ float cf_table1_lookup(const cf_table1 *t, float xq) {
 float cf_table2_lookup(const cf_table2 *t, float xq, float yq) {
   float r = 0.0f;
   if (cf_table2_check(t) == CF_OK) {
-    r = cf_lut2(t->x, t->nx, t->y, t->ny, t->z, xq, yq);
+    float fx;
+    float fy;
+    const size_t ny = t->y.n;
+    const size_t ix = cf_axis_locate(&t->x, xq, &fx);
+    const size_t iy = cf_axis_locate(&t->y, yq, &fy);
+    const size_t ix1 = ((t->x.n > 1u) ? (ix + 1u) : ix);
+    const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
+    const size_t row0 = ix * ny;
+    const size_t row1 = ix1 * ny;
+    r = cf_lerp2(cf_lerp2(t->z[row0 + iy], t->z[row0 + iy1], fy), cf_lerp2(t->z[row1 + iy], t->z[row1 + iy1], fy),
+                 fx);
   }
   return r;
 }

@@ -33,19 +33,25 @@ extern "C" {
 #define CF_TABLE_AXIS_MAX 65535u
 #define CF_TABLE_VALUES_MAX 16777216u
 
+/* One bound axis. inv_step > 0 on an (almost) uniform axis: the interval is
+ * then found by arithmetic and corrected against the stored breakpoints, so
+ * the result is exactly the binary search's, only faster. 0: binary search. */
 typedef struct {
-  const float *x; /* nx breakpoints */
-  const float *v; /* nx values */
-  size_t nx;
+  const float *x; /* n breakpoints */
+  size_t n;
+  float inv_step; /* (n - 1) / (x[n-1] - x[0]) on a uniform axis, else 0 */
+} cf_table_axis;
+
+typedef struct {
+  cf_table_axis x;
+  const float *v; /* x.n values */
   unsigned long tag; /* CF_TABLE_TAG_1 once bound */
 } cf_table1;
 
 typedef struct {
-  const float *x; /* nx breakpoints */
-  const float *y; /* ny breakpoints */
-  const float *z; /* nx * ny values, y fastest */
-  size_t nx;
-  size_t ny;
+  cf_table_axis x;
+  cf_table_axis y;
+  const float *z; /* x.n * y.n values, y fastest */
   unsigned long tag; /* CF_TABLE_TAG_2 once bound */
 } cf_table2;
 

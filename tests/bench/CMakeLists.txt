@@ -10,3 +10,8 @@ foreach(src IN LISTS CF_BENCH_SOURCES)
   add_test(NAME bench_smoke.${name} COMMAND ${name} --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke.${name} PROPERTIES LABELS bench-smoke)
 endforeach()
+
+# The runtime benchmark also drives calforge-rt's simulation core and loader (src/rt/).
+if(TARGET bench_runtime AND TARGET cf_rt_h5)
+  target_link_libraries(bench_runtime PRIVATE cf_rt_h5)
+endif()

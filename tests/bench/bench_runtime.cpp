@@ -1,0 +1,116 @@
+// calforge-rt and the C99 runtime (issue 7 targets, Release build):
+//   - the simulation core (rt_simulate) on FTP-75 at dt = 0.01 s
+//     (187,400 steps): <= 5 ms of compute per run; the file load (rt_load of
+//     the .h5, rt_cycle_load of the CSV) is measured separately;
+//   - runtime lookup (cf_table2_lookup on the bound 21 x 171 regen table, as
+//     an ECU calls it): >= 100 M lookups/s.
+// The table file is written once, outside the timing, by the production path
+// (build_regen + write_table_outputs, method grid: the values do not change
+// the cost of a lookup).
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cf_table.h"
+#include "regen/regen_build.hpp"
+#include "rt_cycle.h"
+#include "rt_load.h"
+#include "rt_sim.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Setup {
+  fs::path dir, h5;
+  std::string cycle_csv;
+  rt_loaded model{};
+  rt_cycle cycle{};
+  std::vector<rt_stop> stops;
+};
+
+Setup& setup() {
+  static Setup s = [] {
+    Setup x;
+    x.dir = fs::temp_directory_path() / ("calforge-bench-rt-" + std::to_string(::getpid()));
+    cf::RegenBuildOptions o;
+    o.method = "grid";
+    const cf::RegenBuild b = cf::build_regen(std::string(CF_SOURCE_DIR) + "/calib/ev_thesis.toml", o);
+    x.h5 = cf::write_table_outputs(x.dir, b.tables, "", b.plant).h5;
+    x.cycle_csv = std::string(CF_SOURCE_DIR) + "/calib/cycles/ftp75.csv";
+    char err[1024];
+    if (rt_load(x.h5.c_str(), &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
+    if (rt_cycle_load(x.cycle_csv.c_str(), &x.cycle, err, sizeof err) != 0) throw std::runtime_error(err);
+    x.stops.resize(rt_find_stops(&x.cycle, nullptr, 0) + 1);
+    return x;
+  }();
+  return s;
+}
+
+void run(benchmark::State& state, cf_braking_t braking) {
+  Setup& s = setup();
+  rt_result r{};
+  for (auto _ : state) {
+    if (rt_simulate(&s.model.model, &s.cycle, braking, 0.01, s.model.model.plant.initial_soc, s.stops.data(),
+                    s.stops.size(), &r) != CF_OK)
+      state.SkipWithError("rt_simulate failed");
+    benchmark::DoNotOptimize(r.ledger.e_reg_J);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(r.steps));
+}
+
+void BM_RtSimulateFtp75Active(benchmark::State& state) { run(state, CF_BRAKING_ACTIVE); }
+BENCHMARK(BM_RtSimulateFtp75Active)->Unit(benchmark::kMillisecond);
+
+void BM_RtSimulateFtp75Passive(benchmark::State& state) { run(state, CF_BRAKING_PASSIVE); }
+BENCHMARK(BM_RtSimulateFtp75Passive)->Unit(benchmark::kMillisecond);
+
+// The file load a calforge-rt run starts with, excluded from the 5 ms above.
+void BM_RtLoadTableFile(benchmark::State& state) {
+  Setup& s = setup();
+  char err[1024];
+  for (auto _ : state) {
+    rt_loaded m;
+    if (rt_load(s.h5.c_str(), &m, err, sizeof err) != 0) state.SkipWithError(err);
+    benchmark::DoNotOptimize(m.model.plant.mass_kg);
+    rt_loaded_free(&m);
+  }
+}
+BENCHMARK(BM_RtLoadTableFile)->Unit(benchmark::kMillisecond);
+
+void BM_RtLoadCycleCsv(benchmark::State& state) {
+  Setup& s = setup();
+  char err[1024];
+  for (auto _ : state) {
+    rt_cycle c;
+    if (rt_cycle_load(s.cycle_csv.c_str(), &c, err, sizeof err) != 0) state.SkipWithError(err);
+    benchmark::DoNotOptimize(c.n);
+    rt_cycle_free(&c);
+  }
+}
+BENCHMARK(BM_RtLoadCycleCsv)->Unit(benchmark::kMillisecond);
+
+// Random queries over (and a little beyond) the table: SOC -5..105 %, 0..9000 rpm.
+void BM_RuntimeLookupRegenTable(benchmark::State& state) {
+  const cf_table2& t = setup().model.model.regen;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> soc(-5.0f, 105.0f), rpm(0.0f, 9000.0f);
+  constexpr std::size_t kN = 4096;
+  std::vector<float> qs(kN), qr(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    qs[i] = soc(rng);
+    qr[i] = rpm(rng);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cf_table2_lookup(&t, qs[i], qr[i]));
+    i = (i + 1) & (kN - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RuntimeLookupRegenTable);
+
+}  // namespace
