@@ -10,7 +10,7 @@ set_target_properties(cf_runtime PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_runtime PUBLIC m)
 
 # ---- the C++ toolchain library -----------------------------------------------
-set(CF_MODULES core components models regen ev ems export)
+set(CF_MODULES core components models regen ev ems export study)
 set(CF_LIB_SOURCES "")
 foreach(m IN LISTS CF_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS ${m}/*.cpp)

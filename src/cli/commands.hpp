@@ -16,5 +16,6 @@ void add_validate_command(CLI::App& app);  // calforge validate
 void add_run_command(CLI::App& app);       // calforge run
 void add_ev_command(CLI::App& app);        // calforge ev simulate|experiments
 void add_ems_command(CLI::App& app);       // calforge ems simulate|compare|experiments
+void add_study_command(CLI::App& app);     // calforge study
 
 }  // namespace cf::cli

@@ -1,5 +1,6 @@
 // calforge: one program, subcommands (SPEC Part D). Exit codes: 0 success,
-// 1 user error (one line per problem on stderr), 2 internal failure.
+// 1 user error (one line per problem on stderr), 2 internal failure, 130
+// interrupted by Ctrl-C (finished work kept).
 #include <iostream>
 
 #include "calforge/version.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   cf::cli::add_export_command(app);
   cf::cli::add_validate_command(app);
   cf::cli::add_ems_command(app);
+  cf::cli::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -28,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints CLI11's message and usage hint on stderr
     return 1;
+  } catch (const cf::Interrupted& e) {
+    std::cerr << "interrupted: " << e.what() << '\n';
+    return 130;
   } catch (const cf::UserError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p.str() << '\n';
     return 1;

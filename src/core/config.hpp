@@ -156,6 +156,12 @@ toml::table parse_file(const std::filesystem::path& file);
 template <class S>
 S load(const std::filesystem::path& file, const Schema<S>& schema, Context* ctx_out = nullptr);
 
+// Reads an already parsed (and possibly overridden) `root` of `file` with
+// `schema`; relative paths resolve against file's folder.
+template <class S>
+S load_table(const toml::table& root, const std::filesystem::path& file, const Schema<S>& schema,
+             Context* ctx_out = nullptr);
+
 // ---------------------------------------------------------------------------
 // Implementation (templates)
 
@@ -401,7 +407,11 @@ void Schema<S>::read(const toml::table* t, const std::string& prefix, const toml
 
 template <class S>
 S load(const std::filesystem::path& file, const Schema<S>& schema, Context* ctx_out) {
-  toml::table root = parse_file(file);
+  return load_table(parse_file(file), file, schema, ctx_out);
+}
+
+template <class S>
+S load_table(const toml::table& root, const std::filesystem::path& file, const Schema<S>& schema, Context* ctx_out) {
   Context ctx;
   ctx.file = file;
   ctx.dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");

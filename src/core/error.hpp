@@ -59,4 +59,15 @@ class Problems {
   std::vector<Problem> list_;
 };
 
+// The user stopped a long job (Ctrl-C) after it kept its finished work; the
+// CLI prints the message and exits with 130 (128 + SIGINT).
+class Interrupted : public std::exception {
+ public:
+  explicit Interrupted(std::string message) : message_(std::move(message)) {}
+  const char* what() const noexcept override { return message_.c_str(); }
+
+ private:
+  std::string message_;
+};
+
 }  // namespace cf

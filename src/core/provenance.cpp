@@ -29,4 +29,16 @@ Provenance make_provenance(const fs::path& config_file,
   return p;
 }
 
+void record_overrides(Provenance& p, const std::vector<config::Override>& overrides) {
+  if (overrides.empty()) return;
+  Sha256 h;
+  h.update(p.inputs_sha256);
+  for (const auto& o : overrides) {
+    const std::string text = config::render_override(o.value);
+    p.settings["override." + o.key] = text;
+    h.update("\n" + o.key + " = " + text);
+  }
+  p.inputs_sha256 = h.hex_digest();
+}
+
 }  // namespace cf

@@ -31,11 +31,20 @@ std::string config_kind(const std::filesystem::path& file) {
   return "";
 }
 
-EvModel load_ev_config(const std::filesystem::path& file) {
+EvModel load_ev_config(const std::filesystem::path& file) { return load_ev_config(file, {}); }
+
+EvModel load_ev_config(const std::filesystem::path& file, const std::vector<config::Override>& overrides) {
   config::Context ctx;
   EvModel m;
-  m.config = config::load(file, ev_config_schema(), &ctx);
+  toml::table root = config::parse_file(file);
+  if (!overrides.empty()) {
+    Problems pr;
+    config::apply_overrides(root, overrides, location(file), pr);
+    pr.throw_if_any();
+  }
+  m.config = config::load_table(root, file, ev_config_schema(), &ctx);
   m.name = file.stem().string();
+  m.file = file;
   // Components: each loader reports all of its own file's problems; collect
   // the problems of both files before failing.
   Problems pr;
@@ -55,6 +64,7 @@ EvModel load_ev_config(const std::filesystem::path& file) {
   m.motor = make_motor(*map, m.config.motor.torque_scale, m.config.motor.speed_scale);
   m.pack = make_battery_pack(*cells, m.config.battery, location(file));
   m.provenance = make_provenance(file, ctx.named_files);
+  record_overrides(m.provenance, overrides);
   return m;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/config_override.hpp"
 #include "core/table_set.hpp"
 #include "ev/sim_params.hpp"
 #include "models/brake_blend.hpp"
@@ -35,6 +36,7 @@ const config::Schema<EvConfig>& ev_config_schema();
 
 struct EvModel {
   std::string name;  // config file stem: names the table set ("ev_thesis")
+  std::filesystem::path file;  // the config file as the user named it (for messages)
   EvConfig config;
   Motor motor;
   BatteryPack pack;
@@ -42,6 +44,10 @@ struct EvModel {
 };
 
 EvModel load_ev_config(const std::filesystem::path& file);
+// The same with dotted-key overrides applied on top of the file (batch
+// studies). They are read by the same schema; the provenance records them
+// (settings "override.<key>") and its inputs hash covers them.
+EvModel load_ev_config(const std::filesystem::path& file, const std::vector<config::Override>& overrides);
 
 // The `kind` key of a config file ("ev", ...), or "" when it has none;
 // throws UserError on a TOML syntax error.

@@ -11,10 +11,14 @@ namespace cf {
 namespace fs = std::filesystem;
 
 RegenBuild build_regen(const fs::path& config, const RegenBuildOptions& o) {
-  RegenBuild b{load_ev_config(config), {}, {}, {}, {}, {}, {}};
+  return build_regen(load_ev_config(config), o);
+}
+
+RegenBuild build_regen(EvModel model, const RegenBuildOptions& o) {
+  RegenBuild b{std::move(model), {}, {}, {}, {}, {}, {}};
   const RegenGridParams& rp = b.model.config.regen;
   const RegenMethod method = parse_method(o.method.empty() ? rp.method : o.method, "--method");
-  b.problem = make_regen_problem(b.model.motor, b.model.pack, rp, location(config));
+  b.problem = make_regen_problem(b.model.motor, b.model.pack, rp, location(b.model.file));
   b.sweep = sweep_regen_grid(b.problem, o.threads);
   SmoothOptions so;
   so.lambda = rp.smooth_lambda_W_per_Nm2;

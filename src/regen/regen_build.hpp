@@ -34,6 +34,8 @@ struct RegenBuild {
 // Loads the EV config, sweeps the grid, runs the method, assembles the
 // tables. The tables do not depend on options.threads.
 RegenBuild build_regen(const std::filesystem::path& config, const RegenBuildOptions& options = {});
+// The same for an already loaded model (a study case: config + overrides).
+RegenBuild build_regen(EvModel model, const RegenBuildOptions& options = {});
 
 // Files written for a table set into `dir`: <name>.h5 (every table, then the
 // tables of `plant` if it has any), <name>.h (the ECU tables, C99), when

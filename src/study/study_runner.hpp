@@ -1,0 +1,42 @@
+// Runs a study: checks every case first (a bad override is reported with its
+// case before anything runs), then runs the cases not finished yet on
+// `jobs` threads and writes the cases table.
+//
+// Crash safety and resume: each finished case is a small file in the
+// journal folder <out without .h5>.cases/ (case_000003.json, and
+// case_000003.h5 when tables are kept), written atomically. The study file
+// and its CSV are (re)built from the journal at the end, also atomically. An
+// interrupted or killed study keeps every finished case; running it again
+// skips the cases whose journal entry matches (same inputs hash, same
+// pipeline options, same calforge build: version, commit and the bytes of
+// the running executable), so results never mix builds.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <string>
+
+#include "study/study_spec.hpp"
+
+namespace cf {
+
+struct StudyRunOptions {
+  std::filesystem::path out;          // the study file (.h5); the CSV goes beside it
+  unsigned jobs = 1;                  // threads; results do not depend on it
+  bool progress_lines = false;        // periodic lines when stderr is not a terminal
+  const std::atomic<bool>* stop = nullptr;  // set (by SIGINT) to stop after the running cases
+  bool remove_journal = false;        // delete the journal once the outputs are written (the main job)
+};
+
+struct StudyOutcome {
+  std::size_t total = 0, ran = 0, resumed = 0;
+  bool interrupted = false;  // stopped early: outputs not written, journal kept
+  std::filesystem::path h5, csv, journal;
+};
+
+StudyOutcome run_study(const StudySpec& spec, const StudyRunOptions& options);
+
+// The journal folder of a study file.
+std::filesystem::path study_journal_dir(const std::filesystem::path& out);
+
+}  // namespace cf

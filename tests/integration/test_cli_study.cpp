@@ -1,0 +1,178 @@
+// calforge study: results independent of --jobs, every bad override reported
+// with its case before anything runs, resume after Ctrl-C and after kill -9
+// (finished cases kept, outputs identical to an uninterrupted run).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.hpp"
+
+namespace cf {
+namespace {
+namespace fs = std::filesystem;
+using test::run_calforge;
+using test::shell_quote;
+
+// A small study on the thesis car: 2 masses x 2 charge limits, ECE-15 (short).
+std::string spec_text(const std::string& extra_param = "", const std::string& cycles = "[\"ece15\"]") {
+  return "kind = \"study\"\n"
+         "base = " + std::string("\"") + (test::calib_dir() / "ev_thesis.toml").generic_string() + "\"\n"
+         "pipeline = \"ev\"\n[ev]\nregen_method = \"grid\"\ncycles = " + cycles + "\nbraking = [\"active\"]\n"
+         "[[parameter]]\nkey = \"vehicle.mass_kg\"\nvalues = [1200, 1800]\n"
+         "[[parameter]]\nkey = \"battery.charge_current_max_A\"\nfrom = 100\nto = 250\ncount = 2\n" + extra_param;
+}
+
+std::size_t journal_entries(const fs::path& dir) {
+  std::size_t n = 0;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") ++n;
+  return n;
+}
+
+TEST(CliStudy, ResultsDoNotDependOnJobsAndTheTableHasEveryColumn) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", spec_text());
+  auto r1 = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                         shell_quote((d / "one.h5").string()) + " --jobs 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  EXPECT_NE(r1.out.find("4 cases (4 run, 0 resumed)"), std::string::npos) << r1.out;
+  auto r2 = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                         shell_quote((d / "two.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(test::read_text(d / "one.h5"), test::read_text(d / "two.h5"));
+  const std::string csv = test::read_text(d / "one.csv");
+  EXPECT_EQ(csv, test::read_text(d / "two.csv"));
+  EXPECT_NE(csv.find("case_id,vehicle_mass_kg,battery_charge_current_max_A,regen_torque_mean_Nm,ece15_active_err_pct,"
+                     "ece15_active_e_reg_J,ece15_active_e_dis_J"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("vehicle_mass_kg [kg], battery_charge_current_max_A [A]"), std::string::npos) << csv;
+  // Physics sanity across cases: more mass -> more energy to drive ECE-15.
+  std::istringstream in(csv);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("case_id", 0) == 0) continue;
+    std::vector<double> row;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0][1], 1200);
+  EXPECT_EQ(rows[0][2], 100);
+  EXPECT_EQ(rows[1][2], 250);
+  EXPECT_EQ(rows[2][1], 1800);
+  EXPECT_GT(rows[2][6], rows[0][6]) << "E_dis grows with mass";
+  // A higher charge limit never lowers the regen table (column 3, the mean torque).
+  EXPECT_GE(rows[1][3], rows[0][3]);
+}
+
+TEST(CliStudy, BadOverridesAreReportedWithTheirCaseAndNothingRuns) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", spec_text("[[parameter]]\nkey = \"vehicle.drag_coefficent\"\nvalues = [0.3]\n")
+                                     .replace(spec_text().find("[1200, 1800]"), 12, "[-5, 1800]"));
+  auto r = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                        shell_quote((d / "o.h5").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("case 0 (vehicle.mass_kg = -5, battery.charge_current_max_A = 100, vehicle.drag_coefficent = 0.3)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("vehicle.mass_kg = -5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("drag_coefficent"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.h5"));
+  EXPECT_FALSE(fs::exists(d / "o.csv"));
+  EXPECT_EQ(journal_entries(d / "o.cases"), 0u);
+}
+
+// Starts calforge in the background; returns its pid. Its exit code lands in
+// rc_file when it ends (through a waiting shell).
+pid_t start_background(const std::string& args, const fs::path& pid_file, const fs::path& rc_file) {
+  const std::string cmd = "( '" + std::string(CF_CALFORGE_EXE) + "' " + args + " >/dev/null 2>&1 & p=$!; echo $p > " +
+                          shell_quote(pid_file.string()) + ".tmp; mv " + shell_quote(pid_file.string()) + ".tmp " +
+                          shell_quote(pid_file.string()) + "; wait $p; echo $? > " + shell_quote(rc_file.string()) +
+                          " ) >/dev/null 2>&1 &";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!fs::exists(pid_file) && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return static_cast<pid_t>(std::stol(test::read_text(pid_file)));
+}
+
+bool alive(pid_t pid) { return kill(pid, 0) == 0; }
+
+void wait_for(const std::function<bool()>& cond, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!cond() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+}
+
+// 8 cases, each driving FTP-75, UDDS and HWFET both ways: long enough to be
+// stopped in the middle (~0.1 s a case in Release, ~1 s under ASan).
+std::string long_spec() {
+  std::string s = spec_text("", "[\"ftp75\", \"udds\", \"hwfet\"]");
+  s.replace(s.find("count = 2"), 9, "count = 4");
+  s.replace(s.find("braking = [\"active\"]"), 20, "braking = [\"active\", \"passive\"]");
+  return s;
+}
+
+TEST(CliStudy, KillNineMidStudyKeepsFinishedCasesAndTheRerunMatchesACleanRun) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", long_spec());
+  const std::string spec = shell_quote((d / "s.toml").string());
+  const pid_t pid = start_background("study --spec " + spec + " --out " + shell_quote((d / "k.h5").string()) + " --jobs 1",
+                                     d / "pid", d / "rc");
+  wait_for([&] { return journal_entries(d / "k.cases") >= 1 || !alive(pid); }, 300);
+  ASSERT_TRUE(alive(pid)) << "the study ended before it could be killed";
+  kill(pid, SIGKILL);
+  wait_for([&] { return fs::exists(d / "rc"); }, 30);
+  const std::size_t kept = journal_entries(d / "k.cases");
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 8u);
+  EXPECT_FALSE(fs::exists(d / "k.h5")) << "no study file before the study finished";
+  for (const auto& e : fs::directory_iterator(d / "k.cases")) {
+    if (e.path().extension() != ".json") continue;
+    EXPECT_NO_THROW((void)nlohmann::json::parse(test::read_text(e.path()))) << e.path();  // whole, never torn
+  }
+  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "k.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
+  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(test::read_text(d / "k.h5"), test::read_text(d / "c.h5"));
+  EXPECT_EQ(test::read_text(d / "k.csv"), test::read_text(d / "c.csv"));
+}
+
+TEST(CliStudy, CtrlCStopsCleanlyWithExit130AndARunContinues) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", long_spec());
+  const std::string spec = shell_quote((d / "s.toml").string());
+  const pid_t pid = start_background("study --spec " + spec + " --out " + shell_quote((d / "i.h5").string()) + " --jobs 1",
+                                     d / "pid", d / "rc");
+  wait_for([&] { return journal_entries(d / "i.cases") >= 1 || !alive(pid); }, 300);
+  ASSERT_TRUE(alive(pid));
+  kill(pid, SIGINT);
+  wait_for([&] { return fs::exists(d / "rc"); }, 120);
+  EXPECT_EQ(test::read_text(d / "rc"), "130\n") << "Ctrl-C exits with 128 + SIGINT";
+  EXPECT_FALSE(fs::exists(d / "i.h5"));
+  const std::size_t kept = journal_entries(d / "i.cases");
+  EXPECT_GE(kept, 1u);
+  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "i.h5").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace cf
