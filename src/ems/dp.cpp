@@ -22,17 +22,21 @@ std::vector<double> control_levels(const Genset& g, double step_W) {
   return u;
 }
 
-// Cost-to-go at grid coordinate o (0 .. n-1) by linear interpolation, or +inf
-// if o leaves the grid or a neighbour it needs is infeasible.
+// Cost-to-go at grid coordinate o (0 .. n-1): +inf outside the stage's exact
+// feasible interval [olo, ohi] (grid coordinates); inside it, linear
+// interpolation of the two neighbours, or the feasible neighbour's value when
+// the other lies outside the interval (the feasible set is tracked exactly;
+// only the value next to its boundary is approximated).
 template <class T>
-double interp(const T* J, std::size_t n, double o) {
-  if (!(o >= 0.0) || o > static_cast<double>(n - 1)) return kInf;
+double interp(const T* J, std::size_t n, double o, double olo, double ohi) {
+  if (o < olo - 1e-9 || o > ohi + 1e-9 || !(o >= 0.0) || o > static_cast<double>(n - 1)) return kInf;
   const auto t = static_cast<std::size_t>(o);
   const double w = o - static_cast<double>(t);
   const double a = J[t];
   if (w == 0.0) return a;
   const double b = J[t + 1];
-  if (a == kInf || b == kInf) return kInf;
+  if (a == kInf) return b;
+  if (b == kInf) return a;
   return a + w * (b - a);
 }
 }  // namespace
@@ -102,7 +106,15 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
   // pass: one table with the generator on over the previous step, one off.
   std::vector<float> Jon(K * n), Joff(K * n);
   std::vector<double> next_on(n), next_off(n), cur_on(n), cur_off(n), best_on(n), off_val(n);
-  for (std::size_t i = 0; i < n; ++i) next_on[i] = next_off[i] = soc[i] >= soc0 - 1e-12 ? 0.0 : kInf;
+  // The exact feasible SOC interval of each stage, in grid coordinates
+  // (o = (SOC - lo) / h): terminal [SOC_0, hi]; backward, the union over the
+  // admissible controls of the SOCs whose next state lies in the next interval.
+  const double inv_h0 = 1.0 / h;
+  std::vector<double> blo(K + 1), bhi(K + 1);
+  blo[K] = (soc0 - lo) * inv_h0;
+  bhi[K] = (hi - lo) * inv_h0;
+  for (std::size_t i = 0; i < n; ++i)
+    next_on[i] = next_off[i] = (static_cast<double>(i) >= blo[K] - 1e-9) ? 0.0 : kInf;
   auto store = [&](std::size_t row) {
     for (std::size_t i = 0; i < n; ++i) {
       Jon[row * n + i] = static_cast<float>(next_on[i]);
@@ -115,6 +127,25 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
     const double pm = prof.steps[k].motor_W;
     std::fill(best_on.begin(), best_on.end(), kInf);
     std::fill(off_val.begin(), off_val.end(), kInf);
+    {  // this stage's interval (the SOC change at the interval's ends: exact on the fast path)
+      double lo_k = kInf, hi_k = -kInf;
+      for (std::size_t c = 0; c < nu; ++c) {
+        const std::size_t ia = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, blo[k + 1])));
+        const double p_ba = pm - u[c];
+        if (p_ba > dis[ia]) continue;
+        const double d = dsoc(ia, p_ba) * inv_h0;  // grid steps, > 0 discharge
+        lo_k = std::min(lo_k, blo[k + 1] + d);
+        hi_k = std::max(hi_k, bhi[k + 1] + d);
+      }
+      blo[k] = std::max(0.0, lo_k);
+      bhi[k] = std::min(static_cast<double>(n - 1), hi_k);
+      if (!(blo[k] <= bhi[k] + 1e-9))
+        throw UserError("dp", "no generator schedule keeps SOC inside " + num(100 * lo) + " .. " + num(100 * hi) +
+                                  " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " +
+                                  std::to_string(prof.repeat) + " x " + prof.cycle + " (grade " +
+                                  num(prof.grade_pct) + " %): infeasible from step " + std::to_string(k));
+    }
+    const double nlo = blo[k + 1], nhi = bhi[k + 1];
     if (uniform) {
       for (std::size_t c = 0; c < nu; ++c) {
         const double p_ba = pm - u[c];
@@ -129,15 +160,19 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
         const double* Jn = c == 0 ? next_off.data() : next_on.data();
         double* out = c == 0 ? off_val.data() : best_on.data();
         for (long i = i0; i <= i1; ++i) {
+          const double o = static_cast<double>(i + j) + w;  // the next state's grid coordinate
+          if (o < nlo - 1e-9 || o > nhi + 1e-9) continue;   // outside the next stage's feasible interval
           const double a = Jn[i + j];
           double v;
           if (w == 0.0) {
             v = a;
           } else {
             const double bb = Jn[i + j + 1];
-            if (a == kInf || bb == kInf) continue;
-            v = a + w * (bb - a);
+            if (a == kInf) v = bb;  // +inf when both are
+            else if (bb == kInf) v = a;
+            else v = a + w * (bb - a);
           }
+          if (v == kInf) continue;
           v += f;
           if (v < out[i]) out[i] = v;
         }
@@ -149,7 +184,7 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
           if (p_ba > dis[i]) continue;
           const double o = (soc[i] - dsoc(i, p_ba) - lo) * inv_h;
           double& out = c == 0 ? off_val[i] : best_on[i];
-          const double v = fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o);
+          const double v = fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o, nlo, nhi);
           if (v < out) out = v;
         }
     }
@@ -163,7 +198,7 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
     if (k > 0) store(k - 1);
   }
   // The generator is off before the run (as in the simulator).
-  res.optimal_fuel_g = interp(next_off.data(), n, (soc0 - lo) * inv_h);
+  res.optimal_fuel_g = interp(next_off.data(), n, (soc0 - lo) * inv_h, blo[0], bhi[0]);
   if (res.optimal_fuel_g == kInf)
     throw UserError("dp", "no generator schedule keeps SOC inside " + num(100 * lo) + " .. " + num(100 * hi) +
                               " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " + std::to_string(prof.repeat) +
@@ -189,7 +224,7 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
       const double o = (xn - lo) * inv_h;
       const float* Jn = c == 0 ? Jn_off : Jn_on;
       const double stage = fuel[c] + (c > 0 && !on ? start_g : 0.0);
-      const double val = stage + interp(Jn, n, o);
+      const double val = stage + interp(Jn, n, o, blo[k + 1], bhi[k + 1]);
       if (val < best) {
         best = val;
         bc = c;

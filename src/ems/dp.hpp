@@ -23,8 +23,13 @@
 //   - stage cost: plus the start fuel when the generator goes from off to on;
 //   - terminal: J_N(SOC) = 0 if SOC >= SOC_0, infeasible otherwise;
 //   - cost-to-go between grid points: linear interpolation of the two
-//     neighbours; if either neighbour is infeasible the point is infeasible
-//     (conservative by at most one grid step).
+//     neighbours; next to an infeasible neighbour, the feasible neighbour's
+//     value, so the feasible boundary is resolved to one grid step (a
+//     conservative rule — infeasible if either neighbour is — cannot move the
+//     boundary by the sub-grid SOC change of a 1 s step, and the window would
+//     shrink by a grid step at every brake until nothing is feasible). So the
+//     final SOC may lie up to one grid step below SOC_0 (SOC-corrected fuel
+//     accounts for it);
 // Infeasibility is an explicit +infinity that is only ever compared, never
 // added into a reported number; a run with no feasible schedule is a
 // UserError. With a constant V_oc and limits that do not vary across the

@@ -80,7 +80,7 @@ TEST(CliEms, DpEcmsAndTunedSimulate) {
     ASSERT_EQ(r.exit_code, 0) << s << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["strategy"], s);
-    EXPECT_GE(j["soc_end_pct"].get<double>(), 65.0 - 1e-9) << s;  // charge-sustaining by construction
+    EXPECT_GE(j["soc_end_pct"].get<double>(), 65.0 - 0.1) << s;  // charge-sustaining (DP: to one 0.1 % grid step)
   }
 }
 

@@ -58,7 +58,7 @@ TEST(Dp, ToyProblemConstantDemandConvexFuel) {
 TEST(Dp, LowerBoundOfEveryStrategyOnAShortCycle) {
   const DpResult d = solve_dp(model(), short_run(), 0.65, defaults());
   EXPECT_TRUE(d.fast_path);
-  EXPECT_GE(d.run.soc_end, 0.65 - 1e-12);
+  EXPECT_GE(d.run.soc_end, 0.65 - model().config.dp.soc_step);  // the terminal set to one grid step
   // The replay reproduces the recursion's value (float cost-to-go, interpolation).
   CF_EXPECT_CLOSE_REL(d.run.fuel_g, d.optimal_fuel_g, 2e-3);
   for (StrategyKind k : {StrategyKind::electric, StrategyKind::thermostat, StrategyKind::follower, StrategyKind::fuzzy,
