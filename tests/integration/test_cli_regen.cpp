@@ -49,7 +49,9 @@ TEST(CliRegen, BuildWritesTablesAndHeader) {
   // Only the final files, no temporaries left behind.
   std::size_t n = 0;
   for (auto& e : fs::directory_iterator(out.path())) n += e.is_regular_file();
-  EXPECT_EQ(n, 3u);
+  EXPECT_EQ(n, 4u);  // .h5 (with the plant), .h, _summary.txt, _plant.h
+  EXPECT_TRUE(fs::exists(out / "ev_thesis_plant.h"));
+  EXPECT_NO_THROW(set.table("plant_vehicle_mass_kg"));  // calforge-rt's plant travels in the file
 }
 
 TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
