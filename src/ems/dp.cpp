@@ -27,17 +27,31 @@ std::vector<double> control_levels(const Genset& g, double step_W) {
 // interpolation of the two neighbours, or the feasible neighbour's value when
 // the other lies outside the interval (the feasible set is tracked exactly;
 // only the value next to its boundary is approximated).
+// Next to the boundary the value is extrapolated linearly from the two
+// feasible grid points on the inner side (or the one, if only one): taking
+// the neighbour's value as is would hand out the SOC between them for free
+// at every step.
 template <class T>
-double interp(const T* J, std::size_t n, double o, double olo, double ohi) {
-  if (o < olo - 1e-9 || o > ohi + 1e-9 || !(o >= 0.0) || o > static_cast<double>(n - 1)) return kInf;
-  const auto t = static_cast<std::size_t>(o);
-  const double w = o - static_cast<double>(t);
+double cost_at(const T* J, std::size_t n, std::size_t t, double w) {
   const double a = J[t];
   if (w == 0.0) return a;
   const double b = J[t + 1];
-  if (a == kInf) return b;
-  if (b == kInf) return a;
-  return a + w * (b - a);
+  if (a != kInf && b != kInf) return a + w * (b - a);
+  if (a == kInf && b == kInf) return kInf;
+  if (a == kInf) {  // lower boundary: extrapolate down from t+1, t+2
+    const double c = t + 2 < n ? static_cast<double>(J[t + 2]) : kInf;
+    return c == kInf ? b : b + (w - 1.0) * (c - b);
+  }
+  const double z = t >= 1 ? static_cast<double>(J[t - 1]) : kInf;  // upper boundary: up from t-1, t
+  return z == kInf ? a : a + w * (a - z);
+}
+
+template <class T>
+double interp(const T* J, std::size_t n, double o, double olo, double ohi) {
+  if (o < olo - 1e-9 || o > ohi + 1e-9 || !(o >= 0.0) || o > static_cast<double>(n - 1)) return kInf;
+  const auto t = std::min(static_cast<std::size_t>(o), n - 1);
+  const double w = o - static_cast<double>(t);
+  return cost_at(J, n, t, w);
 }
 }  // namespace
 
@@ -162,16 +176,7 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
         for (long i = i0; i <= i1; ++i) {
           const double o = static_cast<double>(i + j) + w;  // the next state's grid coordinate
           if (o < nlo - 1e-9 || o > nhi + 1e-9) continue;   // outside the next stage's feasible interval
-          const double a = Jn[i + j];
-          double v;
-          if (w == 0.0) {
-            v = a;
-          } else {
-            const double bb = Jn[i + j + 1];
-            if (a == kInf) v = bb;  // +inf when both are
-            else if (bb == kInf) v = a;
-            else v = a + w * (bb - a);
-          }
+          double v = cost_at(Jn, n, static_cast<std::size_t>(i + j), w);
           if (v == kInf) continue;
           v += f;
           if (v < out[i]) out[i] = v;

@@ -23,8 +23,8 @@
 //   - stage cost: plus the start fuel when the generator goes from off to on;
 //   - terminal: J_N(SOC) = 0 if SOC >= SOC_0, infeasible otherwise;
 //   - cost-to-go between grid points: linear interpolation of the two
-//     neighbours; next to an infeasible neighbour, the feasible neighbour's
-//     value, so the feasible boundary is resolved to one grid step (a
+//     neighbours inside each stage's exact feasible interval; next to its edge,
+//     extrapolated from the two inner grid points. The interval itself (a
 //     conservative rule — infeasible if either neighbour is — cannot move the
 //     boundary by the sub-grid SOC change of a 1 s step, and the window would
 //     shrink by a grid step at every brake until nothing is feasible). So the

@@ -252,6 +252,9 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
     const double fuel_rate = gen.on ? g.fuel_rate_g_per_s.clamped(p_re) : 0.0;
     fuel_run += fuel_rate * dt;
     soc -= i * inv_cap;
+    // Rounding guard only: at a limit the current was chosen to land SOC exactly
+    // on soc_min / soc_max; the division-free Rint form can overshoot by an ulp.
+    soc = soc < b.soc_min ? b.soc_min : (soc > b.soc_max ? b.soc_max : soc);
 
     // Accounting: powers summed here (W x steps), scaled by dt once after the loop.
     e.wheel_traction_J += (d.wheel_W > 0 ? d.wheel_W : 0.0);

@@ -56,7 +56,7 @@ TEST(FuzzyIo, FllStructure) {
   const std::string t = fuzzy_to_fll(FuzzySystem::paper_default(), "scooter");
   EXPECT_NE(t.find("Engine: scooter\n"), std::string::npos);
   EXPECT_NE(t.find("  term: ON Triangle 0 0 16.666666666666668\n"), std::string::npos) << t;
-  EXPECT_NE(t.find("  term: SE Triangle 83.333333333333329 100 100\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("  term: SE Triangle 83.33333333333333 100 100\n"), std::string::npos) << t;
   EXPECT_NE(t.find("  lock-range: true\n"), std::string::npos);
   EXPECT_NE(t.find("  defuzzifier: WeightedAverage TakagiSugeno\n"), std::string::npos);
   EXPECT_NE(t.find("  rule: if SOC is FO and Pm is P3 then Pba is ZE\n"), std::string::npos);
