@@ -145,6 +145,8 @@ def build(args) -> str:
             print(f"report: {c}-traces: {e}", file=sys.stderr)
             figs = [skipped(f"{c}-traces", f"{c}: strategies over time", f"could not read its input: {e}")]
         figs.append(safe(scooter.make_fuel, f"{c}-fuel", f"{c}: fuel per strategy", exp, c))
+        figs.append(safe(scooter.make_comparison_fuel, f"{c}-comparison-fuel", f"{c}: fuel per strategy on the tuning runs",
+                         tables / f"{c}_comparison.json", c))
         figs.append(safe(fuzzy.make, f"{c}-fuzzy", f"{c}: fuzzy energy manager", tables / f"{c}.h5",
                          tables / f"{c}_fuzzy.h5", c))
         sections.append((f"Range-extender scooter {c}", figs))

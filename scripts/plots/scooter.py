@@ -133,3 +133,46 @@ def make_fuel(experiments: Path, name: str) -> Figure:
                   f"do better on this cycle." if dp is not None else
                   "No dynamic-programming row in this comparison, so no bound is drawn."))
     return Figure(fig_id=fig_id, title=title, caption=caption, svg=to_svg(fig, fig_id))
+
+
+def make_comparison_fuel(comparison: Path, name: str) -> Figure:
+    """<name>_comparison.json (the tuner's training and validation runs, every
+    strategy on each): SOC-corrected fuel per strategy and run, the DP optimum
+    of each run as a dashed line over its group."""
+    fig_id = f"{name}-comparison-fuel"
+    title = f"{name}: fuel per strategy on the tuning runs"
+    if not comparison.is_file():
+        return skipped(fig_id, title, f"{comparison.name} not found (calforge run writes it with the tuned system)")
+    d = json.loads(comparison.read_text())
+    runs = [(part, r) for part in ("training", "validation") for r in d.get(part, [])
+            if isinstance(r, dict) and r.get("strategies")]
+    if not runs:
+        return skipped(fig_id, title, f"{comparison.name} has no training or validation runs")
+    strategies = []
+    for _, r in runs:
+        strategies += [s["strategy"] for s in r["strategies"] if s["strategy"] != "dp" and s["strategy"] not in strategies]
+    width = 0.8 / max(1, len(strategies))
+    fig, ax = plt.subplots(figsize=(max(8.0, 1.6 * len(runs) + 3.0), 4.2))
+    dp_drawn = False
+    for g, (part, r) in enumerate(runs):
+        by = {s["strategy"]: s for s in r["strategies"]}
+        for k, s in enumerate(strategies):
+            if s in by:
+                v = float(by[s].get("fuel_soc_corrected_g", by[s].get("fuel_g", np.nan)))
+                ax.bar(g - 0.4 + width * (k + 0.5), v, width, color=f"C{k % 8}", label=s if g == 0 else None)
+        if "dp" in by:
+            v = float(by["dp"].get("fuel_soc_corrected_g", by["dp"].get("fuel_g", np.nan)))
+            ax.hlines(v, g - 0.45, g + 0.45, colors="black", linestyles="--", lw=1.4,
+                      label="DP optimum" if not dp_drawn else None)
+            dp_drawn = True
+    ax.set_xticks(np.arange(len(runs)), [f"{part}\n{r.get('run', '')}" for part, r in runs], fontsize=7)
+    ax.set_ylabel(label("SOC-corrected fuel", "g"))
+    ax.grid(axis="x", visible=False)
+    ax.legend(fontsize=7.5, ncol=min(6, len(strategies) + 1), loc="lower center", bbox_to_anchor=(0.5, 1.0),
+              frameon=False)
+    fig.tight_layout()
+    caption = (f"SOC-corrected fuel (g) of every strategy on each of the tuner's runs ({comparison.name}: training runs, "
+               "the tuner's objective, and validation runs it never saw). "
+               + ("The dashed line over each group is that run's dynamic-programming optimum, the bound no causal "
+                  "strategy can beat." if dp_drawn else "No DP row in this file, so no bound is drawn."))
+    return Figure(fig_id=fig_id, title=title, caption=caption, svg=to_svg(fig, fig_id))

@@ -8,6 +8,8 @@ small HDF5 files in calforge's layouts, written with h5py into DIR.
     layout of calforge's tuned-system TableSet;
   - <scooter>_traces.h5: 600 s of SOC, generator power and battery current of
     every strategy named in DIR/<scooter>_experiments.json;
+  - <scooter>_comparison.json (when not copied in): the tuner's training and
+    validation runs with a dp row each;
   - study_small.h5: a /cases table of a 3 x 4 study (parameters and metrics
     with unit and role attributes), and studies/study_tableset.h5, the same
     table the way calforge study writes it (attr:role, attr:key, byte strings,
@@ -56,6 +58,13 @@ def main():
             units(g.create_dataset("fuzzy_rule_consequent", data=rules), "-", "rule table")
     exp = out / f"{SCOOTER}_experiments.json"
     strategies = [r["strategy"] for r in json.loads(exp.read_text())["experiment_2_hybrid"]] if exp.is_file() else []
+    comp = out / f"{SCOOTER}_comparison.json"
+    if not comp.is_file():  # the tuner's comparison (training/validation runs, a dp row each), unless copied in
+        def run(label, base):
+            return {"run": label, "strategies": [
+                {"strategy": s, "fuel_g": base * f, "fuel_soc_corrected_g": base * f * 0.99}
+                for s, f in (("thermostat", 1.05), ("fuzzy", 1.2), ("fuzzy_tuned", 1.03), ("dp", 1.0))]}
+        comp.write_text(json.dumps({"training": [run("ece15 x 20", 400.0)], "validation": [run("wmtc x 5", 700.0)]}))
     t = np.arange(1.0, 601.0)
     with h5py.File(out / f"{SCOOTER}_traces.h5", "w") as f:
         for k, s in enumerate(strategies):
