@@ -23,6 +23,8 @@ namespace cf::cli {
 namespace {
 struct RunOptions {
   std::string out = "tables";
+  std::string tuned_fuzzy;  // reuse this tuned scooter fuzzy system (.fll/.h5) instead of tuning
+  unsigned seed = 1;        // the scooter tuner's seed (fixed: the committed tables)
 };
 
 // The shipped configs the main job runs, relative to the calib folder.
@@ -97,7 +99,9 @@ void run_main_job(const RunOptions& o) {
   std::vector<RegenBuild> builds;
   for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name, {"smooth", std::max(1u, std::thread::hardware_concurrency()), false}));
   std::vector<ScooterBuild> scooters;
-  for (const char* name : kShippedScooterConfigs) scooters.push_back(build_scooter(calib_dir() / name));
+  for (const char* name : kShippedScooterConfigs)
+    scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed,
+                                                          std::max(1u, std::thread::hardware_concurrency()), false}));
   // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
   std::vector<EvExperiments> experiments;
   for (const auto& b : builds)
@@ -120,7 +124,9 @@ void run_main_job(const RunOptions& o) {
     std::cout << "wrote " << json.generic_string() << ", " << text.generic_string() << "\n";
   }
   for (const auto& b : scooters) {
-    std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary << "wrote";
+    std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary
+              << "fuzzy system " << b.tune_source << "\n" << (b.tune ? b.tune->report() : std::string()) << b.comparison_text
+              << "wrote";
     for (const auto& f : write_scooter_outputs(o.out, b)) std::cout << " " << f.generic_string();
     std::cout << "\n";
   }
@@ -137,6 +143,10 @@ void add_run_command(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "The main job: every table and report for the shipped configs");
   cmd->add_option("--out", opts->out, "Output folder (default tables/)");
+  cmd->add_option("--tuned-fuzzy", opts->tuned_fuzzy,
+                  "Reuse this tuned scooter fuzzy system (.fll or .h5, e.g. tables/scooter_rex_fuzzy.fll) instead of "
+                  "tuning it (the sanitizer test does; the Release run in scripts/test.sh tunes)");
+  cmd->add_option("--seed", opts->seed, "Seed of the scooter fuzzy tuner (default 1)");
   cmd->callback([opts] { run_main_job(*opts); });
 }
 

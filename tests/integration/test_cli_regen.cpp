@@ -59,9 +59,13 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   // The HTML report step (scripts/report.py) is not what this compares and costs
   // seconds per run under the sanitizers; tests/integration/test_report.cpp covers it.
   ::setenv("CALFORGE_NO_REPORT", "1", 1);
-  auto r1 = run_calforge("run --out " + shell_quote(a.path().string()));
+  // The scooter's tuned fuzzy system is reused from its committed FLL (a tune
+  // under the sanitizers is far too slow); scripts/test.sh runs the real tune
+  // once in Release and compares all of tables/.
+  const std::string tuned = " --tuned-fuzzy " + shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
+  auto r1 = run_calforge("run --out " + shell_quote(a.path().string()) + tuned);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  auto r2 = run_calforge("run --out " + shell_quote(b.path().string()));
+  auto r2 = run_calforge("run --out " + shell_quote(b.path().string()) + tuned);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   ::unsetenv("CALFORGE_NO_REPORT");
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
@@ -72,7 +76,11 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         "ev_thesis.dcm", "ev_thesis.a2l", "ev_thesis.cdfx", "ev_thesis_calib.h", "ev_thesis.csv",
                         "ev_realistic.dcm", "ev_realistic.a2l", "ev_realistic.cdfx", "ev_realistic_calib.h",
                         "ev_realistic.csv", "scooter_rex.dcm", "scooter_rex.a2l", "scooter_rex.cdfx",
-                        "scooter_rex_calib.h", "scooter_rex.csv"}) {
+                        "scooter_rex_calib.h", "scooter_rex.csv",
+                        // the tuned scooter fuzzy system, its exports and the strategy comparison (issue 6)
+                        "scooter_rex_fuzzy.h", "scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.fis",
+                        "scooter_rex_fuzzy_default.fll", "scooter_rex_fuzzy_default.fis", "scooter_rex_comparison.txt",
+                        "scooter_rex_comparison.json"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));
