@@ -24,13 +24,13 @@ static void cf_axis_clear(cf_table_axis *a) {
 /* A checked axis: notes whether its steps are equal to within 1e-4 of a step
  * (then arithmetic finds the interval to within one, see cf_axis_locate). */
 static void cf_axis_set(cf_table_axis *a, const float *x, size_t n) {
-  size_t i;
   int uniform = (n >= 2u) ? 1 : 0;
   a->x = x;
   a->n = n;
   a->inv_step = 0.0f;
   if (uniform != 0) {
     const float step = (x[n - 1u] - x[0]) / (float)(n - 1u);
+    size_t i;
     for (i = 1u; (i < n) && (uniform != 0); ++i) {
       const float d = (x[i] - x[i - 1u]) - step;
       if (((d > 0.0f) ? d : -d) > (1e-4f * step)) {
