@@ -41,13 +41,11 @@ void BM_Dp300xEce15(benchmark::State& st) {
   setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
   const cf::EmsDemandProfile p = cf::make_ems_profile(model(), cf::EmsRunSpec{"ece15", 300, 5.0, 0.65, 1.0});
   const cf::DpSettings s{model().config.dp.soc_step, model().config.dp.power_step_W};
-  double fuel = 0;
   for (auto _ : st) {
     const cf::DpResult r = cf::solve_dp(model(), p, 0.65, s);
-    fuel = r.run.fuel_soc_corrected_g;
-    benchmark::DoNotOptimize(fuel);
+    benchmark::DoNotOptimize(r.run.fuel_soc_corrected_g);
   }
-  st.SetLabel("58500 stages x 301 SOC x 47 powers x on/off, fuel " + std::to_string(fuel) + " g");
+  st.SetLabel("58500 stages x 301 SOC x 47 powers x on/off");
 }
 BENCHMARK(BM_Dp300xEce15)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -121,7 +121,8 @@ TEST(CliEms, ExportFllAndFisOfBothSystemsReadBack) {
 
 TEST(CliEms, TuneWritesTheTableSetAndIsReproducible) {
   CalibCopy c;
-  c.replace("[tune]", "[tune]\nstarts = 2\nglobal_evaluations = 30\nlocal_evaluations = 20");
+  c.replace("starts = 4\nglobal_evaluations = 3000\nlocal_evaluations = 1500",
+            "starts = 2\nglobal_evaluations = 30\nlocal_evaluations = 20");
   c.replace("[[tune.training]]\ncycle = \"ece15\"\nrepeat = 300", "[[tune.training]]\ncycle = \"ece15\"\nrepeat = 4");
   test::TempDir out1, out2;
   auto a = run_calforge("ems tune --config " + shell_quote(c.config().string()) + " --seed 3 --jobs 1 --out " +
