@@ -69,7 +69,12 @@ def make(default_h5: Path, tuned_h5: Path, name: str) -> Figure:
     systems = [("config's system", load(default_h5, name))]
     if tuned_h5.is_file():
         systems.append(("tuned", load(tuned_h5, name + "_fuzzy")))
-    soc = np.linspace(0.0, 100.0, 201)
+    soc = np.linspace(0.0, 100.0, 201)  # the surface: SOC's physical range, %
+    # The sets are drawn over every peak (a tuned peak may lie outside 0..100 %: the input is clamped to the end
+    # peaks, so such a set only shapes the others' slopes inside the range).
+    lo = min(0.0, min(float(s.soc_peaks[0]) for _, s in systems))
+    hi = max(100.0, max(float(s.soc_peaks[-1]) for _, s in systems))
+    soc_sets = np.linspace(lo, hi, 401)
     pm_hi = max(float(s.pm_peaks[-1]) for _, s in systems) * 1.2
     pm = np.linspace(0.0, pm_hi, 121)
     surfaces = [surface(s, soc, pm) for _, s in systems]
@@ -80,7 +85,9 @@ def make(default_h5: Path, tuned_h5: Path, name: str) -> Figure:
     for c, ((what, s), z) in enumerate(zip(systems, surfaces)):
         a = axs[0, c]
         for i in range(7):
-            a.plot(soc, membership(s.soc_peaks, i, soc), lw=1.2, label=SOC_SETS[i])
+            a.plot(soc_sets, membership(s.soc_peaks, i, soc_sets), lw=1.2, label=SOC_SETS[i])
+        if lo < 0.0 or hi > 100.0:
+            a.axvspan(0.0, 100.0, color="0.85", alpha=0.5, lw=0, label=None)
         a.set_xlabel(label("SOC", "%"))
         a.set_ylabel(label("membership", "-"))
         a.set_title(f"{what} ({s.source}): SOC sets", loc="left")
@@ -102,6 +109,8 @@ def make(default_h5: Path, tuned_h5: Path, name: str) -> Figure:
         cs = a.contour(pm, soc, z, levels=np.arange(-6.0, 6.01, 1.0), colors="black", linewidths=0.5)
         a.clabel(cs, fmt="%g", fontsize=6.5)
         a.plot(*np.meshgrid(s.pm_peaks, s.soc_peaks), "k.", ms=3)
+        a.set_ylim(0.0, 100.0)
+        a.set_xlim(0.0, pm_hi)
         a.set_xlabel(label("motor power P_m", "kW"))
         a.set_ylabel(label("SOC", "%"))
         a.set_title("control surface P_ba(SOC, P_m); dots: rule peaks", loc="left")
@@ -111,6 +120,10 @@ def make(default_h5: Path, tuned_h5: Path, name: str) -> Figure:
     fig.subplots_adjust(hspace=0.55, wspace=0.3)
     after = ("Right column: the tuned system (" + tuned_h5.name + ")." if len(systems) > 1 else
              f"No tuned system ({tuned_h5.name} not found), so only the config's system is drawn.")
+    outside = [f"{what}: " + ", ".join(f"{v:.4g}" for v in s.soc_peaks if v < 0.0 or v > 100.0)
+               for what, s in systems if ((s.soc_peaks < 0.0) | (s.soc_peaks > 100.0)).any()]
+    after += (" SOC peaks outside 0..100 % (" + "; ".join(outside) + " %): the grey band of the SOC-set panel "
+              "is the physical range; the surface is drawn over it." if outside else "")
     caption = ("The scooter's zero-order Sugeno energy manager: triangular membership functions of SOC (%) and of the "
                "traction drive's electrical power P_m (kW), each a strong partition on its peaks (inputs clamped to "
                "the end peaks); the 13 output singletons (battery power, kW); and the control surface P_ba(SOC, P_m) in kW "
