@@ -17,6 +17,7 @@
 #include "ev/experiments.hpp"
 #include "regen/regen_build.hpp"
 #include "regen/regen_tables.hpp"
+#include "study/study_runner.hpp"
 
 namespace cf::cli {
 
@@ -134,6 +135,22 @@ void run_main_job(const RunOptions& o) {
     std::cout << "wrote";
     for (const auto& f : write_ecu_exports(o.out, e)) std::cout << " " << f.generic_string();
     std::cout << "\n";
+  }
+  // The shipped example studies (calib/studies/*.toml, in name order), at
+  // their shipped size; the journal is removed once the study file is written.
+  std::vector<std::filesystem::path> specs;
+  for (const auto& e : std::filesystem::directory_iterator(calib_dir() / "studies"))
+    if (e.path().extension() == ".toml") specs.push_back(e.path());
+  std::sort(specs.begin(), specs.end());
+  for (const auto& spec_file : specs) {
+    const StudySpec spec = load_study_spec(spec_file);
+    StudyRunOptions so;
+    so.out = std::filesystem::path(o.out) / (spec_file.stem().string() + ".h5");
+    so.jobs = std::max(1u, std::thread::hardware_concurrency());
+    so.remove_journal = true;
+    const StudyOutcome r = run_study(spec, so);
+    std::cout << "study " << spec_file.filename().generic_string() << ": " << r.total << " cases\nwrote "
+              << r.h5.generic_string() << ", " << r.csv.generic_string() << "\n";
   }
   write_report(o.out);
 }

@@ -80,7 +80,9 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         // the tuned scooter fuzzy system, its exports and the strategy comparison (issue 6)
                         "scooter_rex_fuzzy.h", "scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.fis",
                         "scooter_rex_fuzzy_default.fll", "scooter_rex_fuzzy_default.fis", "scooter_rex_comparison.txt",
-                        "scooter_rex_comparison.json"}) {
+                        "scooter_rex_comparison.json",
+                        // the shipped example studies (calib/studies/)
+                        "ev_mass_charge.csv"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));
@@ -92,6 +94,8 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   // The HDF5 file is deterministic too (same inputs, same bytes).
   EXPECT_EQ(test::read_text(a / "ev_thesis.h5"), test::read_text(b / "ev_thesis.h5"));
   EXPECT_EQ(test::read_text(a / "scooter_rex.h5"), test::read_text(b / "scooter_rex.h5"));
+  EXPECT_EQ(test::read_text(a / "ev_mass_charge.h5"), test::read_text(b / "ev_mass_charge.h5"));
+  EXPECT_FALSE(std::filesystem::exists(a / "ev_mass_charge.cases")) << "the main job removes a finished study's journal";
 }
 
 struct BadInput {
