@@ -20,7 +20,7 @@ if [ "$mode" = strict ]; then
 fi
 work="$3"
 mkdir -p "$work"
-cppcheck --addon=misra --std=c99 --language=c --quiet -I "$src" $files 2>"$work/misra.txt" || {
+cppcheck --addon=misra --cppcheck-build-dir="$work" --std=c99 --language=c --quiet -I "$src" $files 2>"$work/misra.txt" || {
   cat "$work/misra.txt"
   exit 1
 }
