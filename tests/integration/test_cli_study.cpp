@@ -144,7 +144,10 @@ TEST(CliStudy, KillNineMidStudyKeepsFinishedCasesAndTheRerunMatchesACleanRun) {
   EXPECT_FALSE(fs::exists(d / "k.h5")) << "no study file before the study finished";
   for (const auto& e : fs::directory_iterator(d / "k.cases")) {
     if (e.path().extension() != ".json") continue;
-    EXPECT_NO_THROW((void)nlohmann::json::parse(test::read_text(e.path()))) << e.path();  // whole, never torn
+    EXPECT_NO_THROW({
+      const nlohmann::json j = nlohmann::json::parse(test::read_text(e.path()));
+      EXPECT_TRUE(j.contains("metrics"));
+    }) << e.path();  // whole, never torn
   }
   auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "k.h5").string()) + " --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
