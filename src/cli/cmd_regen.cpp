@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "core/atomic_file.hpp"
 #include "regen/regen_build.hpp"
 
 namespace cf::cli {
@@ -21,6 +22,7 @@ struct RegenOptions {
 };
 
 void run_regen_build(const RegenOptions& o) {
+  check_output_dir(o.out);  // before the solve: a bad --out fails at once
   const auto t0 = std::chrono::steady_clock::now();
   RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose});
   const auto t1 = std::chrono::steady_clock::now();

@@ -96,6 +96,7 @@ void write_report(const std::string& out) {
 }
 
 void run_main_job(const RunOptions& o) {
+  check_output_dir(o.out);  // before minutes of work: a bad --out fails at once
   // Compute everything first, then write: a failing config writes nothing.
   std::vector<RegenBuild> builds;
   for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name, {"smooth", std::max(1u, std::thread::hardware_concurrency()), false}));

@@ -80,6 +80,23 @@ void ensure_writable_dir(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
+void check_output_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw UserError(dir.generic_string(), "output folder is not a folder (a file has that name)");
+    if (::access(dir.c_str(), W_OK) != 0)
+      throw UserError(dir.generic_string(), std::string("output folder cannot be written: ") + std::strerror(errno));
+    return;
+  }
+  fs::path p = fs::absolute(dir, ec).parent_path();
+  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+  if (!fs::is_directory(p, ec))
+    throw UserError(dir.generic_string(), "cannot create output folder: " + p.generic_string() + " is not a folder");
+  if (::access(p.c_str(), W_OK) != 0)
+    throw UserError(dir.generic_string(), "cannot create output folder: " + p.generic_string() + " cannot be written: " +
+                                              std::strerror(errno));
+}
+
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw UserError(file.generic_string(), "cannot open file: " + std::string(std::strerror(errno)));

@@ -38,6 +38,12 @@ void write_file_atomic(const std::filesystem::path& target, std::string_view con
 // in it; throws UserError naming the folder and the reason otherwise.
 void ensure_writable_dir(const std::filesystem::path& dir);
 
+// The checks of ensure_writable_dir that need no change on disk: `dir` is a
+// folder or can be made one (its nearest existing ancestor is a writable
+// folder). Commands call it before long computations, so a bad --out fails
+// at once; ensure_writable_dir still runs when the files are written.
+void check_output_dir(const std::filesystem::path& dir);
+
 // Reads a whole file; throws UserError naming the file if it cannot.
 std::string read_file(const std::filesystem::path& file);
 
