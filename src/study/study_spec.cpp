@@ -72,20 +72,10 @@ void read_strings(const toml::table* t, const std::string& dotted, const std::ve
   out = std::move(v);
 }
 
+// A finite number (integer or float), through the config reader's own check.
 std::optional<double> number(const toml::node* n, const std::string& dotted, config::Context& ctx) {
   if (n == nullptr) return std::nullopt;
-  double v;
-  if (auto* i = n->as_integer()) v = static_cast<double>(i->get());
-  else if (auto* d = n->as_floating_point()) v = d->get();
-  else {
-    ctx.error(n->source(), dotted + " = " + config::render(*n) + ": must be a number");
-    return std::nullopt;
-  }
-  if (!std::isfinite(v)) {
-    ctx.error(n->source(), dotted + " = " + config::render(*n) + ": must be finite");
-    return std::nullopt;
-  }
-  return v;
+  return config::detail::read_real(*n, dotted, ctx);
 }
 
 StudyParameter read_parameter(const toml::table& t, std::size_t k, config::Context& ctx) {
