@@ -15,6 +15,10 @@ EmsComparison compare_strategies(const ScooterModel& m, const EmsDemandProfile& 
                                  const std::string& label) {
   EmsComparison c;
   c.label = label;
+  c.envelope_capped_steps = prof.envelope_capped_steps;
+  c.envelope_shortfall_J = prof.envelope_shortfall_J;
+  c.envelope_torque_excess_max = prof.envelope_torque_excess_max;
+  c.envelope_worst_time_s = prof.envelope_worst_time_s;
   for (const auto& name : strategy_names()) {
     const StrategyKind k = parse_strategy(name);
     if (k == StrategyKind::tuned && !m.tuned_fuzzy) continue;
@@ -29,6 +33,15 @@ std::string comparison_text(const EmsComparison& c) {
   char km[32];
   std::snprintf(km, sizeof km, "%.2f", c.runs.front().distance_m / 1000);
   std::string out = c.label + " (" + km + " km)\n";
+  if (c.envelope_capped_steps > 0) {
+    char e[256];
+    std::snprintf(e, sizeof e,
+                  "motor envelope: %d steps capped at the envelope torque, %.1f kJ of wheel work not delivered "
+                  "(worst: %.2f %% more torque needed, step from t = %.0f s)\n",
+                  c.envelope_capped_steps, c.envelope_shortfall_J / 1000, 100 * c.envelope_torque_excess_max,
+                  c.envelope_worst_time_s);
+    out += e;
+  }
   std::size_t pos = 0, row = 0;
   while (pos < t.size()) {
     const std::size_t nl = t.find('\n', pos);
@@ -46,6 +59,11 @@ std::string comparison_text(const EmsComparison& c) {
 nlohmann::ordered_json comparison_json(const EmsComparison& c) {
   nlohmann::ordered_json j;
   j["run"] = c.label;
+  if (c.envelope_capped_steps > 0)
+    j["motor_envelope"] = {{"capped_steps", c.envelope_capped_steps},
+                           {"shortfall_J", c.envelope_shortfall_J},
+                           {"torque_excess_max", c.envelope_torque_excess_max},
+                           {"worst_step_time_s", c.envelope_worst_time_s}};
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (const auto& r : c.runs) {
     nlohmann::ordered_json x = ems_run_json(r);

@@ -15,6 +15,9 @@ namespace cf {
 struct EmsComparison {
   std::string label;  // "300 x ece15, grade 5 %, SOC0 65 %"
   std::vector<EmsResult> runs;  // electric .. dp (tuned only when the model has a tuned system); dp last
+  // The run's steps beyond the motor's envelope (a capped profile; the same for every strategy).
+  int envelope_capped_steps = 0;
+  double envelope_shortfall_J = 0, envelope_torque_excess_max = 0, envelope_worst_time_s = 0;
   const EmsResult& dp() const { return runs.back(); }
   double gap_to_dp_pct(const EmsResult& r) const;
 };
@@ -23,7 +26,8 @@ struct EmsComparison {
 EmsComparison compare_strategies(const ScooterModel& m, const EmsDemandProfile& prof, double soc0,
                                  const std::string& label);
 
-std::string comparison_text(const EmsComparison& c);               // the label, then the table with gap_dp_%
-nlohmann::ordered_json comparison_json(const EmsComparison& c);    // {"run": label, "strategies": [... + gap_to_dp_pct]}
+// The label, the envelope line (capped runs only), then the table with gap_dp_%.
+std::string comparison_text(const EmsComparison& c);
+nlohmann::ordered_json comparison_json(const EmsComparison& c);    // {"run": label, ["motor_envelope": {...},] "strategies": [... + gap_to_dp_pct]}
 
 }  // namespace cf

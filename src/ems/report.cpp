@@ -40,6 +40,8 @@ nlohmann::ordered_json ems_run_json(const EmsResult& r) {
   j["regen_energy_kWh"] = r.energy.motor_regen_J / 3.6e6;
   j["unmet_energy_J"] = r.energy.unmet_J;
   j["unmet_steps"] = r.unmet_steps;
+  j["envelope_capped_steps"] = r.envelope_capped_steps;
+  j["envelope_shortfall_J"] = r.energy.envelope_shortfall_J;
   j["regen_cut_energy_J"] = r.energy.regen_cut_J;
   j["curtailed_energy_J"] = r.energy.genset_curtailed_J;
   j["curtailed_steps"] = r.curtailed_steps;
@@ -143,7 +145,7 @@ EmsDemandProfile make_ems_profile(const ScooterModel& m, const EmsRunSpec& spec)
   const std::string name = c.name;
   Cycle run = with_grade(repeated(c, spec.repeat), spec.grade_pct);
   run.name = name;
-  return make_ems_demand_profile(m, run, spec.dt_s, spec.repeat, spec.grade_pct, "--grade-pct");
+  return make_ems_demand_profile(m, run, spec.dt_s, spec.repeat, spec.grade_pct, "--grade-pct", spec.cap_envelope);
 }
 
 ScooterExperiments run_scooter_experiments(const ScooterModel& m, bool with_traces) {

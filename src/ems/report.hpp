@@ -29,6 +29,7 @@ struct EmsRunSpec {
   double grade_pct = 0;
   double soc0 = 0.65;
   double dt_s = 1;
+  bool cap_envelope = false;  // steps beyond the motor's envelope: capped and flagged instead of an error
 };
 EmsDemandProfile make_ems_profile(const ScooterModel& m, const EmsRunSpec& spec);
 

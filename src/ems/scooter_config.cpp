@@ -128,7 +128,8 @@ const config::Schema<TuneRunParams>& tune_run_schema() {
     d.text("cycle", &TuneRunParams::cycle, {.doc = "cycle name or CSV path (relative to the config)"})
         .integer("repeat", &TuneRunParams::repeat, {.default_value = 1, .min = 1, .max = 100000})
         .real("grade_pct", &TuneRunParams::grade_pct, {.default_value = 0.0, .min = -30.0, .max = 30.0})
-        .real("soc0_pct", &TuneRunParams::soc0, {.scale = config::kPctToFraction, .default_value = 65.0, .min = 0.0, .max = 100.0});
+        .real("soc0_pct", &TuneRunParams::soc0, {.scale = config::kPctToFraction, .default_value = 65.0, .min = 0.0, .max = 100.0})
+        .boolean("cap_motor_envelope", &TuneRunParams::cap_envelope, {.default_value = false});
     return d;
   }();
   return s;
@@ -153,6 +154,13 @@ const config::Schema<TuneParams>& tune_schema() {
         .integer("starts", &TuneParams::starts, {.default_value = 4, .min = 1, .max = 256})
         .integer("global_evaluations", &TuneParams::global_evaluations, {.default_value = 3000, .min = 0, .max = 100000000})
         .integer("local_evaluations", &TuneParams::local_evaluations, {.default_value = 1500, .min = 0, .max = 100000000})
+        .integer("rule_sweeps", &TuneParams::rule_sweeps, {.default_value = 1, .min = 0, .max = 1000})
+        .real("pm_peak_min_kW", &TuneParams::pm_peak_min_W,
+              {.scale = config::kKwToW, .default_value = -4.0, .min = -100.0, .max = 0.0,
+               .doc = "lowest P_m set peak the tuner may use, kW (< 0: regeneration)"})
+        .real("pm_peak_max_kW", &TuneParams::pm_peak_max_W,
+              {.scale = config::kKwToW, .default_value = 6.0, .min = 0.0, .max = 100.0, .min_exclusive = true,
+               .doc = "highest P_m set peak the tuner may use, kW"})
         .real("time_cap_s", &TuneParams::time_cap_s, {.default_value = 300.0, .min = 0.0, .max = 1e7, .min_exclusive = true})
         .integer("seed", &TuneParams::seed, {.default_value = 1, .min = 0, .max = 2147483647})
         .ignore("training")

@@ -67,6 +67,7 @@ struct TuneRunParams {
   int repeat = 1;
   double grade_pct = 0;
   double soc0 = 0.65;  // fraction (file: soc0_pct)
+  bool cap_envelope = false;  // file: cap_motor_envelope: steps beyond the motor's envelope capped and flagged
 };
 // [tune]: the fuzzy tuner (ems/tuner.hpp, SPEC C.2).
 struct TuneParams {
@@ -86,6 +87,9 @@ struct TuneParams {
   int starts = 4;                // seeded starts (start 0 from the config's system)
   int global_evaluations = 3000; // per start
   int local_evaluations = 1500;  // per start
+  int rule_sweeps = 1;           // per start: sweeps of the discrete pass over the 42 rule consequents (0: none)
+  double pm_peak_min_W = -4000;  // the P_m peaks' range in the tuner (file: pm_peak_min_kW / pm_peak_max_kW)
+  double pm_peak_max_W = 6000;
   double time_cap_s = 300;       // per start and stage: a safety cap (reported when it, not the budget, ends a stage)
   int seed = 1;
 };

@@ -14,7 +14,7 @@ void EmsTrace::reserve(std::size_t n) {
 }
 
 EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cycle_in, double dt, int repeat, double grade_pct,
-                                  const std::string& where) {
+                                  const std::string& where, bool cap_envelope) {
   if (!(dt > 0) || !std::isfinite(dt)) throw UserError("--dt", "dt = " + num(dt) + " s: must be finite and > 0");
   const Cycle c = resampled(cycle_in, dt);
   const ScooterVehicleParams& v = m.config.vehicle;
@@ -54,15 +54,27 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
     }
     const double w = motor_speed_rad_s(dr, V);
     if (s.wheel_W > 0) {
-      const double tau = F * r_w / (G * eta_t);  // motor torque, N*m
+      double tau = F * r_w / (G * eta_t);  // motor torque, N*m
       const double tau_max = envelope_torque_Nm(mo, w);
-      if (tau > tau_max * (1 + 1e-9))
-        throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
-                                   " %: at t = " + num(c.time_s[k]) + " .. " + num(c.time_s[k + 1]) + " s (" +
-                                   num(V * 3.6, 4) + " km/h, " + num(w / config::kRpmToRadPerS, 5) + " rpm) it needs " +
-                                   num(tau, 4) + " N*m, its envelope gives " + num(tau_max, 4) + " N*m");
+      if (tau > tau_max * (1 + 1e-9)) {
+        if (!cap_envelope)
+          throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
+                                     " %: at t = " + num(c.time_s[k]) + " .. " + num(c.time_s[k + 1]) + " s (" +
+                                     num(V * 3.6, 4) + " km/h, " + num(w / config::kRpmToRadPerS, 5) + " rpm) it needs " +
+                                     num(tau, 4) + " N*m, its envelope gives " + num(tau_max, 4) + " N*m");
+        // Capped: the envelope torque; the wheel gets tau_max w eta_t, the rest is the shortfall.
+        const double excess = tau / tau_max - 1;
+        if (excess > p.envelope_torque_excess_max) {
+          p.envelope_torque_excess_max = excess;
+          p.envelope_worst_time_s = c.time_s[k];
+        }
+        tau = tau_max;
+        s.envelope_shortfall_W = s.wheel_W - tau * w * eta_t;
+        p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
+        ++p.envelope_capped_steps;
+      }
       const double shaft = tau * w;
-      s.transmission_loss_W = shaft - s.wheel_W;
+      s.transmission_loss_W = shaft - (s.wheel_W - s.envelope_shortfall_W);
       s.motor_W = drive_electrical_power_W(mo, tau, w);
       s.motor_drive_loss_W = s.motor_W - shaft;
     } else if (s.wheel_W < 0) {

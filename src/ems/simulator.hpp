@@ -39,6 +39,7 @@ struct EmsDemandStep {
   double shaft_brake_W = 0;         // braking power at the motor shaft, after the transmission (>= 0)
   double transmission_loss_W = 0;   // >= 0
   double motor_drive_loss_W = 0;    // >= 0, when driving
+  double envelope_shortfall_W = 0;  // wheel power the motor's envelope could not give (>= 0; capped profiles only)
 };
 
 struct EmsDemandProfile {
@@ -54,15 +55,27 @@ struct EmsDemandProfile {
   double grade_J = 0;    // sum of m g sin(alpha) V dt
   double rolling_J = 0;  // sum of A cos(alpha) V dt (moving steps)
   double aero_J = 0;     // sum of B V_kmh^2 V dt
+  // Steps where the trace needs more torque than the motor's envelope (a
+  // profile built with cap_envelope): the motor gives its envelope torque and
+  // the missing wheel work is counted here (the trace is still followed, so
+  // the wheel-work closed forms above include it).
+  int envelope_capped_steps = 0;
+  double envelope_shortfall_J = 0;       // sum of envelope_shortfall_W dt
+  double envelope_torque_excess_max = 0; // largest (needed / envelope - 1) of those steps
+  double envelope_worst_time_s = 0;      // start time of that step
   double duration_s() const { return dt_s * static_cast<double>(steps.size()); }
 };
 
 // `cycle` is resampled at dt. Throws UserError (where = `where`, e.g.
 // "--grade-pct") if the motor cannot follow the trace: a speed beyond the
-// motor's top speed, or a torque beyond its envelope (names time, speed,
-// grade, needed and available torque).
+// motor's top speed, or (unless cap_envelope) a torque beyond its envelope
+// (names time, speed, grade, needed and available torque). With cap_envelope
+// such steps run at the envelope torque, flagged: their count, the wheel work
+// not delivered and the worst step are in the profile (and every result),
+// and the energy account carries the shortfall as a source beside the unmet
+// bus energy, so the balance still closes.
 EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cycle, double dt_s, int repeat,
-                                  double grade_pct, const std::string& where);
+                                  double grade_pct, const std::string& where, bool cap_envelope = false);
 
 // Per-step record (optional). Times are step ends.
 struct EmsTrace {
@@ -84,6 +97,7 @@ struct EmsEnergyAccount {  // J over the run
   double genset_curtailed_J = 0;
   double genset_shaft_J = 0;                    // engine output along the line
   double unmet_J = 0;
+  double envelope_shortfall_J = 0;              // wheel work beyond the motor's envelope (capped profiles)
 };
 
 struct EmsResult {
@@ -98,6 +112,7 @@ struct EmsResult {
   int genset_starts = 0;
   double bsfc_mean_g_per_kWh = 0;  // running fuel / shaft energy (0 if it never ran)
   int unmet_steps = 0, curtailed_steps = 0, regen_cut_steps = 0;
+  int envelope_capped_steps = 0;  // the profile's steps at the motor's envelope (the shortfall: energy.envelope_shortfall_J)
   double time_outside_window_s = 0;  // SOC outside [soc_low, soc_high] at a step end
   EmsEnergyAccount energy;
 };
@@ -194,6 +209,7 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
   r.duration_s = prof.duration_s();
   r.distance_m = prof.distance_m;
   r.soc_start = soc0;
+  r.envelope_capped_steps = prof.envelope_capped_steps;
   EmsEnergyAccount& e = r.energy;
   detail::ShiftedMoments soc_stats, gen_stats;
   soc_stats.add(soc0);
@@ -322,6 +338,7 @@ EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof,
         &EmsEnergyAccount::battery_terminal_J, &EmsEnergyAccount::battery_loss_J, &EmsEnergyAccount::genset_electrical_J,
         &EmsEnergyAccount::genset_curtailed_J, &EmsEnergyAccount::genset_shaft_J, &EmsEnergyAccount::unmet_J})
     e.*f *= dt;
+  e.envelope_shortfall_J = prof.envelope_shortfall_J;
   r.fuel_g = fuel_run + r.fuel_start_g;
   r.bsfc_mean_g_per_kWh = e.genset_shaft_J > 0 ? fuel_run / (e.genset_shaft_J / 3.6e6) : 0.0;
   r.fuel_soc_corrected_g = r.fuel_g + battery_energy_between_J(b, soc0, soc) * g.best_fuel_per_elec_g_per_J;

@@ -19,7 +19,6 @@ namespace cf {
 
 namespace {
 constexpr std::size_t kS = kFuzzySocSets, kP = kFuzzyPmSets, kO = kFuzzyOutputs;
-constexpr std::size_t kOffP = kS, kOffO = kS + kP;
 
 nlopt_algorithm algorithm_of(const std::string& name) {
   if (name == "GN_CRS2_LM") return NLOPT_GN_CRS2_LM;
@@ -30,59 +29,84 @@ nlopt_algorithm algorithm_of(const std::string& name) {
   throw UserError("tune", "algorithm \"" + name + "\": unknown (GN_CRS2_LM, GN_ISRES, GN_ESCH, LN_BOBYQA, LN_SBPLX)");
 }
 
-void fill_block(TuneBox& b, std::size_t off, std::size_t n, double first_lo, double first_hi, double inc_lo,
-                double inc_hi) {
-  b.lower[off] = first_lo;
-  b.upper[off] = first_hi;
-  for (std::size_t i = 1; i < n; ++i) {
-    b.lower[off + i] = inc_lo;
-    b.upper[off + i] = inc_hi;
+// The n + 1 gap weights of n increasing values in [lo, hi], scaled so the largest is 1.
+std::vector<double> block_weights(const double* v, std::size_t n, double lo, double hi, const char* what) {
+  std::vector<double> g(n + 1);
+  g[0] = v[0] - lo;
+  for (std::size_t i = 1; i < n; ++i) g[i] = v[i] - v[i - 1];
+  g[n] = hi - v[n - 1];
+  const double gmax = *std::max_element(g.begin(), g.end());
+  bool ok = gmax > 0;
+  for (std::size_t i = 0; i <= n && ok; ++i) {
+    g[i] /= gmax;
+    ok = g[i] >= (i == 0 || i == n ? 0.0 : kTuneGapMin);
+  }
+  if (!ok)
+    throw UserError("tune", std::string("the config's ") + what + " do not fit the tuner's range " + num(lo) + " .. " +
+                                num(hi) + " with inner gaps >= " + num(kTuneGapMin) +
+                                " x the largest gap (see ems/tuner.hpp; [tune] pm_peak_min_kW / pm_peak_max_kW)");
+  return g;
+}
+
+void block_values(const double* x, std::size_t n, double lo, double hi, double* v) {
+  double sum = 0;
+  for (std::size_t i = 0; i <= n; ++i) sum += x[i];
+  double acc = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    acc += x[i];
+    v[i] = lo + (hi - lo) * (acc / sum);
   }
 }
+
+constexpr std::size_t kOffPw = kS + 1, kOffOw = kS + 1 + kP + 1;  // the weight blocks' offsets
 }  // namespace
+
+TuneRanges tune_ranges(const ScooterModel& m) {
+  TuneRanges r;
+  r.soc_lo_pct = 100.0 * m.battery.soc_min;
+  r.soc_hi_pct = 100.0 * m.battery.soc_max;
+  r.pm_lo_kW = 0.001 * m.config.tune.pm_peak_min_W;
+  r.pm_hi_kW = 0.001 * m.config.tune.pm_peak_max_W;
+  r.y_lo_kW = r.pm_lo_kW - 0.001 * m.genset.power_max_W;
+  r.y_hi_kW = r.pm_hi_kW;
+  return r;
+}
 
 TuneBox tune_box() {
   TuneBox b;
-  b.lower.resize(kTuneParams);
-  b.upper.resize(kTuneParams);
-  fill_block(b, 0, kS, 0.0, 40.0, 3.0, 40.0);
-  fill_block(b, kOffP, kP, -1.0, 1.0, 0.2, 3.0);
-  fill_block(b, kOffO, kO, -8.0, -2.0, 0.05, 3.0);
+  b.lower.assign(kTuneParams, kTuneGapMin);
+  b.upper.assign(kTuneParams, 1.0);
+  for (std::size_t end : {std::size_t{0}, kS, kOffPw, kOffPw + kP, kOffOw, kOffOw + kO}) b.lower[end] = 0.0;
   return b;
 }
 
-std::vector<double> tune_params_of(const FuzzySystem& f) {
-  std::vector<double> x(kTuneParams);
-  auto block = [&](const double* v, std::size_t off, std::size_t n) {
-    x[off] = v[0];
-    for (std::size_t i = 1; i < n; ++i) x[off + i] = v[i] - v[i - 1];
-  };
-  block(f.soc_peaks_pct.data(), 0, kS);
-  block(f.pm_peaks_kW.data(), kOffP, kP);
-  block(f.singletons_kW.data(), kOffO, kO);
+std::vector<double> tune_params_of(const FuzzySystem& f, const TuneRanges& r) {
+  std::vector<double> x;
+  x.reserve(kTuneParams);
+  for (const auto& w : {block_weights(f.soc_peaks_pct.data(), kS, r.soc_lo_pct, r.soc_hi_pct, "SOC peaks"),
+                        block_weights(f.pm_peaks_kW.data(), kP, r.pm_lo_kW, r.pm_hi_kW, "P_m peaks"),
+                        block_weights(f.singletons_kW.data(), kO, r.y_lo_kW, r.y_hi_kW, "singletons")})
+    x.insert(x.end(), w.begin(), w.end());
   return x;
 }
 
-FuzzySystem tune_system_of(const std::vector<double>& x, const FuzzySystem& rules_from) {
+FuzzySystem tune_system_of(const std::vector<double>& x, const FuzzySystem& rules_from, const TuneRanges& r) {
   FuzzySystem f = rules_from;
-  auto block = [&](double* v, std::size_t off, std::size_t n) {
-    v[0] = x[off];
-    for (std::size_t i = 1; i < n; ++i) v[i] = v[i - 1] + x[off + i];
-  };
-  block(f.soc_peaks_pct.data(), 0, kS);
-  block(f.pm_peaks_kW.data(), kOffP, kP);
-  block(f.singletons_kW.data(), kOffO, kO);
+  block_values(x.data(), kS, r.soc_lo_pct, r.soc_hi_pct, f.soc_peaks_pct.data());
+  block_values(x.data() + kOffPw, kP, r.pm_lo_kW, r.pm_hi_kW, f.pm_peaks_kW.data());
+  block_values(x.data() + kOffOw, kO, r.y_lo_kW, r.y_hi_kW, f.singletons_kW.data());
   return f;
 }
 
 std::string tune_run_label(const TuneRunParams& r) {
   const std::string stem = std::filesystem::path(r.cycle).stem().string();
-  return std::to_string(r.repeat) + " x " + stem + ", grade " + num(r.grade_pct) + " %, SOC0 " + num(100 * r.soc0) + " %";
+  return std::to_string(r.repeat) + " x " + stem + ", grade " + num(r.grade_pct) + " %, SOC0 " + num(100 * r.soc0) + " %" +
+         (r.cap_envelope ? ", motor envelope capped" : "");
 }
 
 EmsDemandProfile make_tune_run_profile(const ScooterModel& m, const TuneRunParams& r) {
   check_soc0(m, r.soc0);
-  return make_ems_profile(m, EmsRunSpec{r.cycle, r.repeat, r.grade_pct, r.soc0, m.config.ems.dt_s});
+  return make_ems_profile(m, EmsRunSpec{r.cycle, r.repeat, r.grade_pct, r.soc0, m.config.ems.dt_s, r.cap_envelope});
 }
 
 TuneObjective::TuneObjective(const ScooterModel& m, const std::vector<TuneRunParams>& runs) : m_(&m) {
@@ -130,7 +154,7 @@ namespace {
 
 struct Shared {
   const TuneObjective* objective = nullptr;
-  const FuzzySystem* rules = nullptr;
+  TuneRanges ranges;
   std::atomic<int> evaluations{0};
   std::mutex mu;
   double best = INFINITY;
@@ -140,6 +164,7 @@ struct Shared {
 
 struct StageData {
   Shared* shared;
+  const FuzzySystem* rules;  // this start's rule table
   int count = 0;
 };
 
@@ -147,7 +172,7 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
   auto* d = static_cast<StageData*>(data);
   const std::vector<double> v(x, x + n);
-  const double f = (*d->shared->objective)(tune_system_of(v, *d->shared->rules));
+  const double f = (*d->shared->objective)(tune_system_of(v, *d->rules, d->shared->ranges));
   ++d->count;
   const int total = ++d->shared->evaluations;
   if (d->shared->progress) {
@@ -166,8 +191,8 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
 
 // One NLopt stage from x (in place); returns the best value.
 double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x, int evals, double time_cap_s,
-                 Shared& shared, int& count, bool& time_cap) {
-  StageData data{&shared, 0};
+                 Shared& shared, const FuzzySystem& rules, int& count, bool& time_cap) {
+  StageData data{&shared, &rules, 0};
   nlopt_opt opt = nlopt_create(alg, static_cast<unsigned>(x.size()));
   nlopt_set_lower_bounds(opt, box.lower.data());
   nlopt_set_upper_bounds(opt, box.upper.data());
@@ -184,11 +209,48 @@ double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x
   double f = INFINITY;
   const nlopt_result rc = nlopt_optimize(opt, x.data(), &f);
   nlopt_destroy(opt);
-  count = data.count;
-  time_cap = rc == NLOPT_MAXTIME_REACHED;
+  count += data.count;
+  time_cap = time_cap || rc == NLOPT_MAXTIME_REACHED;
   if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED && rc != NLOPT_FORCED_STOP)
     throw UserError("tune", "NLopt failed with code " + std::to_string(static_cast<int>(rc)));
   return f;
+}
+
+// The discrete pass: coordinate descent over the 42 consequents in a fixed
+// order, each tried at every other singleton index (ascending) and moved to
+// the best only when the objective falls strictly. f (in/out) is evaluated at
+// the reals x; returns the objective, counts evaluations and moves.
+double rule_pass(const TuneObjective& objective, const std::vector<double>& x, const TuneRanges& ranges, int sweeps,
+                 FuzzySystem& rules, double f_now, Shared& shared, int& count, int& changed) {
+  FuzzySystem f = tune_system_of(x, rules, ranges);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    int moved = 0;
+    for (std::size_t r = 0; r < kFuzzyRules; ++r) {
+      const int keep = f.rules[r];
+      int best = keep;
+      double best_f = f_now;
+      for (int c = 0; c < static_cast<int>(kO); ++c) {
+        if (c == keep) continue;
+        f.rules[r] = c;
+        const double v = objective(f);
+        ++count;
+        ++shared.evaluations;
+        if (v < best_f) {
+          best_f = v;
+          best = c;
+        }
+      }
+      f.rules[r] = best;
+      if (best != keep) {
+        f_now = best_f;
+        ++moved;
+      }
+    }
+    changed += moved;
+    if (moved == 0) break;
+  }
+  rules.rules = f.rules;
+  return f_now;
 }
 
 }  // namespace
@@ -204,16 +266,11 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   res.objective_default = objective(m.fuzzy);
   Shared shared;
   shared.objective = &objective;
-  shared.rules = &m.fuzzy;
+  shared.ranges = tune_ranges(m);
   shared.progress = o.progress;
   shared.t0 = shared.last_print = t0;
 
-  const std::vector<double> x_default = tune_params_of(m.fuzzy);
-  for (std::size_t i = 0; i < kTuneParams; ++i)
-    if (x_default[i] < box.lower[i] || x_default[i] > box.upper[i])
-      throw UserError("tune", "the config's fuzzy system lies outside the tuner's box (parameter " + std::to_string(i) +
-                                  " = " + num(x_default[i]) + ", bounds " + num(box.lower[i]) + " .. " +
-                                  num(box.upper[i]) + "): see ems/tuner.hpp");
+  const std::vector<double> x_default = tune_params_of(m.fuzzy, shared.ranges);
   res.starts.resize(static_cast<std::size_t>(t.starts));
   std::atomic<int> next{0};
   std::mutex err_mu;
@@ -232,17 +289,31 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
           for (std::size_t i = 0; i < kTuneParams; ++i)
             x[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * std::generate_canonical<double, 53>(rng);
         }
-        st.objective_start = objective(tune_system_of(x, m.fuzzy));
+        FuzzySystem rules = m.fuzzy;  // this start's rule table (the discrete pass moves it)
+        st.objective_start = objective(tune_system_of(x, rules, shared.ranges));
         nlopt_srand(st.seed);  // NLopt's generator is thread-local: this start's stream is its own
         double f = st.objective_start;
         if (t.global_evaluations > 0)
-          f = run_stage(galg, box, x, t.global_evaluations, t.time_cap_s, shared, st.evaluations_global,
+          f = run_stage(galg, box, x, t.global_evaluations, t.time_cap_s, shared, rules, st.evaluations_global,
                         st.time_cap_global);
         st.objective_global = f;
         if (t.local_evaluations > 0)
-          f = run_stage(lalg, box, x, t.local_evaluations, t.time_cap_s, shared, st.evaluations_local,
+          f = run_stage(lalg, box, x, t.local_evaluations, t.time_cap_s, shared, rules, st.evaluations_local,
                         st.time_cap_local);
-        st.system = tune_system_of(x, m.fuzzy);
+        st.objective_local = f;
+        if (t.rule_sweeps > 0) {
+          // NLopt returns its best point; evaluate it again so the pass starts from the exact value.
+          f = objective(tune_system_of(x, rules, shared.ranges));
+          f = rule_pass(objective, x, shared.ranges, t.rule_sweeps, rules, f, shared, st.evaluations_rules,
+                        st.rules_changed);
+          if (st.rules_changed > 0 && t.local_evaluations > 0) {
+            std::vector<double> x2 = x;
+            const double f2 = run_stage(lalg, box, x2, t.local_evaluations, t.time_cap_s, shared, rules,
+                                        st.evaluations_local, st.time_cap_local);
+            if (f2 < f) x = x2;
+          }
+        }
+        st.system = tune_system_of(x, rules, shared.ranges);
         st.objective_final = objective(st.system);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(err_mu);
@@ -266,7 +337,7 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   res.tuned = res.starts[best].system;
   res.objective_tuned = res.starts[best].objective_final;
   for (const auto& st : res.starts) {
-    res.evaluations += st.evaluations_global + st.evaluations_local;
+    res.evaluations += st.evaluations_global + st.evaluations_local + st.evaluations_rules;
     res.time_cap_hit = res.time_cap_hit || st.time_cap_global || st.time_cap_local;
   }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -281,8 +352,10 @@ std::string TuneResult::report() const {
   for (const auto& s : starts)
     o << "  start " << s.index << " (seed " << s.seed << "): " << num(s.objective_start, 8) << " -> global "
       << num(s.objective_global, 8) << " (" << s.evaluations_global << " evaluations"
-      << (s.time_cap_global ? ", ended by the TIME CAP" : "") << ") -> local " << num(s.objective_final, 8) << " ("
-      << s.evaluations_local << " evaluations" << (s.time_cap_local ? ", ended by the TIME CAP" : "") << ")\n";
+      << (s.time_cap_global ? ", ended by the TIME CAP" : "") << ") -> local " << num(s.objective_local, 8)
+      << " -> rule pass " << s.rules_changed << " consequents moved (" << s.evaluations_rules
+      << " evaluations) -> final " << num(s.objective_final, 8) << " (local: " << s.evaluations_local
+      << " evaluations" << (s.time_cap_local ? ", ended by the TIME CAP" : "") << ")\n";
   if (time_cap_hit)
     o << "  WARNING: the time cap, not the evaluation budget, ended at least one stage: this result is not "
          "reproducible (raise tune.time_cap_s)\n";

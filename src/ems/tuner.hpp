@@ -1,16 +1,26 @@
 // The fuzzy tuner (SPEC C.2, issue 6): moves the 7 SOC set peaks, the 6 P_m
 // set peaks and the 13 output singletons of the fuzzy energy manager to
-// minimise fuel and SOC variance over a list of training runs; the rule table
-// stays the config's (no discrete rule pass).
+// minimise fuel and SOC variance over a list of training runs, then (optional)
+// a discrete pass over the 42 rule consequents.
 //
-// Parametrisation (26 reals, box-bounded): each ordered list is its first
-// value plus strictly positive increments, so every point of the box is a
-// valid system (strictly increasing lists, a strong partition, exactly a
-// 7 x 6 map). Bounds (file units):
-//   SOC peaks: first in [0, 40] %, increments in [3, 40] %;
-//   P_m peaks: first in [-1, 1] kW, increments in [0.2, 3] kW;
-//   singletons: first in [-8, -2] kW, increments in [0.05, 3] kW.
-// The config's system (the SPEC B.5 default) lies inside the box.
+// Parametrisation (29 reals in [0, 1] or [gap_min, 1]): each ordered list of n
+// values inside its physical range [L, H] is n + 1 gap weights w_0 .. w_n
+// (w_0: L to the first value, w_n: the last value to H), value i =
+// L + (H - L) sum_{k <= i} w_k / sum_k w_k. The end weights may be 0 (a value
+// on the range's end), the inner ones are >= kTuneGapMin, so every point of
+// the box is a valid system: strictly increasing lists inside their ranges, a
+// strong partition, exactly a 7 x 6 map. (The weights' common scale is a free
+// direction; it does not change the system.) The ranges (TuneRanges):
+//   SOC peaks: the battery's SOC range (soc_min .. soc_max, 0 .. 100 %);
+//   P_m peaks: [tune] pm_peak_min_kW .. pm_peak_max_kW (config; the drive's
+//     electrical power, < 0 regenerating). A first peak below 0 lets the map
+//     see braking: P_m is clamped to the end peaks before the map, while
+//     P_re = P_m - P_ba uses the true P_m, so with the map's slope 1 in P_m
+//     (consequents P_m peak - P*) the generator holds P* through a brake
+//     instead of dropping below its minimum and stopping;
+//   singletons: what P_ba = P_m - P_re can be, [pm_peak_min - P_re,max,
+//     pm_peak_max] (P_re in {0} u [P_re,min, P_re,max]).
+// The config's system (the SPEC B.5 default) must lie inside the ranges.
 //
 // Objective, summed over the training runs r (weights and references in [tune]):
 //   fuel_corr_r / fuel_ref_r + w_var var_r(SOC) / var_ref_r
@@ -19,12 +29,17 @@
 //   + w_current (steps at a battery current limit: unmet or curtailed) / steps
 // References absent from the config are the default system's values on that run.
 //
-// Search: `starts` seeded starts (start 0 from the config's system, start j
-// from a point drawn uniformly in the box with seed + j), each a global NLopt
-// run (GN_CRS2_LM, GN_ISRES or GN_ESCH; global_evaluations) then a local one
-// from its best (LN_BOBYQA or LN_SBPLX; local_evaluations). Starts run on
-// `jobs` threads; each start seeds NLopt's (thread-local) generator itself, so
-// the result depends on the seed only, not on the thread count or order. The
+// Search, per seeded start (start 0 from the config's system, start j from a
+// point drawn uniformly in the box with seed + j): a global NLopt run
+// (GN_CRS2_LM, GN_ISRES or GN_ESCH; global_evaluations), a local one from its
+// best (LN_BOBYQA or LN_SBPLX; local_evaluations), then `rule_sweeps` sweeps
+// of the discrete rule pass: coordinate descent over the 42 consequents in a
+// fixed order (rule 0 .. 41), each tried at every other singleton index and
+// moved to the best only when the objective falls strictly; a sweep that
+// moves none ends the pass; when it moved any, one more local run
+// (local_evaluations) re-fits the reals to the new rules. Starts run on `jobs`
+// threads; each start seeds NLopt's (thread-local) generator itself, so the
+// result depends on the seed only, not on the thread count or order. The
 // time cap (seconds per stage) is a safety net: when it, not the evaluation
 // budget, ends a stage the result says so (it is then not reproducible).
 #pragma once
@@ -36,15 +51,25 @@
 
 namespace cf {
 
-inline constexpr std::size_t kTuneParams = kFuzzySocSets + kFuzzyPmSets + kFuzzyOutputs;  // 26
+// n + 1 gap weights per list: 8 + 7 + 14.
+inline constexpr std::size_t kTuneParams = kFuzzySocSets + kFuzzyPmSets + kFuzzyOutputs + 3;  // 29
+inline constexpr double kTuneGapMin = 0.01;  // an inner gap weight's floor (the largest weight is <= 1)
+
+// The physical ranges of the three lists (file units: %, kW, kW).
+struct TuneRanges {
+  double soc_lo_pct = 0, soc_hi_pct = 100, pm_lo_kW = -4, pm_hi_kW = 6, y_lo_kW = -10, y_hi_kW = 6;
+};
+TuneRanges tune_ranges(const ScooterModel& m);
 
 // The box and the maps between a system and its parameter vector.
 struct TuneBox {
   std::vector<double> lower, upper;
 };
 TuneBox tune_box();
-std::vector<double> tune_params_of(const FuzzySystem& f);                       // f must be valid
-FuzzySystem tune_system_of(const std::vector<double>& x, const FuzzySystem& rules_from);  // rules copied
+// Throws UserError (where "tune") when f does not lie inside the ranges.
+std::vector<double> tune_params_of(const FuzzySystem& f, const TuneRanges& r);
+FuzzySystem tune_system_of(const std::vector<double>& x, const FuzzySystem& rules_from,
+                           const TuneRanges& r);  // rules copied
 
 // One training or validation run, prepared once.
 struct TuneRun {
@@ -81,7 +106,9 @@ struct TuneStart {
   int index = 0;
   unsigned seed = 0;
   double objective_start = 0, objective_global = 0, objective_final = 0;
-  int evaluations_global = 0, evaluations_local = 0;
+  double objective_local = 0;                 // after the first local run
+  int evaluations_global = 0, evaluations_local = 0;  // evaluations_local: both local runs
+  int evaluations_rules = 0, rules_changed = 0;       // the discrete pass
   bool time_cap_global = false, time_cap_local = false;  // the cap, not the budget, ended the stage
   FuzzySystem system;
 };

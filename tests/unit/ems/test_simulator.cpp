@@ -41,7 +41,7 @@ void expect_energy_balance(const ScooterModel& m, const EmsDemandProfile& p, Str
   const double wheel = p.kinetic_J + p.grade_J + p.rolling_J + p.aero_J;      // closed forms
   const auto& e = r.energy;
   const double losses = e.transmission_loss_J + e.motor_loss_J + e.brake_J + e.battery_loss_J + e.genset_curtailed_J;
-  const double sources = fuel_to_bus + battery + e.unmet_J;
+  const double sources = fuel_to_bus + battery + e.unmet_J + e.envelope_shortfall_J;
   const double sinks = wheel + losses;
   SCOPED_TRACE(strategy_name(k));
   EXPECT_GT(sinks, 0);
@@ -59,12 +59,52 @@ TEST(ScooterSim, EnergyBalanceClosesForEveryStrategy) {
     expect_energy_balance(model(), p, k, k == StrategyKind::thermostat ? 0.505 : 0.65);
 }
 
+// WMTC part 1 on 2 % needs more torque than the envelope at a few steps: an
+// error by default; capped, those steps run at the envelope torque, are
+// counted, and the missing wheel work closes the energy balance as a source.
+TEST(ScooterSim, MotorEnvelopeCappedStepsAreFlaggedAndTheBalanceCloses) {
+  const std::string wmtc = (test::calib_dir() / "cycles" / "wmtc_part1.csv").string();
+  EXPECT_THROW(make_ems_profile(model(), EmsRunSpec{wmtc, 1, 2.0, 0.65, 1.0}), UserError);
+  const EmsDemandProfile p = make_ems_profile(model(), EmsRunSpec{wmtc, 1, 2.0, 0.65, 1.0, true});
+  EXPECT_EQ(p.envelope_capped_steps, 5);  // measured: 5 of 600 steps, worst at t = 223 s
+  CF_EXPECT_CLOSE(p.envelope_worst_time_s, 223.0, 1e-9);
+  EXPECT_GT(p.envelope_torque_excess_max, 0.0);
+  double traction = 0, shortfall = 0;
+  int flagged = 0;
+  for (const auto& s : p.steps) {
+    traction += s.wheel_W > 0 ? s.wheel_W * p.dt_s : 0.0;
+    shortfall += s.envelope_shortfall_W * p.dt_s;
+    if (s.envelope_shortfall_W > 0) {
+      ++flagged;
+      // At the envelope: the drive's shaft power is the envelope's at that speed.
+      EXPECT_LT(s.envelope_shortfall_W, s.wheel_W);
+    }
+  }
+  EXPECT_EQ(flagged, p.envelope_capped_steps);
+  CF_EXPECT_CLOSE_REL(shortfall, p.envelope_shortfall_J, 1e-12);
+  EXPECT_GT(shortfall, 0.0);
+  EXPECT_LT(shortfall, 0.01 * traction);  // a small share of the wheel work
+  for (StrategyKind k : {StrategyKind::electric, StrategyKind::fuzzy}) {
+    expect_energy_balance(model(), p, k, 0.65);
+    const EmsResult r = simulate_ems(model(), p, k, 0.65);
+    EXPECT_EQ(r.envelope_capped_steps, p.envelope_capped_steps);
+    EXPECT_EQ(r.energy.envelope_shortfall_J, p.envelope_shortfall_J);
+  }
+  // A trace the envelope can follow is the same profile with or without capping.
+  const EmsDemandProfile a = profile(2, 5.0);
+  const EmsDemandProfile b = make_ems_profile(model(), EmsRunSpec{"ece15", 2, 5.0, 0.65, 1.0, true});
+  EXPECT_EQ(b.envelope_capped_steps, 0);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t i = 0; i < a.steps.size(); ++i) EXPECT_EQ(a.steps[i].motor_W, b.steps[i].motor_W);
+}
+
 TEST(ScooterSim, EnergyBalanceClosesWithTheLifepoCurve) {
   const auto file = test::calib_dir() / "scooter_rex.toml";
   test::TempDir dir;
   std::string text = test::read_text(file);
   text.replace(text.find("voc_model = \"constant\""), 22, "voc_model = \"curve\"   ");
   std::filesystem::copy(test::calib_dir() / "components", dir / "components");
+  std::filesystem::copy(test::calib_dir() / "cycles", dir / "cycles");  // the tuner's WMTC validation run
   test::write_text(dir / "scooter_rex.toml", text);
   const ScooterModel m = load_scooter_config(dir / "scooter_rex.toml");
   ASSERT_FALSE(m.battery.voc_constant);

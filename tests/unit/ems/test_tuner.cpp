@@ -19,29 +19,60 @@ ScooterModel small_model() {
   m.config.tune.starts = 2;
   m.config.tune.global_evaluations = 60;
   m.config.tune.local_evaluations = 40;
+  m.config.tune.rule_sweeps = 1;
   return m;
 }
 
-TEST(Tuner, ParametersRoundTripAndTheBoxHoldsOnlyValidSystems) {
+TEST(Tuner, ParametersRoundTripAndTheBoxHoldsOnlyValidSystemsInsideTheRanges) {
+  const ScooterModel m = small_model();
+  const TuneRanges r = tune_ranges(m);
+  // The ranges: the battery's SOC range, the config's P_m range, and what P_ba = P_m - P_re can be.
+  EXPECT_EQ(r.soc_lo_pct, 0.0);
+  EXPECT_EQ(r.soc_hi_pct, 100.0);
+  EXPECT_EQ(r.pm_lo_kW, -4.0);
+  EXPECT_EQ(r.pm_hi_kW, 6.0);
+  CF_EXPECT_CLOSE(r.y_lo_kW, -4.0 - 0.001 * m.genset.power_max_W, 1e-12);
+  EXPECT_EQ(r.y_hi_kW, 6.0);
   const FuzzySystem f = FuzzySystem::paper_default();
-  const std::vector<double> x = tune_params_of(f);
+  const std::vector<double> x = tune_params_of(f, r);
   ASSERT_EQ(x.size(), kTuneParams);
-  const FuzzySystem g = tune_system_of(x, f);
+  const FuzzySystem g = tune_system_of(x, f, r);
   for (std::size_t i = 0; i < 7; ++i) CF_EXPECT_CLOSE(g.soc_peaks_pct[i], f.soc_peaks_pct[i], 1e-12);
+  for (std::size_t i = 0; i < 6; ++i) CF_EXPECT_CLOSE(g.pm_peaks_kW[i], f.pm_peaks_kW[i], 1e-12);
   for (std::size_t i = 0; i < 13; ++i) CF_EXPECT_CLOSE(g.singletons_kW[i], f.singletons_kW[i], 1e-12);
   EXPECT_EQ(g.rules, f.rules);
   const TuneBox box = tune_box();
   for (std::size_t i = 0; i < kTuneParams; ++i) {
     EXPECT_GE(x[i], box.lower[i]) << i;
     EXPECT_LE(x[i], box.upper[i]) << i;
-    if (i != 0 && i != kFuzzySocSets && i != kFuzzySocSets + kFuzzyPmSets) EXPECT_GT(box.lower[i], 0) << i;
   }
+  // Random points and the box's corners: valid systems, every list inside its range.
   std::mt19937 rng(3);
-  for (int t = 0; t < 200; ++t) {
+  for (int t = 0; t < 400; ++t) {
     std::vector<double> y(kTuneParams);
-    for (std::size_t i = 0; i < kTuneParams; ++i)
-      y[i] = std::uniform_real_distribution<double>(box.lower[i], box.upper[i])(rng);
-    EXPECT_TRUE(tune_system_of(y, f).check("x").empty());
+    for (std::size_t i = 0; i < kTuneParams; ++i) {
+      const int corner = t < 100 ? static_cast<int>(rng() % 2) : -1;
+      y[i] = corner == 0 ? box.lower[i]
+             : corner == 1 ? box.upper[i]
+                           : std::uniform_real_distribution<double>(box.lower[i], box.upper[i])(rng);
+    }
+    const FuzzySystem h = tune_system_of(y, f, r);
+    EXPECT_TRUE(h.check("x").empty());
+    EXPECT_GE(h.soc_peaks_pct.front(), 0.0);
+    EXPECT_LE(h.soc_peaks_pct.back(), 100.0);
+    EXPECT_GE(h.pm_peaks_kW.front(), r.pm_lo_kW);
+    EXPECT_LE(h.pm_peaks_kW.back(), r.pm_hi_kW);
+    EXPECT_GE(h.singletons_kW.front(), r.y_lo_kW);
+    EXPECT_LE(h.singletons_kW.back(), r.y_hi_kW);
+  }
+  // A system outside the ranges is refused, naming the list.
+  FuzzySystem out = f;
+  out.pm_peaks_kW = {-6, -5, 0, 1, 2, 3};
+  try {
+    tune_params_of(out, r);
+    FAIL() << "expected UserError";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("P_m peaks"), std::string::npos) << e.what();
   }
 }
 
@@ -64,16 +95,51 @@ TEST(Tuner, ShortTuneImprovesAndIsReproducibleForAnyThreadCount) {
   EXPECT_TRUE(a.tuned.check("t").empty());
   EXPECT_FALSE(a.time_cap_hit);
   EXPECT_EQ(a.starts.size(), 2u);
-  EXPECT_EQ(a.evaluations, a.starts[0].evaluations_global + a.starts[0].evaluations_local +
-                               a.starts[1].evaluations_global + a.starts[1].evaluations_local);
-  EXPECT_LE(a.starts[0].evaluations_global, 60);
+  int sum = 0;
+  for (const auto& s : a.starts) {
+    sum += s.evaluations_global + s.evaluations_local + s.evaluations_rules;
+    EXPECT_LE(s.evaluations_global, 60);
+    EXPECT_LE(s.evaluations_local, 2 * 40);  // the second local run only after the rule pass moved a consequent
+    EXPECT_EQ(s.evaluations_rules, 42 * 12);  // one sweep: every other index of every rule
+    // Each stage keeps or lowers the objective; the rule pass only accepts a strict fall.
+    EXPECT_LE(s.objective_final, s.objective_local);
+    if (s.rules_changed == 0) EXPECT_EQ(s.objective_final, s.objective_local);
+  }
+  EXPECT_EQ(a.evaluations, sum);
   const TuneResult b = tune_fuzzy(m, TuneOptions{7, 2, false});
   EXPECT_EQ(a.objective_tuned, b.objective_tuned);  // bit for bit
   EXPECT_EQ(a.tuned.soc_peaks_pct, b.tuned.soc_peaks_pct);
   EXPECT_EQ(a.tuned.singletons_kW, b.tuned.singletons_kW);
   EXPECT_EQ(a.tuned.pm_peaks_kW, b.tuned.pm_peaks_kW);
+  EXPECT_EQ(a.tuned.rules, b.tuned.rules);
   const TuneResult c = tune_fuzzy(m, TuneOptions{8, 2, false});
   EXPECT_NE(c.starts[1].objective_start, a.starts[1].objective_start);  // another seed, another start
+}
+
+// Why the P_m range reaches below 0: with P_m peaks p_j (the first one < 0)
+// and consequents p_j - P* the map has slope 1 in P_m, so P_re = P_m - P_ba
+// stays at P* for every P_m between the end peaks, braking included; with the
+// first peak at 0 (the SPEC B.5 universe) the clamped input hides the brake
+// and P_re = P_m - F(SOC, 0) falls below the minimum: the generator stops.
+TEST(Tuner, NegativePmPeaksLetTheMapHoldTheGeneratorThroughABrake) {
+  const ScooterModel m = small_model();
+  const double p_star = 3.0;  // kW
+  FuzzySystem f = FuzzySystem::paper_default();
+  f.pm_peaks_kW = {-4, -2, 0, 2, 4, 6};
+  // the needed consequents p_j - P* = -7, -5, -3, -1, 1, 3 kW are six of the singletons
+  f.singletons_kW = {-10, -9, -8, -7, -6, -5, -4, -3, -2, -1, 1, 3, 6};
+  const int idx[6] = {3, 5, 7, 9, 10, 11};
+  for (std::size_t s = 0; s < 7; ++s)
+    for (std::size_t p = 0; p < 6; ++p) f.rules[s * 6 + p] = idx[p];
+  ASSERT_TRUE(f.check("f").empty());
+  FuzzyStrategy hold{FuzzyMap(f), m.genset.power_min_W, m.genset.power_max_W};
+  for (double pm_kW : {-3.5, -2.0, -0.4, 0.0, 1.3, 4.9}) {
+    const GensetCommand c = hold(StrategyInput{0.6, 1000 * pm_kW, {}});
+    EXPECT_TRUE(c.on) << pm_kW;
+    CF_EXPECT_CLOSE(c.power_W, 1000 * p_star, 1e-9);
+  }
+  FuzzyStrategy def{FuzzyMap(FuzzySystem::paper_default()), m.genset.power_min_W, m.genset.power_max_W};
+  EXPECT_FALSE(def(StrategyInput{0.5, -3000, {}}).on);  // F(50 %, 0) = -3 kW: P_re = 0 kW < 1 kW
 }
 
 TEST(Tuner, UnknownAlgorithmIsAnError) {
