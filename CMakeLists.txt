@@ -34,6 +34,24 @@ find_package(Boost 1.74 REQUIRED)                   # Boost.Math (header-only) r
 find_package(Threads REQUIRED)
 find_package(LibXml2 REQUIRED)                      # CDFX reader (export/cdfx_reader)
 
+# MPI for `calforge study` under mpirun (issue 8): on when OpenMPI is found
+# (the Debian packages libopenmpi-dev openmpi-bin); OFF builds without it.
+find_package(MPI COMPONENTS C QUIET)
+set(_cf_mpi_default OFF)
+if(MPI_C_FOUND)
+  include(CheckSymbolExists)
+  set(CMAKE_REQUIRED_INCLUDES ${MPI_C_INCLUDE_DIRS})
+  check_symbol_exists(OMPI_MAJOR_VERSION "mpi.h" CALFORGE_MPI_IS_OPENMPI)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  if(CALFORGE_MPI_IS_OPENMPI)
+    set(_cf_mpi_default ON)
+  endif()
+endif()
+option(CALFORGE_MPI "Spread study cases over MPI ranks under mpirun (OpenMPI)" ${_cf_mpi_default})
+if(CALFORGE_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "CALFORGE_MPI=ON but no MPI was found (install libopenmpi-dev openmpi-bin)")
+endif()
+
 # ---- version and git commit (provenance) ------------------------------------
 set(CALFORGE_GIT_COMMIT "")
 find_package(Git QUIET)

@@ -26,6 +26,10 @@ target_link_libraries(calforge_lib PUBLIC
   ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
   OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2)
+if(CALFORGE_MPI)  # study/study_mpi.cpp: the only file that includes <mpi.h>
+  target_link_libraries(calforge_lib PUBLIC MPI::MPI_C)
+  target_compile_definitions(calforge_lib PUBLIC CALFORGE_HAVE_MPI=1)
+endif()
 
 # ---- the calforge program ------------------------------------------------------
 file(GLOB CF_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

@@ -10,6 +10,10 @@
 // skips the cases whose journal entry matches (same inputs hash, same
 // pipeline options, same calforge build: version, commit and the bytes of
 // the running executable), so results never mix builds.
+//
+// Under MPI (options.mpi with more than one rank) the same phases run with
+// the cases spread over the ranks (the design note is in study_runner.cpp);
+// the outputs are byte-identical to the threaded run's.
 #pragma once
 
 #include <atomic>
@@ -20,12 +24,17 @@
 
 namespace cf {
 
+class MpiSession;
+
 struct StudyRunOptions {
   std::filesystem::path out;          // the study file (.h5); the CSV goes beside it
   unsigned jobs = 1;                  // threads; results do not depend on it
   bool progress_lines = false;        // periodic lines when stderr is not a terminal
   const std::atomic<bool>* stop = nullptr;  // set (by SIGINT) to stop after the running cases
   bool remove_journal = false;        // delete the journal once the outputs are written (the main job)
+  // Under mpirun (study_mpi.hpp): the cases are spread over the ranks, rank
+  // 0 writes. Null, or a single rank: threads only.
+  MpiSession* mpi = nullptr;
 };
 
 struct StudyOutcome {

@@ -177,5 +177,65 @@ TEST(CliStudy, CtrlCStopsCleanlyWithExit130AndARunContinues) {
   EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
 }
 
+#if defined(CALFORGE_HAVE_MPI)
+// ---- under mpirun (built with CALFORGE_MPI) ---------------------------------
+
+// `mpirun -np <ranks>` in front of calforge, with the flags this machine
+// needs: --allow-run-as-root when root (CI containers), --oversubscribe on
+// small machines (OpenMPI counts physical cores as slots; a 2-vCPU runner
+// may have one). Under the sanitizers, LeakSanitizer would report OpenMPI's
+// own allocations that it never frees at MPI_Finalize, so leak detection is
+// off for these runs only (ASan and UBSan still check calforge).
+test::RunResult run_mpi(int ranks, const std::string& args) {
+  std::string cmd = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" mpirun -np " + std::to_string(ranks);
+  if (geteuid() == 0) cmd += " --allow-run-as-root";
+  if (std::thread::hardware_concurrency() <= 2) cmd += " --oversubscribe";
+  return test::run_shell(cmd + " '" + std::string(CF_CALFORGE_EXE) + "' " + args);
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(CliStudyMpi, TwoRanksWriteTheSameFilesAsThreadsAndResume) {
+  test::TempDir d;
+  // Tables kept: every case's TableSet travels from its rank to rank 0 too.
+  std::string spec = spec_text();
+  spec.replace(spec.find("pipeline = \"ev\"\n"), 16, "pipeline = \"ev\"\nkeep_tables = true\n");
+  test::write_text(d / "s.toml", spec);
+  const std::string s = shell_quote((d / "s.toml").string());
+  auto t = run_calforge("study --spec " + s + " --out " + shell_quote((d / "t.h5").string()) + " --jobs 2");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  auto m = run_mpi(2, "study --spec " + s + " --out " + shell_quote((d / "m.h5").string()));
+  ASSERT_EQ(m.exit_code, 0) << m.out << m.err;
+  EXPECT_EQ(count_of(m.out, "4 cases (4 run, 0 resumed, 2 MPI ranks)"), 1u) << "rank 0 alone reports: " << m.out;
+  EXPECT_EQ(test::read_text(d / "t.h5"), test::read_text(d / "m.h5")) << "HDF5 byte for byte";
+  EXPECT_EQ(test::read_text(d / "t.csv"), test::read_text(d / "m.csv"));
+  EXPECT_EQ(journal_entries(d / "m.cases"), 4u) << "rank 0 journaled every case";
+  // A second run under mpirun resumes everything and rewrites the same bytes.
+  auto again = run_mpi(2, "study --spec " + s + " --out " + shell_quote((d / "m.h5").string()) + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("0 run, 4 resumed"), std::string::npos) << again.out;
+  EXPECT_EQ(test::read_text(d / "t.h5"), test::read_text(d / "m.h5"));
+}
+
+TEST(CliStudyMpi, BadOverridesAreReportedOnceAndEveryRankExits1) {
+  test::TempDir d;
+  std::string spec = spec_text();
+  spec.replace(spec.find("[1200, 1800]"), 12, "[1200, -5, 1800]");  // cases 2 and 3 bad: checked on ranks 0 and 1
+  test::write_text(d / "s.toml", spec);
+  auto r = run_mpi(2, "study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                          shell_quote((d / "o.h5").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_EQ(count_of(r.err, "case 2 (vehicle.mass_kg = -5, battery.charge_current_max_A = 100)"), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, "case 3 (vehicle.mass_kg = -5, battery.charge_current_max_A = 250)"), 1u) << r.err;
+  EXPECT_EQ(count_of(r.err, "vehicle.mass_kg = -5: must be > 0"), 2u) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.h5"));
+  EXPECT_EQ(journal_entries(d / "o.cases"), 0u);
+}
+#endif  // CALFORGE_HAVE_MPI
+
 }  // namespace
 }  // namespace cf
