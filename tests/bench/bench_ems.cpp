@@ -4,6 +4,8 @@
 // run (target <= 10 s) and one tuner objective evaluation. Run from a Release build.
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "ems/dp.hpp"
 #include "ems/report.hpp"
 #include "ems/tuner.hpp"
@@ -41,11 +43,14 @@ void BM_Dp300xEce15(benchmark::State& st) {
   setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
   const cf::EmsDemandProfile p = cf::make_ems_profile(model(), cf::EmsRunSpec{"ece15", 300, 5.0, 0.65, 1.0});
   const cf::DpSettings s{model().config.dp.soc_step, model().config.dp.power_step_W};
+  std::string label;
   for (auto _ : st) {
     const cf::DpResult r = cf::solve_dp(model(), p, 0.65, s);
     benchmark::DoNotOptimize(r.run.fuel_soc_corrected_g);
+    label = std::to_string(r.stages) + " stages x " + std::to_string(r.soc_points) + " SOC x " +
+            std::to_string(r.power_levels) + " powers x on/off (the config's grids)";
   }
-  st.SetLabel("58500 stages x 301 SOC x 47 powers x on/off");
+  st.SetLabel(label);
 }
 BENCHMARK(BM_Dp300xEce15)->Unit(benchmark::kSecond)->Iterations(1);
 
