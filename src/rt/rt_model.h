@@ -71,10 +71,7 @@ typedef struct {
 /* Clamped lookups (the two-weight form of core/lut.hpp: exact at the ends). */
 double rt_curve_at(const rt_curve *c, double x);
 double rt_map_at(const rt_map *m, double x, double y);
-/* The same values, starting the interval search at *hint (updated): O(1) for
- * queries that move little between calls. */
-double rt_curve_at_hint(const rt_curve *c, double x, size_t *hint);
-double rt_map_at_hint(const rt_map *m, double x, double y, size_t *hx, size_t *hy);
+/* Hinted forms of the same lookups, inline: rt_interp.h. */
 
 /* Checks the plant for what the simulator divides by or indexes: positive
  * masses, radii, ratios, capacities; curves bound (n >= 1, arrays present,

@@ -26,46 +26,6 @@ static size_t rt_locate(const rt_axis *a, double x, double *t) {
   return lo;
 }
 
-/* rt_locate's answer, found by walking from the previous interval `*hint`
- * (a simulator's queries move little from one step to the next). */
-static size_t rt_locate_near(const rt_axis *a, double x, double *t, size_t *hint) {
-  const size_t n = a->n;
-  size_t i = *hint;
-  if (n < 2 || !(x > a->x[0])) {
-    *t = 0.0;
-    return 0;
-  }
-  if (x >= a->x[n - 1]) {
-    *t = 1.0;
-    return n - 2;
-  }
-  if (i > n - 2) i = n - 2;
-  while (i > 0 && x < a->x[i]) --i;
-  while (i < n - 2 && x >= a->x[i + 1]) ++i;
-  *hint = i;
-  *t = (x - a->x[i]) / (a->x[i + 1] - a->x[i]);
-  return i;
-}
-
-double rt_curve_at_hint(const rt_curve *c, double x, size_t *hint) {
-  double t;
-  const size_t i = rt_locate_near(&c->x, x, &t, hint);
-  const size_t next = c->x.n > 1 ? 1 : 0;
-  return (1.0 - t) * c->v[i] + t * c->v[i + next];
-}
-
-double rt_map_at_hint(const rt_map *m, double x, double y, size_t *hx, size_t *hy) {
-  double tx, ty, lo, hi;
-  const size_t ix = rt_locate_near(&m->x, x, &tx, hx);
-  const size_t iy = rt_locate_near(&m->y, y, &ty, hy);
-  const size_t ny = m->y.n;
-  const size_t next_x = m->x.n > 1 ? ny : 0, next_y = ny > 1 ? 1 : 0;
-  const double *z = m->z + ix * ny + iy;
-  lo = (1.0 - ty) * z[0] + ty * z[next_y];
-  hi = (1.0 - ty) * z[next_x] + ty * z[next_x + next_y];
-  return (1.0 - tx) * lo + tx * hi;
-}
-
 double rt_curve_at(const rt_curve *c, double x) {
   double t;
   const size_t i = rt_locate(&c->x, x, &t);

@@ -3,23 +3,40 @@
 #include <math.h>
 #include <string.h>
 
+#include "rt_interp.h"
+
 /* ---- plant models (the C++ models' formulas, see the named headers) ---- */
 
 static double rt_min(double a, double b) { return a < b ? a : b; }
 static double rt_max(double a, double b) { return a > b ? a : b; }
 
-/* models/longitudinal.hpp */
+/* Run constants, derived once from the plant with the C++ models' operation
+ * order (so the products are the same doubles the models form per step). */
+typedef struct {
+  double roll_N;      /* (C_rr m) g: rolling force on the flat */
+  double aero_per_v2; /* ((1/2 rho) C_d) A: aero force / V^2 */
+  double weight_N;    /* m g */
+} rt_road_coeffs;
+
+static rt_road_coeffs rt_road_coeffs_of(const rt_plant *p) {
+  rt_road_coeffs k;
+  k.roll_N = p->rolling_resistance * p->mass_kg * p->gravity_mps2;
+  k.aero_per_v2 = 0.5 * p->air_density_kg_m3 * p->drag_coefficient * p->frontal_area_m2;
+  k.weight_N = p->mass_kg * p->gravity_mps2;
+  return k;
+}
+
+/* models/longitudinal.hpp; cos_g, sin_g of the step's grade angle (1, 0 on
+ * the flat without calling libm). */
 typedef struct {
   double roll_N, aero_N, grade_N;
 } rt_road;
 
-static rt_road rt_road_load(const rt_plant *p, double v, double grade) {
+static rt_road rt_road_load(const rt_road_coeffs *k, double v, double cos_g, double sin_g) {
   rt_road r;
-  const double c = grade == 0.0 ? 1.0 : cos(grade);
-  const double s = grade == 0.0 ? 0.0 : sin(grade);
-  r.roll_N = v > 0.0 ? p->rolling_resistance * p->mass_kg * p->gravity_mps2 * c : 0.0;
-  r.aero_N = 0.5 * p->air_density_kg_m3 * p->drag_coefficient * p->frontal_area_m2 * v * v;
-  r.grade_N = p->mass_kg * p->gravity_mps2 * s;
+  r.roll_N = v > 0.0 ? k->roll_N * cos_g : 0.0;
+  r.aero_N = k->aero_per_v2 * v * v;
+  r.grade_N = k->weight_N * sin_g;
   return r;
 }
 
@@ -29,11 +46,11 @@ typedef struct {
   rt_road road;
 } rt_long_step;
 
-static rt_long_step rt_longitudinal_step(const rt_plant *p, double m_eq, double inv_m_eq, double v, double drive_N,
-                                         double friction_N, double regen_N, double grade, double dt) {
+static rt_long_step rt_longitudinal_step(double m_eq, double inv_m_eq, double v, double drive_N, double friction_N,
+                                         double regen_N, rt_road road, double dt) {
   rt_long_step st;
   double net, v_end;
-  st.road = rt_road_load(p, v, grade);
+  st.road = road;
   st.drive_N = drive_N;
   st.friction_N = friction_N;
   st.regen_N = regen_N;
@@ -284,7 +301,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   cf_blend_state bs;
   rt_cursor cur;
   rt_hints hints;
-  rt_ledger *L;
+  rt_road_coeffs road_k;
+  rt_ledger led; /* accumulated here (no aliasing with *m), copied to r at the end */
+  rt_ledger *L = &led;
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, eta_drive_min,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, snap, kw_to_rpm;
   size_t n, k, i, n_stops, stop_i = 0;
@@ -340,7 +359,8 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   r->duration_s = (double)n * dt;
   r->soc_start = soc0;
   r->stops = n_stops;
-  L = &r->ledger;
+  memset(&led, 0, sizeof led);
+  road_k = rt_road_coeffs_of(p);
 
   cur.c = c;
   cur.j = 0;
@@ -356,6 +376,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   for (k = 0; k < n; ++k) {
     const double t = t0 + (double)k * dt;
     const double grade = rt_cur_grade(&cur);
+    const double cos_g = grade == 0.0 ? 1.0 : cos(grade), sin_g = grade == 0.0 ? 0.0 : sin(grade);
     double v_ref_next, err, f_ff, w, tau_drive = 0.0;
     rt_road rl_ref;
     rt_driver_out drv;
@@ -371,7 +392,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     err_max = rt_max(err_max, fabs(err));
 
     /* 1-2. feed-forward of the reference, driver */
-    rl_ref = rt_road_load(p, v_ref, grade);
+    rl_ref = rt_road_load(&road_k, v_ref, cos_g, sin_g);
     f_ff = m_eq_over_dt * (v_ref_next - v_ref) + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
     drv = rt_driver_step(p, integral, v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt);
     integral = drv.integral_m;
@@ -398,8 +419,8 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     if (cf_blend_step(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
 
     /* 4. dynamics */
-    ls = rt_longitudinal_step(p, m_eq, inv_m_eq, v, tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N,
-                              grade, dt);
+    ls = rt_longitudinal_step(m_eq, inv_m_eq, v, tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N,
+                              rt_road_load(&road_k, v, cos_g, sin_g), dt);
 
     /* 5. motor power at the mean speed, battery */
     q.dt_s = dt;
@@ -434,6 +455,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     soc = q.battery.soc_end;
   }
   L->e_kin_end_J = 0.5 * m_eq * v * v;
+  r->ledger = led;
   r->soc_end = soc;
   r->speed_error_rms_mps = sqrt(err_sq / (double)n);
   r->speed_error_max_mps = err_max;

@@ -47,7 +47,7 @@ static void cf_axis_set(cf_table_axis *a, const float *x, size_t n) {
  * guess (xq - x0) * inv_step is within one interval of the answer; the two
  * loops move it onto the interval with x[i] <= xq < x[i+1] against the stored
  * breakpoints, which is exactly what the binary search finds. */
-static size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) {
+static inline size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) {
   const float *x = a->x;
   const size_t n = a->n;
   size_t i = 0u;
@@ -58,8 +58,12 @@ static size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) {
     i = n - 2u;
     frac = 1.0f;
   } else if (a->inv_step > 0.0f) {
-    const float g = (xq - x[0]) * a->inv_step; /* in [0, n-1] up to rounding */
-    i = (g < (float)(n - 2u)) ? (size_t)g : (n - 2u);
+    /* g is in [0, n-1] up to rounding; n <= CF_TABLE_AXIS_MAX fits a long,
+     * and the conversions go through the signed type because unsigned
+     * <-> float conversions cost a dozen instructions on x86-64. */
+    const float g = (xq - x[0]) * a->inv_step;
+    const float last = (float)(long)(n - 2u);
+    i = (g < last) ? (size_t)(long)g : (n - 2u);
     while ((i > 0u) && (xq < x[i])) {
       --i;
     }
