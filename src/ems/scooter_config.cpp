@@ -285,8 +285,15 @@ const config::Schema<ScooterConfig>& scooter_config_schema() {
   return s;
 }
 
-ScooterModel load_scooter_config(const std::filesystem::path& file) {
+ScooterModel load_scooter_config(const std::filesystem::path& file) { return load_scooter_config(file, {}); }
+
+ScooterModel load_scooter_config(const std::filesystem::path& file, const std::vector<config::Override>& overrides) {
   toml::table root = config::parse_file(file);
+  if (!overrides.empty()) {  // as load_ev_config: set on the parsed file, then read by the same schema
+    Problems pr;
+    config::apply_overrides(root, overrides, location(file), pr);
+    pr.throw_if_any();
+  }
   config::Context ctx;
   ctx.file = file;
   ctx.dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
@@ -341,6 +348,7 @@ ScooterModel load_scooter_config(const std::filesystem::path& file) {
     m.thermostat_power_W = m.genset.line.best_power_shaft_W * m.genset.efficiency;
   }
   m.provenance = make_provenance(file, ctx.named_files);
+  record_overrides(m.provenance, overrides);
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_override.hpp"
 #include "core/table_set.hpp"
 #include "ems/fuzzy.hpp"
 #include "models/genset.hpp"
@@ -129,6 +130,9 @@ struct ScooterModel {
 };
 
 ScooterModel load_scooter_config(const std::filesystem::path& file);
+// The same with dotted-key overrides set on top of the file (batch studies,
+// core/config_override.hpp), recorded in the provenance.
+ScooterModel load_scooter_config(const std::filesystem::path& file, const std::vector<config::Override>& overrides);
 
 // Top speed (m/s) the drivetrain allows at the motor's top speed (paper: 8000 rpm
 // -> 65.0 km/h with 14/55 x 21/49 and D = 0.3952 m; the paper prints 71).

@@ -67,6 +67,7 @@ std::string case_key(const StudySpec& s, const std::string& inputs_sha256) {
                   s.ev.regen_method + "|" + (s.keep_tables ? "tables" : "no-tables");
   for (const auto& c : s.ev.cycles) k += "|cycle:" + c;
   for (const auto& b : s.ev.braking) k += "|braking:" + b;
+  if (s.pipeline != "ev") k += "|tune_on:" + s.ems.tune_on;  // (the [set] overrides are in the inputs hash)
   return sha256_hex(k);
 }
 
@@ -139,7 +140,9 @@ TableSet cases_table(const StudySpec& spec, const std::vector<StudyCase>& cases,
   t.provenance = make_provenance(spec.file, {{"base", spec.base}});
   t.provenance.settings["study.pipeline"] = spec.pipeline;
   t.provenance.settings["study.combine"] = spec.combine;
-  t.provenance.settings["study.ev.regen_method"] = spec.ev.regen_method;
+  if (spec.pipeline == "ev") t.provenance.settings["study.ev.regen_method"] = spec.ev.regen_method;
+  if (spec.pipeline == "ems_tune") t.provenance.settings["study.ems.tune_on"] = spec.ems.tune_on;
+  for (const auto& f : spec.fixed) t.provenance.settings["study.set." + f.key] = config::render_override(f.value);
   TableAxis axis{"case_id", "-", "case index in expansion order (product: last parameter fastest)", {}};
   for (const auto& c : cases) axis.breakpoints.push_back(static_cast<double>(c.index));
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {

@@ -11,6 +11,10 @@ namespace cf {
 namespace fs = std::filesystem;
 
 namespace {
+std::vector<StudyCase> expand_parameters(const StudySpec& spec);  // product or zip, without [set]
+}  // namespace
+
+namespace {
 
 const config::Schema<EvStudyOptions>& ev_study_schema() {
   static const config::Schema<EvStudyOptions> s = [] {
@@ -24,16 +28,30 @@ const config::Schema<EvStudyOptions>& ev_study_schema() {
   return s;
 }
 
+const config::Schema<EmsStudyOptions>& ems_study_schema() {
+  static const config::Schema<EmsStudyOptions> s = [] {
+    config::Schema<EmsStudyOptions> d;
+    d.text("tune_on", &EmsStudyOptions::tune_on,
+           {.default_value = "run", .choices = {"run", "training"},
+            .doc = "ems_tune: tune on the case's run, or on the config's [[tune.training]] runs"});
+    return d;
+  }();
+  return s;
+}
+
 const config::Schema<StudySpec>& study_schema() {
   static const config::Schema<StudySpec> s = [] {
     config::Schema<StudySpec> d;
     d.text("kind", &StudySpec::kind, {.choices = {"study"}, .doc = "spec kind"})
         .text("description", &StudySpec::description, {.default_value = "", .doc = "free text"})
         .path("base", &StudySpec::base, {.doc = "base config, relative to the spec"})
-        .text("pipeline", &StudySpec::pipeline, {.choices = {"ev"}, .doc = "what each case runs"})
+        .text("pipeline", &StudySpec::pipeline,
+              {.choices = {"ev", "ems_compare", "ems_tune"}, .doc = "what each case runs"})
         .text("combine", &StudySpec::combine, {.default_value = "product", .choices = {"product", "zip"}, .doc = "how parameters combine"})
         .boolean("keep_tables", &StudySpec::keep_tables, {.default_value = false, .doc = "store each case's tables"})
         .table("ev", &StudySpec::ev, ev_study_schema(), /*required=*/false)
+        .table("ems", &StudySpec::ems, ems_study_schema(), /*required=*/false)
+        .ignore("set")
         .ignore("parameter");
     return d;
   }();
@@ -76,6 +94,22 @@ void read_strings(const toml::table* t, const std::string& dotted, const std::ve
 std::optional<double> number(const toml::node* n, const std::string& dotted, config::Context& ctx) {
   if (n == nullptr) return std::nullopt;
   return config::detail::read_real(*n, dotted, ctx);
+}
+
+// [set]: scalars under dotted keys (nested tables flattened: [set.tune] starts = 1 is tune.starts).
+void read_fixed(const toml::table& t, const std::string& prefix, std::vector<config::Override>& out, config::Context& ctx) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix + std::string(k.str());
+    const std::string shown = "set." + key;
+    if (const auto* sub = v.as_table()) read_fixed(*sub, key + ".", out, ctx);
+    else if (const auto* i = v.as_integer()) out.push_back({key, static_cast<long long>(i->get())});
+    else if (const auto* d = v.as_floating_point()) {
+      if (!std::isfinite(d->get())) ctx.error(v.source(), shown + " = " + config::render(v) + ": must be finite");
+      else out.push_back({key, d->get()});
+    } else if (const auto* b = v.as_boolean()) out.push_back({key, b->get()});
+    else if (const auto* s = v.as_string()) out.push_back({key, std::string(s->get())});
+    else ctx.error(v.source(), shown + " = " + config::render(v) + ": must be a number, string or boolean");
+  }
 }
 
 StudyParameter read_parameter(const toml::table& t, std::size_t k, config::Context& ctx) {
@@ -194,6 +228,16 @@ StudySpec load_study_spec(const fs::path& file) {
   s.file = file;
   read_strings(root["ev"].as_table(), "ev.cycles", {}, s.ev.cycles, ctx);
   read_strings(root["ev"].as_table(), "ev.braking", {"active", "passive"}, s.ev.braking, ctx);
+  if (const toml::node* set = root.get("set")) {
+    if (const auto* t = set->as_table()) read_fixed(*t, "", s.fixed, ctx);
+    else ctx.error(set->source(), "set = " + config::render(*set) + ": must be a table of config keys and values");
+  }
+  if (s.pipeline != "ev" && root.get("ev") != nullptr)
+    ctx.error(root.get("ev")->source(), "ev: only for pipeline = \"ev\" (this spec's is \"" + s.pipeline + "\")");
+  if (s.keep_tables && s.pipeline == "ems_compare")
+    ctx.error(root.get("keep_tables")->source(), "keep_tables = true: pipeline ems_compare has no tables to keep");
+  if (s.pipeline == "ev" && root.get("ems") != nullptr)
+    ctx.error(root.get("ems")->source(), "ems: only for the ems_compare and ems_tune pipelines");
   const toml::node* params = root.get("parameter");
   const toml::array* arr = params != nullptr ? params->as_array() : nullptr;
   if (params == nullptr) {
@@ -210,6 +254,10 @@ StudySpec load_study_spec(const fs::path& file) {
       s.parameters.push_back(read_parameter(*t, k, ctx));
     }
   }
+  for (const auto& p : s.parameters)
+    for (const auto& f : s.fixed)
+      if (!p.key.empty() && p.key == f.key)
+        ctx.problems.add(p.where, "parameter key = \"" + p.key + "\": also fixed in [set]; give it in one place");
   for (std::size_t i = 0; i < s.parameters.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (!s.parameters[i].key.empty() && s.parameters[i].key == s.parameters[j].key)
@@ -239,7 +287,20 @@ std::string StudyCase::label() const {
   return s + ")";
 }
 
+std::vector<config::Override> StudyCase::all_overrides() const {
+  std::vector<config::Override> all = fixed;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return all;
+}
+
 std::vector<StudyCase> expand_cases(const StudySpec& spec) {
+  std::vector<StudyCase> cases = expand_parameters(spec);
+  for (auto& c : cases) c.fixed = spec.fixed;
+  return cases;
+}
+
+namespace {
+std::vector<StudyCase> expand_parameters(const StudySpec& spec) {
   std::vector<StudyCase> cases;
   if (spec.parameters.empty()) return cases;
   if (spec.combine == "zip") {
@@ -267,5 +328,7 @@ std::vector<StudyCase> expand_cases(const StudySpec& spec) {
     }
   }
 }
+
+}  // namespace
 
 }  // namespace cf

@@ -4,7 +4,7 @@
 //   kind = "study"
 //   description = "EV mass x charge limit -> ERR on FTP-75"
 //   base = "../ev_thesis.toml"         # relative to the spec's folder
-//   pipeline = "ev"                    # regen table + EV cycles
+//   pipeline = "ev"                    # regen table + EV cycles; or ems_compare, ems_tune (scooter)
 //   combine = "product"                # or "zip" (all lists the same length)
 //   keep_tables = false                # also store each case's TableSet
 //   [ev]
@@ -39,6 +39,16 @@ struct EvStudyOptions {
   std::vector<std::string> braking{"active"};
 };
 
+// [ems]: the scooter pipelines. Every case runs the base config's hybrid
+// experiment run (experiments.hybrid_cycle / _repeat / _grade_pct /
+// _soc0_pct: vary or set those keys to change it).
+//   ems_compare: every strategy on the run, SOC-corrected fuel and gap to DP.
+//   ems_tune: the fuzzy tuner ([tune] budget of the config), then the tuned
+//     system, the default one and DP on the run.
+struct EmsStudyOptions {
+  std::string tune_on = "run";  // "run": each case tunes on its own run; "training": on [[tune.training]]
+};
+
 struct StudySpec {
   std::filesystem::path file;  // the spec, as named
   std::string kind;            // "study"
@@ -48,6 +58,11 @@ struct StudySpec {
   std::string combine = "product";
   bool keep_tables = false;
   EvStudyOptions ev;
+  EmsStudyOptions ems;
+  // [set]: fixed overrides applied to every case before its parameters
+  // (dotted keys, or nested tables: [set.tune] starts = 1), e.g. a small
+  // tune budget; not columns of the cases table. In key order.
+  std::vector<config::Override> fixed;
   std::vector<StudyParameter> parameters;
 };
 
@@ -60,7 +75,9 @@ StudySpec load_study_spec(const std::filesystem::path& file);
 struct StudyCase {
   std::size_t index = 0;                     // 0-based, in expansion order
   std::vector<config::Override> overrides;   // one per parameter, in spec order
+  std::vector<config::Override> fixed;       // the spec's [set], applied first
   std::string label() const;                 // "case 3 (vehicle.mass_kg = 1600, ...)"
+  std::vector<config::Override> all_overrides() const;  // fixed, then the parameters
 };
 
 // The cases of the spec (product or zip), in a fixed order.

@@ -82,7 +82,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         "scooter_rex_fuzzy_default.fll", "scooter_rex_fuzzy_default.fis", "scooter_rex_comparison.txt",
                         "scooter_rex_comparison.json",
                         // the shipped example studies (calib/studies/)
-                        "ev_mass_charge.csv"}) {
+                        "ev_mass_charge.csv", "scooter_battery_grade.csv"}) {
     SCOPED_TRACE(f);
     const std::string text = test::read_text(a / f);
     EXPECT_EQ(text, test::read_text(b / f));
@@ -96,6 +96,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   EXPECT_EQ(test::read_text(a / "scooter_rex.h5"), test::read_text(b / "scooter_rex.h5"));
   EXPECT_EQ(test::read_text(a / "ev_mass_charge.h5"), test::read_text(b / "ev_mass_charge.h5"));
   EXPECT_FALSE(std::filesystem::exists(a / "ev_mass_charge.cases")) << "the main job removes a finished study's journal";
+  EXPECT_EQ(test::read_text(a / "scooter_battery_grade.h5"), test::read_text(b / "scooter_battery_grade.h5"));
 }
 
 struct BadInput {
