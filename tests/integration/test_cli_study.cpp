@@ -177,6 +177,114 @@ TEST(CliStudy, CtrlCStopsCleanlyWithExit130AndARunContinues) {
   EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
 }
 
+// ---- the scooter pipelines ---------------------------------------------------
+
+// The CSV's rows as numbers, and its column names.
+struct Csv {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  double at(std::size_t row, const std::string& column) const {
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      if (columns[k] == column) return rows.at(row).at(k);
+    ADD_FAILURE() << "no column " << column;
+    return 0;
+  }
+};
+Csv read_csv(const fs::path& file) {
+  Csv c;
+  std::istringstream in(test::read_text(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ls(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    if (c.columns.empty()) {
+      c.columns = cells;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& x : cells) row.push_back(std::stod(x));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+std::string scooter_spec(const std::string& pipeline, const std::string& set) {
+  return "kind = \"study\"\nbase = \"" + (test::calib_dir() / "scooter_rex.toml").generic_string() +
+         "\"\npipeline = \"" + pipeline + "\"\n[set]\n\"experiments.hybrid_repeat\" = 3\n\"dp.soc_step_pct\" = 0.2\n" + set +
+         "[[parameter]]\nkey = \"experiments.hybrid_grade_pct\"\nvalues = [0.0, 5.0]\n";
+}
+
+TEST(CliStudy, EmsCompareGivesEveryStrategysFuelAndItsGapToDp) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", scooter_spec("ems_compare", ""));
+  auto r = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                        shell_quote((d / "c.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = read_csv(d / "c.csv");
+  ASSERT_EQ(c.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double dp = c.at(i, "dp_fuel_corr_g");
+    EXPECT_GT(dp, 0);
+    for (const char* s : {"electric", "thermostat", "follower", "fuzzy", "ecms"}) {
+      SCOPED_TRACE(s);
+      // The gap column is the fuel column against DP's. (On a run this short
+      // the SOC correction of a strategy that ends off SOC0 can put its
+      // corrected fuel below DP's, so no ordering is asserted here.)
+      const double fuel = c.at(i, std::string(s) + "_fuel_corr_g");
+      CF_EXPECT_CLOSE_REL(c.at(i, std::string(s) + "_gap_to_dp_pct"), 100 * (fuel - dp) / dp, 1e-12);
+    }
+  }
+  // Each case is the same run as `calforge ems simulate` with the same keys
+  // on the command line: the overrides reach the model.
+  auto sim = run_calforge("ems simulate --config " + shell_quote((test::calib_dir() / "scooter_rex.toml").string()) +
+                          " --strategy fuzzy --cycle ece15 --repeat 3 --grade-pct 5 --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const double fuel_sim = nlohmann::json::parse(sim.out).at("fuel_soc_corrected_g").get<double>();
+  CF_EXPECT_CLOSE_REL(c.at(1, "fuzzy_fuel_corr_g"), fuel_sim, 1e-15);
+  // Physics across cases: the 5 % grade needs more fuel than the flat, for DP and for every strategy.
+  EXPECT_GT(c.at(1, "dp_fuel_corr_g"), 1.2 * c.at(0, "dp_fuel_corr_g"));
+  EXPECT_GT(c.at(1, "fuzzy_fuel_corr_g"), c.at(0, "fuzzy_fuel_corr_g"));
+  CF_EXPECT_CLOSE(c.at(0, "distance_km"), c.at(1, "distance_km"), 1e-12);
+}
+
+TEST(CliStudy, EmsTuneNeverEndsWorseThanTheConfigsSystemAndStaysAboveDp) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", scooter_spec("ems_tune", "\"tune.starts\" = 1\n\"tune.global_evaluations\" = 30\n"
+                                                          "\"tune.local_evaluations\" = 20\n\"tune.rule_sweeps\" = 0\n"));
+  auto r1 = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                         shell_quote((d / "t1.h5").string()) + " --jobs 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  auto r2 = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                         shell_quote((d / "t2.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(test::read_text(d / "t1.csv"), test::read_text(d / "t2.csv")) << "seeded tune: independent of --jobs";
+  const Csv c = read_csv(d / "t1.csv");
+  ASSERT_EQ(c.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    // Start 0 is the config's system: the tuned objective cannot be worse.
+    EXPECT_LE(c.at(i, "tune_objective_tuned"), c.at(i, "tune_objective_default"));
+    EXPECT_GT(c.at(i, "tune_evaluations"), 0);
+    EXPECT_LE(c.at(i, "tune_evaluations"), 50);  // the [set] budget, not the config's
+    EXPECT_GT(c.at(i, "tuned_fuel_corr_g"), c.at(i, "dp_fuel_corr_g") * (1 - 0.005));
+    CF_EXPECT_CLOSE_REL(c.at(i, "tuned_gap_to_dp_pct"),
+                        100 * (c.at(i, "tuned_fuel_corr_g") / c.at(i, "dp_fuel_corr_g") - 1), 1e-9);
+  }
+}
+
+TEST(CliStudy, ABadScooterOverrideIsReportedWithItsCase) {
+  test::TempDir d;
+  std::string spec = scooter_spec("ems_compare", "");
+  spec.replace(spec.find("[0.0, 5.0]"), 10, "[0.0, 5.0]\n[[parameter]]\nkey = \"battery.capacity_Ah\"\nvalues = [31.5, -1]");
+  test::write_text(d / "s.toml", spec);
+  auto r = run_calforge("study --spec " + shell_quote((d / "s.toml").string()) + " --out " +
+                        shell_quote((d / "o.h5").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("case 1 (experiments.hybrid_grade_pct = 0, battery.capacity_Ah = -1)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("battery.capacity_Ah = -1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.h5"));
+}
+
 #if defined(CALFORGE_HAVE_MPI)
 // ---- under mpirun (built with CALFORGE_MPI) ---------------------------------
 

@@ -107,5 +107,59 @@ TEST(StudySpec, BadSpecsNameThePlaceAndTheRule) {
             std::string::npos);
 }
 
+// [set]: fixed overrides (dotted keys or nested tables) on every case, before
+// its parameters, and never a column; clashes with a parameter reported.
+TEST(StudySpec, SetGivesFixedOverridesAppliedBeforeTheParameters) {
+  SpecFile f("[set]\n\"tune.starts\" = 1\n[set.dp]\nsoc_step_pct = 0.2\n"
+             "[[parameter]]\nkey = \"a.x\"\nvalues = [1, 2]\n");
+  const StudySpec s = load_study_spec(f.path);
+  ASSERT_EQ(s.fixed.size(), 2u);  // in key order (toml++ tables are sorted)
+  EXPECT_EQ(s.fixed[0].key, "dp.soc_step_pct");
+  EXPECT_EQ(s.fixed[1].key, "tune.starts");
+  const auto cases = expand_cases(s);
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[1].overrides.size(), 1u) << "the parameters only (the cases table's columns)";
+  const auto all = cases[1].all_overrides();
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].key, "dp.soc_step_pct");
+  EXPECT_EQ(all[2].key, "a.x");
+  EXPECT_EQ(as_double(all[2].value), 2);
+  EXPECT_EQ(cases[1].label(), "case 1 (a.x = 2)");
+  EXPECT_NE(errors_of("[set]\n\"a.x\" = 3\n[[parameter]]\nkey = \"a.x\"\nvalues = [1]\n").find("also fixed in [set]"),
+            std::string::npos);
+  EXPECT_NE(errors_of("[set]\n\"a.y\" = [1, 2]\n[[parameter]]\nkey = \"a.x\"\nvalues = [1]\n")
+                .find("set.a.y = [1, 2]: must be a number, string or boolean"),
+            std::string::npos);
+}
+
+TEST(StudySpec, ScooterPipelinesTakeTheirOwnSection) {
+  auto spec = [](const std::string& pipeline, const std::string& body) {
+    return "pipeline = \"" + pipeline + "\"\n" + body + "[[parameter]]\nkey = \"a.x\"\nvalues = [1]\n";
+  };
+  // (SpecFile writes pipeline = "ev" first; a second key would be a TOML error, so build the file here.)
+  auto errors = [](const std::string& text) {
+    test::TempDir d;
+    test::write_text(d / "base.toml", "kind = \"scooter_rex\"\n");
+    test::write_text(d / "s.toml", "kind = \"study\"\nbase = \"base.toml\"\n" + text);
+    try {
+      load_study_spec(d / "s.toml");
+    } catch (const UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(errors(spec("ems_tune", "[ems]\ntune_on = \"training\"\n")), "");
+  EXPECT_EQ(errors(spec("ems_compare", "")), "");
+  EXPECT_NE(errors(spec("ems_tune", "[ems]\ntune_on = \"cycle\"\n")).find("ems.tune_on = \"cycle\": must be one of"),
+            std::string::npos);
+  EXPECT_NE(errors(spec("ems_compare", "[ev]\ncycles = [\"ftp75\"]\n")).find("ev: only for pipeline = \"ev\""),
+            std::string::npos);
+  EXPECT_NE(errors(spec("ev", "[ems]\ntune_on = \"run\"\n")).find("ems: only for the ems_compare and ems_tune"),
+            std::string::npos);
+  EXPECT_NE(errors(spec("ems_compare", "keep_tables = true\n")).find("ems_compare has no tables to keep"),
+            std::string::npos);
+  EXPECT_NE(errors(spec("regen", "")).find("pipeline = \"regen\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cf
