@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,9 @@ class Axis {
     std::size_t i;
     if (fast_) {
       // 0 < x - front < span, so the product is in [0, n-1] up to rounding.
-      i = static_cast<std::size_t>((x - front_) * inv_step_);
+      // Converted through int64 (one instruction): double -> unsigned 64-bit
+      // is a branchy sequence on x86-64.
+      i = static_cast<std::size_t>(static_cast<std::int64_t>((x - front_) * inv_step_));
       if (i > last_i_) i = last_i_;
       // Rounding, or steps that are only nearly equal, can land one interval off.
       while (x < v[i]) --i;

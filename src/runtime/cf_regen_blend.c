@@ -1,5 +1,6 @@
 #include "cf_regen_blend.h"
 
+#include <float.h>
 #include <math.h>
 
 /* C99's isfinite: a classification macro (no libm call). */
@@ -43,7 +44,8 @@ void cf_blend_reset(cf_blend_state *s) {
   s->sampled = 0;
 }
 
-double cf_blend_friction_force(const cf_blend_params *p, double pedal) {
+/* The friction curve, static so that the step inlines it. */
+static double cf_friction_curve(const cf_blend_params *p, double pedal) {
   size_t i;
   size_t n;
   double f;
@@ -64,6 +66,8 @@ double cf_blend_friction_force(const cf_blend_params *p, double pedal) {
   return cf_min(f, p->friction_capacity_N);
 }
 
+double cf_blend_friction_force(const cf_blend_params *p, double pedal) { return cf_friction_curve(p, pedal); }
+
 int cf_blend_step(const cf_blend_params *p, cf_blend_state *s, const cf_blend_input *in,
                   cf_blend_output *out) {
   double f_mech_pedal, regen_wanted_N, limit_Nm, wanted_Nm, applied, since;
@@ -75,13 +79,15 @@ int cf_blend_step(const cf_blend_params *p, cf_blend_state *s, const cf_blend_in
   out->request_Nm = 0.0;
   out->sampled_now = 0;
   if (p == NULL || s == NULL || in == NULL) return CF_BLEND_ENULL;
-  if (!cf_finite(in->pedal) || in->pedal < 0.0 || in->pedal > 1.0) return CF_BLEND_EBADINPUT;
-  if (!cf_finite(in->brake_force_cmd_N) || in->brake_force_cmd_N < 0.0) return CF_BLEND_EBADINPUT;
-  if (!cf_finite(in->regen_torque_max_Nm) || in->regen_torque_max_Nm < 0.0) return CF_BLEND_EBADINPUT;
-  if (!cf_finite(in->dt_s) || !(in->dt_s > 0.0)) return CF_BLEND_EBADINPUT;
+  /* One range test each; NaN fails every comparison and DBL_MAX excludes
+   * +inf, so each is "finite and in range" in two comparisons. */
+  if (!((in->pedal >= 0.0) && (in->pedal <= 1.0))) return CF_BLEND_EBADINPUT;
+  if (!((in->brake_force_cmd_N >= 0.0) && (in->brake_force_cmd_N <= DBL_MAX))) return CF_BLEND_EBADINPUT;
+  if (!((in->regen_torque_max_Nm >= 0.0) && (in->regen_torque_max_Nm <= DBL_MAX))) return CF_BLEND_EBADINPUT;
+  if (!((in->dt_s > 0.0) && (in->dt_s <= DBL_MAX))) return CF_BLEND_EBADINPUT;
 
   /* What the driver's demand asks of the motor now (N*m), per strategy. */
-  f_mech_pedal = cf_blend_friction_force(p, in->pedal);
+  f_mech_pedal = cf_friction_curve(p, in->pedal);
   if (p->strategy == CF_BRAKING_PASSIVE) {
     regen_wanted_N = cf_max(0.0, in->brake_force_cmd_N - f_mech_pedal);
   } else {
