@@ -7,6 +7,10 @@
 #include "ev/ev_config.hpp"
 #include "regen/grid_sweep.hpp"
 
+#include <vector>
+
+#include "core/parallel.hpp"
+
 namespace {
 
 const cf::RegenProblem& problem() {
@@ -30,6 +34,32 @@ void BM_RegenSweepProduction(benchmark::State& state) {
   points_counter(state);
 }
 BENCHMARK(BM_RegenSweepProduction)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What this machine gives two threads at all: the same thread machinery
+// (parallel_for_blocks, blocks of 32 cells) over the sweep's cell count, each
+// cell a dependent chain of arithmetic of about the sweep's cost per cell and
+// no memory traffic. Its 1-to-2-thread ratio is the ceiling the sweep's
+// speed-up is measured against (on a VM whose two vCPUs share a core, or a
+// busy host, it is well below 2).
+void BM_ParallelCeiling(benchmark::State& state) {
+  const auto threads = static_cast<unsigned>(state.range(0));
+  const auto& p = problem();
+  const std::size_t cells = p.soc_pct.size() * p.speed_rpm.size();
+  std::vector<double> out(cells);
+  for (auto _ : state) {
+    cf::parallel_for_blocks(cells, 32, threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c) {
+        double x = 1.0 + 1e-9 * static_cast<double>(c);
+        for (int i = 0; i < 300; ++i) x = x * 0.999999 + 1e-7 / x;
+        out[c] = x;
+      }
+    });
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(cells));
+}
+BENCHMARK(BM_ParallelCeiling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RegenSweepReference(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid_reference(problem()));
