@@ -42,23 +42,32 @@ static inline size_t rt_locate_near(const rt_axis *a, double x, double *t, size_
   return i;
 }
 
-static inline double rt_curve_at_hint(const rt_curve *c, double x, size_t *hint) {
-  double t;
-  const size_t i = rt_locate_near(&c->x, x, &t, hint);
+/* The value in interval i at fraction t (two-weight form of core/lut.hpp:
+ * exact at t = 0 and 1, so the ends clamp to the stored values). */
+static inline double rt_curve_value(const rt_curve *c, size_t i, double t) {
   const size_t next = c->x.n > 1 ? 1 : 0;
   return (1.0 - t) * c->v[i] + t * c->v[i + next];
 }
-
-static inline double rt_map_at_hint(const rt_map *m, double x, double y, size_t *hx, size_t *hy) {
-  double tx, ty, lo, hi;
-  const size_t ix = rt_locate_near(&m->x, x, &tx, hx);
-  const size_t iy = rt_locate_near(&m->y, y, &ty, hy);
+static inline double rt_map_value(const rt_map *m, size_t ix, double tx, size_t iy, double ty) {
   const size_t ny = m->y.n;
   const size_t next_x = m->x.n > 1 ? ny : 0, next_y = ny > 1 ? 1 : 0;
   const double *z = m->z + ix * ny + iy;
-  lo = (1.0 - ty) * z[0] + ty * z[next_y];
-  hi = (1.0 - ty) * z[next_x] + ty * z[next_x + next_y];
+  const double lo = (1.0 - ty) * z[0] + ty * z[next_y];
+  const double hi = (1.0 - ty) * z[next_x] + ty * z[next_x + next_y];
   return (1.0 - tx) * lo + tx * hi;
+}
+
+static inline double rt_curve_at_hint(const rt_curve *c, double x, size_t *hint) {
+  double t;
+  const size_t i = rt_locate_near(&c->x, x, &t, hint);
+  return rt_curve_value(c, i, t);
+}
+
+static inline double rt_map_at_hint(const rt_map *m, double x, double y, size_t *hx, size_t *hy) {
+  double tx, ty;
+  const size_t ix = rt_locate_near(&m->x, x, &tx, hx);
+  const size_t iy = rt_locate_near(&m->y, y, &ty, hy);
+  return rt_map_value(m, ix, tx, iy, ty);
 }
 
 #endif /* RT_INTERP_H */

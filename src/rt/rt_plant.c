@@ -1,4 +1,5 @@
 #include "rt_model.h"
+#include "rt_interp.h"
 
 #include <math.h>
 
@@ -29,20 +30,14 @@ static size_t rt_locate(const rt_axis *a, double x, double *t) {
 double rt_curve_at(const rt_curve *c, double x) {
   double t;
   const size_t i = rt_locate(&c->x, x, &t);
-  const size_t next = c->x.n > 1 ? 1 : 0;
-  return (1.0 - t) * c->v[i] + t * c->v[i + next];
+  return rt_curve_value(c, i, t);
 }
 
 double rt_map_at(const rt_map *m, double x, double y) {
-  double tx, ty, lo, hi;
+  double tx, ty;
   const size_t ix = rt_locate(&m->x, x, &tx);
   const size_t iy = rt_locate(&m->y, y, &ty);
-  const size_t ny = m->y.n;
-  const size_t next_x = m->x.n > 1 ? ny : 0, next_y = ny > 1 ? 1 : 0;
-  const double *z = m->z + ix * ny + iy;
-  lo = (1.0 - ty) * z[0] + ty * z[next_y];
-  hi = (1.0 - ty) * z[next_x] + ty * z[next_x + next_y];
-  return (1.0 - tx) * lo + tx * hi;
+  return rt_map_value(m, ix, tx, iy, ty);
 }
 
 static int rt_finite(double x) { return isfinite(x) ? 1 : 0; }
