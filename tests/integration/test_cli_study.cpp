@@ -343,6 +343,43 @@ TEST(CliStudyMpi, BadOverridesAreReportedOnceAndEveryRankExits1) {
   EXPECT_FALSE(fs::exists(d / "o.h5"));
   EXPECT_EQ(journal_entries(d / "o.cases"), 0u);
 }
+// What mpirun does when it is interrupted (Ctrl-C): SIGTERM to every rank
+// (then SIGKILL a second later). The ranks stop after their running cases,
+// rank 0 journals what came back and exits 130; the rerun (threads here)
+// resumes and matches a clean run byte for byte.
+TEST(CliStudyMpi, SigtermToTheRanksStopsCleanlyAndTheRunResumes) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", long_spec());
+  const std::string spec = shell_quote((d / "s.toml").string());
+  std::string mpirun = "mpirun -np 2";
+  if (geteuid() == 0) mpirun += " --allow-run-as-root";
+  if (std::thread::hardware_concurrency() <= 2) mpirun += " --oversubscribe";
+  const std::string cmd = "( ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" " + mpirun + " '" +
+                          std::string(CF_CALFORGE_EXE) + "' study --spec " + spec + " --out " +
+                          shell_quote((d / "m.h5").string()) + " >/dev/null 2>&1 & p=$!; echo $p > " +
+                          shell_quote((d / "pid").string()) + "; wait $p; echo $? > " + shell_quote((d / "rc").string()) +
+                          " ) >/dev/null 2>&1 &";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  wait_for([&] { return fs::exists(d / "pid"); }, 30);
+  wait_for([&] { return journal_entries(d / "m.cases") >= 1 || fs::exists(d / "rc"); }, 300);
+  ASSERT_FALSE(fs::exists(d / "rc")) << "the study ended before it could be stopped";
+  const std::string mpirun_pid = test::read_text(d / "pid");
+  ASSERT_EQ(std::system(("pkill -TERM -P " + mpirun_pid.substr(0, mpirun_pid.find('\n'))).c_str()), 0)
+      << "the ranks are mpirun's children";
+  wait_for([&] { return fs::exists(d / "rc"); }, 120);
+  EXPECT_NE(test::read_text(d / "rc"), "0\n");
+  EXPECT_FALSE(fs::exists(d / "m.h5")) << "no study file before every case is done";
+  const std::size_t kept = journal_entries(d / "m.cases");
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 8u);
+  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "m.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
+  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(test::read_text(d / "m.h5"), test::read_text(d / "c.h5"));
+  EXPECT_EQ(test::read_text(d / "m.csv"), test::read_text(d / "c.csv"));
+}
 #endif  // CALFORGE_HAVE_MPI
 
 }  // namespace
