@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <sys/wait.h>
 #include <thread>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/paths.hpp"
+#include "core/progress.hpp"
 #include "ems/scooter_build.hpp"
 #include "export/ecu_exports.hpp"
 #include "ev/experiments.hpp"
@@ -26,6 +28,7 @@ struct RunOptions {
   std::string out = "tables";
   std::string tuned_fuzzy;  // reuse this tuned scooter fuzzy system (.fll/.h5) instead of tuning
   unsigned seed = 1;        // the scooter tuner's seed (fixed: the committed tables)
+  bool progress = false;    // periodic progress lines on stderr when it is not a terminal
 };
 
 // The shipped configs the main job runs, relative to the calib folder.
@@ -98,20 +101,39 @@ void write_report(const std::string& out) {
 void run_main_job(const RunOptions& o) {
   check_output_dir(o.out);  // before minutes of work: a bad --out fails at once
   // Compute everything first, then write: a failing config writes nothing.
+  // Progress (stderr) covers the compute steps: each EV regen build, each
+  // scooter build (with its tune), each EV experiment matrix, the exports;
+  // it ends before the results are printed on stdout.
+  constexpr std::size_t kEv = std::size(kShippedEvConfigs), kScooter = std::size(kShippedScooterConfigs);
   std::vector<RegenBuild> builds;
-  for (const char* name : kShippedEvConfigs) builds.push_back(build_regen(calib_dir() / name, {"smooth", std::max(1u, std::thread::hardware_concurrency()), false}));
   std::vector<ScooterBuild> scooters;
-  for (const char* name : kShippedScooterConfigs)
-    scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed,
-                                                          std::max(1u, std::thread::hardware_concurrency()), false}));
-  // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
   std::vector<EvExperiments> experiments;
-  for (const auto& b : builds)
-    experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
-  // DCM, A2L, CDFX, calibratable header and CSV of every set, generated before anything is written.
   std::vector<EcuExports> ecu;
-  for (const auto& b : builds) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
-  for (const auto& b : scooters) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
+  {
+    Progress progress("run", 2 * kEv + kScooter + 1, progress_mode(o.progress));
+    const unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+    for (const char* name : kShippedEvConfigs) {
+      progress.status(std::string("regen tables of ") + name);
+      builds.push_back(build_regen(calib_dir() / name, {"smooth", jobs, false}));
+      progress.tick();
+    }
+    for (const char* name : kShippedScooterConfigs) {
+      progress.status(std::string(o.tuned_fuzzy.empty() ? "tuning and comparing " : "comparing ") + name);
+      scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed, jobs, false}));
+      progress.tick();
+    }
+    // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
+    for (const auto& b : builds) {
+      progress.status("experiments of " + b.model.provenance.config_name);
+      experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
+      progress.tick();
+    }
+    // DCM, A2L, CDFX, calibratable header and CSV of every set, generated before anything is written.
+    progress.status("ECU exports");
+    for (const auto& b : builds) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
+    for (const auto& b : scooters) ecu.push_back(ecu_exports(ecu_subset(b.tables), b.tables));
+    progress.tick("computed");
+  }
   for (const auto& b : builds) {
     OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n"
@@ -149,6 +171,7 @@ void run_main_job(const RunOptions& o) {
     so.out = std::filesystem::path(o.out) / (spec_file.stem().string() + ".h5");
     so.jobs = std::max(1u, std::thread::hardware_concurrency());
     so.remove_journal = true;
+    so.progress_lines = o.progress;
     const StudyOutcome r = run_study(spec, so);
     std::cout << "study " << spec_file.filename().generic_string() << ": " << r.total << " cases\nwrote "
               << r.h5.generic_string() << ", " << r.csv.generic_string() << "\n";
@@ -165,6 +188,8 @@ void add_run_command(CLI::App& app) {
                   "Reuse this tuned scooter fuzzy system (.fll or .h5, e.g. tables/scooter_rex_fuzzy.fll) instead of "
                   "tuning it (the sanitizer test does; the Release run in scripts/test.sh tunes)");
   cmd->add_option("--seed", opts->seed, "Seed of the scooter fuzzy tuner (default 1)");
+  cmd->add_flag("--progress", opts->progress,
+                "Progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");
   cmd->callback([opts] { run_main_job(*opts); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -20,19 +21,28 @@ Progress::Progress(std::string label, std::size_t total, ProgressMode mode)
 Progress::~Progress() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (mode_ == ProgressMode::kOff) return;
-  draw(true);
+  if (changed_) draw(true);  // the final state, unless it is already on screen
   if (mode_ == ProgressMode::kBar && drawn_) std::cerr << "\n";
 }
 
 void Progress::skip(std::size_t n) {
   std::lock_guard<std::mutex> lock(mutex_);
   skipped_ += n;
+  changed_ = true;
+}
+
+void Progress::status(const std::string& note) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  note_ = note;
+  changed_ = true;
+  if (mode_ != ProgressMode::kOff) draw(mode_ == ProgressMode::kBar);
 }
 
 void Progress::tick(const std::string& note) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
   if (!note.empty()) note_ = note;
+  changed_ = true;
   if (mode_ != ProgressMode::kOff) draw(false);
 }
 
@@ -42,6 +52,7 @@ void Progress::draw(bool force) {
   // A bar redraws at most 10 times a second; lines every 5 s.
   if (!force && since_last < (mode_ == ProgressMode::kBar ? 0.1 : 5.0) && done_ + skipped_ < total_) return;
   last_ = now;
+  changed_ = false;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const std::size_t finished = done_ + skipped_;
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
@@ -52,7 +63,10 @@ void Progress::draw(bool force) {
   if (!note_.empty()) line += ", " + note_;
   if (mode_ == ProgressMode::kBar) {
     constexpr int kWidth = 24;
-    const int fill = total_ > 0 ? static_cast<int>(kWidth * static_cast<double>(finished) / static_cast<double>(total_)) : kWidth;
+    // Clamped: a job may finish more items than it announced (a budget).
+    const int fill = total_ > 0 ? std::min(kWidth, static_cast<int>(kWidth * static_cast<double>(finished) /
+                                                                     static_cast<double>(total_)))
+                                : kWidth;
     std::cerr << "\r[" << std::string(static_cast<std::size_t>(fill), '#')
               << std::string(static_cast<std::size_t>(kWidth - fill), '.') << "] " << line << "\033[K" << std::flush;
   } else {

@@ -28,6 +28,9 @@ class Progress {
   void tick(const std::string& note = "");
   // Items already done before this run (resumed work): counted, not timed.
   void skip(std::size_t n);
+  // What is running now (shown after the counts until the next note); for
+  // jobs whose items are few and long, so the line says what it waits on.
+  void status(const std::string& note);
 
  private:
   void draw(bool force);
@@ -39,6 +42,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
   std::mutex mutex_;
   bool drawn_ = false;
+  bool changed_ = false;  // something happened since the last draw
 };
 
 }  // namespace cf

@@ -65,9 +65,14 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   const std::string tuned = " --tuned-fuzzy " + shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
   auto r1 = run_calforge("run --out " + shell_quote(a.path().string()) + tuned);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
-  auto r2 = run_calforge("run --out " + shell_quote(b.path().string()) + tuned);
+  // The second run asks for progress lines (stderr is a pipe here): they go
+  // to stderr only, so the outputs must still be the same bytes.
+  auto r2 = run_calforge("run --progress --out " + shell_quote(b.path().string()) + tuned);
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   ::unsetenv("CALFORGE_NO_REPORT");
+  EXPECT_EQ(r1.err.find("run: "), std::string::npos) << "progress off a terminal without --progress:\n" << r1.err;
+  EXPECT_NE(r2.err.find("run: 6/6, "), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("study ev_mass_charge.toml: 12/12, "), std::string::npos) << r2.err;
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
                         "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
                         "ev_realistic.h", "ev_realistic_summary.txt", "ev_realistic_experiments.json",
