@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/config.hpp"
 #include "core/parallel.hpp"
@@ -116,14 +117,17 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
   RegenSweep s = allocate(pb);
   const std::size_t ns = s.n_speed, nt = s.n_torque;
   // Motor side, independent of SOC: P_e(speed, torque) and the torque limit.
-  std::vector<double> p_e(ns * nt), tau_max(ns), w(ns);
-  parallel_for_blocks(ns, 8, threads, [&](std::size_t j0, std::size_t j1) {
-   for (std::size_t j = j0; j < j1; ++j) {
-    w[j] = speed_rad_s(pb, j);
-    tau_max[j] = gen_torque_max(pb.motor, w[j]);
-    for (std::size_t i = 0; i < nt; ++i) p_e[j * nt + i] = gen_electrical_power(pb.motor, pb.torque_Nm[i], w[j]);
-   }
-  });
+  // p_e is left uninitialised (every slot is written below): zero-filling
+  // 0.7 MB on one thread first would serialise the page faults too.
+  const std::unique_ptr<double[]> p_e(new double[ns * nt]);
+  std::vector<double> tau_max(ns), w(ns);
+  auto motor_rows = [&](std::size_t j0, std::size_t j1) {
+    for (std::size_t j = j0; j < j1; ++j) {
+      w[j] = speed_rad_s(pb, j);
+      tau_max[j] = gen_torque_max(pb.motor, w[j]);
+      for (std::size_t i = 0; i < nt; ++i) p_e[j * nt + i] = gen_electrical_power(pb.motor, pb.torque_Nm[i], w[j]);
+    }
+  };
   std::vector<RegenBatteryState> battery(s.n_soc);
   for (std::size_t k = 0; k < s.n_soc; ++k)
     battery[k] = regen_battery_state(pb.pack, pb.soc_pct[k] * config::kPctToFraction, pb.soc_max_regen);
@@ -163,11 +167,16 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
         has_next ? evaluate_regen_point(b, pb.torque_Nm[best_i + 1], tau_max[j], pe[best_i + 1]) : RegenPoint{};
     s.binding[c] = classify(w[j], s.torque_Nm[c], tau_max[j], next, has_next);
   };
-  // Cells are independent and each writes only its own slots.
+  // Cells are independent and each writes only its own slots. One set of
+  // threads does both loops: the motor rows (2 speeds a block), then, once
+  // all are written, the cells (a thread start costs ~2 % of the sweep).
   constexpr std::size_t kCellsPerBlock = 32;
-  parallel_for_blocks(s.n_soc * ns, kCellsPerBlock, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c) cell(c);
-  });
+  parallel_phases_blocks(
+      ns, 2, motor_rows, s.n_soc * ns, kCellsPerBlock,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t c = begin; c < end; ++c) cell(c);
+      },
+      threads);
   return s;
 }
 

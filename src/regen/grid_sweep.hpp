@@ -54,7 +54,8 @@ struct RegenSweep {
 
 // Production path: motor quantities precomputed per (speed, torque) once and
 // reused for every SOC; identical table to the reference (a test checks).
-// `threads` > 1 spreads the SOC rows over that many threads; the table is
+// `threads` > 1 spreads the motor rows, then the cells, over that many
+// threads (one thread start for both, see parallel_phases_blocks); the table is
 // the same whatever the count.
 RegenSweep sweep_regen_grid(const RegenProblem& problem, unsigned threads = 1);
 
