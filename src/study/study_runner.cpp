@@ -331,7 +331,7 @@ constexpr int kTagDone = 5;     // worker -> 0: no request outstanding, no case 
 // Polling period of a main thread waiting for messages (OpenMPI's blocking
 // receive spins a core; this sleeps). Replies arrive while the next case
 // runs (one case queued ahead), so the period never delays a case.
-constexpr auto kPoll = std::chrono::microseconds(200);
+constexpr auto kPoll = std::chrono::milliseconds(2);
 
 json problems_json(const std::vector<Problem>& list) {
   json a = json::array();

@@ -5,24 +5,15 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "study/study_runner.hpp"
+#include "study_bench_spec.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
 fs::path spec_file() {
-  static const fs::path p = [] {
-    const fs::path dir = fs::temp_directory_path() / "calforge_bench_study";
-    fs::create_directories(dir);
-    std::ofstream(dir / "s.toml") << "kind = \"study\"\nbase = \"" << CF_SOURCE_DIR
-                                  << "/calib/ev_thesis.toml\"\npipeline = \"ev\"\n"
-                                     "[ev]\nregen_method = \"grid\"\ncycles = [\"ftp75\"]\nbraking = [\"active\"]\n"
-                                     "[[parameter]]\nkey = \"vehicle.mass_kg\"\nfrom = 1200\nto = 2000\ncount = 8\n"
-                                     "[[parameter]]\nkey = \"battery.charge_current_max_A\"\nfrom = 100\nto = 250\ncount = 8\n";
-    return dir / "s.toml";
-  }();
+  static const fs::path p = cf::bench::write_study64_spec(fs::temp_directory_path() / "calforge_bench_study");
   return p;
 }
 

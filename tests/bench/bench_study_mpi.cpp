@@ -15,12 +15,12 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include "study/study_mpi.hpp"
 #include "study/study_runner.hpp"
+#include "study_bench_spec.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -28,17 +28,11 @@ namespace fs = std::filesystem;
 std::unique_ptr<cf::MpiSession> g_mpi;
 
 fs::path spec_file() {
+  // One folder per job; every rank writes the same spec atomically and reads it.
   static const fs::path p = [] {
-    // One folder per job (rank 0 writes; every rank reads the spec).
     const char* job = std::getenv("OMPI_MCA_orte_ess_jobid");
-    const fs::path dir = fs::temp_directory_path() / ("calforge_bench_study_mpi" + std::string(job ? job : ""));
-    fs::create_directories(dir);
-    std::ofstream(dir / "s.toml") << "kind = \"study\"\nbase = \"" << CF_SOURCE_DIR
-                                  << "/calib/ev_thesis.toml\"\npipeline = \"ev\"\n"
-                                     "[ev]\nregen_method = \"grid\"\ncycles = [\"ftp75\"]\nbraking = [\"active\"]\n"
-                                     "[[parameter]]\nkey = \"vehicle.mass_kg\"\nfrom = 1200\nto = 2000\ncount = 8\n"
-                                     "[[parameter]]\nkey = \"battery.charge_current_max_A\"\nfrom = 100\nto = 250\ncount = 8\n";
-    return dir / "s.toml";
+    return cf::bench::write_study64_spec(fs::temp_directory_path() /
+                                         ("calforge_bench_study_mpi" + std::string(job ? job : "")));
   }();
   return p;
 }
