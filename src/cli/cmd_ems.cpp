@@ -2,7 +2,6 @@
 // energy manager (SPEC Part B, Part D). --json prints one JSON object (or
 // list) on stdout and nothing else; --trace writes the time series as HDF5
 // (atomically, after everything is computed).
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "core/format.hpp"
 #include "core/hdf5_io.hpp"
 #include "core/paths.hpp"
+#include "core/progress.hpp"
 #include "ems/comparison.hpp"
 #include "ems/fuzzy_io.hpp"
 #include "ems/report.hpp"
@@ -105,6 +105,7 @@ struct TuneCmdOptions {
   std::string config, out = ".";
   std::optional<unsigned> seed;
   unsigned jobs = 0;
+  bool progress = false;  // lines on stderr when it is not a terminal
 };
 
 void run_tune(const TuneCmdOptions& o) {
@@ -112,7 +113,7 @@ void run_tune(const TuneCmdOptions& o) {
   TuneOptions t;
   t.seed = o.seed ? *o.seed : static_cast<unsigned>(m.config.tune.seed);
   t.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  t.progress = isatty(fileno(stderr)) != 0;
+  t.progress = progress_mode(o.progress);
   const TuneResult r = tune_fuzzy(m, t);
   m.tuned_fuzzy = r.tuned;
   const std::string name = m.name + "_fuzzy";
@@ -206,6 +207,8 @@ void add_ems_command(CLI::App& app) {
   tu->add_option("--out", to->out, "Output folder for <config>_fuzzy.h5 / .h / .fll (default .)");
   tu->add_option("--seed", to->seed, "Seed of the starts (default: the config's tune.seed)");
   tu->add_option("--jobs", to->jobs, "Threads (default: all cores; the result does not depend on it)");
+  tu->add_flag("--progress", to->progress,
+               "Progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");
   tu->callback([to] { run_tune(*to); });
 
   auto xo = std::make_shared<ExportCmdOptions>();

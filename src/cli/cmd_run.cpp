@@ -119,7 +119,7 @@ void run_main_job(const RunOptions& o) {
     }
     for (const char* name : kShippedScooterConfigs) {
       progress.status(std::string(o.tuned_fuzzy.empty() ? "tuning and comparing " : "comparing ") + name);
-      scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed, jobs, false}));
+      scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed, jobs, ProgressMode::kOff}));
       progress.tick();
     }
     // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.

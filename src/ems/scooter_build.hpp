@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "ems/comparison.hpp"
 #include "ems/report.hpp"
 #include "ems/tuner.hpp"
@@ -21,7 +22,7 @@ struct ScooterBuildOptions {
   std::filesystem::path tuned_fuzzy;  // empty: tune
   unsigned seed = 1;
   unsigned jobs = 1;
-  bool progress = false;
+  ProgressMode progress = ProgressMode::kOff;  // the tune's (core/progress.hpp)
 };
 
 struct ScooterBuild {

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
 
 #include "core/format.hpp"
+#include "core/progress.hpp"
 #include "ems/report.hpp"
 
 namespace cf {
@@ -158,9 +160,21 @@ struct Shared {
   std::atomic<int> evaluations{0};
   std::mutex mu;
   double best = INFINITY;
-  bool progress = false;
-  std::chrono::steady_clock::time_point t0, last_print;
+  Progress* progress = nullptr;  // evaluations against the nominal budget (none: nullptr)
 };
+
+// One more evaluation with value f: counted, and shown with the best so far.
+void note_evaluation(Shared& shared, double f) {
+  ++shared.evaluations;
+  if (shared.progress == nullptr) return;
+  double best;
+  {
+    std::lock_guard<std::mutex> lock(shared.mu);
+    shared.best = std::min(shared.best, f);
+    best = shared.best;
+  }
+  shared.progress->tick("best objective " + num(best, 6));
+}
 
 struct StageData {
   Shared* shared;
@@ -174,18 +188,7 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
   const std::vector<double> v(x, x + n);
   const double f = (*d->shared->objective)(tune_system_of(v, *d->rules, d->shared->ranges));
   ++d->count;
-  const int total = ++d->shared->evaluations;
-  if (d->shared->progress) {
-    std::lock_guard<std::mutex> lock(d->shared->mu);
-    d->shared->best = std::min(d->shared->best, f);
-    const auto now = std::chrono::steady_clock::now();
-    if (now - d->shared->last_print > std::chrono::milliseconds(500)) {
-      d->shared->last_print = now;
-      std::fprintf(stderr, "\rtune: %d evaluations, best objective %.6f, %.1f s   ", total, d->shared->best,
-                   std::chrono::duration<double>(now - d->shared->t0).count());
-      std::fflush(stderr);
-    }
-  }
+  note_evaluation(*d->shared, f);
   return f;
 }
 
@@ -234,7 +237,7 @@ double rule_pass(const TuneObjective& objective, const std::vector<double>& x, c
         f.rules[r] = c;
         const double v = objective(f);
         ++count;
-        ++shared.evaluations;
+        note_evaluation(shared, v);
         if (v < best_f) {
           best_f = v;
           best = c;
@@ -267,8 +270,16 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   Shared shared;
   shared.objective = &objective;
   shared.ranges = tune_ranges(m);
-  shared.progress = o.progress;
-  shared.t0 = shared.last_print = t0;
+  // The nominal budget: every start's global and local stages and its rule
+  // sweeps (a time cap ends stages early; a second local stage after a rule
+  // change runs past it, the bar then stays full).
+  const std::size_t budget =
+      static_cast<std::size_t>(t.starts) *
+      static_cast<std::size_t>(t.global_evaluations + t.local_evaluations +
+                               t.rule_sweeps * static_cast<int>(kFuzzyRules * (kO - 1)));
+  std::optional<Progress> progress;
+  if (o.progress != ProgressMode::kOff) progress.emplace("tune", budget, o.progress);
+  shared.progress = progress ? &*progress : nullptr;
 
   const std::vector<double> x_default = tune_params_of(m.fuzzy, shared.ranges);
   res.starts.resize(static_cast<std::size_t>(t.starts));
@@ -326,7 +337,7 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   const unsigned jobs = std::max(1u, std::min(o.jobs, static_cast<unsigned>(t.starts)));
   for (unsigned k = 0; k < jobs; ++k) threads.emplace_back(worker);
   for (auto& th : threads) th.join();
-  if (o.progress) std::fprintf(stderr, "\n");
+  progress.reset();  // ends the bar before anything else is printed
   if (!error.empty()) throw UserError("tune", error);
 
   // The best start; ties go to the lower index (deterministic).

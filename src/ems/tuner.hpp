@@ -47,6 +47,7 @@
 #include <string>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "ems/simulator.hpp"
 
 namespace cf {
@@ -128,7 +129,7 @@ struct TuneResult {
 struct TuneOptions {
   unsigned seed = 1;
   unsigned jobs = 1;
-  bool progress = false;  // on stderr (the caller decides: a terminal only)
+  ProgressMode progress = ProgressMode::kOff;  // on stderr: bar, lines or nothing (core/progress.hpp)
 };
 
 // Throws UserError for an unknown algorithm name.

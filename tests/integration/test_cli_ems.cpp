@@ -131,9 +131,12 @@ TEST(CliEms, TuneWritesTheTableSetAndIsReproducible) {
   EXPECT_NE(a.out.find("evaluations, seed 3"), std::string::npos) << a.out;
   EXPECT_NE(a.out.find("validation 300 x ece15"), std::string::npos) << a.out;
   EXPECT_TRUE(a.err.empty()) << a.err;  // progress only on a terminal
-  auto b = run_calforge("ems tune --config " + shell_quote(c.config().string()) + " --seed 3 --jobs 2 --out " +
+  // With --progress (stderr is a pipe): lines on stderr, the same files.
+  auto b = run_calforge("ems tune --progress --config " + shell_quote(c.config().string()) + " --seed 3 --jobs 2 --out " +
                         shell_quote(out2.path().string()));
   ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(b.err.find("tune: "), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find(", best objective "), std::string::npos) << b.err;
   for (const char* f : {"scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.h"}) {
     EXPECT_EQ(test::read_text(out1 / f), test::read_text(out2 / f)) << f;
   }

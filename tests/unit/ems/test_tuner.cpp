@@ -90,7 +90,7 @@ TEST(Tuner, ObjectiveOfTheDefaultSystemIsItsReferences) {
 
 TEST(Tuner, ShortTuneImprovesAndIsReproducibleForAnyThreadCount) {
   const ScooterModel m = small_model();
-  const TuneResult a = tune_fuzzy(m, TuneOptions{7, 1, false});
+  const TuneResult a = tune_fuzzy(m, TuneOptions{7, 1});
   EXPECT_LT(a.objective_tuned, a.objective_default);
   EXPECT_TRUE(a.tuned.check("t").empty());
   EXPECT_FALSE(a.time_cap_hit);
@@ -106,13 +106,13 @@ TEST(Tuner, ShortTuneImprovesAndIsReproducibleForAnyThreadCount) {
     if (s.rules_changed == 0) EXPECT_EQ(s.objective_final, s.objective_local);
   }
   EXPECT_EQ(a.evaluations, sum);
-  const TuneResult b = tune_fuzzy(m, TuneOptions{7, 2, false});
+  const TuneResult b = tune_fuzzy(m, TuneOptions{7, 2});
   EXPECT_EQ(a.objective_tuned, b.objective_tuned);  // bit for bit
   EXPECT_EQ(a.tuned.soc_peaks_pct, b.tuned.soc_peaks_pct);
   EXPECT_EQ(a.tuned.singletons_kW, b.tuned.singletons_kW);
   EXPECT_EQ(a.tuned.pm_peaks_kW, b.tuned.pm_peaks_kW);
   EXPECT_EQ(a.tuned.rules, b.tuned.rules);
-  const TuneResult c = tune_fuzzy(m, TuneOptions{8, 2, false});
+  const TuneResult c = tune_fuzzy(m, TuneOptions{8, 2});
   EXPECT_NE(c.starts[1].objective_start, a.starts[1].objective_start);  // another seed, another start
 }
 
@@ -145,7 +145,7 @@ TEST(Tuner, NegativePmPeaksLetTheMapHoldTheGeneratorThroughABrake) {
 TEST(Tuner, UnknownAlgorithmIsAnError) {
   ScooterModel m = small_model();
   m.config.tune.global_algorithm = "GN_NOPE";
-  EXPECT_THROW(tune_fuzzy(m, TuneOptions{1, 1, false}), UserError);
+  EXPECT_THROW(tune_fuzzy(m, TuneOptions{1, 1}), UserError);
 }
 
 }  // namespace
