@@ -30,6 +30,7 @@ struct RunOptions {
   std::optional<int> repeat;
   std::optional<double> grade_pct, soc0_pct, dt_s;
   bool json = false;
+  bool progress = false;  // DP progress lines on stderr when it is not a terminal
 };
 
 // The shipped tuned system: tables/<config stem>_fuzzy.fll beside the calib folder.
@@ -67,6 +68,7 @@ EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec&
 void run_simulate(const RunOptions& o) {
   const StrategyKind kind = parse_strategy(o.strategy);
   ScooterModel m = load_scooter_config(o.config);
+  m.dp_progress = progress_mode(o.progress);
   if (kind == StrategyKind::tuned) load_tuned(m, o.tables, true);
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
   const EmsDemandProfile prof = make_ems_profile(m, s);
@@ -86,6 +88,7 @@ void run_simulate(const RunOptions& o) {
 
 void run_compare(const RunOptions& o) {
   ScooterModel m = load_scooter_config(o.config);
+  m.dp_progress = progress_mode(o.progress);
   load_tuned(m, o.tables, !o.tables.empty());
   const ExperimentParams& x = m.config.experiments;
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
@@ -175,6 +178,8 @@ void add_run_options(CLI::App* c, RunOptions& o, bool cycle_required) {
   c->add_option("--soc0-pct", o.soc0_pct, "Initial SOC, % (default: the config's ems.soc0_pct)");
   c->add_option("--dt", o.dt_s, "Simulation step, s (default: the config's ems.dt_s)");
   c->add_flag("--json", o.json, "Print JSON on stdout instead of the table");
+  c->add_flag("--progress", o.progress,
+              "DP progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/format.hpp"
 
@@ -137,7 +138,11 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
   };
   store(K - 1);
   const double inv_h = 1.0 / h;
+  // Progress in stages of the backward recursion (the forward pass is ~1 %).
+  std::optional<Progress> progress;
+  if (s.progress != ProgressMode::kOff) progress.emplace("dp", K, s.progress);
   for (std::size_t k = K; k-- > 0;) {
+    if (progress) progress->tick();
     const double pm = prof.steps[k].motor_W;
     std::fill(best_on.begin(), best_on.end(), kInf);
     std::fill(off_val.begin(), off_val.end(), kInf);
@@ -202,6 +207,7 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
     next_off.swap(cur_off);
     if (k > 0) store(k - 1);
   }
+  progress.reset();  // ends the bar
   // The generator is off before the run (as in the simulator).
   res.optimal_fuel_g = interp(next_off.data(), n, (soc0 - lo) * inv_h, blo[0], bhi[0]);
   if (res.optimal_fuel_g == kInf)

@@ -47,6 +47,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/progress.hpp"
 #include "ems/simulator.hpp"
 
 namespace cf {
@@ -54,6 +55,7 @@ namespace cf {
 struct DpSettings {
   double soc_step = 0.001;      // fraction (0.1 %)
   double power_step_W = 100.0;  // control resolution
+  ProgressMode progress = ProgressMode::kOff;  // backward stages on stderr (core/progress.hpp)
 };
 
 struct DpResult {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/config_override.hpp"
+#include "core/progress.hpp"
 #include "core/table_set.hpp"
 #include "ems/fuzzy.hpp"
 #include "models/genset.hpp"
@@ -127,6 +128,9 @@ struct ScooterModel {
   std::optional<FuzzySystem> tuned_fuzzy;
   double thermostat_power_W = 0;
   Provenance provenance;
+  // Run-time option, not from the config: progress of the DP solve on stderr
+  // (`--progress`; results never depend on it).
+  ProgressMode dp_progress = ProgressMode::kOff;
 };
 
 ScooterModel load_scooter_config(const std::filesystem::path& file);

@@ -141,7 +141,7 @@ EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, Stra
                                                m.config.ecms.soc_gain}, trace).run;
       break;
     case StrategyKind::dp: {
-      DpResult d = solve_dp(m, prof, soc0, DpSettings{m.config.dp.soc_step, m.config.dp.power_step_W});
+      DpResult d = solve_dp(m, prof, soc0, DpSettings{m.config.dp.soc_step, m.config.dp.power_step_W, m.dp_progress});
       if (trace) {  // the schedule replayed once more, recorded
         ScooterModel mi = m;
         mi.genset = ideal_genset(m.genset);

@@ -194,5 +194,16 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"above_top_speed", "", "", "--repeat 1 --cycle wmtc", "--cycle: cycle wmtc at t = [0-9]+ s: .* beyond the scooter's top speed 65\\.01 km/h"}),
     [](const auto& info) { return info.param.name; });
 
+TEST(CliEms, DpProgressLinesOnlyWhenAsked) {
+  const std::string run = "ems simulate --config " + config() + " --strategy dp --cycle ece15 --repeat 5 --grade-pct 5";
+  auto quiet = run_calforge(run);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;  // stderr is a pipe: nothing by default
+  auto lines = run_calforge(run + " --progress");
+  ASSERT_EQ(lines.exit_code, 0) << lines.err;
+  EXPECT_NE(lines.err.find("dp: 975/975, "), std::string::npos) << lines.err;  // 5 x 195 one-second stages
+  EXPECT_EQ(quiet.out, lines.out);  // results never depend on it
+}
+
 }  // namespace
 }  // namespace cf
