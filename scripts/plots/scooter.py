@@ -5,6 +5,7 @@ programming bound as a line when a `dp` row exists (<name>_experiments.json)."""
 from __future__ import annotations
 
 import json
+import textwrap
 from pathlib import Path
 
 import h5py
@@ -159,13 +160,28 @@ def make_comparison_fuel(comparison: Path, name: str) -> Figure:
         for k, s in enumerate(strategies):
             if s in by:
                 v = float(by[s].get("fuel_soc_corrected_g", by[s].get("fuel_g", np.nan)))
-                ax.bar(g - 0.4 + width * (k + 0.5), v, width, color=f"C{k % 8}", label=s if g == 0 else None)
+                xk = g - 0.4 + width * (k + 0.5)
+                unmet = float(by[s].get("unmet_energy_J", 0.0) or 0.0)
+                if unmet > 0:
+                    # The run did not deliver its demand (e.g. battery-only, flat
+                    # battery): its fuel is not comparable with the DP bound.
+                    # Drawn hollow and hatched, with the undelivered energy.
+                    ax.bar(xk, v, width, facecolor="none", edgecolor=f"C{k % 8}", hatch="///",
+                           label=(s + " (demand not met)") if g == 0 else None)
+                    amount = f"{unmet / 3.6e6:.1f} kWh" if unmet >= 3.6e5 else f"{unmet / 1e3:.1f} kJ"
+                    ax.annotate(f"{amount}\nnot delivered", (xk, v), textcoords="offset points",
+                                xytext=(0, 3), ha="center", fontsize=6)
+                else:
+                    ax.bar(xk, v, width, color=f"C{k % 8}", label=s if g == 0 else None)
         if "dp" in by:
             v = float(by["dp"].get("fuel_soc_corrected_g", by["dp"].get("fuel_g", np.nan)))
             ax.hlines(v, g - 0.45, g + 0.45, colors="black", linestyles="--", lw=1.4,
                       label="DP optimum" if not dp_drawn else None)
             dp_drawn = True
-    ax.set_xticks(np.arange(len(runs)), [f"{part}\n{r.get('run', '')}" for part, r in runs], fontsize=7)
+    # Run descriptions are long ("30 x wmtc_part1, grade 2 %, ..."): wrapped
+    # at the commas so neighbouring tick labels do not run into each other.
+    ax.set_xticks(np.arange(len(runs)),
+                  [part + "\n" + "\n".join(textwrap.wrap(r.get("run", ""), 28)) for part, r in runs], fontsize=7)
     ax.set_ylabel(label("SOC-corrected fuel", "g"))
     ax.grid(axis="x", visible=False)
     ax.legend(fontsize=7.5, ncol=min(6, len(strategies) + 1), loc="lower center", bbox_to_anchor=(0.5, 1.0),
