@@ -45,6 +45,10 @@ std::string case_file_stem(std::size_t index) {
   return buf;
 }
 
+// A case's journal files: the JSON entry that marks it done, and its tables.
+fs::path journal_json(const fs::path& journal, std::size_t index) { return journal / (case_file_stem(index) + ".json"); }
+fs::path journal_h5(const fs::path& journal, std::size_t index) { return journal / (case_file_stem(index) + ".h5"); }
+
 // The running program's own bytes: any rebuild (a model change not yet
 // committed included) makes earlier journal entries stale.
 const std::string& build_identity() {
@@ -212,8 +216,8 @@ std::vector<std::size_t> pending_cases(const StudySpec& spec, const std::vector<
                                        std::vector<std::optional<CaseResult>>& results) {
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    results[i] = read_entry(journal / (case_file_stem(i) + ".json"), keys[i]);
-    if (results[i] && spec.keep_tables && !fs::exists(journal / (case_file_stem(i) + ".h5"))) results[i].reset();
+    results[i] = read_entry(journal_json(journal, i), keys[i]);
+    if (results[i] && spec.keep_tables && !fs::exists(journal_h5(journal, i))) results[i].reset();
     if (!results[i]) pending.push_back(i);
   }
   return pending;
@@ -221,14 +225,18 @@ std::vector<std::size_t> pending_cases(const StudySpec& spec, const std::vector<
 
 // Journals one finished case: its tables first (if kept), then the JSON entry
 // that marks it done. Both atomic: a kill leaves the old state or the new one.
+// The JSON entry alone (rank 0 also writes it for a case a worker rank ran,
+// after that rank's table bytes).
+void journal_entry(const fs::path& journal, const StudyCase& c, const std::string& key, const CaseResult& r) {
+  write_file_atomic(journal_json(journal, c.index), to_json(c, key, r).dump(1) + "\n");
+}
 void journal_case(const fs::path& journal, const StudyCase& c, const std::string& key, CaseResult& r) {
-  const fs::path stem = journal / case_file_stem(c.index);
   if (r.tables) {
     r.tables->name = case_file_stem(c.index);
-    write_h5(fs::path(stem).replace_extension(".h5"), *r.tables);
+    write_h5(journal_h5(journal, c.index), *r.tables);
     r.tables.reset();
   }
-  write_file_atomic(fs::path(stem).replace_extension(".json"), to_json(c, key, r).dump(1) + "\n");
+  journal_entry(journal, c, key, r);
 }
 
 // The cases table (+ each case's tables), from the journal's results.
@@ -246,7 +254,7 @@ void write_outputs(const StudySpec& spec, const std::vector<StudyCase>& cases, s
   std::vector<TableSet> sets{table};
   if (spec.keep_tables)
     for (std::size_t i = 0; i < cases.size(); ++i)
-      sets.push_back(read_h5_single(out.journal / (case_file_stem(i) + ".h5")));
+      sets.push_back(read_h5_single(journal_h5(out.journal, i)));
   write_h5(out.h5, sets);
   write_file_atomic(out.csv, cases_csv(table));
   if (o.remove_journal) fs::remove_all(out.journal);
@@ -462,9 +470,8 @@ void serve_as_rank0(MpiSession& mpi, const StudyInputs& in, const std::vector<St
       const std::size_t i = j.at("case").get<std::size_t>();
       CaseResult r = result_from_json(j);
       run_guarded(cases.at(i), [&] {
-        const fs::path stem = out.journal / case_file_stem(i);
-        if (in.spec.keep_tables) write_file_atomic(fs::path(stem).replace_extension(".h5"), mpi.recv(e->source, kTagTables));
-        write_file_atomic(fs::path(stem).replace_extension(".json"), to_json(cases[i], keys[i], r).dump(1) + "\n");
+        if (in.spec.keep_tables) write_file_atomic(journal_h5(out.journal, i), mpi.recv(e->source, kTagTables));
+        journal_entry(out.journal, cases[i], keys[i], r);
       }, [&](std::string m, int code) { abort_job(mpi, m, code); });
       results[i] = std::move(r);
       ++ran;
