@@ -90,6 +90,7 @@ Axis::Axis(std::vector<double> breakpoints, std::string what)
   problems.throw_if_any("bad breakpoints");
 
   const std::size_t n = v_.size();
+  n_ = n;
   front_ = v_.front();
   back_ = v_.back();
   last_i_ = n >= 2 ? n - 2 : 0;

@@ -84,6 +84,20 @@ class Axis {
     }
     return {i, (x - v[i]) / (v[i + 1] - v[i])};
   }
+  // locate_clamped(x) bit for bit, searching from `hint` (the interval of a
+  // previous query; any value is safe) and leaving x's interval there. A
+  // simulator's queries move little between steps: the hinted interval
+  // usually holds x, and the lookup costs two comparisons and no search.
+  Cell locate_near(double x, std::size_t& hint) const {
+    const double* v = v_.data();
+    const std::size_t i = hint;
+    // x_i <= x < x_{i+1} (i <= n-2) is exactly the cell locate_clamped finds:
+    // never NaN, never at or above the last breakpoint.
+    if (i + 1 < n_ && x >= v[i] && x < v[i + 1]) return {i, (x - v[i]) / (v[i + 1] - v[i])};
+    const Cell c = locate_clamped(x);
+    hint = c.i;
+    return c;
+  }
 
  private:
   std::vector<double> v_;
@@ -91,6 +105,7 @@ class Axis {
   double front_ = 0.0;
   double back_ = 0.0;
   double inv_step_ = 0.0;    // (n-1) / span on uniform axes
+  std::size_t n_ = 0;        // v_.size()
   std::size_t last_i_ = 0;   // n-2, or 0 for a single breakpoint
   double last_t_ = 0.0;      // 1, or 0 for a single breakpoint
   bool uniform_ = false;
@@ -110,6 +125,13 @@ class Lut1 {  // y(x), linear, CLAMPED at the ends (never extrapolates)
     return (1.0 - c.t) * y[0] + c.t * y[next_];
   }
 
+  // clamped(x) bit for bit, with an interval hint (Axis::locate_near).
+  double clamped_near(double x, std::size_t& hint) const {
+    const Axis::Cell c = x_.locate_near(x, hint);
+    const double* y = y_.data() + c.i;
+    return (1.0 - c.t) * y[0] + c.t * y[next_];
+  }
+
   const Axis& axis() const { return x_; }
   const std::vector<double>& values() const { return y_; }
 
@@ -125,9 +147,17 @@ class Lut2 {  // z(x, y), bilinear, CLAMPED at the edges; z[i*ny + j] = z(x_i, y
   // Throws cf::UserError (where = `what`) if z.size() != nx*ny or any z non-finite.
   Lut2(Axis x, Axis y, std::vector<double> z, std::string what = "table");
 
-  double clamped(double x, double y) const {
-    const Axis::Cell cx = x_.locate_clamped(x);
-    const Axis::Cell cy = y_.locate_clamped(y);
+  double clamped(double x, double y) const { return value(x_.locate_clamped(x), y_.locate_clamped(y)); }
+  // The intervals of a previous lookup, one per axis (Axis::locate_near).
+  struct Hint {
+    std::size_t x = 0, y = 0;
+  };
+  // clamped(x, y) bit for bit, searching from the hinted intervals.
+  double clamped_near(double x, double y, Hint& hint) const {
+    return value(x_.locate_near(x, hint.x), y_.locate_near(y, hint.y));
+  }
+  // The bilinear value in cells cx (of x()) and cy (of y()).
+  double value(const Axis::Cell& cx, const Axis::Cell& cy) const {
     const double* z = z_.data() + cx.i * ny_ + cy.i;
     const double lo = (1.0 - cy.t) * z[0] + cy.t * z[next_y_];
     const double hi = (1.0 - cy.t) * z[next_x_] + cy.t * z[next_x_ + next_y_];

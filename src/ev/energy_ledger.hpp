@@ -21,7 +21,6 @@ namespace cf {
 
 // Everything one step did (forces already averaged over the step).
 struct EvStepQuantities {
-  double dt_s = 0;
   double speed_mean_mps = 0;
   double drive_N = 0, friction_N = 0, regen_N = 0;
   double roll_N = 0, aero_N = 0, grade_N = 0;
@@ -63,40 +62,6 @@ struct EnergyLedger {
   double e_unmet_J = 0;              // demand beyond P_max, not delivered
   std::size_t flagged_steps = 0;
 
-  void add(const EvStepQuantities& q) {
-    const double dx = q.speed_mean_mps * q.dt_s;  // distance of the step
-    e_traction_J += q.drive_N * dx;
-    e_roll_J += q.roll_N * dx;
-    e_aero_J += q.aero_N * dx;
-    e_grade_J += q.grade_N * dx;
-    e_brake_friction_J += q.friction_N * dx;
-    const double regen_wheel = q.regen_N * dx;
-    e_brake_regen_wheel_J += regen_wheel;
-    const double shaft_drive = q.drive_torque_Nm * q.motor_speed_mean_rad_s * q.dt_s;
-    const double shaft_regen = q.regen_torque_Nm * q.motor_speed_mean_rad_s * q.dt_s;
-    e_shaft_drive_J += shaft_drive;
-    e_shaft_regen_J += shaft_regen;
-    e_drivetrain_loss_J += (shaft_drive - q.drive_N * dx) + (regen_wheel - shaft_regen);
-    e_dis_J += q.p_dis_W * q.dt_s;
-    e_reg_J += q.p_reg_W * q.dt_s;
-    e_motor_loss_J += (q.p_dis_W * q.dt_s - shaft_drive) + (shaft_regen - q.p_reg_W * q.dt_s);
-    const BatteryStep& b = q.battery;
-    if (b.p_bus_W >= 0.0) e_bus_out_J += b.p_bus_W * q.dt_s;
-    else e_bus_in_J -= b.p_bus_W * q.dt_s;
-    if (b.p_terminal_W >= 0.0) e_battery_out_J += b.p_terminal_W * q.dt_s;
-    else e_battery_in_J -= b.p_terminal_W * q.dt_s;
-    e_i2r_loss_J += b.loss_internal_W * q.dt_s;
-    e_connection_loss_J += b.loss_connection_W * q.dt_s;
-    e_chemical_J += b.p_chemical_W * q.dt_s;
-    e_stored_change_J += b.p_stored_W * q.dt_s;
-    if (b.p_chemical_W < 0.0) e_coulombic_loss_J += (-b.p_chemical_W - b.p_stored_W) * q.dt_s;
-    const double demand = q.p_dis_W - q.p_reg_W;
-    if (b.power_limited) {
-      e_unmet_J += (demand - b.p_bus_W) * q.dt_s;
-      ++flagged_steps;
-    }
-  }
-
   double delta_kinetic_J() const { return e_kin_end_J - e_kin_start_J; }
   // ERR = E_reg / E_dis, % (thesis eq 2.21); 0 when nothing was driven.
   double err_pct() const { return e_dis_J > 0.0 ? 100.0 * e_reg_J / e_dis_J : 0.0; }
@@ -108,6 +73,63 @@ struct EnergyLedger {
   };
   Balance wheel_balance() const;       // SPEC A.7's balance
   Balance powertrain_balance() const;  // from the cells' EMF to the road
+};
+
+// The running sums a run accumulates, one per step quantity, in power units
+// (every step has the same dt, so the ledger is these sums times dt, formed
+// once in ledger()): a step adds a handful of products, and the sums live in
+// registers when the simulator keeps them in a local. The battery sums are
+// split by the sign of the current: with V_oc > 0 the chemical, terminal and
+// bus powers all share that sign (V_b > V_oc / 2 > 0 on discharge, the Rint
+// solution keeps I <= V_oc / 2(R_b + R_conn)), so one split serves them all.
+struct EvLedgerSums {
+  double distance_mps = 0;  // Sum V_mean
+  double traction_W = 0, roll_W = 0, aero_W = 0, grade_W = 0, friction_W = 0, regen_wheel_W = 0;  // Sum F V_mean
+  double shaft_drive_W = 0, shaft_regen_W = 0;  // Sum tau w_mean
+  double dis_W = 0, reg_W = 0;                  // Sum P_dis, Sum P_reg
+  // Battery; "out" while discharging (I >= 0), "in" while charging (I < 0).
+  double bus_out_W = 0, bus_in_W = 0;    // delivered inverter DC power (signed)
+  double chem_out_W = 0, chem_in_W = 0;  // V_oc I (signed)
+  double i2r_W = 0, i2r_in_W = 0;        // I^2 R_b, all steps and charging steps
+  double i2_A2 = 0;                      // I^2 (the connection loss is R_conn Sum I^2)
+  double unmet_W = 0;                    // demand beyond P_max
+  std::size_t flagged_steps = 0;
+
+  void add(const EvStepQuantities& q) {
+    const double vm = q.speed_mean_mps;
+    distance_mps += vm;
+    traction_W += q.drive_N * vm;
+    roll_W += q.roll_N * vm;
+    aero_W += q.aero_N * vm;
+    grade_W += q.grade_N * vm;
+    friction_W += q.friction_N * vm;
+    regen_wheel_W += q.regen_N * vm;
+    shaft_drive_W += q.drive_torque_Nm * q.motor_speed_mean_rad_s;
+    shaft_regen_W += q.regen_torque_Nm * q.motor_speed_mean_rad_s;
+    dis_W += q.p_dis_W;
+    reg_W += q.p_reg_W;
+    const BatteryStep& b = q.battery;
+    const double i2 = b.current_A * b.current_A;
+    const double i2r = i2 * b.r_ohm;
+    i2_A2 += i2;
+    i2r_W += i2r;
+    if (b.current_A >= 0.0) {
+      bus_out_W += b.p_bus_W;
+      chem_out_W += b.p_chemical_W;
+    } else {
+      bus_in_W += b.p_bus_W;
+      chem_in_W += b.p_chemical_W;
+      i2r_in_W += i2r;
+    }
+    if (b.power_limited) {
+      unmet_W += (q.p_dis_W - q.p_reg_W) - b.p_bus_W;
+      ++flagged_steps;
+    }
+  }
+
+  // The ledger of steps of dt_s (s) with these sums. e_kin_start/end are the
+  // caller's; R_conn (ohm) and the coulombic efficiency are the pack's.
+  EnergyLedger ledger(double dt_s, double connection_resistance_ohm, double coulombic_eff) const;
 };
 
 }  // namespace cf

@@ -9,6 +9,7 @@
 #include "models/driver.hpp"
 #include "models/longitudinal.hpp"
 #include "models/powertrain.hpp"
+#include "cf_regen_blend_step.h"
 
 namespace cf {
 
@@ -50,6 +51,28 @@ void reserve_trace(SimTrace& t, std::size_t n) {
     v->reserve(n);
 }
 
+// One row of the trace, by value: the loop's variables never have their
+// address taken (push_back's reference would pin them to memory).
+struct TraceRow {
+  double time_s, speed_ref_kmh, speed_kmh, motor_torque_Nm, motor_speed_rpm, regen_force_N, friction_force_N,
+      regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct;
+};
+
+void record_trace(SimTrace& t, TraceRow row) {
+  t.time_s.push_back(row.time_s);
+  t.speed_ref_kmh.push_back(row.speed_ref_kmh);
+  t.speed_kmh.push_back(row.speed_kmh);
+  t.motor_torque_Nm.push_back(row.motor_torque_Nm);
+  t.motor_speed_rpm.push_back(row.motor_speed_rpm);
+  t.regen_force_N.push_back(row.regen_force_N);
+  t.friction_force_N.push_back(row.friction_force_N);
+  t.regen_limit_Nm.push_back(row.regen_limit_Nm);
+  t.battery_power_W.push_back(row.battery_power_W);
+  t.battery_current_A.push_back(row.battery_current_A);
+  t.battery_voltage_V.push_back(row.battery_voltage_V);
+  t.soc_pct.push_back(row.soc_pct);
+}
+
 }  // namespace
 
 std::vector<StopRecord> find_stops(const Cycle& c) {
@@ -82,6 +105,65 @@ void check_cycle_reachable(const EvModel& m, const Cycle& c, const std::string& 
                                num(m.config.vehicle.wheel_radius_m) + " (" + m.provenance.config_name + ")");
 }
 
+namespace {
+
+// The first step k (of n) whose start t0 + k dt is at or after t - snap: the
+// step where a stop boundary at t takes effect. n if none.
+std::size_t first_step_from(double t, double t0, double dt, double snap, std::size_t n) {
+  const auto at = [&](std::size_t k) { return t0 + static_cast<double>(k) * dt >= t - snap; };
+  const double guess = std::ceil((t - snap - t0) / dt);
+  std::size_t k = guess <= 0.0 ? 0 : (guess >= static_cast<double>(n) ? n : static_cast<std::size_t>(guess));
+  while (k > 0 && at(k - 1)) --k;  // the guess rounds either way: settle on the exact predicate
+  while (k < n && !at(k)) ++k;
+  return k;
+}
+
+// Where the stops of the reference begin and end, in steps: the loop checks
+// one index per step instead of comparing times with every stop.
+struct StopEvent {
+  std::size_t step;
+  std::size_t stop;
+  bool begins;  // false: the stop ends (before this step's work)
+};
+
+std::vector<StopEvent> stop_events(const std::vector<StopRecord>& stops, double t0, double dt, std::size_t n) {
+  const double snap = 1e-9 * dt;
+  std::vector<StopEvent> ev;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    const std::size_t k0 = first_step_from(stops[i].t_start_s, t0, dt, snap, n);
+    const std::size_t k1 = first_step_from(stops[i].t_end_s, t0, dt, snap, n);
+    if (k0 >= k1) continue;  // shorter than a step: no step falls in it
+    ev.push_back({k0, i, true});
+    if (k1 < n) ev.push_back({k1, i, false});  // else it lasts to the end of the run
+  }
+  // Stops do not overlap and come in order; an end and the next begin may
+  // share a step: the end sorts first.
+  std::stable_sort(ev.begin(), ev.end(), [](const StopEvent& x, const StopEvent& y) {
+    return x.step < y.step || (x.step == y.step && !x.begins && y.begins);
+  });
+  return ev;
+}
+
+// A stop's energies: the run's sums over its steps (the sums at its end
+// minus those at its start), times dt.
+void close_stop(StopRecord& s, const EvLedgerSums& at_start, const EvLedgerSums& now, double dt) {
+  s.e_roll_J = (now.roll_W - at_start.roll_W) * dt;
+  s.e_aero_J = (now.aero_W - at_start.aero_W) * dt;
+  s.e_brake_friction_J = (now.friction_W - at_start.friction_W) * dt;
+  s.e_brake_regen_wheel_J = (now.regen_wheel_W - at_start.regen_wheel_W) * dt;
+  s.e_reg_J = (now.reg_W - at_start.reg_W) * dt;
+}
+
+// Interval hints of the run's table lookups (Axis::locate_near): the results
+// do not depend on them, only the cost of finding the interval.
+struct LookupHints {
+  std::size_t torque_max = 0;
+  Lut2::Hint drive_eff, gen_eff, regen_limit;
+  std::size_t battery_soc = 0;
+};
+
+}  // namespace
+
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt) {
   const EvConfig& cfg = model.config;
   const VehicleParams& veh = cfg.vehicle;
@@ -97,9 +179,14 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   const double soc0 = opt.initial_soc.value_or(cfg.simulation.initial_soc);
   if (!(soc0 >= 0.0 && soc0 <= 1.0)) throw UserError("", "initial SOC " + num(soc0 * 100) + " %: must be in 0 .. 100 %");
 
+  // Run constants, held in locals: the loop below stores only to locals, so
+  // the compiler keeps these in registers instead of reloading the config.
   const double m_eq = equivalent_mass_kg(veh);
   const double inv_m_eq = 1.0 / m_eq;
   const double m_eq_over_dt = m_eq / dt;
+  const double gear_ratio = dtr.gear_ratio, wheel_radius = veh.wheel_radius_m;  // motor_speed_rad_s's formula
+  const RoadLoadCoeffs road_k = road_load_coeffs(veh);
+  const DriverParams driver = cfg.driver;
   const double fpt_drive = drive_force_per_torque(veh, dtr);
   const auto& tmax_values = model.motor.drive_torque_max_Nm.values();
   const double g_mtr = *std::max_element(tmax_values.begin(), tmax_values.end());  // G_mtr: peak torque
@@ -122,8 +209,12 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   r.duration_s = static_cast<double>(n) * dt;
   r.soc_start = soc0;
   r.stops = find_stops(cycle);
+  const std::vector<StopEvent> events = stop_events(r.stops, t0, dt, n);
+  std::size_t next_event = 0;
+  std::size_t event_step = events.empty() ? n : events[0].step;
+  EvLedgerSums sums, stop_start_sums;  // the run's, and the run's at the start of the present stop
   if (opt.trace) reserve_trace(r.trace, n);
-  EnergyLedger& L = r.ledger;
+  LookupHints hints;
 
   CycleCursor cur(cycle);
   cur.seek(t0);
@@ -131,15 +222,25 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   double v_ref = v;
   double soc = soc0;
   DriverState ds;
-  L.e_kin_start_J = 0.5 * m_eq * v * v;
+  const double e_kin_start = 0.5 * m_eq * v * v;
   double err_sq = 0.0, err_max = 0.0;
-  std::size_t stop_i = 0;
-  bool in_stop = false;
-  const double snap = 1e-9 * dt;
 
   for (std::size_t k = 0; k < n; ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
-    const double grade = cur.grade();  // segment of t (the cursor sits at t here)
+    while (k == event_step) {  // a stop of the reference begins or ends here
+      const StopEvent& e = events[next_event];
+      StopRecord& s = r.stops[e.stop];
+      if (e.begins) {
+        s.speed_start_mps = v;
+        s.e_kin_start_J = 0.5 * m_eq * v * v;
+        stop_start_sums = sums;
+      } else {
+        close_stop(s, stop_start_sums, sums, dt);
+      }
+      ++next_event;
+      event_step = next_event < events.size() ? events[next_event].step : n;
+    }
+    const Slope slope = slope_of(cur.grade());  // segment of t (the cursor sits at t here)
     cur.seek(t0 + static_cast<double>(k + 1) * dt);
     const double v_ref_next = cur.speed();
 
@@ -148,36 +249,35 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     err_max = std::max(err_max, std::fabs(err));
 
     // 1-2. Feed-forward of the reference and the driver.
-    const RoadLoad rl_ref = road_load(veh, v_ref, grade);
+    const RoadLoad rl_ref = road_load(road_k, v_ref, slope);
     const double f_ff = m_eq_over_dt * (v_ref_next - v_ref) + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
-    const DriverOutput drv = driver_step(cfg.driver, ds, {v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt});
+    const DriverOutput drv = driver_step(driver, ds, {v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt});
     ds = drv.next;
 
     // 3. Motor torque or brakes.
-    const double w = motor_speed_rad_s(veh, dtr, v);
+    const double w = v * gear_ratio / wheel_radius;
     double tau_drive = 0.0;
     if (drv.accelerator > 0.0) {
-      tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w));
+      tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w, hints.torque_max));
       if (tau_drive * w / eta_drive_min > p_limit_floor) {  // the battery might limit: check
         const double p_lim = discharge_power_limit_W(model.pack, soc);
-        const double p = drive_electrical_power(model.motor, tau_drive, w);
+        const double p = drive_electrical_power(model.motor, tau_drive, w, hints.drive_eff);
         if (p > p_lim) tau_drive *= p_lim / p;
       }
     }
     double tau_limit = 0.0;
     cf_blend_input bin{drv.brake_pedal, g_brk * drv.brake_pedal, 0.0, dt};
-    if (drv.brake_pedal > 0.0) bin.regen_torque_max_Nm = tau_limit = limit.at(soc, w);
+    if (drv.brake_pedal > 0.0) bin.regen_torque_max_Nm = tau_limit = limit.at(soc, w, hints.regen_limit);
     cf_blend_output bout;
-    if (cf_blend_step(&bp, &bs, &bin, &bout) != CF_BLEND_OK)
+    if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_BLEND_OK)
       throw std::runtime_error("cf_blend_step rejected its input at t = " + num(t) + " s");
 
     // 4. Dynamics.
-    const LongitudinalStep ls =
-        longitudinal_step(veh, m_eq, inv_m_eq, v, {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, grade, dt});
+    const LongitudinalStep ls = longitudinal_step(m_eq, inv_m_eq, v, road_load(road_k, v, slope),
+                                                  {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, 0.0, dt});
 
     // 5. Motor power at the mean speed, battery.
     EvStepQuantities q;
-    q.dt_s = dt;
     q.speed_mean_mps = ls.speed_mean_mps;
     q.drive_N = ls.drive_N;
     q.friction_N = ls.friction_N;
@@ -185,57 +285,32 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     q.roll_N = ls.road.roll_N;
     q.aero_N = ls.road.aero_N;
     q.grade_N = ls.road.grade_N;
-    q.motor_speed_mean_rad_s = motor_speed_rad_s(veh, dtr, ls.speed_mean_mps);
+    q.motor_speed_mean_rad_s = ls.speed_mean_mps * gear_ratio / wheel_radius;
     q.drive_torque_Nm = tau_drive * ls.moving_fraction;
     q.regen_torque_Nm = bout.regen_torque_Nm * ls.moving_fraction;
-    q.p_dis_W = drive_electrical_power(model.motor, q.drive_torque_Nm, q.motor_speed_mean_rad_s);
-    q.p_reg_W = q.regen_torque_Nm > 0.0 ? gen_electrical_power(model.motor, q.regen_torque_Nm, q.motor_speed_mean_rad_s)
-                                        : 0.0;
-    q.battery = battery_step(model.pack, soc, q.p_dis_W - q.p_reg_W, dt);
-    L.add(q);
-    r.distance_m += ls.distance_m;
+    q.p_dis_W = drive_electrical_power(model.motor, q.drive_torque_Nm, q.motor_speed_mean_rad_s, hints.drive_eff);
+    q.p_reg_W = q.regen_torque_Nm > 0.0
+                    ? gen_electrical_power(model.motor, q.regen_torque_Nm, q.motor_speed_mean_rad_s, hints.gen_eff)
+                    : 0.0;
+    q.battery = battery_step(model.pack, soc, q.p_dis_W - q.p_reg_W, dt, hints.battery_soc);
+    sums.add(q);
 
-    // Stops of the reference: [t_start, t_end).
-    while (stop_i < r.stops.size() && t >= r.stops[stop_i].t_end_s - snap) {
-      ++stop_i;
-      in_stop = false;
-    }
-    if (stop_i < r.stops.size() && t >= r.stops[stop_i].t_start_s - snap) {
-      StopRecord& s = r.stops[stop_i];
-      if (!in_stop) {
-        in_stop = true;
-        s.speed_start_mps = v;
-        s.e_kin_start_J = 0.5 * m_eq * v * v;
-      }
-      const double dx = ls.distance_m;
-      s.e_roll_J += q.roll_N * dx;
-      s.e_aero_J += q.aero_N * dx;
-      s.e_brake_friction_J += q.friction_N * dx;
-      s.e_brake_regen_wheel_J += q.regen_N * dx;
-      s.e_reg_J += q.p_reg_W * dt;
-    }
-
-    if (opt.trace) {
-      SimTrace& tr = r.trace;
-      tr.time_s.push_back(t);
-      tr.speed_ref_kmh.push_back(v_ref * kKmh);
-      tr.speed_kmh.push_back(v * kKmh);
-      tr.motor_torque_Nm.push_back(q.drive_torque_Nm - q.regen_torque_Nm);
-      tr.motor_speed_rpm.push_back(w / config::kRpmToRadPerS);
-      tr.regen_force_N.push_back(q.regen_N);
-      tr.friction_force_N.push_back(q.friction_N);
-      tr.regen_limit_Nm.push_back(tau_limit);
-      tr.battery_power_W.push_back(q.battery.p_terminal_W);
-      tr.battery_current_A.push_back(q.battery.current_A);
-      tr.battery_voltage_V.push_back(q.battery.terminal_V);
-      tr.soc_pct.push_back(soc * 100.0);
-    }
+    if (opt.trace)
+      record_trace(r.trace, {t, v_ref * kKmh, v * kKmh, q.drive_torque_Nm - q.regen_torque_Nm,
+                             w / config::kRpmToRadPerS, q.regen_N, q.friction_N, tau_limit, q.battery.p_terminal_W,
+                             q.battery.current_A, q.battery.terminal_V, soc * 100.0});
 
     v = ls.speed_end_mps;
     v_ref = v_ref_next;
     soc = q.battery.soc_end;
   }
-  L.e_kin_end_J = 0.5 * m_eq * v * v;
+  // Every event falls inside the run; a stop whose last event is its begin
+  // lasts to the end of the run.
+  if (!events.empty() && events.back().begins) close_stop(r.stops[events.back().stop], stop_start_sums, sums, dt);
+  r.ledger = sums.ledger(dt, model.pack.connection_resistance_ohm, model.pack.coulombic_eff);
+  r.ledger.e_kin_start_J = e_kin_start;
+  r.ledger.e_kin_end_J = 0.5 * m_eq * v * v;
+  r.distance_m = sums.distance_mps * dt;
   r.soc_end = soc;
   r.speed_error_rms_mps = std::sqrt(err_sq / static_cast<double>(n));
   r.speed_error_max_mps = err_max;

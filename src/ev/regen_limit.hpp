@@ -21,6 +21,10 @@ struct RegenLimit {
   double at(double soc, double w_rad_s) const {
     return torque_Nm.clamped(soc * 100.0, w_rad_s * (1.0 / config::kRpmToRadPerS));
   }
+  // The same bit for bit, searching from the hinted cell (Lut2::clamped_near).
+  double at(double soc, double w_rad_s, Lut2::Hint& hint) const {
+    return torque_Nm.clamped_near(soc * 100.0, w_rad_s * (1.0 / config::kRpmToRadPerS), hint);
+  }
 };
 
 // From the table regen_torque_opt_Nm of `set` (axes soc_pct, motor_speed_rpm).

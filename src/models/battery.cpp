@@ -74,19 +74,4 @@ BatteryPack make_battery_pack(const CellTableData& c, const BatteryParams& p, co
   return b;
 }
 
-RintSolution rint_solve(double voc, double r, double power) {
-  RintSolution s;
-  const double disc = voc * voc - 4.0 * r * power;
-  if (disc < 0.0) {  // more discharge power than the cell can give: deliver P_max
-    s.current_A = voc / (2.0 * r);
-    s.power_W = voc * voc / (4.0 * r);
-    s.power_limited = true;
-  } else {
-    s.current_A = 2.0 * power / (voc + std::sqrt(disc));
-    s.power_W = power;
-  }
-  s.terminal_V = voc - s.current_A * r;
-  return s;
-}
-
 }  // namespace cf

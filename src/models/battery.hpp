@@ -7,6 +7,8 @@
 // power P_b > 0 discharges. SOC is a fraction in [0, 1].
 #pragma once
 
+#include <cmath>
+
 #include <filesystem>
 
 #include "components/battery_cells.hpp"
@@ -63,6 +65,20 @@ struct RintSolution {
   double power_W = 0;     // the power actually delivered (= P unless limited)
   bool power_limited = false;
 };
-RintSolution rint_solve(double voc_V, double r_ohm, double power_W);
+// Inline: the simulators call it every step.
+inline RintSolution rint_solve(double voc, double r, double power) {
+  RintSolution s;
+  const double disc = voc * voc - 4.0 * r * power;
+  if (disc < 0.0) {  // more discharge power than the cell can give: deliver P_max
+    s.current_A = voc / (2.0 * r);
+    s.power_W = voc * voc / (4.0 * r);
+    s.power_limited = true;
+  } else {
+    s.current_A = 2.0 * power / (voc + std::sqrt(disc));
+    s.power_W = power;
+  }
+  s.terminal_V = voc - s.current_A * r;
+  return s;
+}
 
 }  // namespace cf

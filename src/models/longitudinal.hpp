@@ -53,14 +53,36 @@ struct RoadLoad {
   double aero_N = 0;   // >= 0
   double grade_N = 0;  // signed, > 0 uphill
 };
-inline RoadLoad road_load(const VehicleParams& v, double speed_mps, double grade_rad) {
+// The car's road-load coefficients, formed once per run in the order the
+// per-step formulas used to form them, so that the forces are the same
+// doubles: F_roll = roll_N cos(theta) (V > 0), F_aero = aero_N_per_mps2 V^2,
+// F_grade = weight_N sin(theta).
+struct RoadLoadCoeffs {
+  double roll_N = 0;           // c_rr m_v g, N
+  double aero_N_per_mps2 = 0;  // 1/2 rho C_d A_f, N/(m/s)^2
+  double weight_N = 0;         // m_v g, N
+};
+inline RoadLoadCoeffs road_load_coeffs(const VehicleParams& v) {
+  return {v.rolling_resistance * v.mass_kg * v.gravity_mps2, 0.5 * v.air_density_kg_m3 * v.drag_coefficient * v.frontal_area_m2,
+          v.mass_kg * v.gravity_mps2};
+}
+// cos and sin of a road angle (rad); exactly 1 and 0 on the flat without libm.
+struct Slope {
+  double cos = 1, sin = 0;
+};
+inline Slope slope_of(double grade_rad) {
+  if (grade_rad == 0.0) return {};
+  return {std::cos(grade_rad), std::sin(grade_rad)};
+}
+inline RoadLoad road_load(const RoadLoadCoeffs& k, double speed_mps, const Slope& slope) {
   RoadLoad r;
-  const double c = grade_rad == 0.0 ? 1.0 : std::cos(grade_rad);
-  const double s = grade_rad == 0.0 ? 0.0 : std::sin(grade_rad);
-  r.roll_N = speed_mps > 0.0 ? v.rolling_resistance * v.mass_kg * v.gravity_mps2 * c : 0.0;
-  r.aero_N = 0.5 * v.air_density_kg_m3 * v.drag_coefficient * v.frontal_area_m2 * speed_mps * speed_mps;
-  r.grade_N = v.mass_kg * v.gravity_mps2 * s;
+  r.roll_N = speed_mps > 0.0 ? k.roll_N * slope.cos : 0.0;
+  r.aero_N = k.aero_N_per_mps2 * speed_mps * speed_mps;
+  r.grade_N = k.weight_N * slope.sin;
   return r;
+}
+inline RoadLoad road_load(const VehicleParams& v, double speed_mps, double grade_rad) {
+  return road_load(road_load_coeffs(v), speed_mps, slope_of(grade_rad));
 }
 
 struct LongitudinalInput {
@@ -82,12 +104,14 @@ struct LongitudinalStep {
   RoadLoad road;
 };
 
+// One step from speed V (m/s) with the road load `road` at V (road_load()).
 // m_eq: equivalent_mass_kg(v), and inv_m_eq = 1 / m_eq, passed in so that
 // the loop neither recomputes them nor divides on its critical path.
-inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, double inv_m_eq, double speed_mps,
+// in.grade_rad is not read (the road load carries the grade).
+inline LongitudinalStep longitudinal_step(double m_eq, double inv_m_eq, double speed_mps, const RoadLoad& road,
                                           const LongitudinalInput& in) {
   LongitudinalStep st;
-  st.road = road_load(v, speed_mps, in.grade_rad);
+  st.road = road;
   st.drive_N = in.drive_N;
   st.friction_N = in.friction_N;
   st.regen_N = in.regen_N;
@@ -113,6 +137,11 @@ inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, d
   st.speed_mean_mps = 0.5 * (speed_mps + v_end);
   st.distance_m = st.speed_mean_mps * in.dt_s;
   return st;
+}
+// The same, with the road load formed from the car's parameters and in.grade_rad.
+inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, double inv_m_eq, double speed_mps,
+                                          const LongitudinalInput& in) {
+  return longitudinal_step(m_eq, inv_m_eq, speed_mps, road_load(v, speed_mps, in.grade_rad), in);
 }
 
 }  // namespace cf

@@ -51,5 +51,9 @@ double gen_torque_max(const Motor& m, double w_rad_s);
 inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
   return tau_Nm * w_rad_s * m.gen_efficiency.clamped(w_rad_s, tau_Nm);
 }
+// The same bit for bit, the map lookup searching from `hint` (Lut2::clamped_near).
+inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
+  return tau_Nm * w_rad_s * m.gen_efficiency.clamped_near(w_rad_s, tau_Nm, hint);
+}
 
 }  // namespace cf

@@ -20,12 +20,20 @@ namespace cf {
 
 // Motoring torque limit at speed w (rad/s), >= 0 (clamped at the map's edges).
 inline double drive_torque_max(const Motor& m, double w_rad_s) { return m.drive_torque_max_Nm.clamped(w_rad_s); }
+inline double drive_torque_max(const Motor& m, double w_rad_s, std::size_t& hint) {  // the same, hinted
+  return m.drive_torque_max_Nm.clamped_near(w_rad_s, hint);
+}
 
 // Electrical power into the inverter (W, >= 0) while driving with torque tau
 // (N*m, >= 0) at speed w (rad/s).
 inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
   if (tau_Nm <= 0.0 || w_rad_s <= 0.0) return 0.0;
   return tau_Nm * w_rad_s / m.drive_efficiency.clamped(w_rad_s, tau_Nm);
+}
+// The same bit for bit, the map lookup searching from `hint` (Lut2::clamped_near).
+inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
+  if (tau_Nm <= 0.0 || w_rad_s <= 0.0) return 0.0;
+  return tau_Nm * w_rad_s / m.drive_efficiency.clamped_near(w_rad_s, tau_Nm, hint);
 }
 
 // The largest inverter power (W) the pack gives at this SOC without breaking
@@ -52,12 +60,14 @@ struct BatteryStep {
 };
 
 // One step of dt_s (s) at SOC `soc` with inverter DC demand p_bus_W (W, > 0
-// discharging).
-inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bus_W, double dt_s) {
+// discharging). `soc_hint`: the SOC interval of the previous step, where the
+// search starts (Axis::locate_near; the result does not depend on it).
+inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bus_W, double dt_s,
+                                std::size_t& soc_hint) {
   BatteryStep b;
   // The pack's tables share one SOC axis (make_battery_pack): locate once and
   // interpolate each with Lut1::clamped's formula (identical results).
-  const Axis::Cell c = pack.voc_V.axis().locate_clamped(soc);
+  const Axis::Cell c = pack.voc_V.axis().locate_near(soc, soc_hint);
   const std::vector<double>& voc = pack.voc_V.values();
   const std::vector<double>& r = p_bus_W < 0.0 ? pack.r_chg_ohm.values() : pack.r_dis_ohm.values();
   const std::size_t i1 = voc.size() > 1 ? c.i + 1 : c.i;
@@ -77,6 +87,10 @@ inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bu
   // dt / 3600 Q is loop-invariant: written so that the compiler hoists it.
   b.soc_end = soc - s.current_A * eta * (dt_s / (3600.0 * pack.capacity_Ah));
   return b;
+}
+inline BatteryStep battery_step(const BatteryPack& pack, double soc, double p_bus_W, double dt_s) {
+  std::size_t hint = 0;
+  return battery_step(pack, soc, p_bus_W, dt_s, hint);
 }
 
 }  // namespace cf

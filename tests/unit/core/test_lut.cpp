@@ -231,6 +231,33 @@ TEST(AxisLocate, FastAndBinarySearchAgreeBitForBit) {
   }
 }
 
+TEST(AxisLocate, HintedAgreesBitForBitWhateverTheHint) {
+  std::mt19937_64 rng(77);
+  for (const Axis& a : {Axis(kIrregular), Axis::range(0, 8500, 50), Axis({2.0, 3.0}), Axis({5.0})}) {
+    std::vector<double> xs = random_points(rng, a.front() - 5.0, a.back() + 5.0, 5000);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      xs.push_back(a[k]);
+      xs.push_back(std::nextafter(a[k], -kInf));
+      xs.push_back(std::nextafter(a[k], kInf));
+    }
+    xs.insert(xs.end(), {kNaN, kInf, -kInf});
+    std::size_t walking = 0;  // the hint a simulator keeps: the previous query's interval
+    for (double x : xs) {
+      const Axis::Cell want = a.locate_clamped(x);
+      const Axis::Cell got = a.locate_near(x, walking);
+      ASSERT_EQ(got.i, want.i) << "x = " << x;
+      ASSERT_EQ(got.t, want.t) << "x = " << x;
+      for (std::size_t start : {std::size_t{0}, a.size() / 2, a.size(), std::size_t{1} << 40}) {  // any hint is safe
+        std::size_t h = start;
+        const Axis::Cell c = a.locate_near(x, h);
+        ASSERT_EQ(c.i, want.i) << "x = " << x << ", hint " << start;
+        ASSERT_EQ(c.t, want.t) << "x = " << x << ", hint " << start;
+        ASSERT_LE(h + 2, std::max<std::size_t>(a.size(), 2)) << "the hint is left inside the axis";
+      }
+    }
+  }
+}
+
 // ---- Lut1 --------------------------------------------------------------------------
 
 TEST(Lut1, ReproducesLinearFunction) {
@@ -359,6 +386,28 @@ TEST(Lut2, UniformAndNonUniformPathsAgree) {
     const double a = fast.clamped(xs[k], ys[k]);
     ASSERT_EQ(a, slow.clamped(xs[k], ys[k])) << xs[k] << ", " << ys[k];
     ASSERT_EQ(a, pert.clamped(xs[k], ys[k])) << xs[k] << ", " << ys[k];
+  }
+}
+
+TEST(Lut2, HintedLookupsAgreeBitForBit) {
+  std::mt19937_64 rng(9);
+  const Axis x(kIrregular), y = Axis::range(0, 8500, 50);
+  std::vector<double> z, y1;
+  for (double xi : x.values())
+    for (double yj : y.values()) z.push_back(std::sin(0.05 * xi) * std::cos(1e-3 * yj) * 250.0);
+  for (double xi : x.values()) y1.push_back(xi * xi);
+  const Lut2 t(x, y, z);
+  const Lut1 c(x, y1);
+  Lut2::Hint h2;
+  std::size_t h1 = 3;
+  // A slow random walk (as a simulator's queries) and jumps across and off the table.
+  double qx = 0.0, qy = 4000.0;
+  std::normal_distribution<double> step(0.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    qx += (k % 500 == 0) ? 80.0 * step(rng) : 0.5 * step(rng);
+    qy += (k % 700 == 0) ? 5000.0 * step(rng) : 20.0 * step(rng);
+    ASSERT_EQ(t.clamped_near(qx, qy, h2), t.clamped(qx, qy)) << qx << ", " << qy;
+    ASSERT_EQ(c.clamped_near(qx, h1), c.clamped(qx)) << qx;
   }
 }
 

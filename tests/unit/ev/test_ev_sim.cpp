@@ -263,5 +263,41 @@ TEST(EvSim, FindsTheStopsOfACycle) {
   EXPECT_EQ(find_stops(load_cycle("ftp75")).size(), 22u);
 }
 
+// The stops' energies are the run's sums over the steps that start inside
+// [t_start, t_end): recomputed here from the trace, step by step (work of a
+// force = F * V_mean * dt, V_mean from this step's and the next step's speed),
+// also at steps that do not divide the stops' times and at a stop that lasts
+// to the end of the run.
+TEST(EvSim, StopEnergiesAreTheirStepsSummedFromTheTrace) {
+  for (double dt : {0.01, 0.03, 0.07}) {
+    for (const Cycle& c : {load_cycle("ece15"), constant_slope_stop(50 / kKmh, 15)}) {
+      SCOPED_TRACE(c.name + ", dt " + std::to_string(dt));
+      const SimResult r = run(model(), c, Braking::kActive, dt, true);
+      const SimTrace& tr = r.trace;
+      ASSERT_EQ(tr.time_s.size(), r.steps);
+      ASSERT_FALSE(r.stops.empty());
+      const double snap = 1e-9 * dt;
+      for (const StopRecord& s : r.stops) {
+        double regen = 0.0, friction = 0.0;
+        bool first = true;
+        for (std::size_t k = 0; k < r.steps; ++k) {
+          const double t = tr.time_s[k];
+          if (t < s.t_start_s - snap || t >= s.t_end_s - snap) continue;
+          if (first) EXPECT_EQ(s.speed_start_mps * kKmh, tr.speed_kmh[k]);
+          first = false;
+          const double v_next = k + 1 < r.steps ? tr.speed_kmh[k + 1] / kKmh : std::sqrt(2 * r.ledger.e_kin_end_J / equivalent_mass_kg(model().config.vehicle));
+          const double v_mean = 0.5 * (tr.speed_kmh[k] / kKmh + v_next);
+          regen += tr.regen_force_N[k] * v_mean * dt;
+          friction += tr.friction_force_N[k] * v_mean * dt;
+        }
+        ASSERT_FALSE(first) << "no step inside the stop from " << s.t_start_s << " s";
+        ASSERT_GT(regen, 1000.0);
+        CF_EXPECT_CLOSE_REL(s.e_brake_regen_wheel_J, regen, 1e-9);
+        EXPECT_NEAR(s.e_brake_friction_J, friction, 1e-9 * regen);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cf
