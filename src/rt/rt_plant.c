@@ -60,6 +60,15 @@ static int rt_values_ok(const double *v, size_t n) {
     if (!rt_finite(v[i])) return 0;
   return 1;
 }
+/* Same breakpoints, value for value. */
+static int rt_same_axis(const rt_axis *a, const rt_axis *b) {
+  size_t i;
+  if (a->n != b->n) return 0;
+  for (i = 0; i < a->n; ++i)
+    if (a->x[i] != b->x[i]) return 0;
+  return 1;
+}
+
 static int rt_curve_ok(const rt_curve *c) { return rt_axis_ok(&c->x) && rt_values_ok(c->v, c->x.n); }
 static int rt_map_ok(const rt_map *m) {
   return rt_axis_ok(&m->x) && rt_axis_ok(&m->y) && rt_values_ok(m->z, m->x.n * m->y.n);
@@ -96,8 +105,9 @@ const char *rt_plant_problem(const rt_plant *p) {
       !rt_positive_values(p->battery_r_dis_ohm.v, p->battery_r_dis_ohm.x.n) ||
       !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
     return "battery voltage and resistances must be > 0";
-  if (p->battery_r_dis_ohm.x.n != p->battery_voc_V.x.n || p->battery_r_chg_ohm.x.n != p->battery_voc_V.x.n)
-    return "battery tables must share one SOC axis";
+  if (!rt_same_axis(&p->battery_r_dis_ohm.x, &p->battery_voc_V.x) ||
+      !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
+    return "battery tables must share one SOC axis"; /* the simulator locates SOC once for all three */
   if (!rt_pos(p->battery_capacity_Ah)) return "battery capacity must be > 0 A*h";
   if (!rt_pos(p->battery_coulombic_eff) || p->battery_coulombic_eff > 1.0)
     return "coulombic efficiency must be in (0, 1]";

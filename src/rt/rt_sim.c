@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "cf_regen_blend_step.h"
 #include "rt_interp.h"
 
 /* ---- plant models (the C++ models' formulas, see the named headers) ---- */
@@ -106,7 +107,7 @@ static rt_driver_out rt_driver_step(const rt_plant *p, double integral_m, double
 
 /* Interval hints of the plant's lookups (values as without them). */
 typedef struct {
-  size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_r, soc_lim_voc, soc_lim_r;
+  size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_lim_voc, soc_lim_r;
 } rt_hints;
 
 /* models/powertrain.hpp */
@@ -147,8 +148,12 @@ static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, d
   rt_battery_step b;
   double disc, r_tot, i, delivered, eta;
   const rt_curve *r = p_bus < 0.0 ? &p->battery_r_chg_ohm : &p->battery_r_dis_ohm;
-  b.voc_V = rt_curve_at_hint(&p->battery_voc_V, soc, &h->soc_voc);
-  b.r_ohm = rt_curve_at_hint(r, soc, &h->soc_r);
+  double t;
+  /* The three battery curves share one SOC axis (rt_plant_problem checks it):
+   * one locate serves both lookups, as in models/powertrain.hpp. */
+  const size_t i_soc = rt_locate_near(&p->battery_voc_V.x, soc, &t, &h->soc_voc);
+  b.voc_V = rt_curve_value(&p->battery_voc_V, i_soc, t);
+  b.r_ohm = rt_curve_value(r, i_soc, t);
   r_tot = b.r_ohm + p->battery_connection_resistance_ohm;
   disc = b.voc_V * b.voc_V - 4.0 * r_tot * p_bus;
   if (disc < 0.0) { /* beyond P_max: deliver P_max, flagged */
@@ -173,46 +178,43 @@ static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, d
   return b;
 }
 
-/* ---- the ledger (ev/energy_ledger.hpp) ---- */
+/* ---- the ledger (ev/energy_ledger.hpp: EvLedgerSums) ----
+ * Per-step power sums (every step has the same dt, so the ledger is the sums
+ * times dt, formed once at the end); battery sums split by the sign of the
+ * current, which the chemical, terminal and bus powers share. */
 
 typedef struct {
-  double dt_s, speed_mean_mps, drive_N, friction_N, regen_N, roll_N, aero_N, grade_N;
-  double motor_speed_mean_rad_s, drive_torque_Nm, regen_torque_Nm, p_dis_W, p_reg_W;
-  rt_battery_step battery;
-} rt_step_q;
+  double distance_mps;
+  double traction_W, roll_W, aero_W, grade_W, friction_W, regen_wheel_W;
+  double shaft_drive_W, shaft_regen_W, dis_W, reg_W;
+  double bus_out_W, bus_in_W, chem_out_W, chem_in_W, i2r_W, i2r_in_W, i2_A2, unmet_W;
+  size_t flagged_steps;
+} rt_sums;
 
-static void rt_ledger_add(rt_ledger *L, const rt_step_q *q) {
-  const double dx = q->speed_mean_mps * q->dt_s;
-  const double regen_wheel = q->regen_N * dx;
-  const double shaft_drive = q->drive_torque_Nm * q->motor_speed_mean_rad_s * q->dt_s;
-  const double shaft_regen = q->regen_torque_Nm * q->motor_speed_mean_rad_s * q->dt_s;
-  const rt_battery_step *b = &q->battery;
-  const double demand = q->p_dis_W - q->p_reg_W;
-  L->e_traction_J += q->drive_N * dx;
-  L->e_roll_J += q->roll_N * dx;
-  L->e_aero_J += q->aero_N * dx;
-  L->e_grade_J += q->grade_N * dx;
-  L->e_brake_friction_J += q->friction_N * dx;
-  L->e_brake_regen_wheel_J += regen_wheel;
-  L->e_shaft_drive_J += shaft_drive;
-  L->e_shaft_regen_J += shaft_regen;
-  L->e_drivetrain_loss_J += (shaft_drive - q->drive_N * dx) + (regen_wheel - shaft_regen);
-  L->e_dis_J += q->p_dis_W * q->dt_s;
-  L->e_reg_J += q->p_reg_W * q->dt_s;
-  L->e_motor_loss_J += (q->p_dis_W * q->dt_s - shaft_drive) + (shaft_regen - q->p_reg_W * q->dt_s);
-  if (b->p_bus_W >= 0.0) L->e_bus_out_J += b->p_bus_W * q->dt_s;
-  else L->e_bus_in_J -= b->p_bus_W * q->dt_s;
-  if (b->p_terminal_W >= 0.0) L->e_battery_out_J += b->p_terminal_W * q->dt_s;
-  else L->e_battery_in_J -= b->p_terminal_W * q->dt_s;
-  L->e_i2r_loss_J += b->loss_internal_W * q->dt_s;
-  L->e_connection_loss_J += b->loss_connection_W * q->dt_s;
-  L->e_chemical_J += b->p_chemical_W * q->dt_s;
-  L->e_stored_change_J += b->p_stored_W * q->dt_s;
-  if (b->p_chemical_W < 0.0) L->e_coulombic_loss_J += (-b->p_chemical_W - b->p_stored_W) * q->dt_s;
-  if (b->power_limited) {
-    L->e_unmet_J += (demand - b->p_bus_W) * q->dt_s;
-    ++L->flagged_steps;
-  }
+static void rt_ledger_of_sums(const rt_sums *S, double dt, double r_conn, double eta_c, rt_ledger *L) {
+  L->e_traction_J = S->traction_W * dt;
+  L->e_roll_J = S->roll_W * dt;
+  L->e_aero_J = S->aero_W * dt;
+  L->e_grade_J = S->grade_W * dt;
+  L->e_brake_friction_J = S->friction_W * dt;
+  L->e_brake_regen_wheel_J = S->regen_wheel_W * dt;
+  L->e_shaft_drive_J = S->shaft_drive_W * dt;
+  L->e_shaft_regen_J = S->shaft_regen_W * dt;
+  L->e_drivetrain_loss_J = (S->shaft_drive_W - S->traction_W + S->regen_wheel_W - S->shaft_regen_W) * dt;
+  L->e_dis_J = S->dis_W * dt;
+  L->e_reg_J = S->reg_W * dt;
+  L->e_motor_loss_J = (S->dis_W - S->shaft_drive_W + S->shaft_regen_W - S->reg_W) * dt;
+  L->e_bus_out_J = S->bus_out_W * dt;
+  L->e_bus_in_J = -S->bus_in_W * dt;
+  L->e_battery_out_J = (S->chem_out_W - (S->i2r_W - S->i2r_in_W)) * dt; /* V_b I = V_oc I - I^2 R_b */
+  L->e_battery_in_J = -(S->chem_in_W - S->i2r_in_W) * dt;
+  L->e_i2r_loss_J = S->i2r_W * dt;
+  L->e_connection_loss_J = r_conn * S->i2_A2 * dt;
+  L->e_chemical_J = (S->chem_out_W + S->chem_in_W) * dt;
+  L->e_stored_change_J = -(S->chem_out_W + eta_c * S->chem_in_W) * dt;
+  L->e_coulombic_loss_J = -(1.0 - eta_c) * S->chem_in_W * dt;
+  L->e_unmet_J = S->unmet_W * dt;
+  L->flagged_steps = S->flagged_steps;
 }
 
 double rt_err_pct(const rt_ledger *l) { return l->e_dis_J > 0.0 ? 100.0 * l->e_reg_J / l->e_dis_J : 0.0; }
@@ -292,6 +294,32 @@ double rt_top_speed_mps(const rt_plant *p) {
   return w->x[w->n - 1] * p->wheel_radius_m / p->gear_ratio;
 }
 
+/* The first step k (of n) whose start t0 + k dt is at or after t - snap:
+ * where a stop boundary at t takes effect (ev_sim.cpp's first_step_from). */
+static size_t rt_first_step_from(double t, double t0, double dt, double snap, size_t n) {
+  const double guess = ceil((t - snap - t0) / dt);
+  size_t k = guess <= 0.0 ? 0 : (guess >= (double)n ? n : (size_t)guess);
+  while (k > 0 && t0 + (double)(k - 1) * dt >= t - snap) --k; /* settle on the exact predicate */
+  while (k < n && !(t0 + (double)k * dt >= t - snap)) ++k;
+  return k;
+}
+
+/* From stop i on, the first stop that some step falls in (its begin step
+ * before its end step); *k_begin its begin step, or n if there is none. */
+static size_t rt_next_stop(const rt_stop *stops, size_t n_stops, size_t i, double t0, double dt, size_t n,
+                           size_t *k_begin) {
+  const double snap = 1e-9 * dt;
+  for (; i < n_stops; ++i) {
+    const size_t k0 = rt_first_step_from(stops[i].t_start_s, t0, dt, snap, n);
+    if (k0 < rt_first_step_from(stops[i].t_end_s, t0, dt, snap, n)) {
+      *k_begin = k0;
+      return i;
+    }
+  }
+  *k_begin = n;
+  return n_stops;
+}
+
 /* ---- the run ---- */
 
 int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0, rt_stop *stops,
@@ -302,12 +330,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   rt_cursor cur;
   rt_hints hints;
   rt_road_coeffs road_k;
-  rt_ledger led; /* accumulated here (no aliasing with *m), copied to r at the end */
-  rt_ledger *L = &led;
+  rt_sums sums; /* accumulated here (no aliasing with *m), the ledger formed at the end */
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, eta_drive_min,
-      p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, snap, kw_to_rpm;
-  size_t n, k, i, n_stops, stop_i = 0;
-  int in_stop = 0;
+      p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, kw_to_rpm, e_kin_start;
+  size_t n, k, i, n_stops, stop_i, stop_k;
 
   memset(r, 0, sizeof *r);
   memset(&hints, 0, sizeof hints);
@@ -359,7 +385,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   r->duration_s = (double)n * dt;
   r->soc_start = soc0;
   r->stops = n_stops;
-  memset(&led, 0, sizeof led);
+  memset(&sums, 0, sizeof sums);
   road_k = rt_road_coeffs_of(p);
 
   cur.c = c;
@@ -370,11 +396,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   v = rt_cur_speed(&cur);
   v_ref = v;
   soc = soc0;
-  L->e_kin_start_J = 0.5 * m_eq * v * v;
-  snap = 1e-9 * dt;
+  e_kin_start = 0.5 * m_eq * v * v;
+  stop_i = rt_next_stop(stops, n_stops, 0, t0, dt, n, &stop_k);
 
   for (k = 0; k < n; ++k) {
-    const double t = t0 + (double)k * dt;
     const double grade = rt_cur_grade(&cur);
     const double cos_g = grade == 0.0 ? 1.0 : cos(grade), sin_g = grade == 0.0 ? 0.0 : sin(grade);
     double v_ref_next, err, f_ff, w, tau_drive = 0.0;
@@ -383,7 +408,8 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     cf_blend_input bin;
     cf_blend_output bout;
     rt_long_step ls;
-    rt_step_q q;
+    rt_battery_step bat;
+    double vm, w_mean, drive_tau, regen_tau, p_dis, p_reg, i2, i2r;
 
     rt_seek(&cur, t0 + (double)(k + 1) * dt);
     v_ref_next = rt_cur_speed(&cur);
@@ -416,46 +442,64 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
       const float lim = cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
       bin.regen_torque_max_Nm = lim > 0.0f ? (double)lim : 0.0;
     }
-    if (cf_blend_step(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
+    if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
 
     /* 4. dynamics */
     ls = rt_longitudinal_step(m_eq, inv_m_eq, v, tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N,
                               rt_road_load(&road_k, v, cos_g, sin_g), dt);
 
     /* 5. motor power at the mean speed, battery */
-    q.dt_s = dt;
-    q.speed_mean_mps = ls.speed_mean_mps;
-    q.drive_N = ls.drive_N;
-    q.friction_N = ls.friction_N;
-    q.regen_N = ls.regen_N;
-    q.roll_N = ls.road.roll_N;
-    q.aero_N = ls.road.aero_N;
-    q.grade_N = ls.road.grade_N;
-    q.motor_speed_mean_rad_s = ls.speed_mean_mps * p->gear_ratio / p->wheel_radius_m;
-    q.drive_torque_Nm = tau_drive * ls.moving_fraction;
-    q.regen_torque_Nm = bout.regen_torque_Nm * ls.moving_fraction;
-    q.p_dis_W = rt_drive_power(p, q.drive_torque_Nm, q.motor_speed_mean_rad_s, &hints);
-    q.p_reg_W = q.regen_torque_Nm > 0.0 ? rt_gen_power(p, q.regen_torque_Nm, q.motor_speed_mean_rad_s, &hints) : 0.0;
-    q.battery = rt_battery(p, soc, q.p_dis_W - q.p_reg_W, dt, &hints);
-    rt_ledger_add(L, &q);
-    r->distance_m += ls.distance_m;
+    vm = ls.speed_mean_mps;
+    w_mean = vm * p->gear_ratio / p->wheel_radius_m;
+    drive_tau = tau_drive * ls.moving_fraction;
+    regen_tau = bout.regen_torque_Nm * ls.moving_fraction;
+    p_dis = rt_drive_power(p, drive_tau, w_mean, &hints);
+    p_reg = regen_tau > 0.0 ? rt_gen_power(p, regen_tau, w_mean, &hints) : 0.0;
+    bat = rt_battery(p, soc, p_dis - p_reg, dt, &hints);
 
-    /* stops of the reference: [t_start, t_end) */
-    while (stop_i < n_stops && t >= stops[stop_i].t_end_s - snap) {
-      ++stop_i;
-      in_stop = 0;
+    /* the ledger's sums (EvLedgerSums::add) */
+    sums.distance_mps += vm;
+    sums.traction_W += ls.drive_N * vm;
+    sums.roll_W += ls.road.roll_N * vm;
+    sums.aero_W += ls.road.aero_N * vm;
+    sums.grade_W += ls.road.grade_N * vm;
+    sums.friction_W += ls.friction_N * vm;
+    sums.regen_wheel_W += ls.regen_N * vm;
+    sums.shaft_drive_W += drive_tau * w_mean;
+    sums.shaft_regen_W += regen_tau * w_mean;
+    sums.dis_W += p_dis;
+    sums.reg_W += p_reg;
+    i2 = bat.current_A * bat.current_A;
+    i2r = i2 * bat.r_ohm;
+    sums.i2_A2 += i2;
+    sums.i2r_W += i2r;
+    if (bat.current_A >= 0.0) {
+      sums.bus_out_W += bat.p_bus_W;
+      sums.chem_out_W += bat.p_chemical_W;
+    } else {
+      sums.bus_in_W += bat.p_bus_W;
+      sums.chem_in_W += bat.p_chemical_W;
+      sums.i2r_in_W += i2r;
     }
-    if (stop_i < n_stops && t >= stops[stop_i].t_start_s - snap && !in_stop) {
-      in_stop = 1;
+    if (bat.power_limited) {
+      sums.unmet_W += (p_dis - p_reg) - bat.p_bus_W;
+      ++sums.flagged_steps;
+    }
+
+    /* a stop of the reference begins: its kinetic energy */
+    if (k == stop_k) {
       stops[stop_i].e_kin_start_J = 0.5 * m_eq * v * v;
+      stop_i = rt_next_stop(stops, n_stops, stop_i + 1, t0, dt, n, &stop_k);
     }
 
     v = ls.speed_end_mps;
     v_ref = v_ref_next;
-    soc = q.battery.soc_end;
+    soc = bat.soc_end;
   }
-  L->e_kin_end_J = 0.5 * m_eq * v * v;
-  r->ledger = led;
+  rt_ledger_of_sums(&sums, dt, p->battery_connection_resistance_ohm, p->battery_coulombic_eff, &r->ledger);
+  r->ledger.e_kin_start_J = e_kin_start;
+  r->ledger.e_kin_end_J = 0.5 * m_eq * v * v;
+  r->distance_m = sums.distance_mps * dt;
   r->soc_end = soc;
   r->speed_error_rms_mps = sqrt(err_sq / (double)n);
   r->speed_error_max_mps = err_max;
