@@ -240,9 +240,25 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
       ++next_event;
       event_step = next_event < events.size() ? events[next_event].step : n;
     }
-    const Slope slope = slope_of(cur.grade());  // segment of t (the cursor sits at t here)
+    const double grade = cur.grade();  // segment of t (the cursor sits at t here)
     cur.seek(t0 + static_cast<double>(k + 1) * dt);
     const double v_ref_next = cur.speed();
+
+    // Standing on the flat with the reference standing: the full step below
+    // would give no error, no road load, no pedal (u = 0, the integral reset),
+    // no force, no motor power and I = 0, so every sum and V and SOC stay
+    // exactly as they are (adding +0). Only the driver's reset and the
+    // blending's clock (its zero-order hold runs on) change. A traced run
+    // takes the full step, and tests compare the two bit for bit.
+    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && !opt.trace) {
+      ds.integral_m = 0.0;
+      const cf_blend_input idle{0.0, 0.0, 0.0, dt};
+      cf_blend_output idle_out;
+      if (cf_blend_step_inline(&bp, &bs, &idle, &idle_out) != CF_BLEND_OK)
+        throw std::runtime_error("cf_blend_step rejected its input at t = " + num(t) + " s");
+      continue;
+    }
+    const Slope slope = slope_of(grade);
 
     const double err = v_ref - v;
     err_sq += err * err;

@@ -263,6 +263,43 @@ TEST(EvSim, FindsTheStopsOfACycle) {
   EXPECT_EQ(find_stops(load_cycle("ftp75")).size(), 22u);
 }
 
+// Standing steps take a short path when no trace is recorded (ev_sim.cpp);
+// a traced run takes the full step every time. Both must agree bit for bit.
+TEST(EvSim, StandingShortcutChangesNothing) {
+  for (const char* name : {"ftp75", "ece15", "udds"}) {
+    for (Braking b : {Braking::kActive, Braking::kPassive}) {
+      SCOPED_TRACE(std::string(name) + ", " + braking_name(b));
+      const Cycle c = load_cycle(name);
+      const SimResult fast = run(model(), c, b, std::nullopt, false);
+      const SimResult full = run(model(), c, b, std::nullopt, true);
+      std::size_t standing = 0;
+      for (std::size_t k = 0; k + 1 < full.steps; ++k)
+        standing += full.trace.speed_kmh[k] == 0.0 && full.trace.speed_ref_kmh[k] == 0.0 &&
+                    full.trace.speed_ref_kmh[k + 1] == 0.0;
+      EXPECT_GT(standing, full.steps / 20) << "the cycle stands still for a while";
+      const EnergyLedger &x = fast.ledger, &y = full.ledger;
+      for (auto [a, e] : {std::pair{x.e_traction_J, y.e_traction_J}, {x.e_roll_J, y.e_roll_J}, {x.e_aero_J, y.e_aero_J},
+                          {x.e_brake_friction_J, y.e_brake_friction_J}, {x.e_brake_regen_wheel_J, y.e_brake_regen_wheel_J},
+                          {x.e_dis_J, y.e_dis_J}, {x.e_reg_J, y.e_reg_J}, {x.e_motor_loss_J, y.e_motor_loss_J},
+                          {x.e_drivetrain_loss_J, y.e_drivetrain_loss_J}, {x.e_chemical_J, y.e_chemical_J},
+                          {x.e_battery_out_J, y.e_battery_out_J}, {x.e_battery_in_J, y.e_battery_in_J},
+                          {x.e_i2r_loss_J, y.e_i2r_loss_J}, {x.e_stored_change_J, y.e_stored_change_J},
+                          {x.e_kin_end_J, y.e_kin_end_J}})
+        EXPECT_EQ(a, e);
+      EXPECT_EQ(fast.soc_end, full.soc_end);
+      EXPECT_EQ(fast.distance_m, full.distance_m);
+      EXPECT_EQ(fast.speed_error_rms_mps, full.speed_error_rms_mps);
+      EXPECT_EQ(fast.speed_error_max_mps, full.speed_error_max_mps);
+      ASSERT_EQ(fast.stops.size(), full.stops.size());
+      for (std::size_t i = 0; i < fast.stops.size(); ++i) {
+        EXPECT_EQ(fast.stops[i].e_kin_start_J, full.stops[i].e_kin_start_J);
+        EXPECT_EQ(fast.stops[i].e_reg_J, full.stops[i].e_reg_J);
+        EXPECT_EQ(fast.stops[i].e_roll_J, full.stops[i].e_roll_J);
+      }
+    }
+  }
+}
+
 // The stops' energies are the run's sums over the steps that start inside
 // [t_start, t_end): recomputed here from the trace, step by step (work of a
 // force = F * V_mean * dt, V_mean from this step's and the next step's speed),
