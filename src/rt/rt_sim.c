@@ -413,6 +413,21 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
     rt_seek(&cur, t0 + (double)(k + 1) * dt);
     v_ref_next = rt_cur_speed(&cur);
+
+    /* Standing on the flat with the reference standing: the full step gives
+     * no error, no pedal, no force, no power and I = 0, so every sum, V and
+     * SOC stay as they are; only the driver's reset and the blending's clock
+     * change (ev_sim.cpp takes the same short path). No stop begins here:
+     * the reference moves at a stop's first step. */
+    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && k != stop_k) {
+      bin.pedal = 0.0;
+      bin.brake_force_cmd_N = 0.0;
+      bin.regen_torque_max_Nm = 0.0;
+      bin.dt_s = dt;
+      integral = 0.0;
+      if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
+      continue;
+    }
     err = v_ref - v;
     err_sq += err * err;
     err_max = rt_max(err_max, fabs(err));
