@@ -82,7 +82,7 @@ class Axis {
       }
       i = static_cast<std::size_t>(base - v);
     }
-    return {i, (x - v[i]) / (v[i + 1] - v[i])};
+    return {i, fraction(x, i)};
   }
   // locate_clamped(x) bit for bit, searching from `hint` (the interval of a
   // previous query; any value is safe) and leaving x's interval there. A
@@ -93,19 +93,22 @@ class Axis {
     const std::size_t i = hint;
     // x_i <= x < x_{i+1} (i <= n-2) is exactly the cell locate_clamped finds:
     // never NaN, never at or above the last breakpoint.
-    if (i + 1 < n_ && x >= v[i] && x < v[i + 1]) return {i, (x - v[i]) / (v[i + 1] - v[i])};
+    if (i + 1 < n_ && x >= v[i] && x < v[i + 1]) return {i, fraction(x, i)};
     const Cell c = locate_clamped(x);
     hint = c.i;
     return c;
   }
 
  private:
+  // The fraction of the way from x_i to x_{i+1}: the one formula of both searches.
+  double fraction(double x, std::size_t i) const { return (x - v_[i]) / (v_[i + 1] - v_[i]); }
+
   std::vector<double> v_;
   std::string what_;
   double front_ = 0.0;
   double back_ = 0.0;
   double inv_step_ = 0.0;    // (n-1) / span on uniform axes
-  std::size_t n_ = 0;        // v_.size()
+  std::size_t n_ = 0;        // v_.size(), kept for the hinted test that runs every step
   std::size_t last_i_ = 0;   // n-2, or 0 for a single breakpoint
   double last_t_ = 0.0;      // 1, or 0 for a single breakpoint
   bool uniform_ = false;
@@ -118,17 +121,13 @@ class Lut1 {  // y(x), linear, CLAMPED at the ends (never extrapolates)
   // Throws cf::UserError (where = `what`) if y.size() != x.size() or any y non-finite.
   Lut1(Axis x, std::vector<double> y, std::string what = "table");
 
-  double clamped(double x) const {
-    const Axis::Cell c = x_.locate_clamped(x);
+  double clamped(double x) const { return value(x_.locate_clamped(x)); }
+  // clamped(x) bit for bit, with an interval hint (Axis::locate_near).
+  double clamped_near(double x, std::size_t& hint) const { return value(x_.locate_near(x, hint)); }
+  // The linear value in cell c of axis().
+  double value(const Axis::Cell& c) const {
     const double* y = y_.data() + c.i;
     // Two-weight form: exact at t = 0 and t = 1, so the ends clamp to the stored values.
-    return (1.0 - c.t) * y[0] + c.t * y[next_];
-  }
-
-  // clamped(x) bit for bit, with an interval hint (Axis::locate_near).
-  double clamped_near(double x, std::size_t& hint) const {
-    const Axis::Cell c = x_.locate_near(x, hint);
-    const double* y = y_.data() + c.i;
     return (1.0 - c.t) * y[0] + c.t * y[next_];
   }
 

@@ -1,6 +1,7 @@
 #include "ev/ev_sim.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -44,33 +45,26 @@ class CycleCursor {
   double inv_ = 0.0;  // 1 / duration of segment j_ (0: not yet computed)
 };
 
-void reserve_trace(SimTrace& t, std::size_t n) {
-  for (auto* v : {&t.time_s, &t.speed_ref_kmh, &t.speed_kmh, &t.motor_torque_Nm, &t.motor_speed_rpm,
-                  &t.regen_force_N, &t.friction_force_N, &t.regen_limit_Nm, &t.battery_power_W,
-                  &t.battery_current_A, &t.battery_voltage_V, &t.soc_pct})
-    v->reserve(n);
+// The trace's columns, in the order of a TraceRow.
+constexpr std::size_t kTraceColumns = 12;
+std::array<std::vector<double>*, kTraceColumns> trace_columns(SimTrace& t) {
+  return {&t.time_s,          &t.speed_ref_kmh,    &t.speed_kmh,       &t.motor_torque_Nm,
+          &t.motor_speed_rpm, &t.regen_force_N,    &t.friction_force_N, &t.regen_limit_Nm,
+          &t.battery_power_W, &t.battery_current_A, &t.battery_voltage_V, &t.soc_pct};
 }
 
-// One row of the trace, by value: the loop's variables never have their
-// address taken (push_back's reference would pin them to memory).
-struct TraceRow {
-  double time_s, speed_ref_kmh, speed_kmh, motor_torque_Nm, motor_speed_rpm, regen_force_N, friction_force_N,
-      regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct;
-};
+void reserve_trace(SimTrace& t, std::size_t n) {
+  for (auto* c : trace_columns(t)) c->reserve(n);
+}
 
-void record_trace(SimTrace& t, TraceRow row) {
-  t.time_s.push_back(row.time_s);
-  t.speed_ref_kmh.push_back(row.speed_ref_kmh);
-  t.speed_kmh.push_back(row.speed_kmh);
-  t.motor_torque_Nm.push_back(row.motor_torque_Nm);
-  t.motor_speed_rpm.push_back(row.motor_speed_rpm);
-  t.regen_force_N.push_back(row.regen_force_N);
-  t.friction_force_N.push_back(row.friction_force_N);
-  t.regen_limit_Nm.push_back(row.regen_limit_Nm);
-  t.battery_power_W.push_back(row.battery_power_W);
-  t.battery_current_A.push_back(row.battery_current_A);
-  t.battery_voltage_V.push_back(row.battery_voltage_V);
-  t.soc_pct.push_back(row.soc_pct);
+// One row of the trace, built in the branch that records it: the loop's
+// variables never have their address taken (push_back's reference would pin
+// them to memory).
+using TraceRow = std::array<double, kTraceColumns>;
+
+void record_trace(SimTrace& t, const TraceRow& row) {
+  const auto columns = trace_columns(t);
+  for (std::size_t i = 0; i < kTraceColumns; ++i) columns[i]->push_back(row[i]);
 }
 
 }  // namespace
@@ -136,11 +130,10 @@ std::vector<StopEvent> stop_events(const std::vector<StopRecord>& stops, double 
     ev.push_back({k0, i, true});
     if (k1 < n) ev.push_back({k1, i, false});  // else it lasts to the end of the run
   }
-  // Stops do not overlap and come in order; an end and the next begin may
-  // share a step: the end sorts first.
-  std::stable_sort(ev.begin(), ev.end(), [](const StopEvent& x, const StopEvent& y) {
-    return x.step < y.step || (x.step == y.step && !x.begins && y.begins);
-  });
+  // In step order as written: the stops come in time order and each begins
+  // after the last one ended (a stop's first sample moves), and the step of a
+  // time never decreases with it; an end and the next begin may share a
+  // step, the end first.
   return ev;
 }
 
@@ -152,6 +145,12 @@ void close_stop(StopRecord& s, const EvLedgerSums& at_start, const EvLedgerSums&
   s.e_brake_friction_J = (now.friction_W - at_start.friction_W) * dt;
   s.e_brake_regen_wheel_J = (now.regen_wheel_W - at_start.regen_wheel_W) * dt;
   s.e_reg_J = (now.reg_W - at_start.reg_W) * dt;
+}
+
+// The blending step rejected its input at time t (s): a simulator bug, out
+// of the loop's line.
+[[noreturn]] [[gnu::cold]] void blend_rejected(double t) {
+  throw std::runtime_error("cf_blend_step rejected its input at t = " + num(t) + " s");
 }
 
 // Interval hints of the run's table lookups (Axis::locate_near): the results
@@ -254,8 +253,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
       ds.integral_m = 0.0;
       const cf_blend_input idle{0.0, 0.0, 0.0, dt};
       cf_blend_output idle_out;
-      if (cf_blend_step_inline(&bp, &bs, &idle, &idle_out) != CF_BLEND_OK)
-        throw std::runtime_error("cf_blend_step rejected its input at t = " + num(t) + " s");
+      if (cf_blend_step_inline(&bp, &bs, &idle, &idle_out) != CF_BLEND_OK) blend_rejected(t);
       continue;
     }
     const Slope slope = slope_of(grade);
@@ -285,12 +283,11 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     cf_blend_input bin{drv.brake_pedal, g_brk * drv.brake_pedal, 0.0, dt};
     if (drv.brake_pedal > 0.0) bin.regen_torque_max_Nm = tau_limit = limit.at(soc, w, hints.regen_limit);
     cf_blend_output bout;
-    if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_BLEND_OK)
-      throw std::runtime_error("cf_blend_step rejected its input at t = " + num(t) + " s");
+    if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_BLEND_OK) blend_rejected(t);
 
     // 4. Dynamics.
     const LongitudinalStep ls = longitudinal_step(m_eq, inv_m_eq, v, road_load(road_k, v, slope),
-                                                  {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, 0.0, dt});
+                                                  {tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N, dt});
 
     // 5. Motor power at the mean speed, battery.
     EvStepQuantities q;

@@ -18,12 +18,14 @@ inline constexpr const char* kRegenTorqueTable = "regen_torque_opt_Nm";
 struct RegenLimit {
   Lut2 torque_Nm;  // over (soc_pct, motor_speed_rpm); magnitudes >= 0
   // tau* at SOC (fraction) and motor speed (rad/s), N*m.
-  double at(double soc, double w_rad_s) const {
-    return torque_Nm.clamped(soc * 100.0, w_rad_s * (1.0 / config::kRpmToRadPerS));
-  }
-  // The same bit for bit, searching from the hinted cell (Lut2::clamped_near).
+  // `hint`: the cell of a previous call, where the search starts
+  // (Lut2::clamped_near); the result does not depend on it.
   double at(double soc, double w_rad_s, Lut2::Hint& hint) const {
     return torque_Nm.clamped_near(soc * 100.0, w_rad_s * (1.0 / config::kRpmToRadPerS), hint);
+  }
+  double at(double soc, double w_rad_s) const {
+    Lut2::Hint hint;
+    return at(soc, w_rad_s, hint);
   }
 };
 

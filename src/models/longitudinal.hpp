@@ -89,7 +89,6 @@ struct LongitudinalInput {
   double drive_N = 0;     // F_drv >= 0
   double friction_N = 0;  // F_brk,mech >= 0
   double regen_N = 0;     // F_brk,reg >= 0
-  double grade_rad = 0;   // road angle
   double dt_s = 0;        // > 0
 };
 
@@ -107,7 +106,6 @@ struct LongitudinalStep {
 // One step from speed V (m/s) with the road load `road` at V (road_load()).
 // m_eq: equivalent_mass_kg(v), and inv_m_eq = 1 / m_eq, passed in so that
 // the loop neither recomputes them nor divides on its critical path.
-// in.grade_rad is not read (the road load carries the grade).
 inline LongitudinalStep longitudinal_step(double m_eq, double inv_m_eq, double speed_mps, const RoadLoad& road,
                                           const LongitudinalInput& in) {
   LongitudinalStep st;
@@ -138,10 +136,11 @@ inline LongitudinalStep longitudinal_step(double m_eq, double inv_m_eq, double s
   st.distance_m = st.speed_mean_mps * in.dt_s;
   return st;
 }
-// The same, with the road load formed from the car's parameters and in.grade_rad.
+// The same, with the road load formed from the car's parameters on a road at
+// angle grade_rad (rad, > 0 uphill).
 inline LongitudinalStep longitudinal_step(const VehicleParams& v, double m_eq, double inv_m_eq, double speed_mps,
-                                          const LongitudinalInput& in) {
-  return longitudinal_step(m_eq, inv_m_eq, speed_mps, road_load(v, speed_mps, in.grade_rad), in);
+                                          double grade_rad, const LongitudinalInput& in) {
+  return longitudinal_step(m_eq, inv_m_eq, speed_mps, road_load(v, speed_mps, grade_rad), in);
 }
 
 }  // namespace cf

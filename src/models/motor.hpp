@@ -48,12 +48,14 @@ double gen_torque_max(const Motor& m, double w_rad_s);
 // Electrical power out of the inverter (W, > 0 into the DC bus) when the
 // motor brakes with torque magnitude tau (N*m) at speed w (rad/s):
 // P_e = tau * w * eta_gen(w, tau)   (thesis eq 3.10). Does not check limits.
-inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
-  return tau_Nm * w_rad_s * m.gen_efficiency.clamped(w_rad_s, tau_Nm);
-}
-// The same bit for bit, the map lookup searching from `hint` (Lut2::clamped_near).
+// `hint`: the map cell of a previous call, where the search starts
+// (Lut2::clamped_near); the result does not depend on it.
 inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
   return tau_Nm * w_rad_s * m.gen_efficiency.clamped_near(w_rad_s, tau_Nm, hint);
+}
+inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
+  Lut2::Hint hint;
+  return gen_electrical_power(m, tau_Nm, w_rad_s, hint);
 }
 
 }  // namespace cf

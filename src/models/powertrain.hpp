@@ -19,21 +19,25 @@
 namespace cf {
 
 // Motoring torque limit at speed w (rad/s), >= 0 (clamped at the map's edges).
-inline double drive_torque_max(const Motor& m, double w_rad_s) { return m.drive_torque_max_Nm.clamped(w_rad_s); }
-inline double drive_torque_max(const Motor& m, double w_rad_s, std::size_t& hint) {  // the same, hinted
+// `hint`: the map interval of a previous call, where the search starts
+// (Axis::locate_near); the result does not depend on it.
+inline double drive_torque_max(const Motor& m, double w_rad_s, std::size_t& hint) {
   return m.drive_torque_max_Nm.clamped_near(w_rad_s, hint);
+}
+inline double drive_torque_max(const Motor& m, double w_rad_s) {
+  std::size_t hint = 0;
+  return drive_torque_max(m, w_rad_s, hint);
 }
 
 // Electrical power into the inverter (W, >= 0) while driving with torque tau
-// (N*m, >= 0) at speed w (rad/s).
-inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
-  if (tau_Nm <= 0.0 || w_rad_s <= 0.0) return 0.0;
-  return tau_Nm * w_rad_s / m.drive_efficiency.clamped(w_rad_s, tau_Nm);
-}
-// The same bit for bit, the map lookup searching from `hint` (Lut2::clamped_near).
+// (N*m, >= 0) at speed w (rad/s); `hint` as for drive_torque_max.
 inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
   if (tau_Nm <= 0.0 || w_rad_s <= 0.0) return 0.0;
   return tau_Nm * w_rad_s / m.drive_efficiency.clamped_near(w_rad_s, tau_Nm, hint);
+}
+inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
+  Lut2::Hint hint;
+  return drive_electrical_power(m, tau_Nm, w_rad_s, hint);
 }
 
 // The largest inverter power (W) the pack gives at this SOC without breaking

@@ -105,6 +105,17 @@ static rt_driver_out rt_driver_step(const rt_plant *p, double integral_m, double
   return o;
 }
 
+/* The blending step's input: brake pedal [0, 1], force demand (N), table
+ * limit (N*m), step (s). */
+static cf_blend_input rt_blend_in(double pedal, double cmd_N, double regen_max_Nm, double dt) {
+  cf_blend_input in;
+  in.pedal = pedal;
+  in.brake_force_cmd_N = cmd_N;
+  in.regen_torque_max_Nm = regen_max_Nm;
+  in.dt_s = dt;
+  return in;
+}
+
 /* Interval hints of the plant's lookups (values as without them). */
 typedef struct {
   size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_lim_voc, soc_lim_r;
@@ -401,8 +412,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
   for (k = 0; k < n; ++k) {
     const double grade = rt_cur_grade(&cur);
-    const double cos_g = grade == 0.0 ? 1.0 : cos(grade), sin_g = grade == 0.0 ? 0.0 : sin(grade);
-    double v_ref_next, err, f_ff, w, tau_drive = 0.0;
+    double cos_g, sin_g, v_ref_next, err, f_ff, w, tau_drive = 0.0, regen_max_Nm = 0.0;
     rt_road rl_ref;
     rt_driver_out drv;
     cf_blend_input bin;
@@ -420,14 +430,13 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
      * change (ev_sim.cpp takes the same short path). No stop begins here:
      * the reference moves at a stop's first step. */
     if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && k != stop_k) {
-      bin.pedal = 0.0;
-      bin.brake_force_cmd_N = 0.0;
-      bin.regen_torque_max_Nm = 0.0;
-      bin.dt_s = dt;
       integral = 0.0;
+      bin = rt_blend_in(0.0, 0.0, 0.0, dt);
       if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
       continue;
     }
+    cos_g = grade == 0.0 ? 1.0 : cos(grade);
+    sin_g = grade == 0.0 ? 0.0 : sin(grade);
     err = v_ref - v;
     err_sq += err * err;
     err_max = rt_max(err_max, fabs(err));
@@ -448,15 +457,12 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
         if (pw > p_lim) tau_drive *= p_lim / pw;
       }
     }
-    bin.pedal = drv.brake_pedal;
-    bin.brake_force_cmd_N = g_brk * drv.brake_pedal;
-    bin.regen_torque_max_Nm = 0.0;
-    bin.dt_s = dt;
     if (drv.brake_pedal > 0.0) {
       /* The ECU's lookup: float table, float query, as flashed. */
       const float lim = cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
-      bin.regen_torque_max_Nm = lim > 0.0f ? (double)lim : 0.0;
+      regen_max_Nm = lim > 0.0f ? (double)lim : 0.0;
     }
+    bin = rt_blend_in(drv.brake_pedal, g_brk * drv.brake_pedal, regen_max_Nm, dt);
     if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
 
     /* 4. dynamics */

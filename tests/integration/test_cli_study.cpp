@@ -121,6 +121,20 @@ void wait_for(const std::function<bool()>& cond, double seconds) {
 
 // 8 cases, each driving FTP-75, UDDS and HWFET both ways: long enough to be
 // stopped in the middle (~0.1 s a case in Release, ~1 s under ASan).
+// Reruns an interrupted study (out <stem>.h5, its journal holding `kept`
+// cases) and runs it cleanly into c.h5: the rerun resumes exactly those
+// cases, and both write the same files.
+void expect_rerun_resumes_and_matches_clean(const fs::path& d, const std::string& spec, const std::string& stem,
+                                            std::size_t kept) {
+  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / (stem + ".h5")).string()) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
+  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(test::read_text(d / (stem + ".h5")), test::read_text(d / "c.h5"));
+  EXPECT_EQ(test::read_text(d / (stem + ".csv")), test::read_text(d / "c.csv"));
+}
+
 std::string long_spec() {
   std::string s = spec_text("", "[\"ftp75\", \"udds\", \"hwfet\"]");
   s.replace(s.find("count = 2"), 9, "count = 4");
@@ -149,13 +163,7 @@ TEST(CliStudy, KillNineMidStudyKeepsFinishedCasesAndTheRerunMatchesACleanRun) {
       EXPECT_TRUE(j.contains("metrics"));
     }) << e.path();  // whole, never torn
   }
-  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "k.h5").string()) + " --jobs 2");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
-  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
-  ASSERT_EQ(clean.exit_code, 0) << clean.err;
-  EXPECT_EQ(test::read_text(d / "k.h5"), test::read_text(d / "c.h5"));
-  EXPECT_EQ(test::read_text(d / "k.csv"), test::read_text(d / "c.csv"));
+  expect_rerun_resumes_and_matches_clean(d.path(), spec, "k", kept);
 }
 
 TEST(CliStudy, CtrlCStopsCleanlyWithExit130AndARunContinues) {
@@ -372,13 +380,7 @@ TEST(CliStudyMpi, SigtermToTheRanksStopsCleanlyAndTheRunResumes) {
   const std::size_t kept = journal_entries(d / "m.cases");
   EXPECT_GE(kept, 1u);
   EXPECT_LT(kept, 8u);
-  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "m.h5").string()) + " --jobs 2");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find(std::to_string(kept) + " resumed"), std::string::npos) << r.out;
-  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
-  ASSERT_EQ(clean.exit_code, 0) << clean.err;
-  EXPECT_EQ(test::read_text(d / "m.h5"), test::read_text(d / "c.h5"));
-  EXPECT_EQ(test::read_text(d / "m.csv"), test::read_text(d / "c.csv"));
+  expect_rerun_resumes_and_matches_clean(d.path(), spec, "m", kept);
 }
 #endif  // CALFORGE_HAVE_MPI
 

@@ -57,7 +57,7 @@ TEST(Longitudinal, StepWorkEqualsKineticEnergyChange) {
   const VehicleParams v = thesis_car();
   const double m = equivalent_mass_kg(v);
   CF_EXPECT_CLOSE(m, 1438.1, 1e-12);
-  const LongitudinalStep s = longitudinal_step(v, m, 1.0 / m, 20.0, {1500.0, 200.0, 300.0, 0.02, 0.01});
+  const LongitudinalStep s = longitudinal_step(v, m, 1.0 / m, 20.0, 0.02, {1500.0, 200.0, 300.0, 0.01});
   const double work = (s.drive_N - s.friction_N - s.regen_N - s.road.roll_N - s.road.aero_N - s.road.grade_N) *
                       s.speed_mean_mps * 0.01;
   // Exact up to rounding of the kinetic energies themselves (1/2 m V^2 = 288 kJ).
@@ -71,7 +71,7 @@ TEST(Longitudinal, StopsInsideTheStepAndNeverReverses) {
   const VehicleParams v = thesis_car();
   const double m = equivalent_mass_kg(v);
   // 0.05 m/s with 2000 N of braking: would reach -0.09 m/s in 0.1 s.
-  const LongitudinalStep s = longitudinal_step(v, m, 1.0 / m, 0.05, {0.0, 1500.0, 500.0, 0.0, 0.1});
+  const LongitudinalStep s = longitudinal_step(v, m, 1.0 / m, 0.05, 0.0, {0.0, 1500.0, 500.0, 0.1});
   EXPECT_EQ(s.speed_end_mps, 0.0);
   EXPECT_GT(s.moving_fraction, 0.0);
   EXPECT_LT(s.moving_fraction, 1.0);
@@ -79,12 +79,12 @@ TEST(Longitudinal, StopsInsideTheStepAndNeverReverses) {
   const double work = (s.friction_N + s.regen_N + s.road.roll_N + s.road.aero_N) * s.speed_mean_mps * 0.1;
   CF_EXPECT_CLOSE_REL(work, 0.5 * m * 0.05 * 0.05, 1e-12);
   // Standing still, braked: nothing happens, no work.
-  const LongitudinalStep z = longitudinal_step(v, m, 1.0 / m, 0.0, {0.0, 2000.0, 300.0, 0.0, 0.01});
+  const LongitudinalStep z = longitudinal_step(v, m, 1.0 / m, 0.0, 0.0, {0.0, 2000.0, 300.0, 0.01});
   EXPECT_EQ(z.speed_end_mps, 0.0);
   EXPECT_EQ(z.friction_N, 0.0);
   EXPECT_EQ(z.regen_N, 0.0);
   // Uphill at standstill without drive: held, does not roll back.
-  const LongitudinalStep h = longitudinal_step(v, m, 1.0 / m, 0.0, {0.0, 0.0, 0.0, 0.1, 0.01});
+  const LongitudinalStep h = longitudinal_step(v, m, 1.0 / m, 0.0, 0.1, {0.0, 0.0, 0.0, 0.01});
   EXPECT_EQ(h.speed_end_mps, 0.0);
 }
 
