@@ -18,6 +18,7 @@
 #include "ems/comparison.hpp"
 #include "ems/fuzzy_io.hpp"
 #include "ems/report.hpp"
+#include "ems/scooter_plant_tables.hpp"
 #include "ems/tuner.hpp"
 #include "regen/regen_build.hpp"
 
@@ -131,10 +132,11 @@ void run_tune(const TuneCmdOptions& o) {
     val += "  validation " + tune_run_label(v) + ": SOC-corrected fuel default " + num(d.fuel_soc_corrected_g, 6) +
            " g, tuned " + num(tu.fuel_soc_corrected_g, 6) + " g\n";
   }
-  const OutputFiles f = write_table_outputs(o.out, set);
+  // With the plant, so that calforge-rt runs the tuned file as it is.
+  const OutputFiles f = write_table_outputs(o.out, set, "", scooter_plant_table_set(m));
   const std::filesystem::path fll = std::filesystem::path(o.out) / (name + ".fll");
   write_file_atomic(fll, fuzzy_to_fll(r.tuned, name));
-  std::cout << r.report() << val << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", "
+  std::cout << r.report() << val << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", " << f.plant_header.generic_string() << ", "
             << fll.generic_string() << "\n";
 }
 

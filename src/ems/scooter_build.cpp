@@ -7,6 +7,7 @@
 #include "core/format.hpp"
 #include "core/hdf5_io.hpp"
 #include "ems/fuzzy_io.hpp"
+#include "ems/scooter_plant_tables.hpp"
 #include "regen/regen_build.hpp"
 
 namespace cf {
@@ -36,6 +37,7 @@ ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& op
   b.tuned_tables = fuzzy_table_set(*b.model.tuned_fuzzy, b.model.name + "_fuzzy",
                                    "Tuned fuzzy energy manager of " + b.model.name + " (calforge ems tune, SPEC C.2)",
                                    b.model.provenance);
+  b.plant = scooter_plant_table_set(b.model);
   const TuneParams& tp = b.model.config.tune;
   nlohmann::ordered_json cj;
   std::string ct = "Every strategy on the tuner's runs (SOC-corrected fuel; gap_dp_% = gap to the DP optimum).\n"
@@ -83,9 +85,10 @@ std::vector<fs::path> write_scooter_outputs(const fs::path& dir, const ScooterBu
   write_file_atomic(json, b.scooter_experiments_json);
   write_h5(traces, b.traces);
   std::vector<fs::path> out{f.h5, f.header, f.summary, json, traces};
-  const OutputFiles t = write_table_outputs(dir, b.tuned_tables);
+  const OutputFiles t = write_table_outputs(dir, b.tuned_tables, "", b.plant);
   out.push_back(t.h5);
   out.push_back(t.header);
+  out.push_back(t.plant_header);
   const std::string tn = name + "_fuzzy";
   auto text = [&](const fs::path& p, const std::string& content) {
     write_file_atomic(p, content);

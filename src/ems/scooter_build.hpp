@@ -37,6 +37,7 @@ struct ScooterBuild {
   std::optional<TuneResult> tune;  // absent when reused
   std::string tune_source;         // "tuned: ..." or "reused from FILE"
   TableSet tuned_tables;
+  TableSet plant;  // calforge-rt's scooter plant, written into <name>_fuzzy.h5 (ems/scooter_plant_tables.hpp)
   std::vector<EmsComparison> training, validation;
   std::string comparison_text;           // committed
   std::string comparison_json;           // committed: 6 significant digits
@@ -46,7 +47,7 @@ ScooterBuild build_scooter(const std::filesystem::path& config, const ScooterBui
 
 // Writes <name>.h5, <name>.h (ECU tables), <name>_summary.txt,
 // <name>_experiments.json and <name>_traces.h5, and the tuned system
-// <name>_fuzzy.h5 / .h / .fll / .fis, the default one's <name>_fuzzy_default.fll
+// <name>_fuzzy.h5 (with the plant) / .h / .fll / .fis, the plant's header <name>_plant.h, the default one's <name>_fuzzy_default.fll
 // / .fis, and <name>_comparison.txt / .json into `dir` (each atomically).
 std::vector<std::filesystem::path> write_scooter_outputs(const std::filesystem::path& dir, const ScooterBuild& b);
 

@@ -4,14 +4,14 @@
 set(CF_RT_STRICT -Wall -Wextra -Werror -pedantic)
 
 # The simulation core: plant, simulation, cycle reader, reports. No HDF5.
-add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_cycle.c rt_report.c)
+add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt_report.c)
 target_include_directories(cf_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_rt_core PUBLIC cf_runtime m)
 
 # The table-file loader (HDF5 C library + its high-level dimension scales).
-add_library(cf_rt_h5 STATIC rt_h5.c)
+add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c)
 target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_rt_h5 PRIVATE ${HDF5_DEFINITIONS})
 target_compile_options(cf_rt_h5 PRIVATE ${CF_RT_STRICT})

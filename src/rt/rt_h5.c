@@ -1,5 +1,6 @@
 /* calforge-rt: the model from a calforge table file (layout: core/hdf5_io.hpp;
- * plant tables: ev/plant_tables.hpp). Every dataset is checked for presence,
+ * plant tables: ev/plant_tables.hpp, or ems/scooter_plant_tables.hpp for the
+ * scooter, whose set rt_h5_scooter.c reads). Every dataset is checked for presence,
  * shape, unit, finiteness and (axes) strict increase, and the axes must be
  * the dimension scales the file itself attaches to each table. A Fletcher-32
  * checksum failure is reported as such. */
@@ -13,16 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rt_load.h"
+#include "rt_h5_read.h"
 
-typedef struct {
-  const char *file;
-  char set[64];
-  hid_t group;
-  rt_loaded *out;
-  char *err;
-  size_t errlen;
-} rt_ctx;
 
 int rt_load_reads_files(void) { return 1; }
 
@@ -56,7 +49,7 @@ static void *rt_own(rt_ctx *c, size_t bytes) {
   return p;
 }
 
-static int rt_fail(rt_ctx *c, const char *what) {
+int rt_fail(rt_ctx *c, const char *what) {
   snprintf(c->err, c->errlen, "%s: %s", c->file, what);
   return -1;
 }
@@ -86,7 +79,7 @@ static void rt_unit(hid_t ds, char *buf, size_t len) {
 
 /* Reads dataset `name` (rank `rank`, unit `unit`) as doubles; dims out.
  * Checks: present, numeric, rank, unit, readable (checksum), finite. */
-static int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values) {
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values) {
   char msg[512], got[64];
   hid_t ds, space, type;
   int r;
@@ -159,7 +152,7 @@ static int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsiz
   return 0;
 }
 
-static int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
+int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
   hsize_t dims[2];
   double *v;
   if (rt_read(c, name, 0, unit, dims, &v) != 0) return -1;
@@ -168,7 +161,7 @@ static int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out)
 }
 
 /* An axis: rank 1, strictly increasing. */
-static int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
+int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
   char msg[512];
   hsize_t dims[2];
   double *v;
@@ -187,7 +180,7 @@ static int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *
 }
 
 /* The table's dimension d has as many points as its axis. */
-static int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
   char msg[512];
   if (got != (hsize_t)want) {
     snprintf(msg, sizeof msg, "dataset %s/%s has %lu points in dimension %u: its axis %s has %lu", c->set, table,
@@ -198,7 +191,7 @@ static int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *a
 }
 
 /* The table's dimension d must have axis `axis` attached (H5DS). */
-static int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
   char msg[512];
   hid_t ds, sc;
   htri_t att = -1;
@@ -216,7 +209,7 @@ static int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *ax
   return 0;
 }
 
-static int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
                          rt_curve *out) {
   hsize_t dims[2];
   double *v;
@@ -227,7 +220,7 @@ static int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt
   return 0;
 }
 
-static int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
                        const rt_axis *y, const char *yname, rt_map *out) {
   hsize_t dims[2];
   double *v;
@@ -241,7 +234,8 @@ static int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_a
   return 0;
 }
 
-static int rt_load_group(rt_ctx *c) {
+/* The EV set: the ECU's regen table and the EV plant (ev/plant_tables.hpp). */
+static int rt_load_ev(rt_ctx *c) {
   rt_plant *p = &c->out->model.plant;
   char msg[512];
   rt_axis soc, rpm, w, td, tg, bsoc, pedal;
@@ -413,8 +407,20 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
              rt_checksum_failed() ? " (checksum mismatch: file corrupted)" : "");
     return -1;
   }
-  snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
-  rc = rt_load_group(&c);
+  /* The scooter's set is told by its plant (ems/scooter_plant_tables.hpp). */
+  if (H5Lexists(c.group, "plant_scooter_mass_kg", H5P_DEFAULT) > 0) {
+    out->kind = RT_KIND_SCOOTER;
+    snprintf(out->scooter.name, sizeof out->scooter.name, "%s", c.set);
+    rc = rt_load_scooter(&c);
+  } else if (H5Lexists(c.group, "fuzzy_battery_power_kW", H5P_DEFAULT) > 0) {
+    snprintf(err, errlen, "%s: %s is a fuzzy energy manager without the scooter's plant_* tables: calforge-rt needs "
+             "them (write the file with calforge ems tune or calforge run)", path, c.set);
+    rc = -1;
+  } else {
+    out->kind = RT_KIND_EV;
+    snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
+    rc = rt_load_ev(&c);
+  }
   H5Gclose(c.group);
   H5Fclose(file);
   if (rc != 0) rt_loaded_free(out);

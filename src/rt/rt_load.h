@@ -1,9 +1,11 @@
 /* calforge-rt: loading a model (rt_model.h). Two loaders implement this:
- *   rt_h5.c        from a table file written by calforge (<name>.h5: the regen
- *                  tables and the plant_* tables, ev/plant_tables.hpp), with
- *                  the HDF5 C library;
+ *   rt_h5.c        from a table file written by calforge, with the HDF5 C
+ *                  library: <name>.h5 of an EV (the regen tables and the
+ *                  plant_* tables, ev/plant_tables.hpp) or <name>_fuzzy.h5 of
+ *                  the scooter (the tuned fuzzy system and its plant_*
+ *                  tables, ems/scooter_plant_tables.hpp; rt_h5_scooter.c);
  *   rt_embedded.c  from the emitted headers compiled in (<name>.h and
- *                  <name>_plant.h), no HDF5 and no file at all.
+ *                  <name>_plant.h of an EV), no HDF5 and no file at all.
  * Loading is the only place that allocates; the run itself does not.
  */
 #ifndef RT_LOAD_H
@@ -12,6 +14,7 @@
 #include <stddef.h>
 
 #include "rt_model.h"
+#include "rt_scooter.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -19,8 +22,14 @@ extern "C" {
 
 #define RT_LOAD_MAX_OWNED 64
 
+/* What a table file holds: the EV's regen table and plant, or the scooter's
+ * fuzzy energy manager and plant (told apart by the plant's tables). */
+typedef enum { RT_KIND_EV = 0, RT_KIND_SCOOTER = 1 } rt_kind;
+
 typedef struct {
-  rt_model model;
+  rt_kind kind;
+  rt_model model;            /* kind RT_KIND_EV */
+  rt_scooter_model scooter;  /* kind RT_KIND_SCOOTER */
   void *owned[RT_LOAD_MAX_OWNED]; /* heap arrays the model points into */
   size_t n_owned;
 } rt_loaded;

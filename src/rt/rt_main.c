@@ -1,12 +1,16 @@
 /* calforge-rt: the lightweight runtime simulator. Runs a drive cycle through
- * the ECU-side runtime (bound regen table, cf_regen_blend) and a minimal plant
- * whose parameters travel inside the table file:
+ * the ECU-side runtime and a minimal plant whose parameters travel inside the
+ * table file. The file says which vehicle it is:
  *
+ *   EV (regen table, cf_regen_blend):
  *   calforge-rt --tables tables/ev_thesis.h5 --cycle calib/cycles/ftp75.csv
- *               --braking active|passive [--dt S] [--json]
+ *               [--braking active|passive] [--dt S] [--json]
+ *   scooter (tuned fuzzy energy manager, cf_fuzzy_map):
+ *   calforge-rt --tables tables/scooter_rex_fuzzy.h5 --cycle calib/cycles/ece15.csv
+ *               [--repeat N] [--grade-pct G] [--soc0-pct S] [--dt S] [--json]
  *
- * The embedded build (tables compiled in) takes no --tables. Bad input: one
- * line on stderr, exit 1; nothing is written to stdout then.
+ * The embedded build (EV tables compiled in) takes no --tables. Bad input:
+ * one line on stderr, exit 1; nothing is written to stdout then.
  */
 #include <errno.h>
 #include <math.h>
@@ -21,7 +25,9 @@
 
 static int rt_usage(FILE *out) {
   if (rt_load_reads_files())
-    fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--braking active|passive] [--dt S] [--json]\n");
+    fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--dt S] [--json]\n"
+                 "  EV table file:      [--braking active|passive]\n"
+                 "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
   else
     fprintf(out, "usage: calforge-rt --cycle FILE.csv [--braking active|passive] [--dt S] [--json]\n"
                  "(tables compiled in)\n");
@@ -33,17 +39,97 @@ static int rt_die(const char *msg) {
   return 1;
 }
 
+/* A number option's value: the whole text a finite number in [lo, hi]. */
+static int rt_number(const char *opt, const char *v, double lo, double hi, const char *unit, double *out, char *err,
+                     size_t errlen) {
+  char *end = NULL;
+  double x;
+  errno = 0;
+  x = strtod(v, &end);
+  if (end == v || *end != '\0' || errno == ERANGE || !isfinite(x) || !(x >= lo && x <= hi)) {
+    snprintf(err, errlen, "%s = %s: must be a number in %g .. %g%s%s", opt, v, lo, hi, unit[0] ? " " : "", unit);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+/* EV mode: the cycle through the regen table and the brake blending. */
+static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *cycle_path, cf_braking_t braking,
+                     double dt, int json) {
+  char err[1024];
+  rt_stop *stops;
+  size_t n_stops, k;
+  rt_result res;
+  int rc;
+  double vmax = 0.0;
+  const double top = rt_top_speed_mps(&model->model.plant);
+  for (k = 0; k < cycle->n; ++k) vmax = cycle->speed_mps[k] > vmax ? cycle->speed_mps[k] : vmax;
+  if (vmax > top * (1.0 + 1e-9)) {
+    snprintf(err, sizeof err, "--cycle %s: cycle %s reaches %.5g km/h, above the %.5g km/h the motor's top speed allows",
+             cycle_path, cycle->name, vmax * 3.6, top * 3.6);
+    return rt_die(err);
+  }
+  if (dt == 0.0) dt = model->model.plant.dt_s;
+  if (!(dt <= cycle->time_s[cycle->n - 1] - cycle->time_s[0])) {
+    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
+    return rt_die(err);
+  }
+  n_stops = rt_find_stops(cycle, NULL, 0);
+  stops = (rt_stop *)malloc((n_stops > 0 ? n_stops : 1) * sizeof *stops);
+  if (stops == NULL) return rt_die("out of memory");
+  rc = rt_simulate(&model->model, cycle, braking, dt, model->model.plant.initial_soc, stops, n_stops, &res);
+  free(stops);
+  if (rc != CF_OK) {
+    snprintf(err, sizeof err, "the simulation stopped: %s", cf_strerror(rc));
+    return rt_die(err);
+  }
+  if (json) rt_write_json(stdout, cycle->name, &res);
+  else rt_write_text(stdout, model->model.name, cycle->name, &res);
+  return 0;
+}
+
+/* Scooter mode: the cycle repeated on a grade, through the fuzzy manager. */
+static int rt_run_scooter(const rt_loaded *model, const rt_cycle *cycle, int repeat, double grade_pct,
+                          double soc0_pct, int have_soc0, double dt, int json) {
+  const rt_scooter_model *m = &model->scooter;
+  const rt_scooter_plant *p = &m->plant;
+  char err[1024];
+  rt_scooter_profile prof;
+  rt_scooter_result res;
+  const double soc0 = have_soc0 ? soc0_pct / 100.0 : p->initial_soc;
+  int rc;
+  if (!(soc0 >= p->battery_soc_min && soc0 <= p->battery_soc_max)) {
+    snprintf(err, sizeof err, "--soc0-pct = %g: outside the battery's SOC range %g .. %g %%", soc0_pct,
+             100 * p->battery_soc_min, 100 * p->battery_soc_max);
+    return rt_die(err);
+  }
+  if (dt == 0.0) dt = p->dt_s;
+  if (!(dt <= cycle->time_s[cycle->n - 1] - cycle->time_s[0])) {
+    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
+    return rt_die(err);
+  }
+  if (rt_scooter_profile_build(m, cycle, repeat, grade_pct, dt, &prof, err, sizeof err) != 0) return rt_die(err);
+  rc = rt_scooter_simulate(m, &prof, soc0, &res);
+  rt_scooter_profile_free(&prof);
+  if (rc != CF_OK) {
+    snprintf(err, sizeof err, "the simulation stopped: %s", cf_strerror(rc));
+    return rt_die(err);
+  }
+  if (json) rt_scooter_write_json(stdout, cycle->name, repeat, grade_pct, &res);
+  else rt_scooter_write_text(stdout, m->name, cycle->name, repeat, grade_pct, &res);
+  return 0;
+}
+
 int main(int argc, char **argv) {
-  const char *tables = NULL, *cycle_path = NULL, *braking_s = "active";
-  double dt = 0.0;
-  int json = 0, have_dt = 0, i, rc;
-  cf_braking_t braking;
+  const char *tables = NULL, *cycle_path = NULL, *braking_s = NULL;
+  const char *scooter_opt = NULL; /* the first scooter-only option given */
+  double dt = 0.0, grade_pct = 0.0, soc0_pct = 0.0, repeat_d = 1.0;
+  int json = 0, have_soc0 = 0, i, rc;
+  cf_braking_t braking = CF_BRAKING_ACTIVE;
   char err[1024];
   rt_loaded model;
   rt_cycle cycle;
-  rt_stop *stops;
-  size_t n_stops;
-  rt_result res;
 
   for (i = 1; i < argc; ++i) {
     const char *a = argv[i];
@@ -51,27 +137,35 @@ int main(int argc, char **argv) {
     if (strcmp(a, "--json") == 0) {
       json = 1;
     } else if ((strcmp(a, "--tables") == 0 || strcmp(a, "--cycle") == 0 || strcmp(a, "--braking") == 0 ||
-                strcmp(a, "--dt") == 0) && i + 1 < argc) {
+                strcmp(a, "--dt") == 0 || strcmp(a, "--repeat") == 0 || strcmp(a, "--grade-pct") == 0 ||
+                strcmp(a, "--soc0-pct") == 0) && i + 1 < argc) {
       const char *v = argv[++i];
       if (strcmp(a, "--tables") == 0) tables = v;
       else if (strcmp(a, "--cycle") == 0) cycle_path = v;
       else if (strcmp(a, "--braking") == 0) braking_s = v;
-      else {
-        char *end = NULL;
-        errno = 0;
-        dt = strtod(v, &end);
-        if (end == v || *end != '\0' || errno == ERANGE || !isfinite(dt) || !(dt >= 1e-4 && dt <= 1.0)) {
-          snprintf(err, sizeof err, "--dt = %s: must be a number in 0.0001 .. 1 s", v);
-          return rt_die(err);
+      else if (strcmp(a, "--dt") == 0) {
+        if (rt_number(a, v, 1e-4, 1.0, "s", &dt, err, sizeof err)) return rt_die(err);
+      } else {
+        if (scooter_opt == NULL) scooter_opt = a;
+        if (strcmp(a, "--repeat") == 0) {
+          if (rt_number(a, v, 1, 100000, "", &repeat_d, err, sizeof err)) return rt_die(err);
+          if (repeat_d != floor(repeat_d)) {
+            snprintf(err, sizeof err, "--repeat = %s: must be a whole number of cycles", v);
+            return rt_die(err);
+          }
+        } else if (strcmp(a, "--grade-pct") == 0) {
+          if (rt_number(a, v, -100, 100, "%", &grade_pct, err, sizeof err)) return rt_die(err);
+        } else {
+          if (rt_number(a, v, 0, 100, "%", &soc0_pct, err, sizeof err)) return rt_die(err);
+          have_soc0 = 1;
         }
-        have_dt = 1;
       }
     } else {
       snprintf(err, sizeof err, "%s: unknown option or missing value (see --help)", a);
       return rt_die(err);
     }
   }
-  if (strcmp(braking_s, "active") == 0) braking = CF_BRAKING_ACTIVE;
+  if (braking_s == NULL || strcmp(braking_s, "active") == 0) braking = CF_BRAKING_ACTIVE;
   else if (strcmp(braking_s, "passive") == 0) braking = CF_BRAKING_PASSIVE;
   else {
     snprintf(err, sizeof err, "--braking = %s: must be active or passive", braking_s);
@@ -83,48 +177,26 @@ int main(int argc, char **argv) {
   if (cycle_path == NULL) return rt_die("--cycle FILE.csv is required (see --help)");
 
   if (rt_load(tables, &model, err, sizeof err) != 0) return rt_die(err);
+  if (model.kind == RT_KIND_EV && scooter_opt != NULL) {
+    snprintf(err, sizeof err, "%s: only for a scooter table file; %s is an EV's (regen table)", scooter_opt,
+             tables ? tables : "the compiled-in set");
+    rt_loaded_free(&model);
+    return rt_die(err);
+  }
+  if (model.kind == RT_KIND_SCOOTER && braking_s != NULL) {
+    snprintf(err, sizeof err, "--braking: only for an EV table file; %s is a scooter's (fuzzy energy manager)", tables);
+    rt_loaded_free(&model);
+    return rt_die(err);
+  }
   if (rt_cycle_load(cycle_path, &cycle, err, sizeof err) != 0) {
     rt_loaded_free(&model);
     return rt_die(err);
   }
-  {
-    double vmax = 0.0;
-    const double top = rt_top_speed_mps(&model.model.plant);
-    size_t k;
-    for (k = 0; k < cycle.n; ++k) vmax = cycle.speed_mps[k] > vmax ? cycle.speed_mps[k] : vmax;
-    if (vmax > top * (1.0 + 1e-9)) {
-      snprintf(err, sizeof err, "--cycle %s: cycle %s reaches %.5g km/h, above the %.5g km/h the motor's top speed allows",
-               cycle_path, cycle.name, vmax * 3.6, top * 3.6);
-      rt_cycle_free(&cycle);
-      rt_loaded_free(&model);
-      return rt_die(err);
-    }
-  }
-  if (!have_dt) dt = model.model.plant.dt_s;
-  if (!(dt <= cycle.time_s[cycle.n - 1] - cycle.time_s[0])) {
-    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
-    rt_cycle_free(&cycle);
-    rt_loaded_free(&model);
-    return rt_die(err);
-  }
-  n_stops = rt_find_stops(&cycle, NULL, 0);
-  stops = (rt_stop *)malloc((n_stops > 0 ? n_stops : 1) * sizeof *stops);
-  if (stops == NULL) {
-    rt_cycle_free(&cycle);
-    rt_loaded_free(&model);
-    return rt_die("out of memory");
-  }
-  rc = rt_simulate(&model.model, &cycle, braking, dt, model.model.plant.initial_soc, stops, n_stops, &res);
-  if (rc != CF_OK) {
-    snprintf(err, sizeof err, "the simulation stopped: %s", cf_strerror(rc));
-  } else if (json) {
-    rt_write_json(stdout, cycle.name, &res);
-  } else {
-    rt_write_text(stdout, model.model.name, cycle.name, &res);
-  }
-  free(stops);
+  rc = model.kind == RT_KIND_SCOOTER
+           ? rt_run_scooter(&model, &cycle, (int)repeat_d, grade_pct, soc0_pct, have_soc0, dt, json)
+           : rt_run_ev(&model, &cycle, cycle_path, braking, dt, json);
   rt_cycle_free(&cycle);
   rt_loaded_free(&model);
-  if (rc != CF_OK) return rt_die(err);
+  if (rc != 0) return rc;
   return fflush(stdout) == 0 ? 0 : rt_die("cannot write the result to stdout");
 }

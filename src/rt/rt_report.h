@@ -1,10 +1,12 @@
 /* calforge-rt: the run's result as JSON (the keys and order of
- * `calforge ev simulate --json`, ev/ev_report.cpp) or as text. */
+ * `calforge ev simulate --json`, ev/ev_report.cpp; in scooter mode those of
+ * `calforge ems simulate --json`, ems/report.cpp ems_run_json) or as text. */
 #ifndef RT_REPORT_H
 #define RT_REPORT_H
 
 #include <stdio.h>
 
+#include "rt_scooter.h"
 #include "rt_sim.h"
 
 #ifdef __cplusplus
@@ -17,6 +19,13 @@ extern "C" {
 
 void rt_write_json(FILE *out, const char *cycle, const rt_result *r);
 void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r);
+
+/* Scooter mode: `repeat` copies of `cycle` on a grade of grade_pct %; the
+ * strategy is named "tuned" (the file's tuned fuzzy system, as
+ * `calforge ems simulate --strategy tuned --tables FILE`). */
+void rt_scooter_write_json(FILE *out, const char *cycle, int repeat, double grade_pct, const rt_scooter_result *r);
+void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, int repeat, double grade_pct,
+                           const rt_scooter_result *r);
 
 #ifdef __cplusplus
 }

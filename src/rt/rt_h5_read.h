@@ -1,0 +1,41 @@
+/* calforge-rt: the checked dataset readers of the table-file loader, shared by
+ * rt_h5.c (the file, the EV set) and rt_h5_scooter.c (the scooter set).
+ * Internal to the HDF5 build. Each returns 0, or -1 with one line in the
+ * context's err naming the file, the set/dataset and the rule broken; the
+ * arrays they return belong to the rt_loaded being filled. */
+#ifndef RT_H5_READ_H
+#define RT_H5_READ_H
+
+#include <hdf5.h>
+
+#include "rt_load.h"
+
+typedef struct {
+  const char *file;
+  char set[64];
+  hid_t group;
+  rt_loaded *out;
+  char *err;
+  size_t errlen;
+} rt_ctx;
+
+/* err = "<file>: <what>"; returns -1. */
+int rt_fail(rt_ctx *c, const char *what);
+/* Dataset `name` of rank `rank` (0 scalar, 1 curve, 2 map) with unit
+ * `unit`: present, numeric, readable (checksum), finite; dims out. */
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values);
+int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out);
+/* An axis: rank 1, strictly increasing. */
+int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a);
+/* Dimension d of `table` has as many points as its axis (`rt_check_dim`:
+ * and that axis is attached to it as its dimension scale). */
+int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
+int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname, rt_curve *out);
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname, const rt_axis *y,
+                const char *yname, rt_map *out);
+
+/* The scooter set into c->out->scooter (rt_h5_scooter.c). */
+int rt_load_scooter(rt_ctx *c);
+
+#endif /* RT_H5_READ_H */

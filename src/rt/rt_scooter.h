@@ -1,0 +1,110 @@
+/* calforge-rt, scooter mode: the range-extender scooter of SPEC Part B run
+ * through the runtime's fuzzy energy manager (cf_fuzzy_map, the ECU's code)
+ * over a backward (quasi-static) plant, the C port of the C++ simulator
+ * (src/ems/simulator.hpp) formula for formula, so that both give the same
+ * fuel and SOC:
+ *
+ *   demand profile (once per run, independent of the strategy): the cycle
+ *   repeated, at a constant grade, resampled at dt; per step the mean speed,
+ *   the wheel power (paper eqs 5-9), the motor's electrical power (drive:
+ *   tau w / eta; braking: regeneration under the envelope at the generating
+ *   efficiency);
+ *   run: fuzzy map P_ba(SOC %, P_m kW) -> generator command P_m - P_ba ->
+ *   first-order lag + rate limit + start cost -> bus balance against the
+ *   battery's power limits -> Rint current -> SOC.
+ *
+ * Plain C99. The model structs only point at arrays (the loader owns them);
+ * the profile is the one allocation, made by rt_scooter_profile_build.
+ */
+#ifndef RT_SCOOTER_H
+#define RT_SCOOTER_H
+
+#include <stddef.h>
+
+#include "cf_fuzzy_map.h"
+#include "rt_cycle.h"
+#include "rt_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The plant (ems/scooter_plant_tables.hpp), SI. */
+typedef struct {
+  /* body, road load F = m a + A cos(alpha) + B V_kmh^2 + m g sin(alpha) */
+  double mass_kg, road_load_A_N, road_load_B_N_per_kmh2, gravity_mps2;
+  double gear_ratio, drivetrain_efficiency, wheel_radius_m;
+  /* motor envelope: torque_max up to corner = power_max / torque_max, then
+   * power_max / w, 0 beyond speed_max; regen 1 / 0 */
+  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s;
+  int motor_regen;
+  rt_map motor_drive_efficiency, motor_gen_efficiency; /* over (rad/s, N*m) */
+  /* Rint battery: V_oc over SOC (one point: constant) */
+  rt_curve battery_voc_V;
+  double battery_r_ohm, battery_capacity_As, battery_charge_current_max_A, battery_discharge_current_max_A;
+  double battery_soc_min, battery_soc_max; /* fractions */
+  /* engine-generator: electrical range when on, dynamics, fuel curve over electrical power */
+  double genset_power_min_W, genset_power_max_W, genset_efficiency;
+  double genset_rate_limit_W_per_s, genset_time_constant_s, genset_start_fuel_g;
+  double genset_best_fuel_per_elec_g_per_J;
+  rt_curve genset_fuel_rate_g_per_s;
+  /* energy manager window and the run defaults */
+  double ems_soc_low, ems_soc_high, dt_s, initial_soc;
+} rt_scooter_plant;
+
+typedef struct {
+  char name[64];     /* table set name ("scooter_rex_fuzzy") */
+  cf_fuzzy_map fuzzy; /* P_ba (kW) over (SOC %, P_m kW), bound */
+  rt_scooter_plant plant;
+} rt_scooter_model;
+
+/* NULL if the plant is usable, else a static sentence naming the first
+ * problem (what the simulator divides by or indexes). In rt_plant.c. */
+const char *rt_scooter_plant_problem(const rt_scooter_plant *p);
+
+/* Per step of dt: the demand the strategy sees and what the ledger needs. */
+typedef struct {
+  size_t n;
+  double dt_s, t0_s, distance_m;
+  double *speed_mps, *wheel_W, *motor_W, *regen_mech_W, *shaft_brake_W, *transmission_loss_W, *motor_drive_loss_W;
+} rt_scooter_profile;
+
+/* Builds the profile of `c` repeated `repeat` times on a constant grade
+ * (grade_pct; the file's grade column is replaced, as calforge ems does) at
+ * step dt_s. 0 on success; -1 with one line in err if the scooter cannot
+ * follow the trace (beyond the top speed or the motor's envelope, naming
+ * the time, speed and torques), or out of memory. */
+int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int repeat, double grade_pct, double dt_s,
+                             rt_scooter_profile *p, char *err, size_t errlen);
+void rt_scooter_profile_free(rt_scooter_profile *p);
+
+/* The run's result, as ems/simulator.hpp EmsResult (J, W, fractions). */
+typedef struct {
+  double dt_s, duration_s, distance_m;
+  double fuel_g, fuel_start_g, fuel_soc_corrected_g;
+  double soc_start, soc_end, soc_mean, soc_std, soc_min, soc_max;
+  double battery_current_min_A, battery_current_max_A, battery_current_rms_A, battery_power_max_W;
+  double genset_power_std_W, genset_power_rate_mean_W_per_s, genset_on_time_s, bsfc_mean_g_per_kWh;
+  size_t genset_starts, unmet_steps, curtailed_steps, regen_cut_steps;
+  double time_outside_window_s;
+  /* energy account (J) */
+  double wheel_traction_J, wheel_braking_J, transmission_loss_J, motor_loss_J, brake_J;
+  double motor_drive_J, motor_regen_J, regen_cut_J;
+  double battery_chemical_J, battery_terminal_J, battery_loss_J;
+  double genset_electrical_J, genset_curtailed_J, genset_shaft_J, unmet_J;
+} rt_scooter_result;
+
+/* Runs the fuzzy manager over the profile from SOC soc0 (fraction, inside
+ * the battery's range). No allocation. CF_OK, or CF_ERR_BADPARAM (soc0). */
+int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *p, double soc0, rt_scooter_result *r);
+
+/* Chemical energy (J) released going from soc_a down to soc_b: 3600 Q x the
+ * integral of V_oc over SOC, exact for the piecewise-linear curve
+ * (battery_energy_between_J of models/scooter_battery.hpp). */
+double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc_a, double soc_b);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* RT_SCOOTER_H */
