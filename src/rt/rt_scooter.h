@@ -14,7 +14,8 @@
  *   battery's power limits -> Rint current -> SOC.
  *
  * Plain C99. The model structs only point at arrays (the loader owns them);
- * the profile is the one allocation, made by rt_scooter_profile_build.
+ * the profile is the one allocation (one block), made by
+ * rt_scooter_profile_build.
  */
 #ifndef RT_SCOOTER_H
 #define RT_SCOOTER_H

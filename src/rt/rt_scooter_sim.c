@@ -22,94 +22,78 @@ static double rt_envelope_Nm(const rt_scooter_plant *p, double w) {
   return w <= p->motor_power_max_W / p->motor_torque_max_Nm ? p->motor_torque_max_Nm : p->motor_power_max_W / w;
 }
 
-/* The repeated cycle on a constant grade, resampled at dt (the C++ chain
- * resampled(with_grade(repeated(c, n), g), dt)); time and speed only: the
- * grade is one value. The arrays are heap (freed by the caller). */
+/* The repeated cycle resampled at dt, sample by sample and without a copy
+ * (core/cycle.cpp resampled(repeated(c, n), dt), the same doubles): sample
+ * index q of the repeated cycle is copy r = (q - 1) / (n0 - 1), point
+ * q - r (n0 - 1) of the cycle, at its time + r x the cycle's duration. The
+ * grade is one constant, so only time and speed are resampled. */
 typedef struct {
-  double *time_s, *speed_mps;
-  size_t n;
-} rt_trace;
+  const rt_cycle *c;
+  size_t n0, n, j, k_max;
+  double dur, t0, t_end, dt, snap;
+} rt_resampler;
 
-static int rt_resampled_repeat(const rt_cycle *c, int repeat, double dt, rt_trace *out, char *err, size_t errlen) {
-  const size_t n0 = c->n;
-  const double dur = c->time_s[n0 - 1] - c->time_s[0];
-  const double total = (double)n0 + (double)(repeat - 1) * (double)(n0 - 1);
-  double *rt = NULL, *rv = NULL, t0, t_end, q, snap;
-  size_t n, k, k_max, j = 0;
-  int copy;
-  memset(out, 0, sizeof *out);
+static double rt_rep_time(const rt_resampler *r, size_t q) {
+  size_t copy;
+  if (q < r->n0) return r->c->time_s[q];
+  copy = (q - 1) / (r->n0 - 1);
+  return r->c->time_s[q - copy * (r->n0 - 1)] + (double)copy * r->dur;
+}
+static double rt_rep_speed(const rt_resampler *r, size_t q) {
+  return q < r->n0 ? r->c->speed_mps[q] : r->c->speed_mps[q - ((q - 1) / (r->n0 - 1)) * (r->n0 - 1)];
+}
+
+/* 0, or -1 with err if the run has more samples than RT_SCOOTER_MAX_SAMPLES. */
+static int rt_resampler_init(rt_resampler *r, const rt_cycle *c, int repeat, double dt, char *err, size_t errlen) {
+  const double total = (double)c->n + (double)(repeat - 1) * (double)(c->n - 1);
+  double q;
+  memset(r, 0, sizeof *r);
   if (total > RT_SCOOTER_MAX_SAMPLES) {
     snprintf(err, errlen, "--repeat %d: %.0f samples, more than %.0f", repeat, total, RT_SCOOTER_MAX_SAMPLES);
     return -1;
   }
-  n = (size_t)total;
-  rt = (double *)malloc(n * sizeof *rt);
-  rv = (double *)malloc(n * sizeof *rv);
-  if (rt == NULL || rv == NULL) goto oom;
-  memcpy(rt, c->time_s, n0 * sizeof *rt);
-  memcpy(rv, c->speed_mps, n0 * sizeof *rv);
-  for (copy = 1, k = n0; copy < repeat; ++copy) {
-    const double shift = (double)copy * dur;
-    size_t i;
-    for (i = 1; i < n0; ++i, ++k) {
-      rt[k] = c->time_s[i] + shift;
-      rv[k] = c->speed_mps[i];
-    }
-  }
-  t0 = rt[0];
-  t_end = rt[n - 1];
-  q = (t_end - t0) / dt;
+  r->c = c;
+  r->n0 = c->n;
+  r->n = (size_t)total;
+  r->dur = c->time_s[c->n - 1] - c->time_s[0];
+  r->dt = dt;
+  r->t0 = rt_rep_time(r, 0);
+  r->t_end = rt_rep_time(r, r->n - 1);
+  q = (r->t_end - r->t0) / dt;
   if (q + 1.0 > RT_SCOOTER_MAX_SAMPLES) {
-    snprintf(err, errlen, "--dt = %g s: %.0f samples over %g s, more than %.0f", dt, q + 1.0, t_end - t0,
+    snprintf(err, errlen, "--dt = %g s: %.0f samples over %g s, more than %.0f", dt, q + 1.0, r->t_end - r->t0,
              RT_SCOOTER_MAX_SAMPLES);
-    free(rt);
-    free(rv);
     return -1;
   }
-  snap = 1e-9 * dt;
-  k_max = (size_t)floor(q);
-  if (t0 + (double)(k_max + 1) * dt <= t_end + snap) ++k_max;
-  out->time_s = (double *)malloc((k_max + 1) * sizeof(double));
-  out->speed_mps = (double *)malloc((k_max + 1) * sizeof(double));
-  if (out->time_s == NULL || out->speed_mps == NULL) goto oom;
-  for (k = 0; k <= k_max; ++k) {
-    double t = t0 + (double)k * dt, w;
-    size_t exact = n;
-    if (t > t_end) t = t_end;
-    while (j + 2 < n && rt[j + 1] <= t) ++j;
-    if (fabs(t - rt[j]) <= snap) exact = j;
-    else if (fabs(t - rt[j + 1]) <= snap) exact = j + 1;
-    if (exact < n) {
-      out->time_s[k] = rt[exact];
-      out->speed_mps[k] = rv[exact];
-      continue;
-    }
-    w = (t - rt[j]) / (rt[j + 1] - rt[j]);
-    out->time_s[k] = t;
-    out->speed_mps[k] = rv[j] + w * (rv[j + 1] - rv[j]);
-  }
-  out->n = k_max + 1;
-  free(rt);
-  free(rv);
+  r->snap = 1e-9 * dt;
+  r->k_max = (size_t)floor(q);
+  if (r->t0 + (double)(r->k_max + 1) * dt <= r->t_end + r->snap) ++r->k_max;
   return 0;
-oom:
-  free(rt);
-  free(rv);
-  free(out->time_s);
-  free(out->speed_mps);
-  memset(out, 0, sizeof *out);
-  snprintf(err, errlen, "out of memory (%lu samples)", (unsigned long)n);
-  return -1;
+}
+
+/* Sample k (0 .. k_max, in increasing order: the segment only moves on). */
+static void rt_resampler_at(rt_resampler *r, size_t k, double *t_out, double *v_out) {
+  double t = r->t0 + (double)k * r->dt, tj, tj1, w;
+  if (t > r->t_end) t = r->t_end;
+  while (r->j + 2 < r->n && rt_rep_time(r, r->j + 1) <= t) ++r->j;
+  tj = rt_rep_time(r, r->j);
+  tj1 = rt_rep_time(r, r->j + 1);
+  if (fabs(t - tj) <= r->snap) {
+    *t_out = tj;
+    *v_out = rt_rep_speed(r, r->j);
+  } else if (fabs(t - tj1) <= r->snap) {
+    *t_out = tj1;
+    *v_out = rt_rep_speed(r, r->j + 1);
+  } else {
+    const double v0 = rt_rep_speed(r, r->j);
+    w = (t - tj) / (tj1 - tj);
+    *t_out = t;
+    *v_out = v0 + w * (rt_rep_speed(r, r->j + 1) - v0);
+  }
 }
 
 void rt_scooter_profile_free(rt_scooter_profile *p) {
-  free(p->speed_mps);
-  free(p->wheel_W);
-  free(p->motor_W);
-  free(p->regen_mech_W);
-  free(p->shaft_brake_W);
-  free(p->transmission_loss_W);
-  free(p->motor_drive_loss_W);
+  free(p->speed_mps); /* the one block all arrays live in */
   memset(p, 0, sizeof *p);
 }
 
@@ -121,44 +105,50 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
   const double vmax = pl->motor_speed_max_rad_s / G * r_w;
   size_t hw = 0, hd = 0, hg = 0, k, n; /* lookup hints: speed, drive and generating torque */
-  rt_trace tr;
+  double t0, v0, t1, v1, *block;
+  rt_resampler rs;
   memset(p, 0, sizeof *p);
   if (c->n < 2 || repeat < 1 || !(dt > 0.0) || !isfinite(grade_pct)) {
     snprintf(err, errlen, "the run is unusable: %lu cycle samples, repeat %d, dt %g s, grade %g %%",
              (unsigned long)c->n, repeat, dt, grade_pct);
     return -1;
   }
-  if (rt_resampled_repeat(c, repeat, dt, &tr, err, errlen) != 0) return -1;
-  for (k = 0; k < tr.n; ++k) {
-    if (tr.speed_mps[k] > vmax * (1.0 + 1e-12)) {
+  /* First pass: the top speed over every sample, before any torque (as the C++). */
+  if (rt_resampler_init(&rs, c, repeat, dt, err, errlen) != 0) return -1;
+  for (k = 0; k <= rs.k_max; ++k) {
+    rt_resampler_at(&rs, k, &t0, &v0);
+    if (v0 > vmax * (1.0 + 1e-12)) {
       snprintf(err, errlen, "--cycle: cycle %s at t = %g s: %.4g km/h is beyond the scooter's top speed %.4g km/h (motor %g rpm)",
-               c->name, tr.time_s[k], tr.speed_mps[k] * 3.6, vmax * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
-      goto fail;
+               c->name, t0, v0 * 3.6, vmax * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
+      return -1;
     }
   }
-  n = tr.n - 1;
+  n = rs.k_max;
+  block = (double *)malloc((n ? n : 1) * 7 * sizeof(double));
+  if (block == NULL) {
+    snprintf(err, errlen, "out of memory (%lu steps)", (unsigned long)n);
+    return -1;
+  }
   p->n = n;
   p->dt_s = dt;
-  p->t0_s = tr.time_s[0];
-  p->speed_mps = (double *)calloc(n ? n : 1, sizeof(double));
-  p->wheel_W = (double *)calloc(n ? n : 1, sizeof(double));
-  p->motor_W = (double *)calloc(n ? n : 1, sizeof(double));
-  p->regen_mech_W = (double *)calloc(n ? n : 1, sizeof(double));
-  p->shaft_brake_W = (double *)calloc(n ? n : 1, sizeof(double));
-  p->transmission_loss_W = (double *)calloc(n ? n : 1, sizeof(double));
-  p->motor_drive_loss_W = (double *)calloc(n ? n : 1, sizeof(double));
-  if (!p->speed_mps || !p->wheel_W || !p->motor_W || !p->regen_mech_W || !p->shaft_brake_W ||
-      !p->transmission_loss_W || !p->motor_drive_loss_W) {
-    snprintf(err, errlen, "out of memory (%lu steps)", (unsigned long)n);
-    goto fail;
-  }
+  p->speed_mps = block;
+  p->wheel_W = block + n;
+  p->motor_W = block + 2 * n;
+  p->regen_mech_W = block + 3 * n;
+  p->shaft_brake_W = block + 4 * n;
+  p->transmission_loss_W = block + 5 * n;
+  p->motor_drive_loss_W = block + 6 * n;
+  rt_resampler_init(&rs, c, repeat, dt, err, errlen);
+  rt_resampler_at(&rs, 0, &t0, &v0);
+  p->t0_s = t0;
   {
     const double sin_a = sin(alpha), cos_a = cos(alpha);
-    for (k = 0; k < n; ++k) {
-      const double v0 = tr.speed_mps[k], v1 = tr.speed_mps[k + 1];
-      const double V = 0.5 * (v0 + v1), a = (v1 - v0) / dt;
-      const double w = V / r_w * G;
-      double F;
+    for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
+      double V, a, w, F, wheel, motor = 0, regen_mech = 0, shaft_brake = 0, trans_loss = 0, drive_loss = 0;
+      rt_resampler_at(&rs, k + 1, &t1, &v1);
+      V = 0.5 * (v0 + v1);
+      a = (v1 - v0) / dt;
+      w = V / r_w * G;
       /* wheel_force_N (models/scooter_vehicle.cpp): road load only while moving */
       {
         const double inertia = mass * a, grade = mass * pl->gravity_mps2 * sin_a;
@@ -169,10 +159,9 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           F = inertia + A * cos_a + B * v_kmh * v_kmh + grade;
         }
       }
-      p->speed_mps[k] = V;
-      p->wheel_W[k] = F * V;
+      wheel = F * V;
       p->distance_m += V * dt;
-      if (p->wheel_W[k] > 0) {
+      if (wheel > 0) {
         const double tau = F * r_w / (G * eta_t);
         const double tau_max = rt_envelope_Nm(pl, w);
         double shaft;
@@ -180,38 +169,38 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           snprintf(err, errlen,
                    "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
                    "it needs %.4g N*m, its envelope gives %.4g N*m",
-                   c->name, tan(alpha) * 100, tr.time_s[k], tr.time_s[k + 1], V * 3.6, w / RT_RPM_TO_RAD_PER_S, tau,
-                   tau_max);
-          goto fail;
+                   c->name, tan(alpha) * 100, t0, t1, V * 3.6, w / RT_RPM_TO_RAD_PER_S, tau, tau_max);
+          rt_scooter_profile_free(p);
+          return -1;
         }
         shaft = tau * w;
-        p->transmission_loss_W[k] = shaft - p->wheel_W[k];
-        p->motor_W[k] = tau * w / rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd);
-        p->motor_drive_loss_W[k] = p->motor_W[k] - shaft;
-      } else if (p->wheel_W[k] < 0) {
+        trans_loss = shaft - wheel;
+        motor = tau * w / rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd);
+        drive_loss = motor - shaft;
+      } else if (wheel < 0) {
         const double tau_brake = -F * r_w * eta_t / G;
-        p->shaft_brake_W[k] = tau_brake * w;
-        p->transmission_loss_W[k] = -p->wheel_W[k] - p->shaft_brake_W[k];
+        shaft_brake = tau_brake * w;
+        trans_loss = -wheel - shaft_brake;
         if (pl->motor_regen && w > 0) {
           const double env = rt_envelope_Nm(pl, w);
           const double tau_gen = env < tau_brake ? env : tau_brake;
           const double eta = rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg);
           if (eta > 0) { /* where 2 - 1/eta <= 0 regeneration would cost power: brakes only */
-            p->regen_mech_W[k] = tau_gen * w;
-            p->motor_W[k] = -p->regen_mech_W[k] * eta;
+            regen_mech = tau_gen * w;
+            motor = -regen_mech * eta;
           }
         }
       }
+      p->speed_mps[k] = V;
+      p->wheel_W[k] = wheel;
+      p->motor_W[k] = motor;
+      p->regen_mech_W[k] = regen_mech;
+      p->shaft_brake_W[k] = shaft_brake;
+      p->transmission_loss_W[k] = trans_loss;
+      p->motor_drive_loss_W[k] = drive_loss;
     }
   }
-  free(tr.time_s);
-  free(tr.speed_mps);
   return 0;
-fail:
-  free(tr.time_s);
-  free(tr.speed_mps);
-  rt_scooter_profile_free(p);
-  return -1;
 }
 
 /* Mean and population standard deviation from sums shifted by the first

@@ -4,9 +4,12 @@
 //     the .h5, rt_cycle_load of the CSV) is measured separately;
 //   - runtime lookup (cf_table2_lookup on the bound 21 x 171 regen table, as
 //     an ECU calls it): >= 100 M lookups/s.
-// The table file is written once, outside the timing, by the production path
-// (build_regen + write_table_outputs, method grid: the values do not change
-// the cost of a lookup).
+//   - scooter mode: 300 x ECE-15 on 5 % at dt = 1 s (58,500 steps; SPEC B.4
+//     experiment 2) through the tuned fuzzy map, the demand profile and the
+//     run measured apart (bench_ems.cpp has the C++ simulator on the same run).
+// The table files are written once, outside the timing, by the production
+// path (build_regen + write_table_outputs, method grid: the values do not
+// change the cost of a lookup; the scooter's from the shipped tuned FLL).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -15,9 +18,12 @@
 #include <vector>
 
 #include "cf_table.h"
+#include "ems/fuzzy_io.hpp"
+#include "ems/scooter_plant_tables.hpp"
 #include "regen/regen_build.hpp"
 #include "rt_cycle.h"
 #include "rt_load.h"
+#include "rt_scooter.h"
 #include "rt_sim.h"
 
 namespace {
@@ -112,5 +118,61 @@ void BM_RuntimeLookupRegenTable(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_RuntimeLookupRegenTable);
+
+// ---- scooter mode ----------------------------------------------------------
+
+struct ScooterSetup {
+  fs::path dir;
+  rt_loaded model{};
+  rt_cycle cycle{};
+};
+
+ScooterSetup& scooter_setup() {
+  static ScooterSetup s = [] {
+    ScooterSetup x;
+    x.dir = fs::temp_directory_path() / ("calforge-bench-rt-scooter-" + std::to_string(::getpid()));
+    const cf::ScooterModel m = cf::load_scooter_config(std::string(CF_SOURCE_DIR) + "/calib/scooter_rex.toml");
+    const cf::FuzzySystem tuned = cf::read_fll_file(std::string(CF_SOURCE_DIR) + "/tables/scooter_rex_fuzzy.fll");
+    const auto h5 = cf::write_table_outputs(x.dir, cf::fuzzy_table_set(tuned, m.name + "_fuzzy", "bench", m.provenance),
+                                            "", cf::scooter_plant_table_set(m)).h5;
+    char err[1024];
+    if (rt_load(h5.c_str(), &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
+    const std::string csv = std::string(CF_SOURCE_DIR) + "/calib/cycles/ece15.csv";
+    if (rt_cycle_load(csv.c_str(), &x.cycle, err, sizeof err) != 0) throw std::runtime_error(err);
+    return x;
+  }();
+  return s;
+}
+
+void BM_RtScooterProfile300xEce15(benchmark::State& state) {
+  ScooterSetup& s = scooter_setup();
+  char err[1024];
+  for (auto _ : state) {
+    rt_scooter_profile p;
+    if (rt_scooter_profile_build(&s.model.scooter, &s.cycle, 300, 5.0, 1.0, &p, err, sizeof err) != 0)
+      state.SkipWithError(err);
+    benchmark::DoNotOptimize(p.distance_m);
+    rt_scooter_profile_free(&p);
+  }
+}
+BENCHMARK(BM_RtScooterProfile300xEce15)->Unit(benchmark::kMillisecond);
+
+void BM_RtScooterSimulate300xEce15(benchmark::State& state) {
+  ScooterSetup& s = scooter_setup();
+  char err[1024];
+  rt_scooter_profile p;
+  if (rt_scooter_profile_build(&s.model.scooter, &s.cycle, 300, 5.0, 1.0, &p, err, sizeof err) != 0) {
+    state.SkipWithError(err);
+    return;
+  }
+  rt_scooter_result r{};
+  for (auto _ : state) {
+    if (rt_scooter_simulate(&s.model.scooter, &p, 0.65, &r) != CF_OK) state.SkipWithError("rt_scooter_simulate failed");
+    benchmark::DoNotOptimize(r.fuel_g);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(p.n));
+  rt_scooter_profile_free(&p);
+}
+BENCHMARK(BM_RtScooterSimulate300xEce15)->Unit(benchmark::kMillisecond);
 
 }  // namespace
