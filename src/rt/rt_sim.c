@@ -273,32 +273,52 @@ size_t rt_find_stops(const rt_cycle *c, rt_stop *buf, size_t cap) {
 }
 
 /* Linear interpolation in the cycle's samples at non-decreasing times
- * (ev_sim.cpp's CycleCursor). */
+ * (ev_sim.cpp's CycleCursor, the same doubles). The current segment's ends
+ * are kept, so a step inside it costs one comparison: for t in [t_j, t_j+1)
+ * the fraction (t - t_j) / (t_j+1 - t_j) is exactly what the full form
+ * (0 at t <= t_j, 1 at t >= t_j+1) gives, as t = t_j makes it +0. A cycle
+ * without grade (every sample 0) skips the grade's interpolation: it is 0. */
 typedef struct {
   const rt_cycle *c;
   size_t j;
-  double f, inv;
+  double f, inv, tj, tn, vj, vn, gj, gn;
+  int flat;
 } rt_cursor;
 
-static void rt_seek(rt_cursor *k, double t) {
+static void rt_cursor_init(rt_cursor *k, const rt_cycle *c) {
+  size_t i;
+  memset(k, 0, sizeof *k);
+  k->c = c;
+  k->flat = 1;
+  for (i = 0; i < c->n; ++i)
+    if (c->grade_rad[i] != 0.0) k->flat = 0;
+  k->tn = -HUGE_VAL; /* the first seek loads segment 0 */
+}
+
+static void rt_seek_segment(rt_cursor *k, double t) {
   const rt_cycle *c = k->c;
-  int moved = k->inv == 0.0;
-  double t0, t1;
-  while (k->j + 2 < c->n && c->time_s[k->j + 1] <= t) {
-    ++k->j;
-    moved = 1;
+  const int first = k->tn == -HUGE_VAL;
+  const size_t j0 = k->j;
+  while (k->j + 2 < c->n && c->time_s[k->j + 1] <= t) ++k->j;
+  if (first || k->j != j0) {
+    k->tj = c->time_s[k->j];
+    k->tn = c->time_s[k->j + 1];
+    k->inv = 1.0 / (k->tn - k->tj);
+    k->vj = c->speed_mps[k->j];
+    k->vn = c->speed_mps[k->j + 1];
+    k->gj = c->grade_rad[k->j];
+    k->gn = c->grade_rad[k->j + 1];
   }
-  t0 = c->time_s[k->j];
-  t1 = c->time_s[k->j + 1];
-  if (moved) k->inv = 1.0 / (t1 - t0);
-  k->f = t <= t0 ? 0.0 : (t >= t1 ? 1.0 : (t - t0) * k->inv);
+  k->f = t <= k->tj ? 0.0 : (t >= k->tn ? 1.0 : (t - k->tj) * k->inv);
 }
-static double rt_cur_speed(const rt_cursor *k) {
-  return (1.0 - k->f) * k->c->speed_mps[k->j] + k->f * k->c->speed_mps[k->j + 1];
+
+/* Inline: the common case (t inside the current segment) is one comparison. */
+static void rt_seek(rt_cursor *k, double t) {
+  if (t < k->tn) k->f = (t - k->tj) * k->inv;
+  else rt_seek_segment(k, t);
 }
-static double rt_cur_grade(const rt_cursor *k) {
-  return (1.0 - k->f) * k->c->grade_rad[k->j] + k->f * k->c->grade_rad[k->j + 1];
-}
+static double rt_cur_speed(const rt_cursor *k) { return (1.0 - k->f) * k->vj + k->f * k->vn; }
+static double rt_cur_grade(const rt_cursor *k) { return k->flat ? 0.0 : (1.0 - k->f) * k->gj + k->f * k->gn; }
 
 double rt_top_speed_mps(const rt_plant *p) {
   const rt_axis *w = &p->motor_drive_torque_max_Nm.x;
@@ -335,9 +355,13 @@ static size_t rt_next_stop(const rt_stop *stops, size_t n_stops, size_t i, doubl
 
 int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0, rt_stop *stops,
                 size_t stops_cap, rt_result *r) {
-  const rt_plant *p = &m->plant;
-  cf_blend_params bp;
-  cf_blend_state bs;
+  /* The step reads the plant and the blending's parameters and state from
+   * locals whose address no outside function sees: the compiler can keep
+   * them in registers across the stores to stops[] and the table lookup. */
+  const rt_plant plant = m->plant;
+  const rt_plant *p = &plant;
+  cf_blend_params bp, bp_checked;
+  cf_blend_state bs, bs_reset;
   rt_cursor cur;
   rt_hints hints;
   rt_road_coeffs road_k;
@@ -348,7 +372,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
   memset(r, 0, sizeof *r);
   memset(&hints, 0, sizeof hints);
-  if (rt_plant_problem(p) != NULL) return CF_ERR_BADPARAM;
+  if (rt_plant_problem(&m->plant) != NULL) return CF_ERR_BADPARAM;
   if (cf_table2_check(&m->regen) != CF_OK) return CF_ERR_UNBOUND;
   if (c == NULL || c->n < 2) return CF_ERR_BADPARAM;
   if (!(dt > 0.0) || !(dt <= 1e300) || !(soc0 >= 0.0 && soc0 <= 1.0)) return CF_ERR_BADPARAM;
@@ -387,8 +411,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   bp.sample_time_s = p->blend_sample_time_s;
   bp.torque_rate_limit_Nm = p->blend_torque_rate_limit_Nm;
   bp.force_per_torque = cf_regen_force_per_torque(p->gear_ratio, p->wheel_radius_m, p->drivetrain_efficiency);
-  if (cf_blend_check_params(&bp) != CF_OK) return CF_ERR_BADPARAM;
-  cf_blend_reset(&bs);
+  bp_checked = bp;
+  if (cf_blend_check_params(&bp_checked) != CF_OK) return CF_ERR_BADPARAM;
+  cf_blend_reset(&bs_reset);
+  bs = bs_reset;
 
   r->braking = braking;
   r->dt_s = dt;
@@ -399,10 +425,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   memset(&sums, 0, sizeof sums);
   road_k = rt_road_coeffs_of(p);
 
-  cur.c = c;
-  cur.j = 0;
-  cur.f = 0.0;
-  cur.inv = 0.0;
+  rt_cursor_init(&cur, c);
   rt_seek(&cur, t0);
   v = rt_cur_speed(&cur);
   v_ref = v;
