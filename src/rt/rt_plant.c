@@ -106,6 +106,10 @@ const char *rt_plant_problem(const rt_plant *p) {
       !rt_positive_values(p->battery_r_dis_ohm.v, p->battery_r_dis_ohm.x.n) ||
       !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
     return "battery voltage and resistances must be > 0";
+  /* The simulator's hinted lookups (rt_locate_near2) need 2 points an axis. */
+  if (p->motor_drive_torque_max_Nm.x.n < 2 || p->motor_drive_efficiency.y.n < 2 || p->motor_gen_efficiency.x.n < 2 ||
+      p->motor_gen_efficiency.y.n < 2 || p->motor_drive_efficiency.x.n < 2 || p->battery_voc_V.x.n < 2)
+    return "motor and battery tables need at least 2 breakpoints on every axis";
   if (!rt_same_axis(&p->battery_r_dis_ohm.x, &p->battery_voc_V.x) ||
       !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
     return "battery tables must share one SOC axis"; /* the simulator locates SOC once for all three */

@@ -124,10 +124,10 @@ typedef struct {
 /* models/powertrain.hpp */
 static double rt_drive_power(const rt_plant *p, double tau, double w, rt_hints *h) {
   if (tau <= 0.0 || w <= 0.0) return 0.0;
-  return tau * w / rt_map_at_hint(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t);
+  return tau * w / rt_map_at_hint2(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t);
 }
 static double rt_gen_power(const rt_plant *p, double tau, double w, rt_hints *h) {
-  return tau * w * rt_map_at_hint(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t);
+  return tau * w * rt_map_at_hint2(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t);
 }
 static double rt_power_limit(const rt_plant *p, double voc, double r) {
   const double i_v = r > 0.0 ? (voc - p->battery_voltage_min_V) / r : p->battery_discharge_current_max_A;
@@ -137,8 +137,8 @@ static double rt_power_limit(const rt_plant *p, double voc, double r) {
   return voc * ii - ii * ii * r_tot;
 }
 static double rt_discharge_power_limit(const rt_plant *p, double soc, rt_hints *h) {
-  return rt_power_limit(p, rt_curve_at_hint(&p->battery_voc_V, soc, &h->soc_lim_voc),
-                        rt_curve_at_hint(&p->battery_r_dis_ohm, soc, &h->soc_lim_r));
+  return rt_power_limit(p, rt_curve_at_hint2(&p->battery_voc_V, soc, &h->soc_lim_voc),
+                        rt_curve_at_hint2(&p->battery_r_dis_ohm, soc, &h->soc_lim_r));
 }
 static double rt_discharge_power_floor(const rt_plant *p) {
   size_t i;
@@ -162,9 +162,9 @@ static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, d
   double t;
   /* The three battery curves share one SOC axis (rt_plant_problem checks it):
    * one locate serves both lookups, as in models/powertrain.hpp. */
-  const size_t i_soc = rt_locate_near(&p->battery_voc_V.x, soc, &t, &h->soc_voc);
-  b.voc_V = rt_curve_value(&p->battery_voc_V, i_soc, t);
-  b.r_ohm = rt_curve_value(r, i_soc, t);
+  const size_t i_soc = rt_locate_near2(&p->battery_voc_V.x, soc, &t, &h->soc_voc);
+  b.voc_V = rt_curve_value2(&p->battery_voc_V, i_soc, t);
+  b.r_ohm = rt_curve_value2(r, i_soc, t);
   r_tot = b.r_ohm + p->battery_connection_resistance_ohm;
   disc = b.voc_V * b.voc_V - 4.0 * r_tot * p_bus;
   if (disc < 0.0) { /* beyond P_max: deliver P_max, flagged */
@@ -473,7 +473,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     /* 3. motor torque, or the brakes through the ECU's blending */
     w = v * p->gear_ratio / p->wheel_radius_m;
     if (drv.accelerator > 0.0) {
-      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
+      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w / eta_drive_min > p_limit_floor) {
         const double p_lim = rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
@@ -484,9 +484,14 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
       /* The ECU's lookup: float table, float query, as flashed. */
       const float lim = cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
       regen_max_Nm = lim > 0.0f ? (double)lim : 0.0;
+      bin = rt_blend_in(drv.brake_pedal, g_brk * drv.brake_pedal, regen_max_Nm, dt);
+      if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
+    } else {
+      /* The same input as above with pedal 0 (G_brk x 0 = 0, no lookup), as
+       * constants: this inlined copy of the step folds its range checks away. */
+      bin = rt_blend_in(0.0, 0.0, 0.0, dt);
+      if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
     }
-    bin = rt_blend_in(drv.brake_pedal, g_brk * drv.brake_pedal, regen_max_Nm, dt);
-    if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
 
     /* 4. dynamics */
     ls = rt_longitudinal_step(m_eq, inv_m_eq, v, tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N,
