@@ -26,6 +26,11 @@ gtest_discover_tests(calforge_integration_tests DISCOVERY_TIMEOUT 60
 # libFuzzer harnesses (clang, built by the test itself).
 add_subdirectory(fuzz)
 
+# calforge-rt's C code in the unit tests (tests/unit/rt/).
+if(TARGET cf_rt_h5)
+  target_link_libraries(calforge_unit_tests PRIVATE cf_rt_h5)
+endif()
+
 # calforge-rt (src/rt/) in the integration tests, and the runtime's own checks:
 # cppcheck + MISRA add-on, strict host and Cortex-M4F builds, its fuzz harness.
 if(TARGET calforge-rt)
