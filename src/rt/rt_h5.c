@@ -16,7 +16,6 @@
 
 #include "rt_h5_read.h"
 
-
 int rt_load_reads_files(void) { return 1; }
 
 static herr_t rt_err_walk(unsigned n, const H5E_error2_t *e, void *data) {

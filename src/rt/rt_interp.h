@@ -14,10 +14,6 @@
 
 #include "rt_model.h"
 
-/* Interval i and fraction t of x in axis a, clamped as rt_locate does: below
- * the first point (or NaN) {0, 0}, at or above the last {n-2, 1}, one point
- * {0, 0}; inside, x_i <= x < x_{i+1}. *hint is the previous interval
- * (any value is safe: it is clamped to the axis). */
 /* The search when the hinted interval does not hold x. */
 static inline size_t rt_locate_from(const rt_axis *a, double x, double *t, size_t *hint) {
   const size_t n = a->n;
@@ -39,6 +35,10 @@ static inline size_t rt_locate_from(const rt_axis *a, double x, double *t, size_
   return i;
 }
 
+/* Interval i and fraction t of x in axis a, clamped as rt_locate does: below
+ * the first point (or NaN) {0, 0}, at or above the last {n-2, 1}, one point
+ * {0, 0}; inside, x_i <= x < x_{i+1}. *hint is the previous interval
+ * (any value is safe: it is clamped to the axis). */
 static inline size_t rt_locate_near(const rt_axis *a, double x, double *t, size_t *hint) {
   const size_t i = *hint;
   if (i + 2 <= a->n && x >= a->x[i] && x < a->x[i + 1]) { /* the hinted interval holds x (never NaN) */
