@@ -10,7 +10,7 @@ namespace cf {
 TableSet scooter_plant_table_set(const ScooterModel& m) {
   const ScooterConfig& c = m.config;
   TableSet set;
-  set.name = m.name + "_plant";
+  set.name = m.name + "_fuzzy_plant";  // the plant of the table set <name>_fuzzy, as ev/plant_tables
   set.description = "Plant of calforge-rt's scooter mode (vehicle, transmission, motor, battery, genset) of " +
                     m.provenance.config_name;
   set.provenance = m.provenance;

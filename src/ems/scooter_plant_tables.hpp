@@ -2,7 +2,7 @@
 // rt_scooter*.c) needs besides the fuzzy map. The plant set is written INTO
 // the tuned system's table file (<name>_fuzzy.h5: the fuzzy tables, then
 // these), so that one table file and a cycle are all a runtime run needs,
-// and as its own C header <name>_plant.h. It is kept out of the fuzzy
+// and as its own C header <name>_fuzzy_plant.h. It is kept out of the fuzzy
 // TableSet itself: the ECU exports hold the ECU's tables, not the test
 // scooter.
 //
@@ -22,7 +22,7 @@
 
 namespace cf {
 
-// The plant of `model`, a set named <model.name>_plant.
+// The plant of `model`, a set named <model.name>_fuzzy_plant.
 TableSet scooter_plant_table_set(const ScooterModel& model);
 
 }  // namespace cf

@@ -85,7 +85,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         // the tuned scooter fuzzy system, its exports and the strategy comparison (issue 6)
                         "scooter_rex_fuzzy.h", "scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.fis",
                         "scooter_rex_fuzzy_default.fll", "scooter_rex_fuzzy_default.fis", "scooter_rex_comparison.txt",
-                        "scooter_rex_comparison.json", "scooter_rex_plant.h",
+                        "scooter_rex_comparison.json", "scooter_rex_fuzzy_plant.h",
                         // the shipped example studies (calib/studies/)
                         "ev_mass_charge.csv", "scooter_battery_grade.csv"}) {
     SCOPED_TRACE(f);
