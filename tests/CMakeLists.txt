@@ -42,6 +42,11 @@ if(TARGET calforge-rt-embedded)
   target_compile_definitions(calforge_integration_tests PRIVATE
     CF_CALFORGE_RT_EMBEDDED_EXE="$<TARGET_FILE:calforge-rt-embedded>")
 endif()
+if(TARGET calforge-rt-embedded-scooter)
+  add_dependencies(calforge_integration_tests calforge-rt-embedded-scooter)
+  target_compile_definitions(calforge_integration_tests PRIVATE
+    CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE="$<TARGET_FILE:calforge-rt-embedded-scooter>")
+endif()
 add_subdirectory(runtime_checks)
 
 if(CALFORGE_BUILD_BENCH)

@@ -23,20 +23,25 @@ target_compile_options(calforge-rt PRIVATE ${CF_RT_STRICT})
 set_target_properties(calforge-rt PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(calforge-rt PRIVATE cf_rt_h5)
 
-# The embedded build: the emitted headers of one table set compiled in
-# (tables/<set>.h for the ECU table, tables/<set>_plant.h for the plant), no
-# HDF5 and no file. CALFORGE_RT_EMBED_SET names the set (empty: not built).
-set(CALFORGE_RT_EMBED_SET "ev_thesis" CACHE STRING "table set compiled into calforge-rt-embedded (empty: none)")
+# The embedded builds: the emitted headers of one table set compiled in
+# (tables/<set>.h for the ECU's tables, tables/<set>_plant.h for the plant),
+# no HDF5 and no file. CALFORGE_RT_EMBED_SET names an EV's set,
+# CALFORGE_RT_EMBED_SCOOTER_SET a scooter's (<name>_fuzzy); empty: not built.
+set(CALFORGE_RT_EMBED_SET "ev_thesis" CACHE STRING "EV table set compiled into calforge-rt-embedded (empty: none)")
+set(CALFORGE_RT_EMBED_SCOOTER_SET "scooter_rex_fuzzy" CACHE STRING
+    "scooter table set compiled into calforge-rt-embedded-scooter (empty: none)")
 set(_embed_dir ${CMAKE_SOURCE_DIR}/tables)
-if(CALFORGE_RT_EMBED_SET AND EXISTS ${_embed_dir}/${CALFORGE_RT_EMBED_SET}.h
-   AND EXISTS ${_embed_dir}/${CALFORGE_RT_EMBED_SET}_plant.h)
-  string(TOUPPER ${CALFORGE_RT_EMBED_SET} _embed_uc)
-  add_executable(calforge-rt-embedded rt_main.c rt_embedded.c)
-  target_include_directories(calforge-rt-embedded PRIVATE ${_embed_dir})
-  target_compile_definitions(calforge-rt-embedded PRIVATE CF_RT_SET=${CALFORGE_RT_EMBED_SET}
-                             CF_RT_SET_UC=${_embed_uc} CF_RT_TABLES_HEADER="${CALFORGE_RT_EMBED_SET}.h"
-                             CF_RT_PLANT_HEADER="${CALFORGE_RT_EMBED_SET}_plant.h")
-  target_compile_options(calforge-rt-embedded PRIVATE ${CF_RT_STRICT})
-  set_target_properties(calforge-rt-embedded PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-  target_link_libraries(calforge-rt-embedded PRIVATE cf_rt_core)
-endif()
+function(cf_rt_embedded target set)
+  if(set AND EXISTS ${_embed_dir}/${set}.h AND EXISTS ${_embed_dir}/${set}_plant.h)
+    string(TOUPPER ${set} _uc)
+    add_executable(${target} rt_main.c rt_embedded.c)
+    target_include_directories(${target} PRIVATE ${_embed_dir})
+    target_compile_definitions(${target} PRIVATE CF_RT_SET=${set} CF_RT_SET_UC=${_uc}
+                               CF_RT_TABLES_HEADER="${set}.h" CF_RT_PLANT_HEADER="${set}_plant.h" ${ARGN})
+    target_compile_options(${target} PRIVATE ${CF_RT_STRICT})
+    set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+    target_link_libraries(${target} PRIVATE cf_rt_core)
+  endif()
+endfunction()
+cf_rt_embedded(calforge-rt-embedded "${CALFORGE_RT_EMBED_SET}")
+cf_rt_embedded(calforge-rt-embedded-scooter "${CALFORGE_RT_EMBED_SCOOTER_SET}" CF_RT_SCOOTER)

@@ -1,12 +1,15 @@
 /* calforge-rt, embedded build: the model from the emitted C headers compiled
- * in — tables/<set>.h (the ECU's regen table, as flashed) and
- * tables/<set>_plant.h (the plant, written by calforge beside it). No HDF5,
- * no file. CF_RT_SET / CF_RT_SET_UC name the set (lower / upper case),
- * CF_RT_TABLES_HEADER / CF_RT_PLANT_HEADER the two header files.
+ * in — tables/<set>.h (the ECU's tables, as flashed) and tables/<set>_plant.h
+ * (the plant, written by calforge beside it). No HDF5, no file. CF_RT_SET /
+ * CF_RT_SET_UC name the set (lower / upper case), CF_RT_TABLES_HEADER /
+ * CF_RT_PLANT_HEADER the two header files. An EV's set (the regen table)
+ * by default; with CF_RT_SCOOTER defined, a scooter's (<name>_fuzzy: the
+ * tuned fuzzy map).
  *
- * The headers hold single-precision floats: the plant is widened back to
- * double here, so its parameters carry float rounding (~6e-8 relative); the
- * regen table is exactly the flashed one either way.
+ * The headers hold single-precision floats: the plant (and the fuzzy map,
+ * which the ECU evaluates in double) are widened back to double here, so
+ * they carry float rounding (~6e-8 relative); the regen table is exactly the
+ * flashed one either way.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,22 +26,10 @@
 #include CF_RT_TABLES_HEADER
 #include CF_RT_PLANT_HEADER
 
-/* ECU table: <set>_<name>, macro <SET>_<NAME>_N. */
-#define RT_T(name) RT_CAT(CF_RT_SET, RT_CAT(_, name))
-#define RT_TN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_, RT_CAT(NAME, _N)))
-/* Plant: set <set>_plant, tables plant_<name>: <set>_plant_plant_<name>. */
-#define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
-#define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
+int rt_load_reads_files(void) { return 0; }
 
-#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
-#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
-#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
-#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
-#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
+void rt_loaded_free(rt_loaded *l) { l->n_owned = 0; }
 
-static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
-static double rt_tmax[RT_NW], rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG];
-static double rt_voc[RT_NSOC], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
 /* A float of the header back to double: the shortest decimal that reads back
  * as this float, then parsed as a double. The header's floats are doubles
@@ -62,7 +53,24 @@ static void rt_widen(double *d, const float *f, size_t n) {
   for (i = 0; i < n; ++i) d[i] = rt_widen1(f[i]);
 }
 
-int rt_load_reads_files(void) { return 0; }
+/* ECU table: <set>_<name>, macro <SET>_<NAME>_N. */
+#define RT_T(name) RT_CAT(CF_RT_SET, RT_CAT(_, name))
+#define RT_TN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_, RT_CAT(NAME, _N)))
+/* Plant: set <set>_plant, tables plant_<name>: <set>_plant_plant_<name>. */
+#define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
+#define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
+
+#ifndef CF_RT_SCOOTER
+
+#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
+#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
+#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
+#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
+#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
+
+static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
+static double rt_tmax[RT_NW], rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG];
+static double rt_voc[RT_NSOC], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
 int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_plant *p = &out->model.plant;
@@ -148,4 +156,99 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   return 0;
 }
 
-void rt_loaded_free(rt_loaded *l) { l->n_owned = 0; }
+
+#else /* CF_RT_SCOOTER: the scooter's set <name>_fuzzy and its plant */
+
+#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
+#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
+#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
+#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
+#define RT_NGP RT_PN(GENSET_POWER_W)
+
+static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC], rt_gp[RT_NGP];
+static double rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG], rt_voc[RT_NSOC], rt_fuel[RT_NGP];
+
+int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+  rt_scooter_plant *p = &out->scooter.plant;
+  double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], map[CF_FUZZY_MAP_SIZE];
+  const char *problem;
+  int rc;
+  (void)path;
+  memset(out, 0, sizeof *out);
+  out->kind = RT_KIND_SCOOTER;
+  snprintf(out->scooter.name, sizeof out->scooter.name, "%s", RT_STR(CF_RT_SET));
+  if (RT_TN(FUZZY_SOC_PCT) != CF_FUZZY_SOC_SETS || RT_TN(FUZZY_MOTOR_POWER_KW) != CF_FUZZY_PM_SETS) {
+    snprintf(err, errlen, "compiled-in fuzzy map of %s is not %d x %d", RT_STR(CF_RT_SET), CF_FUZZY_SOC_SETS,
+             CF_FUZZY_PM_SETS);
+    return -1;
+  }
+  rt_widen(soc, RT_T(fuzzy_soc_pct), CF_FUZZY_SOC_SETS);
+  rt_widen(pm, RT_T(fuzzy_motor_power_kW), CF_FUZZY_PM_SETS);
+  rt_widen(map, RT_T(fuzzy_battery_power_kW), CF_FUZZY_MAP_SIZE);
+  rc = cf_fuzzy_map_bind(&out->scooter.fuzzy, soc, pm, map);
+  if (rc != CF_FUZZY_OK) {
+    snprintf(err, errlen, "compiled-in map %s_fuzzy_battery_power_kW rejected by the runtime: %s", RT_STR(CF_RT_SET),
+             cf_fuzzy_map_message(rc));
+    return -1;
+  }
+  p->mass_kg = rt_widen1(RT_P(scooter_mass_kg));
+  p->road_load_A_N = rt_widen1(RT_P(road_load_A_N));
+  p->road_load_B_N_per_kmh2 = rt_widen1(RT_P(road_load_B_N_per_kmh2));
+  p->gravity_mps2 = rt_widen1(RT_P(gravity_mps2));
+  p->gear_ratio = rt_widen1(RT_P(gear_ratio));
+  p->drivetrain_efficiency = rt_widen1(RT_P(drivetrain_efficiency));
+  p->wheel_radius_m = rt_widen1(RT_P(wheel_radius_m));
+  p->motor_torque_max_Nm = rt_widen1(RT_P(motor_torque_max_Nm));
+  p->motor_power_max_W = rt_widen1(RT_P(motor_power_max_W));
+  p->motor_speed_max_rad_s = rt_widen1(RT_P(motor_speed_max_rad_s));
+  p->motor_regen = RT_P(motor_regen) == 1.0f;
+  p->battery_r_ohm = rt_widen1(RT_P(battery_r_ohm));
+  p->battery_capacity_As = rt_widen1(RT_P(battery_capacity_As));
+  p->battery_charge_current_max_A = rt_widen1(RT_P(battery_charge_current_max_A));
+  p->battery_discharge_current_max_A = rt_widen1(RT_P(battery_discharge_current_max_A));
+  p->battery_soc_min = rt_widen1(RT_P(battery_soc_min_frac));
+  p->battery_soc_max = rt_widen1(RT_P(battery_soc_max_frac));
+  p->genset_power_min_W = rt_widen1(RT_P(genset_power_min_W));
+  p->genset_power_max_W = rt_widen1(RT_P(genset_power_max_W));
+  p->genset_efficiency = rt_widen1(RT_P(genset_efficiency));
+  p->genset_rate_limit_W_per_s = rt_widen1(RT_P(genset_rate_limit_W_per_s));
+  p->genset_time_constant_s = rt_widen1(RT_P(genset_time_constant_s));
+  p->genset_start_fuel_g = rt_widen1(RT_P(genset_start_fuel_g));
+  p->genset_best_fuel_per_elec_g_per_J = rt_widen1(RT_P(genset_best_fuel_per_elec_g_per_J));
+  p->ems_soc_low = rt_widen1(RT_P(ems_soc_low_frac));
+  p->ems_soc_high = rt_widen1(RT_P(ems_soc_high_frac));
+  p->dt_s = rt_widen1(RT_P(sim_dt_s));
+  p->initial_soc = rt_widen1(RT_P(sim_initial_soc_frac));
+  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
+  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
+  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
+  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
+  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
+  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
+  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
+  rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);
+  rt_widen(rt_fuel, RT_P(genset_fuel_rate_g_per_s), RT_NGP);
+  p->motor_drive_efficiency.x.x = rt_w;
+  p->motor_drive_efficiency.x.n = RT_NW;
+  p->motor_drive_efficiency.y.x = rt_td;
+  p->motor_drive_efficiency.y.n = RT_NTD;
+  p->motor_drive_efficiency.z = rt_eta_d;
+  p->motor_gen_efficiency.x = p->motor_drive_efficiency.x;
+  p->motor_gen_efficiency.y.x = rt_tg;
+  p->motor_gen_efficiency.y.n = RT_NTG;
+  p->motor_gen_efficiency.z = rt_eta_g;
+  p->battery_voc_V.x.x = rt_bsoc;
+  p->battery_voc_V.x.n = RT_NSOC;
+  p->battery_voc_V.v = rt_voc;
+  p->genset_fuel_rate_g_per_s.x.x = rt_gp;
+  p->genset_fuel_rate_g_per_s.x.n = RT_NGP;
+  p->genset_fuel_rate_g_per_s.v = rt_fuel;
+  problem = rt_scooter_plant_problem(p);
+  if (problem != NULL) {
+    snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
+    return -1;
+  }
+  return 0;
+}
+
+#endif /* CF_RT_SCOOTER */

@@ -29,8 +29,9 @@ static int rt_usage(FILE *out) {
                  "  EV table file:      [--braking active|passive]\n"
                  "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
   else
-    fprintf(out, "usage: calforge-rt --cycle FILE.csv [--braking active|passive] [--dt S] [--json]\n"
-                 "(tables compiled in)\n");
+    fprintf(out, "usage: calforge-rt --cycle FILE.csv [--dt S] [--json]   (tables compiled in)\n"
+                 "  an EV's set:       [--braking active|passive]\n"
+                 "  a scooter's set:   [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
   return out == stdout ? 0 : 1;
 }
 
@@ -184,7 +185,8 @@ int main(int argc, char **argv) {
     return rt_die(err);
   }
   if (model.kind == RT_KIND_SCOOTER && braking_s != NULL) {
-    snprintf(err, sizeof err, "--braking: only for an EV table file; %s is a scooter's (fuzzy energy manager)", tables);
+    snprintf(err, sizeof err, "--braking: only for an EV table file; %s is a scooter's (fuzzy energy manager)",
+             tables ? tables : "the compiled-in set");
     rt_loaded_free(&model);
     return rt_die(err);
   }

@@ -159,6 +159,35 @@ TEST_F(CalforgeRtScooter, TextOutputNamesTheRun) {
   EXPECT_NE(r.out.find("SOC-corrected"), std::string::npos) << r.out;
 }
 
+#ifdef CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE
+TEST(CalforgeRtScooterEmbedded, AgreesWithTheCppSimulatorOnTheShippedSystem) {
+  // The embedded build compiles in the committed tables/scooter_rex_fuzzy.h and
+  // scooter_rex_fuzzy_plant.h, the main job's: the tuned system of the
+  // committed FLL and the shipped config. Their floats differ from the
+  // doubles by ~6e-8 relative, and so do the results.
+  const std::string fll = shell_quote((cf::test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
+  const std::string cfg = shell_quote((cf::test::calib_dir() / "scooter_rex.toml").string());
+  for (const char* args : {"--repeat 300 --grade-pct 5", "--repeat 31 --soc0-pct 100"}) {
+    SCOPED_TRACE(args);
+    const std::string common = " --cycle " + shell_quote(cycle_file("ece15")) + " " + args + " --json";
+    const auto emb = run_rt(common, CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
+    const auto cpp = run_calforge("ems simulate --strategy tuned --config " + cfg + " --tables " + fll + common);
+    ASSERT_EQ(emb.exit_code, 0) << emb.err;
+    ASSERT_EQ(cpp.exit_code, 0) << cpp.err;
+    const auto e = nlohmann::json::parse(emb.out), c = nlohmann::json::parse(cpp.out);
+    for (const char* k : {"fuel_g", "fuel_soc_corrected_g", "soc_end_pct", "soc_std_pct", "genset_energy_kWh",
+                          "battery_current_rms_A", "traction_energy_kWh"})
+      EXPECT_NEAR(e[k].get<double>(), c[k].get<double>(), 1e-5 * std::fabs(c[k].get<double>())) << k;
+    EXPECT_EQ(e["genset_starts"], c["genset_starts"]);
+  }
+  const auto r = run_rt("--tables x.h5 --cycle " + shell_quote(cycle_file("ece15")), CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
+  EXPECT_EQ(r.exit_code, 1);
+  const auto b = run_rt("--braking active --cycle " + shell_quote(cycle_file("ece15")), CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
+  EXPECT_EQ(b.exit_code, 1);
+  EXPECT_NE(b.err.find("--braking: only for an EV table file"), std::string::npos) << b.err;
+}
+#endif
+
 class CalforgeRtScooterBadTables : public CalforgeRtScooter {
  protected:
   fs::path copy(const std::string& name) {
