@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/sha256.hpp"
@@ -197,6 +198,18 @@ void TableSet::validate() const {
     }
   }
   out.throw_if_any();
+}
+
+Table& TableSet::add(std::string table_name, std::string unit, std::string table_description,
+                    std::vector<TableAxis> axes, std::vector<double> values) {
+  Table t;
+  t.name = std::move(table_name);
+  t.unit = std::move(unit);
+  t.description = std::move(table_description);
+  t.axes = std::move(axes);
+  t.values = std::move(values);
+  tables.push_back(std::move(t));
+  return tables.back();
 }
 
 const Table& TableSet::table(const std::string& table_name) const {

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cf {
@@ -66,6 +67,14 @@ struct TableSet {
   // consistent. Throws UserError listing every problem (where = "table set
   // <name>: table <t>").
   void validate() const;
+
+  // Appends a table (a scalar: no axes, one value) and returns it, e.g. to
+  // set attributes. Checked by validate(), not here.
+  Table& add(std::string table_name, std::string unit, std::string table_description, std::vector<TableAxis> axes,
+             std::vector<double> values);
+  Table& add_scalar(std::string table_name, std::string unit, std::string table_description, double value) {
+    return add(std::move(table_name), std::move(unit), std::move(table_description), {}, {value});
+  }
 
   const Table& table(const std::string& name) const;  // throws std::out_of_range
   Table* find(const std::string& name);

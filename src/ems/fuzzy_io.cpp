@@ -259,14 +259,8 @@ TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const st
   const TableAxis o_idx = idx_axis("fuzzy_output_set", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", kFuzzyOutputs);
   auto add = [&](const char* n, const char* unit, const char* desc, std::vector<TableAxis> axes, std::vector<double> v,
                  bool ecu) {
-    Table t;
-    t.name = n;
-    t.unit = unit;
-    t.description = desc;
-    t.axes = std::move(axes);
-    t.values = std::move(v);
+    Table& t = s.add(n, unit, desc, std::move(axes), std::move(v));
     if (ecu) t.attributes["ecu"] = "yes";
-    s.tables.push_back(std::move(t));
   };
   add("fuzzy_soc_peaks_pct", "%", "SOC set peaks ON .. SE", {s_idx}, {f.soc_peaks_pct.begin(), f.soc_peaks_pct.end()}, true);
   add("fuzzy_pm_peaks_kW", "kW", "motor-power set peaks", {p_idx}, {f.pm_peaks_kW.begin(), f.pm_peaks_kW.end()}, true);

@@ -36,15 +36,9 @@ TableSet regen_table_set(const std::string& name, const RegenProblem& pb, const 
   const std::size_t n = s.n_soc * s.n_speed;
   auto add = [&](std::string tname, std::string unit, std::string desc, std::vector<TableAxis> axes,
                  std::vector<double> values, bool ecu) {
-    Table t;
-    t.name = std::move(tname);
-    t.unit = std::move(unit);
-    t.description = std::move(desc);
-    t.axes = std::move(axes);
-    t.values = std::move(values);
+    Table& t = set.add(std::move(tname), std::move(unit), std::move(desc), std::move(axes), std::move(values));
     if (ecu) t.attributes["ecu"] = "yes";
-    set.tables.push_back(std::move(t));
-    return &set.tables.back();
+    return &t;
   };
   auto cells = [&](auto&& f) {
     std::vector<double> v(n);

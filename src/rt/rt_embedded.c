@@ -60,17 +60,44 @@ static void rt_widen(double *d, const float *f, size_t n) {
 #define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
 #define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
 
-#ifndef CF_RT_SCOOTER
-
+/* Both plants' headers hold the motor maps (speed axis shared by the drive
+ * and generating maps) and V_oc over SOC under the same names. */
 #define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
 #define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
 #define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
 #define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
-#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
 
 static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
-static double rt_tmax[RT_NW], rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG];
-static double rt_voc[RT_NSOC], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
+static double rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG], rt_voc[RT_NSOC];
+
+/* Widens the common tables and points the plant's maps and curve at them. */
+static void rt_motor_maps_and_voc(rt_map *drive, rt_map *gen, rt_curve *voc) {
+  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
+  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
+  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
+  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
+  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
+  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
+  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
+  drive->x.x = rt_w;
+  drive->x.n = RT_NW;
+  drive->y.x = rt_td;
+  drive->y.n = RT_NTD;
+  drive->z = rt_eta_d;
+  gen->x = drive->x;
+  gen->y.x = rt_tg;
+  gen->y.n = RT_NTG;
+  gen->z = rt_eta_g;
+  voc->x.x = rt_bsoc;
+  voc->x.n = RT_NSOC;
+  voc->v = rt_voc;
+}
+
+#ifndef CF_RT_SCOOTER
+
+#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
+
+static double rt_tmax[RT_NW], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
 int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_plant *p = &out->model.plant;
@@ -120,30 +147,12 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     p->brake_pedal[i] = rt_widen1(RT_P(brake_pedal_frac)[i]);
     p->brake_force_N[i] = rt_widen1(RT_P(brake_force_N)[i]);
   }
-  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
-  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
-  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
-  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
+  rt_motor_maps_and_voc(&p->motor_drive_efficiency, &p->motor_gen_efficiency, &p->battery_voc_V);
   rt_widen(rt_tmax, RT_P(motor_drive_torque_max_Nm), RT_NW);
-  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
-  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
-  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
   rt_widen(rt_rdis, RT_P(battery_r_dis_ohm), RT_NSOC);
   rt_widen(rt_rchg, RT_P(battery_r_chg_ohm), RT_NSOC);
-  p->motor_drive_torque_max_Nm.x.x = rt_w;
-  p->motor_drive_torque_max_Nm.x.n = RT_NW;
+  p->motor_drive_torque_max_Nm.x = p->motor_drive_efficiency.x;
   p->motor_drive_torque_max_Nm.v = rt_tmax;
-  p->motor_drive_efficiency.x = p->motor_drive_torque_max_Nm.x;
-  p->motor_drive_efficiency.y.x = rt_td;
-  p->motor_drive_efficiency.y.n = RT_NTD;
-  p->motor_drive_efficiency.z = rt_eta_d;
-  p->motor_gen_efficiency.x = p->motor_drive_torque_max_Nm.x;
-  p->motor_gen_efficiency.y.x = rt_tg;
-  p->motor_gen_efficiency.y.n = RT_NTG;
-  p->motor_gen_efficiency.z = rt_eta_g;
-  p->battery_voc_V.x.x = rt_bsoc;
-  p->battery_voc_V.x.n = RT_NSOC;
-  p->battery_voc_V.v = rt_voc;
   p->battery_r_dis_ohm.x = p->battery_voc_V.x;
   p->battery_r_dis_ohm.v = rt_rdis;
   p->battery_r_chg_ohm.x = p->battery_voc_V.x;
@@ -159,14 +168,9 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
 
 #else /* CF_RT_SCOOTER: the scooter's set <name>_fuzzy and its plant */
 
-#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
-#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
-#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
-#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
 #define RT_NGP RT_PN(GENSET_POWER_W)
 
-static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC], rt_gp[RT_NGP];
-static double rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG], rt_voc[RT_NSOC], rt_fuel[RT_NGP];
+static double rt_gp[RT_NGP], rt_fuel[RT_NGP];
 
 int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_scooter_plant *p = &out->scooter.plant;
@@ -219,27 +223,9 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   p->ems_soc_high = rt_widen1(RT_P(ems_soc_high_frac));
   p->dt_s = rt_widen1(RT_P(sim_dt_s));
   p->initial_soc = rt_widen1(RT_P(sim_initial_soc_frac));
-  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
-  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
-  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
-  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
-  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
-  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
-  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
+  rt_motor_maps_and_voc(&p->motor_drive_efficiency, &p->motor_gen_efficiency, &p->battery_voc_V);
   rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);
   rt_widen(rt_fuel, RT_P(genset_fuel_rate_g_per_s), RT_NGP);
-  p->motor_drive_efficiency.x.x = rt_w;
-  p->motor_drive_efficiency.x.n = RT_NW;
-  p->motor_drive_efficiency.y.x = rt_td;
-  p->motor_drive_efficiency.y.n = RT_NTD;
-  p->motor_drive_efficiency.z = rt_eta_d;
-  p->motor_gen_efficiency.x = p->motor_drive_efficiency.x;
-  p->motor_gen_efficiency.y.x = rt_tg;
-  p->motor_gen_efficiency.y.n = RT_NTG;
-  p->motor_gen_efficiency.z = rt_eta_g;
-  p->battery_voc_V.x.x = rt_bsoc;
-  p->battery_voc_V.x.n = RT_NSOC;
-  p->battery_voc_V.v = rt_voc;
   p->genset_fuel_rate_g_per_s.x.x = rt_gp;
   p->genset_fuel_rate_g_per_s.x.n = RT_NGP;
   p->genset_fuel_rate_g_per_s.v = rt_fuel;

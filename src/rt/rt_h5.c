@@ -233,13 +233,38 @@ int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x,
   return 0;
 }
 
+int rt_flag(rt_ctx *c, const char *name, int *out) {
+  char msg[512];
+  double v;
+  if (rt_scalar(c, name, "-", &v) != 0) return -1;
+  if (v != 0.0 && v != 1.0) {
+    snprintf(msg, sizeof msg, "dataset %s/%s = %g: must be 0 or 1", c->set, name, v);
+    return rt_fail(c, msg);
+  }
+  *out = v == 1.0;
+  return 0;
+}
+
+int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
+  rt_axis td, tg;
+  return rt_axis_read(c, "plant_motor_speed_rad_s", "rad/s", w) ||
+                 rt_axis_read(c, "plant_motor_drive_torque_Nm", "N*m", &td) ||
+                 rt_axis_read(c, "plant_motor_gen_torque_Nm", "N*m", &tg) ||
+                 rt_map_read(c, "plant_motor_drive_efficiency", "-", w, "plant_motor_speed_rad_s", &td,
+                             "plant_motor_drive_torque_Nm", drive) ||
+                 rt_map_read(c, "plant_motor_gen_efficiency", "-", w, "plant_motor_speed_rad_s", &tg,
+                             "plant_motor_gen_torque_Nm", gen)
+             ? -1
+             : 0;
+}
+
 /* The EV set: the ECU's regen table and the EV plant (ev/plant_tables.hpp). */
 static int rt_load_ev(rt_ctx *c) {
   rt_plant *p = &c->out->model.plant;
   char msg[512];
-  rt_axis soc, rpm, w, td, tg, bsoc, pedal;
+  rt_axis soc, rpm, w, bsoc, pedal;
   hsize_t dims[2];
-  double *tau, ff;
+  double *tau;
   float *fsoc, *frpm, *ftau;
   size_t i, n;
   int rc;
@@ -286,7 +311,7 @@ static int rt_load_ev(rt_ctx *c) {
       rt_scalar(c, "plant_drivetrain_efficiency", "-", &p->drivetrain_efficiency) ||
       rt_scalar(c, "plant_driver_kp_per_mps", "1/(m/s)", &p->kp_per_mps) ||
       rt_scalar(c, "plant_driver_ki_per_m", "1/m", &p->ki_per_m) ||
-      rt_scalar(c, "plant_driver_feed_forward", "-", &ff) ||
+      rt_flag(c, "plant_driver_feed_forward", &p->feed_forward) ||
       rt_scalar(c, "plant_brake_capacity_N", "N", &p->brake_capacity_N) ||
       rt_scalar(c, "plant_brake_pedal_gain_N", "N", &p->brake_pedal_gain_N) ||
       rt_scalar(c, "plant_blend_sample_time_s", "s", &p->blend_sample_time_s) ||
@@ -299,11 +324,6 @@ static int rt_load_ev(rt_ctx *c) {
       rt_scalar(c, "plant_battery_discharge_current_max_A", "A", &p->battery_discharge_current_max_A) ||
       rt_scalar(c, "plant_battery_connection_resistance_ohm", "ohm", &p->battery_connection_resistance_ohm))
     return -1;
-  if (ff != 0.0 && ff != 1.0) {
-    snprintf(msg, sizeof msg, "dataset %s/plant_driver_feed_forward = %g: must be 0 or 1", c->set, ff);
-    return rt_fail(c, msg);
-  }
-  p->feed_forward = ff == 1.0;
   {
     rt_curve brake;
     if (rt_axis_read(c, "plant_brake_pedal_frac", "-", &pedal) ||
@@ -320,15 +340,9 @@ static int rt_load_ev(rt_ctx *c) {
       p->brake_force_N[i] = brake.v[i];
     }
   }
-  if (rt_axis_read(c, "plant_motor_speed_rad_s", "rad/s", &w) ||
-      rt_axis_read(c, "plant_motor_drive_torque_Nm", "N*m", &td) ||
-      rt_axis_read(c, "plant_motor_gen_torque_Nm", "N*m", &tg) ||
+  if (rt_motor_maps_read(c, &w, &p->motor_drive_efficiency, &p->motor_gen_efficiency) ||
       rt_curve_read(c, "plant_motor_drive_torque_max_Nm", "N*m", &w, "plant_motor_speed_rad_s",
                     &p->motor_drive_torque_max_Nm) ||
-      rt_map_read(c, "plant_motor_drive_efficiency", "-", &w, "plant_motor_speed_rad_s", &td,
-                  "plant_motor_drive_torque_Nm", &p->motor_drive_efficiency) ||
-      rt_map_read(c, "plant_motor_gen_efficiency", "-", &w, "plant_motor_speed_rad_s", &tg,
-                  "plant_motor_gen_torque_Nm", &p->motor_gen_efficiency) ||
       rt_axis_read(c, "plant_battery_soc_frac", "-", &bsoc) ||
       rt_curve_read(c, "plant_battery_voc_V", "V", &bsoc, "plant_battery_soc_frac", &p->battery_voc_V) ||
       rt_curve_read(c, "plant_battery_r_dis_ohm", "ohm", &bsoc, "plant_battery_soc_frac", &p->battery_r_dis_ohm) ||

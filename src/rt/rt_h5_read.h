@@ -35,6 +35,13 @@ int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *
 int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname, const rt_axis *y,
                 const char *yname, rt_map *out);
 
+/* A 0/1 flag stored as a unitless scalar ("dataset S/N = v: must be 0 or 1"). */
+int rt_flag(rt_ctx *c, const char *name, int *out);
+/* The motor's efficiency maps, as both plants store them: the shared speed
+ * axis plant_motor_speed_rad_s (out in w), the drive and generating maps on
+ * their own torque axes. */
+int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen);
+
 /* The scooter set into c->out->scooter (rt_h5_scooter.c). */
 int rt_load_scooter(rt_ctx *c);
 

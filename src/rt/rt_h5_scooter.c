@@ -33,8 +33,7 @@ static int rt_load_fuzzy(rt_ctx *c) {
 int rt_load_scooter(rt_ctx *c) {
   rt_scooter_plant *p = &c->out->scooter.plant;
   char msg[512];
-  rt_axis w, td, tg, bsoc, gp;
-  double regen;
+  rt_axis w, bsoc, gp;
   const char *problem;
   if (rt_load_fuzzy(c)) return -1;
   if (rt_scalar(c, "plant_scooter_mass_kg", "kg", &p->mass_kg) ||
@@ -47,7 +46,7 @@ int rt_load_scooter(rt_ctx *c) {
       rt_scalar(c, "plant_motor_torque_max_Nm", "N*m", &p->motor_torque_max_Nm) ||
       rt_scalar(c, "plant_motor_power_max_W", "W", &p->motor_power_max_W) ||
       rt_scalar(c, "plant_motor_speed_max_rad_s", "rad/s", &p->motor_speed_max_rad_s) ||
-      rt_scalar(c, "plant_motor_regen", "-", &regen) ||
+      rt_flag(c, "plant_motor_regen", &p->motor_regen) ||
       rt_scalar(c, "plant_battery_r_ohm", "ohm", &p->battery_r_ohm) ||
       rt_scalar(c, "plant_battery_capacity_As", "A*s", &p->battery_capacity_As) ||
       rt_scalar(c, "plant_battery_charge_current_max_A", "A", &p->battery_charge_current_max_A) ||
@@ -66,18 +65,7 @@ int rt_load_scooter(rt_ctx *c) {
       rt_scalar(c, "plant_sim_dt_s", "s", &p->dt_s) ||
       rt_scalar(c, "plant_sim_initial_soc_frac", "-", &p->initial_soc))
     return -1;
-  if (regen != 0.0 && regen != 1.0) {
-    snprintf(msg, sizeof msg, "dataset %s/plant_motor_regen = %g: must be 0 or 1", c->set, regen);
-    return rt_fail(c, msg);
-  }
-  p->motor_regen = regen == 1.0;
-  if (rt_axis_read(c, "plant_motor_speed_rad_s", "rad/s", &w) ||
-      rt_axis_read(c, "plant_motor_drive_torque_Nm", "N*m", &td) ||
-      rt_axis_read(c, "plant_motor_gen_torque_Nm", "N*m", &tg) ||
-      rt_map_read(c, "plant_motor_drive_efficiency", "-", &w, "plant_motor_speed_rad_s", &td,
-                  "plant_motor_drive_torque_Nm", &p->motor_drive_efficiency) ||
-      rt_map_read(c, "plant_motor_gen_efficiency", "-", &w, "plant_motor_speed_rad_s", &tg,
-                  "plant_motor_gen_torque_Nm", &p->motor_gen_efficiency) ||
+  if (rt_motor_maps_read(c, &w, &p->motor_drive_efficiency, &p->motor_gen_efficiency) ||
       rt_axis_read(c, "plant_battery_soc_frac", "-", &bsoc) ||
       rt_curve_read(c, "plant_battery_voc_V", "V", &bsoc, "plant_battery_soc_frac", &p->battery_voc_V) ||
       rt_axis_read(c, "plant_genset_power_W", "W", &gp) ||

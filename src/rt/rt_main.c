@@ -71,11 +71,6 @@ static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *
              cycle_path, cycle->name, vmax * 3.6, top * 3.6);
     return rt_die(err);
   }
-  if (dt == 0.0) dt = model->model.plant.dt_s;
-  if (!(dt <= cycle->time_s[cycle->n - 1] - cycle->time_s[0])) {
-    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
-    return rt_die(err);
-  }
   n_stops = rt_find_stops(cycle, NULL, 0);
   stops = (rt_stop *)malloc((n_stops > 0 ? n_stops : 1) * sizeof *stops);
   if (stops == NULL) return rt_die("out of memory");
@@ -103,11 +98,6 @@ static int rt_run_scooter(const rt_loaded *model, const rt_cycle *cycle, int rep
   if (!(soc0 >= p->battery_soc_min && soc0 <= p->battery_soc_max)) {
     snprintf(err, sizeof err, "--soc0-pct = %g: outside the battery's SOC range %g .. %g %%", soc0_pct,
              100 * p->battery_soc_min, 100 * p->battery_soc_max);
-    return rt_die(err);
-  }
-  if (dt == 0.0) dt = p->dt_s;
-  if (!(dt <= cycle->time_s[cycle->n - 1] - cycle->time_s[0])) {
-    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
     return rt_die(err);
   }
   if (rt_scooter_profile_build(m, cycle, repeat, grade_pct, dt, &prof, err, sizeof err) != 0) return rt_die(err);
@@ -191,6 +181,14 @@ int main(int argc, char **argv) {
     return rt_die(err);
   }
   if (rt_cycle_load(cycle_path, &cycle, err, sizeof err) != 0) {
+    rt_loaded_free(&model);
+    return rt_die(err);
+  }
+  /* The step: --dt, or the one the table file's plant was made for. */
+  if (dt == 0.0) dt = model.kind == RT_KIND_SCOOTER ? model.scooter.plant.dt_s : model.model.plant.dt_s;
+  if (!(dt <= cycle.time_s[cycle.n - 1] - cycle.time_s[0])) {
+    snprintf(err, sizeof err, "--dt = %g s: longer than the cycle", dt);
+    rt_cycle_free(&cycle);
     rt_loaded_free(&model);
     return rt_die(err);
   }

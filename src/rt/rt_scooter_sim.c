@@ -31,6 +31,7 @@ typedef struct {
   const rt_cycle *c;
   size_t n0, n, j, k_max;
   double dur, t0, t_end, dt, snap;
+  double tj, tn, vj, vn; /* segment j's ends: times and speeds */
 } rt_resampler;
 
 static double rt_rep_time(const rt_resampler *r, size_t q) {
@@ -66,6 +67,10 @@ static int rt_resampler_init(rt_resampler *r, const rt_cycle *c, int repeat, dou
     return -1;
   }
   r->snap = 1e-9 * dt;
+  r->tj = r->t0;
+  r->tn = rt_rep_time(r, 1);
+  r->vj = rt_rep_speed(r, 0);
+  r->vn = rt_rep_speed(r, 1);
   r->k_max = (size_t)floor(q);
   if (r->t0 + (double)(r->k_max + 1) * dt <= r->t_end + r->snap) ++r->k_max;
   return 0;
@@ -73,23 +78,34 @@ static int rt_resampler_init(rt_resampler *r, const rt_cycle *c, int repeat, dou
 
 /* Sample k (0 .. k_max, in increasing order: the segment only moves on). */
 static void rt_resampler_at(rt_resampler *r, size_t k, double *t_out, double *v_out) {
-  double t = r->t0 + (double)k * r->dt, tj, tj1, w;
+  double t = r->t0 + (double)k * r->dt;
   if (t > r->t_end) t = r->t_end;
-  while (r->j + 2 < r->n && rt_rep_time(r, r->j + 1) <= t) ++r->j;
-  tj = rt_rep_time(r, r->j);
-  tj1 = rt_rep_time(r, r->j + 1);
-  if (fabs(t - tj) <= r->snap) {
-    *t_out = tj;
-    *v_out = rt_rep_speed(r, r->j);
-  } else if (fabs(t - tj1) <= r->snap) {
-    *t_out = tj1;
-    *v_out = rt_rep_speed(r, r->j + 1);
-  } else {
-    const double v0 = rt_rep_speed(r, r->j);
-    w = (t - tj) / (tj1 - tj);
-    *t_out = t;
-    *v_out = v0 + w * (rt_rep_speed(r, r->j + 1) - v0);
+  if (r->tn <= t && r->j + 2 < r->n) {
+    while (r->j + 2 < r->n && rt_rep_time(r, r->j + 1) <= t) ++r->j;
+    r->tj = rt_rep_time(r, r->j);
+    r->tn = rt_rep_time(r, r->j + 1);
+    r->vj = rt_rep_speed(r, r->j);
+    r->vn = rt_rep_speed(r, r->j + 1);
   }
+  if (fabs(t - r->tj) <= r->snap) {
+    *t_out = r->tj;
+    *v_out = r->vj;
+  } else if (fabs(t - r->tn) <= r->snap) {
+    *t_out = r->tn;
+    *v_out = r->vn;
+  } else {
+    *t_out = t;
+    *v_out = r->vj + (t - r->tj) / (r->tn - r->tj) * (r->vn - r->vj);
+  }
+}
+
+/* A sample beyond the top speed: err set, 1. */
+static int rt_beyond_top_speed(const rt_scooter_plant *pl, const rt_cycle *c, double t, double v, double vmax,
+                               char *err, size_t errlen) {
+  if (!(v > vmax * (1.0 + 1e-12))) return 0;
+  snprintf(err, errlen, "--cycle: cycle %s at t = %g s: %.4g km/h is beyond the scooter's top speed %.4g km/h (motor %g rpm)",
+           c->name, t, v * 3.6, vmax * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
+  return 1;
 }
 
 void rt_scooter_profile_free(rt_scooter_profile *p) {
@@ -105,7 +121,8 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
   const double vmax = pl->motor_speed_max_rad_s / G * r_w;
   size_t hw = 0, hd = 0, hg = 0, k, n; /* lookup hints: speed, drive and generating torque */
-  double t0, v0, t1, v1, *block;
+  double t0, v0, t1 = 0, v1 = 0, *block;
+  int envelope_failed = 0; /* reported after the whole trace passed the top-speed check, as the C++ orders them */
   rt_resampler rs;
   memset(p, 0, sizeof *p);
   if (c->n < 2 || repeat < 1 || !(dt > 0.0) || !isfinite(grade_pct)) {
@@ -113,16 +130,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
              (unsigned long)c->n, repeat, dt, grade_pct);
     return -1;
   }
-  /* First pass: the top speed over every sample, before any torque (as the C++). */
   if (rt_resampler_init(&rs, c, repeat, dt, err, errlen) != 0) return -1;
-  for (k = 0; k <= rs.k_max; ++k) {
-    rt_resampler_at(&rs, k, &t0, &v0);
-    if (v0 > vmax * (1.0 + 1e-12)) {
-      snprintf(err, errlen, "--cycle: cycle %s at t = %g s: %.4g km/h is beyond the scooter's top speed %.4g km/h (motor %g rpm)",
-               c->name, t0, v0 * 3.6, vmax * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
-      return -1;
-    }
-  }
   n = rs.k_max;
   block = (double *)malloc((n ? n : 1) * 7 * sizeof(double));
   if (block == NULL) {
@@ -138,14 +146,16 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   p->shaft_brake_W = block + 4 * n;
   p->transmission_loss_W = block + 5 * n;
   p->motor_drive_loss_W = block + 6 * n;
-  rt_resampler_init(&rs, c, repeat, dt, err, errlen);
   rt_resampler_at(&rs, 0, &t0, &v0);
+  if (rt_beyond_top_speed(pl, c, t0, v0, vmax, err, errlen)) goto fail;
   p->t0_s = t0;
   {
     const double sin_a = sin(alpha), cos_a = cos(alpha);
     for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
       double V, a, w, F, wheel, motor = 0, regen_mech = 0, shaft_brake = 0, trans_loss = 0, drive_loss = 0;
       rt_resampler_at(&rs, k + 1, &t1, &v1);
+      if (rt_beyond_top_speed(pl, c, t1, v1, vmax, err, errlen)) goto fail;
+      if (envelope_failed) continue; /* only the top speed is still checked */
       V = 0.5 * (v0 + v1);
       a = (v1 - v0) / dt;
       w = V / r_w * G;
@@ -170,8 +180,8 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
                    "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
                    "it needs %.4g N*m, its envelope gives %.4g N*m",
                    c->name, tan(alpha) * 100, t0, t1, V * 3.6, w / RT_RPM_TO_RAD_PER_S, tau, tau_max);
-          rt_scooter_profile_free(p);
-          return -1;
+          envelope_failed = 1;
+          continue;
         }
         shaft = tau * w;
         trans_loss = shaft - wheel;
@@ -200,7 +210,10 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
       p->motor_drive_loss_W[k] = drive_loss;
     }
   }
-  return 0;
+  if (!envelope_failed) return 0;
+fail:
+  rt_scooter_profile_free(p);
+  return -1;
 }
 
 /* Mean and population standard deviation from sums shifted by the first
