@@ -1,5 +1,14 @@
-# Folder = module. Each folder's sources are globbed (CONFIGURE_DEPENDS re-runs
-# the glob on every build), so adding a file to a module needs no CMake edit.
+# Folder = module = one CMake target. Each folder's sources are globbed
+# (CONFIGURE_DEPENDS re-runs the glob on every build), so adding a file to a
+# module needs no CMake edit.
+#
+# The layers (docs/design.md) are enforced by the build: a module sees only
+# its own headers and those of the modules it links. Every module's headers
+# are reached as "<module>/<file>.hpp" through a per-module include root in
+# the build tree (build/.../module_include/<module>/<module> -> src/<module>),
+# and a target's include path holds only its own root and, transitively, those
+# of the modules it links. An upward include (models including ev/..., regen
+# including export/...) therefore fails to compile: "No such file".
 
 # ---- C99 runtime: the ECU-side logic, no C++ ---------------------------------
 file(GLOB CF_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.c)
@@ -9,33 +18,59 @@ target_compile_options(cf_runtime PRIVATE -Wall -Wextra -Werror -pedantic)
 set_target_properties(cf_runtime PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_runtime PUBLIC m)
 
-# ---- the C++ toolchain library -----------------------------------------------
-set(CF_MODULES core components models regen ev ems export study)
-set(CF_LIB_SOURCES "")
-foreach(m IN LISTS CF_MODULES)
-  file(GLOB _s CONFIGURE_DEPENDS ${m}/*.cpp)
-  list(APPEND CF_LIB_SOURCES ${_s})
-endforeach()
-add_library(calforge_lib STATIC ${CF_LIB_SOURCES})
-target_include_directories(calforge_lib PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(calforge_lib PUBLIC ${HDF5_DEFINITIONS})
-target_compile_options(calforge_lib PRIVATE ${CALFORGE_WARNINGS})
-target_link_libraries(calforge_lib PUBLIC
-  cf_runtime Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
-  ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
-  tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
-  OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2)
+# ---- the C++ toolchain: one static library per module ------------------------
+set(CF_MODULE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/module_include)
+
+# cf_module(<name> DEPS <module targets and libraries>...): the library
+# cf_<name> from src/<name>/*.cpp, with src/<name>/ reachable as "<name>/..."
+# for itself and for the modules that link it, and nothing else of src/.
+function(cf_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPS")
+  set(root ${CF_MODULE_INCLUDE_ROOT}/${name})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT EXISTS ${root}/${name})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${root}/${name} SYMBOLIC)
+  endif()
+  file(GLOB _s CONFIGURE_DEPENDS ${name}/*.cpp)
+  add_library(cf_${name} STATIC ${_s})
+  target_include_directories(cf_${name} PUBLIC ${root})
+  target_compile_options(cf_${name} PRIVATE ${CALFORGE_WARNINGS})
+  target_link_libraries(cf_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+# core: lookups, units, errors, config reader, cycles, TableSet, HDF5 io,
+# provenance, progress. The generated version header and HDF5 are its own.
+cf_module(core DEPS cf_runtime ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
+          tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads)
+target_include_directories(cf_core PUBLIC ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(cf_core PUBLIC ${HDF5_DEFINITIONS})
+
+cf_module(components DEPS cf_core)
+cf_module(models DEPS cf_components cf_core)
+cf_module(regen DEPS cf_models Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT Boost::headers)
+cf_module(ev DEPS cf_regen cf_models nlohmann_json::nlohmann_json)
+cf_module(ems DEPS cf_models NLopt::nlopt nlohmann_json::nlohmann_json)
+cf_module(export DEPS cf_core LibXml2::LibXml2)
+# pipeline: config -> tables -> files for each product (regen, scooter),
+# shared by the CLI and the study runner.
+cf_module(pipeline DEPS cf_ev cf_ems cf_export)
+cf_module(study DEPS cf_pipeline nlohmann_json::nlohmann_json)
 if(CALFORGE_MPI)  # study/study_mpi.cpp: the only file that includes <mpi.h>
-  target_link_libraries(calforge_lib PUBLIC MPI::MPI_C)
-  target_compile_definitions(calforge_lib PUBLIC CALFORGE_HAVE_MPI=1)
+  target_link_libraries(cf_study PUBLIC MPI::MPI_C)
+  target_compile_definitions(cf_study PUBLIC CALFORGE_HAVE_MPI=1)
 endif()
+
+# Everything at once, for the tests and benchmarks (which may reach any module).
+add_library(calforge_lib INTERFACE)
+target_link_libraries(calforge_lib INTERFACE cf_study cf_pipeline cf_export cf_ems cf_ev cf_regen
+                      cf_models cf_components cf_core CLI11::CLI11)
 
 # ---- the calforge program ------------------------------------------------------
 file(GLOB CF_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(calforge ${CF_CLI_SOURCES})
+target_include_directories(calforge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(calforge PRIVATE ${CALFORGE_WARNINGS})
 target_link_libraries(calforge PRIVATE calforge_lib)
 
-# ---- calforge-rt: the runtime simulator (C99, outside the calforge_lib glob) ----
+# ---- calforge-rt: the runtime simulator (C99) -----------------------------------
 add_subdirectory(rt)

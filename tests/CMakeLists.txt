@@ -49,6 +49,9 @@ if(TARGET calforge-rt-embedded-scooter)
 endif()
 add_subdirectory(runtime_checks)
 
+# The module layers of src/ (an upward include must not build).
+add_subdirectory(layers)
+
 if(CALFORGE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

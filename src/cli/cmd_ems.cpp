@@ -20,7 +20,7 @@
 #include "ems/report.hpp"
 #include "ems/scooter_plant_tables.hpp"
 #include "ems/tuner.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/table_outputs.hpp"
 
 namespace cf::cli {
 

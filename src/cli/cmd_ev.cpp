@@ -16,7 +16,7 @@
 #include "core/hdf5_io.hpp"
 #include "ev/ev_report.hpp"
 #include "ev/experiments.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 
 namespace cf::cli {
 

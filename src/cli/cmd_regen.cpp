@@ -7,7 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
+#include "pipeline/table_outputs.hpp"
 
 namespace cf::cli {
 

@@ -14,10 +14,11 @@
 #include "core/atomic_file.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
-#include "ems/scooter_build.hpp"
+#include "pipeline/scooter_build.hpp"
 #include "export/ecu_exports.hpp"
 #include "ev/experiments.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
+#include "pipeline/table_outputs.hpp"
 #include "regen/regen_tables.hpp"
 #include "study/study_runner.hpp"
 

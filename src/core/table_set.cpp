@@ -288,4 +288,10 @@ TableSet without_plant(const TableSet& set) {
   return subset(set, [](const Table& t) { return !marked(t, kPlant); });
 }
 
+TableSet with_plant(const TableSet& set, const TableSet& plant) {
+  TableSet out = set;
+  out.tables.insert(out.tables.end(), plant.tables.begin(), plant.tables.end());
+  return out;
+}
+
 }  // namespace cf

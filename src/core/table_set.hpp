@@ -94,5 +94,7 @@ void mark_ecu(Table& t);                      // sets ecu = "yes"
 void mark_plant(TableSet& set);               // sets plant = "yes" on every table
 TableSet ecu_subset(const TableSet& set);     // the tables marked ecu
 TableSet without_plant(const TableSet& set);  // every table not marked plant
+// `set` with the tables of `plant` appended (the content of <name>.h5).
+TableSet with_plant(const TableSet& set, const TableSet& plant);
 
 }  // namespace cf

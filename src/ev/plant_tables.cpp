@@ -79,10 +79,4 @@ TableSet plant_table_set(const EvModel& m) {
   return set;
 }
 
-TableSet with_plant(const TableSet& set, const TableSet& plant) {
-  TableSet out = set;
-  out.tables.insert(out.tables.end(), plant.tables.begin(), plant.tables.end());
-  return out;
-}
-
 }  // namespace cf

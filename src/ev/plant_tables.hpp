@@ -25,7 +25,4 @@ namespace cf {
 // The plant of `model`, a set named <model.name>_plant.
 TableSet plant_table_set(const EvModel& model);
 
-// `set` with the tables of `plant` appended (the content of <name>.h5).
-TableSet with_plant(const TableSet& set, const TableSet& plant);
-
 }  // namespace cf

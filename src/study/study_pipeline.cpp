@@ -12,7 +12,7 @@
 #include "ems/tuner.hpp"
 #include "ev/ev_sim.hpp"
 #include "ev/regen_limit.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 
 namespace cf {
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ev/ev_sim.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include "ev/experiments.hpp"
 #include "models/longitudinal.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 #include "support/test_support.hpp"
 
 namespace cf {

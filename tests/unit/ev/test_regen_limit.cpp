@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 #include "support/test_support.hpp"
 
 namespace cf {

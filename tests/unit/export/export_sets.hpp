@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/table_set.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 #include "support/test_support.hpp"
 
 namespace cf::test {

@@ -18,7 +18,7 @@
 #include "ems/fuzzy_io.hpp"
 #include "ems/scooter_plant_tables.hpp"
 #include "ems/simulator.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/table_outputs.hpp"
 #include "rt_load.h"
 #include "rt_scooter.h"
 #include "support/test_support.hpp"

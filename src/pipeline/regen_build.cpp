@@ -1,10 +1,6 @@
-#include "regen/regen_build.hpp"
+#include "pipeline/regen_build.hpp"
 
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
-#include "core/hdf5_io.hpp"
 #include "ev/plant_tables.hpp"
-#include "export/c_header.hpp"
 #include "regen/regen_tables.hpp"
 
 namespace cf {
@@ -33,29 +29,6 @@ RegenBuild build_regen(EvModel model, const RegenBuildOptions& o) {
   b.plant = plant_table_set(b.model);
   b.summary = regen_summary(b.problem, b.sweep, b.final);
   return b;
-}
-
-OutputFiles write_table_outputs(const fs::path& dir, const TableSet& set, const std::string& summary,
-                                const TableSet& plant) {
-  set.validate();
-  const bool has_plant = !plant.tables.empty();
-  const TableSet file_set = has_plant ? with_plant(set, plant) : set;
-  if (has_plant) file_set.validate();
-  const std::string header = c_header(ecu_subset(set));
-  const std::string plant_header = has_plant ? c_header(plant) : std::string();
-  ensure_writable_dir(dir);
-  OutputFiles f{dir / (set.name + ".h5"), dir / (set.name + ".h"), {}, {}};
-  write_h5(f.h5, file_set);
-  write_file_atomic(f.header, header);
-  if (has_plant) {
-    f.plant_header = dir / (plant.name + ".h");
-    write_file_atomic(f.plant_header, plant_header);
-  }
-  if (!summary.empty()) {
-    f.summary = dir / (set.name + "_summary.txt");
-    write_file_atomic(f.summary, summary);
-  }
-  return f;
 }
 
 }  // namespace cf

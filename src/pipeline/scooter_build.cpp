@@ -1,4 +1,4 @@
-#include "ems/scooter_build.hpp"
+#include "pipeline/scooter_build.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 #include "core/hdf5_io.hpp"
 #include "ems/fuzzy_io.hpp"
 #include "ems/scooter_plant_tables.hpp"
-#include "regen/regen_build.hpp"
+#include "pipeline/table_outputs.hpp"
 
 namespace cf {
 namespace fs = std::filesystem;
