@@ -16,10 +16,10 @@ std::vector<StudyCase> expand_parameters(const StudySpec& spec);  // product or 
 
 namespace {
 
-const config::Schema<EvStudyOptions>& ev_study_schema() {
-  static const config::Schema<EvStudyOptions> s = [] {
-    config::Schema<EvStudyOptions> d;
-    d.text("regen_method", &EvStudyOptions::regen_method,
+const config::Schema<EvCaseOptions>& ev_study_schema() {
+  static const config::Schema<EvCaseOptions> s = [] {
+    config::Schema<EvCaseOptions> d;
+    d.text("regen_method", &EvCaseOptions::regen_method,
            {.default_value = "grid", .choices = {"grid", "refined", "smooth"}, .doc = "regen table method per case"})
         .ignore("cycles")
         .ignore("braking");
@@ -28,10 +28,10 @@ const config::Schema<EvStudyOptions>& ev_study_schema() {
   return s;
 }
 
-const config::Schema<EmsStudyOptions>& ems_study_schema() {
-  static const config::Schema<EmsStudyOptions> s = [] {
-    config::Schema<EmsStudyOptions> d;
-    d.text("tune_on", &EmsStudyOptions::tune_on,
+const config::Schema<EmsCaseOptions>& ems_study_schema() {
+  static const config::Schema<EmsCaseOptions> s = [] {
+    config::Schema<EmsCaseOptions> d;
+    d.text("tune_on", &EmsCaseOptions::tune_on,
            {.default_value = "run", .choices = {"run", "training"},
             .doc = "ems_tune: tune on the case's run, or on the config's [[tune.training]] runs"});
     return d;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/config_override.hpp"
+#include "pipeline/case_pipeline.hpp"
 
 namespace cf {
 
@@ -31,22 +32,6 @@ struct StudyParameter {
   std::string key;                               // dotted config key
   std::vector<config::OverrideValue> values;     // the levels, in order
   std::string where;                             // spec file:line:col of the [[parameter]]
-};
-
-struct EvStudyOptions {
-  std::string regen_method = "grid";
-  std::vector<std::string> cycles{"ftp75"};
-  std::vector<std::string> braking{"active"};
-};
-
-// [ems]: the scooter pipelines. Every case runs the base config's hybrid
-// experiment run (experiments.hybrid_cycle / _repeat / _grade_pct /
-// _soc0_pct: vary or set those keys to change it).
-//   ems_compare: every strategy on the run, SOC-corrected fuel and gap to DP.
-//   ems_tune: the fuzzy tuner ([tune] budget of the config), then the tuned
-//     system, the default one and DP on the run.
-struct EmsStudyOptions {
-  std::string tune_on = "run";  // "run": each case tunes on its own run; "training": on [[tune.training]]
 };
 
 struct StudySpec {
@@ -57,8 +42,8 @@ struct StudySpec {
   std::string pipeline = "ev";
   std::string combine = "product";
   bool keep_tables = false;
-  EvStudyOptions ev;
-  EmsStudyOptions ems;
+  EvCaseOptions ev;    // [ev]: the EV pipeline (pipeline/case_pipeline.hpp)
+  EmsCaseOptions ems;  // [ems]: the scooter pipelines
   // [set]: fixed overrides applied to every case before its parameters
   // (dotted keys, or nested tables: [set.tune] starts = 1), e.g. a small
   // tune budget; not columns of the cases table. In key order.
