@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/format.hpp"
+#include "core/nlopt_problem.hpp"
 #include "core/progress.hpp"
 #include "ems/report.hpp"
 
@@ -176,30 +177,23 @@ void note_evaluation(Shared& shared, double f) {
   shared.progress->tick("best objective " + num(best, 6));
 }
 
-struct StageData {
-  Shared* shared;
-  const FuzzySystem* rules;  // this start's rule table
-  int count = 0;
-};
-
-double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
-  (void)grad;  // derivative-free algorithms only
-  auto* d = static_cast<StageData*>(data);
-  const std::vector<double> v(x, x + n);
-  const double f = (*d->shared->objective)(tune_system_of(v, *d->rules, d->shared->ranges));
-  ++d->count;
-  note_evaluation(*d->shared, f);
-  return f;
-}
-
-// One NLopt stage from x (in place); returns the best value.
+// One NLopt stage from x (in place); returns the best value. An exception of
+// the objective (a simulation that throws) ends the stage and is rethrown
+// here, the NLopt handle freed (core/nlopt_problem.hpp).
 double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x, int evals, double time_cap_s,
                  Shared& shared, const FuzzySystem& rules, int& count, bool& time_cap) {
-  StageData data{&shared, &rules, 0};
-  nlopt_opt opt = nlopt_create(alg, static_cast<unsigned>(x.size()));
+  NloptProblem problem(alg, static_cast<unsigned>(x.size()));
+  nlopt_opt opt = problem.handle();
   nlopt_set_lower_bounds(opt, box.lower.data());
   nlopt_set_upper_bounds(opt, box.upper.data());
-  nlopt_set_min_objective(opt, nlopt_objective, &data);
+  int stage_count = 0;
+  problem.set_min_objective([&](unsigned n, const double* p, double*) {  // derivative-free algorithms only
+    const std::vector<double> v(p, p + n);
+    const double f = (*shared.objective)(tune_system_of(v, rules, shared.ranges));
+    ++stage_count;
+    note_evaluation(shared, f);
+    return f;
+  });
   nlopt_set_maxeval(opt, evals);
   nlopt_set_maxtime(opt, time_cap_s);
   if (alg == NLOPT_LN_BOBYQA || alg == NLOPT_LN_SBPLX) {
@@ -210,9 +204,8 @@ double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x
     nlopt_set_initial_step(opt, dx.data());
   }
   double f = INFINITY;
-  const nlopt_result rc = nlopt_optimize(opt, x.data(), &f);
-  nlopt_destroy(opt);
-  count += data.count;
+  const nlopt_result rc = problem.optimize(x.data(), &f);
+  count += stage_count;
   time_cap = time_cap || rc == NLOPT_MAXTIME_REACHED;
   if (rc < 0 && rc != NLOPT_ROUNDOFF_LIMITED && rc != NLOPT_FORCED_STOP)
     throw UserError("tune", "NLopt failed with code " + std::to_string(static_cast<int>(rc)));

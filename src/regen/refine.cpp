@@ -3,10 +3,10 @@
 #include <nlopt.h>
 
 #include <cmath>
-#include <exception>
 
 #include "core/config.hpp"
 #include "core/format.hpp"
+#include "core/nlopt_problem.hpp"
 #include "core/parallel.hpp"
 
 namespace cf {
@@ -33,7 +33,6 @@ struct CellProblem {
   const Motor* motor;
   RegenBatteryState battery;
   double w;
-  std::exception_ptr error;
   int evaluations = 0;
 };
 
@@ -49,56 +48,33 @@ CurrentSlope current_of_power(const RegenBatteryState& b, double p) {
   return {2.0 * p / (b.voc_V + sq), sq > 0 ? 1.0 / sq : 0.0};
 }
 
-// NLopt callbacks: no exception may cross them (catch, stop, rethrow outside).
-double objective(unsigned, const double* x, double* grad, void* data) {
-  auto* cp = static_cast<CellProblem*>(data);
-  try {
-    ++cp->evaluations;
-    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
-    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
-    const RegenBatteryState& b = cp->battery;
-    // P_reg = (V_oc + I R_chg) I eta_b
-    const double preg = (b.voc_V + cs.i * b.r_chg_ohm) * cs.i * b.eta_coulomb;
-    if (grad) grad[0] = (b.voc_V + 2.0 * cs.i * b.r_chg_ohm) * b.eta_coulomb * cs.di_dp * ps.dp_dtau;
-    return preg;
-  } catch (...) {
-    cp->error = std::current_exception();
-    return 0.0;
-  }
+// The cell's objective and constraints (P_e >= 0 in the generator's torque
+// tau = x[0]); NloptProblem (core/nlopt_problem.hpp) runs them guarded.
+double objective(CellProblem* cp, const double* x, double* grad) {
+  ++cp->evaluations;
+  const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+  const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+  const RegenBatteryState& b = cp->battery;
+  // P_reg = (V_oc + I R_chg) I eta_b
+  const double preg = (b.voc_V + cs.i * b.r_chg_ohm) * cs.i * b.eta_coulomb;
+  if (grad) grad[0] = (b.voc_V + 2.0 * cs.i * b.r_chg_ohm) * b.eta_coulomb * cs.di_dp * ps.dp_dtau;
+  return preg;
 }
 
-double current_constraint(unsigned, const double* x, double* grad, void* data) {
-  auto* cp = static_cast<CellProblem*>(data);
-  try {
-    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
-    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
-    if (grad) grad[0] = cs.di_dp * ps.dp_dtau;
-    return cs.i - cp->battery.current_max_A;
-  } catch (...) {
-    cp->error = std::current_exception();
-    return 0.0;
-  }
+double current_constraint(const CellProblem* cp, const double* x, double* grad) {
+  const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+  const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+  if (grad) grad[0] = cs.di_dp * ps.dp_dtau;
+  return cs.i - cp->battery.current_max_A;
 }
 
-double voltage_constraint(unsigned, const double* x, double* grad, void* data) {
-  auto* cp = static_cast<CellProblem*>(data);
-  try {
-    const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
-    const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
-    const RegenBatteryState& b = cp->battery;
-    if (grad) grad[0] = b.r_chg_ohm * cs.di_dp * ps.dp_dtau;
-    return b.voc_V + cs.i * b.r_chg_ohm - b.voltage_max_V;
-  } catch (...) {
-    cp->error = std::current_exception();
-    return 0.0;
-  }
+double voltage_constraint(const CellProblem* cp, const double* x, double* grad) {
+  const PowerSlope ps = gen_power_and_slope(*cp->motor, x[0], cp->w);
+  const CurrentSlope cs = current_of_power(cp->battery, ps.p_W);
+  const RegenBatteryState& b = cp->battery;
+  if (grad) grad[0] = b.r_chg_ohm * cs.di_dp * ps.dp_dtau;
+  return b.voc_V + cs.i * b.r_chg_ohm - b.voltage_max_V;
 }
-
-struct NloptHandle {
-  nlopt_opt opt;
-  explicit NloptHandle(nlopt_algorithm a) : opt(nlopt_create(a, 1)) {}
-  ~NloptHandle() { nlopt_destroy(opt); }
-};
 
 RefinedCell refine_cell(const RegenProblem& pb, const RegenSweep& grid, std::size_t c, const RefineOptions& o) {
   const std::size_t k = c / grid.n_speed, j = c % grid.n_speed;
@@ -111,19 +87,20 @@ RefinedCell refine_cell(const RegenProblem& pb, const RegenSweep& grid, std::siz
   // No regen allowed, or no power at any torque: the grid's 0 is exact.
   if (!b.soc_allows_regen || w == 0.0 || tmax <= 0.0) return out;
 
-  CellProblem cp{&pb.motor, b, w, nullptr, 0};
-  NloptHandle h(NLOPT_LD_SLSQP);
+  CellProblem cp{&pb.motor, b, w, 0};
+  NloptProblem problem(NLOPT_LD_SLSQP, 1);
   const double lb = 0.0, ub = tmax;
-  nlopt_set_lower_bounds(h.opt, &lb);
-  nlopt_set_upper_bounds(h.opt, &ub);
-  nlopt_set_max_objective(h.opt, objective, &cp);
-  nlopt_add_inequality_constraint(h.opt, current_constraint, &cp, 1e-9);
-  nlopt_add_inequality_constraint(h.opt, voltage_constraint, &cp, 1e-9);
-  nlopt_set_xtol_abs1(h.opt, o.xtol_abs_Nm);
-  nlopt_set_maxeval(h.opt, o.max_evaluations);
+  nlopt_set_lower_bounds(problem.handle(), &lb);
+  nlopt_set_upper_bounds(problem.handle(), &ub);
+  problem.set_max_objective([&cp](unsigned, const double* x, double* g) { return objective(&cp, x, g); });
+  problem.add_inequality_constraint(
+      [&cp](unsigned, const double* x, double* g) { return current_constraint(&cp, x, g); }, 1e-9);
+  problem.add_inequality_constraint(
+      [&cp](unsigned, const double* x, double* g) { return voltage_constraint(&cp, x, g); }, 1e-9);
+  nlopt_set_xtol_abs1(problem.handle(), o.xtol_abs_Nm);
+  nlopt_set_maxeval(problem.handle(), o.max_evaluations);
   double x = std::min(out.torque_Nm, ub), f = 0;
-  const nlopt_result res = nlopt_optimize(h.opt, &x, &f);
-  if (cp.error) std::rethrow_exception(cp.error);
+  const nlopt_result res = problem.optimize(&x, &f);  // rethrows a callback's exception
   out.evaluations = cp.evaluations;
 
   auto admissible = [&](double tau) {
