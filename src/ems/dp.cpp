@@ -75,129 +75,185 @@ struct ReplayStrategy {
 };
 }  // namespace
 
-DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, const DpSettings& s) {
+namespace {
+// ---- grid: the states, the controls and what does not depend on the stage --
+struct DpGrid {
+  const ScooterBattery* b = nullptr;
+  double lo = 0, hi = 0, h = 0;  // SOC window and grid step (fractions)
+  std::size_t n = 0;             // SOC points: lo + h i, i = 0 .. n-1
+  std::vector<double> u;         // generator control levels (W), u[0] = 0 = off
+  std::vector<double> fuel;      // stage fuel per control (g)
+  std::vector<double> soc, voc, dis, chg;  // per state: SOC, V_oc, discharge and charge limits (W)
+  bool uniform = false;          // V_oc and limits the same at every state: the fast path
+  double cap_per_dt = 0, inv_cap = 0, half_inv_r = 0;
+
+  // SOC change of battery power p_ba at state i (fraction, > 0 = discharge);
+  // charge beyond the limit is cut, as in the simulator.
+  double dsoc(std::size_t i, double p_ba) const {
+    if (p_ba < -chg[i]) p_ba = -chg[i];
+    return detail::rint_current(voc[i], b->r_ohm, half_inv_r, p_ba) * inv_cap;
+  }
+};
+
+DpGrid make_grid(const ScooterModel& m, const Genset& g, double dt, const DpSettings& s) {
+  DpGrid grid;
   const ScooterBattery& b = m.battery;
-  const Genset g = ideal_genset(m.genset);
-  const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
-  if (!(s.soc_step > 0) || !(s.power_step_W > 0) || !std::isfinite(s.soc_step) || !std::isfinite(s.power_step_W))
-    throw UserError("dp", "soc_step_pct = " + num(100 * s.soc_step) + ", power_step_kW = " + num(s.power_step_W / 1000) +
-                              ": must be finite and > 0");
-  if (soc0 < lo || soc0 > hi)
-    throw UserError("--soc0-pct", num(100 * soc0) + ": the DP keeps SOC in the window " + num(100 * lo) + " .. " +
-                                      num(100 * hi) + " %, so SOC0 must lie in it");
-  const double h = s.soc_step, dt = prof.dt_s;
-  const std::size_t n = static_cast<std::size_t>(std::floor((hi - lo) / h + 1e-9)) + 1;
-  const std::size_t K = prof.steps.size();
-  const std::vector<double> u = control_levels(g, s.power_step_W);
-  const std::size_t nu = u.size();
-  std::vector<double> fuel(nu);  // stage cost per control, g
-  for (std::size_t c = 0; c < nu; ++c) fuel[c] = c == 0 ? 0.0 : g.fuel_rate_g_per_s.clamped(u[c]) * dt;
-  const double cap_per_dt = b.capacity_As / dt, inv_cap = dt / b.capacity_As, half_inv_r = 0.5 / b.r_ohm;
+  grid.b = &b;
+  grid.lo = m.config.ems.soc_low;
+  grid.hi = m.config.ems.soc_high;
+  grid.h = s.soc_step;
+  const double h = grid.h, lo = grid.lo;
+  const std::size_t n = static_cast<std::size_t>(std::floor((grid.hi - lo) / h + 1e-9)) + 1;
+  grid.n = n;
+  grid.u = control_levels(g, s.power_step_W);
+  const std::size_t nu = grid.u.size();
+  grid.fuel.resize(nu);
+  for (std::size_t c = 0; c < nu; ++c) grid.fuel[c] = c == 0 ? 0.0 : g.fuel_rate_g_per_s.clamped(grid.u[c]) * dt;
+  grid.cap_per_dt = b.capacity_As / dt;
+  grid.inv_cap = dt / b.capacity_As;
+  grid.half_inv_r = 0.5 / b.r_ohm;
 
   // State-independent quantities of the grid: V_oc and the limits.
-  std::vector<double> soc(n), voc(n), dis(n), chg(n);
+  grid.soc.resize(n);
+  grid.voc.resize(n);
+  grid.dis.resize(n);
+  grid.chg.resize(n);
   bool uniform = b.voc_constant;
   for (std::size_t i = 0; i < n; ++i) {
-    soc[i] = lo + h * static_cast<double>(i);
-    voc[i] = b.voc(soc[i]);
-    const auto l = detail::battery_limits(b, soc[i], voc[i], cap_per_dt, half_inv_r);
-    dis[i] = l.discharge_W;
-    chg[i] = l.charge_W;
-    uniform = uniform && dis[i] == dis[0] && chg[i] == chg[0];
+    grid.soc[i] = lo + h * static_cast<double>(i);
+    grid.voc[i] = b.voc(grid.soc[i]);
+    const auto l = detail::battery_limits(b, grid.soc[i], grid.voc[i], grid.cap_per_dt, grid.half_inv_r);
+    grid.dis[i] = l.discharge_W;
+    grid.chg[i] = l.charge_W;
+    uniform = uniform && grid.dis[i] == grid.dis[0] && grid.chg[i] == grid.chg[0];
   }
-  // SOC change of battery power p at state i (fraction, > 0 = discharge).
-  auto dsoc = [&](std::size_t i, double p_ba) {
-    if (p_ba < -chg[i]) p_ba = -chg[i];
-    return detail::rint_current(voc[i], b.r_ohm, half_inv_r, p_ba) * inv_cap;
-  };
+  grid.uniform = uniform;
+  return grid;
+}
 
-  DpResult res;
-  res.soc_points = n;
-  res.power_levels = nu;
-  res.stages = K;
-  res.fast_path = uniform;
-  const double start_g = g.start_fuel_g;
-  // Cost-to-go of stages 1 .. K (float; row k-1 is stage k), for the forward
-  // pass: one table with the generator on over the previous step, one off.
-  std::vector<float> Jon(K * n), Joff(K * n);
-  std::vector<double> next_on(n), next_off(n), cur_on(n), cur_off(n), best_on(n), off_val(n);
-  // The exact feasible SOC interval of each stage, in grid coordinates
-  // (o = (SOC - lo) / h): terminal [SOC_0, hi]; backward, the union over the
-  // admissible controls of the SOCs whose next state lies in the next interval.
-  const double inv_h0 = 1.0 / h;
-  std::vector<double> blo(K + 1), bhi(K + 1);
-  blo[K] = (soc0 - lo) * inv_h0;
-  bhi[K] = (hi - lo) * inv_h0;
+// What an infeasible run reports: the window, SOC_0 and the run.
+std::string infeasible_text(const DpGrid& grid, const EmsDemandProfile& prof, double soc0) {
+  return "no generator schedule keeps SOC inside " + num(100 * grid.lo) + " .. " + num(100 * grid.hi) +
+         " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " + std::to_string(prof.repeat) + " x " +
+         prof.cycle + " (grade " + num(prof.grade_pct) + " %)";
+}
+
+// ---- band: the exact feasible SOC interval of a stage ------------------------
+// In grid coordinates (o = (SOC - lo) / h). From the next stage's [nlo, nhi]:
+// the union over the admissible controls of the SOCs whose next state lies in
+// it (the SOC change at the interval's ends: exact on the fast path). Empty
+// (blo > bhi) when no control is admissible.
+struct Band {
+  double lo, hi;
+};
+Band stage_band(const DpGrid& grid, double pm, Band next) {
+  const std::size_t n = grid.n;
+  const double inv_h0 = 1.0 / grid.h;
+  double lo_k = kInf, hi_k = -kInf;
+  for (std::size_t c = 0; c < grid.u.size(); ++c) {
+    const std::size_t ia = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, next.lo)));
+    const double p_ba = pm - grid.u[c];
+    if (p_ba > grid.dis[ia]) continue;
+    const double d = grid.dsoc(ia, p_ba) * inv_h0;  // grid steps, > 0 discharge
+    lo_k = std::min(lo_k, next.lo + d);
+    hi_k = std::max(hi_k, next.hi + d);
+  }
+  return {std::max(0.0, lo_k), std::min(static_cast<double>(n - 1), hi_k)};
+}
+
+// ---- backward: the cost-to-go of every stage --------------------------------
+// The cost-to-go of stages 1 .. K (float; row k-1 is stage k), for the forward
+// pass: one table with the generator on over the previous step, one off; the
+// bands of stages 0 .. K; and stage 0's cost-to-go (double) with the
+// generator off.
+struct CostToGo {
+  std::vector<float> on, off;
+  std::vector<Band> band;
+  std::vector<double> first_off;
+};
+
+// One stage, the fast path: each control is one shifted interpolation of the
+// next stage's cost-to-go over the whole grid. out_off / out_on: the least
+// cost with the control off / on (before the start fuel).
+void backward_stage_uniform(const DpGrid& grid, double pm, Band next, const std::vector<double>& next_off,
+                            const std::vector<double>& next_on, std::vector<double>& off_val,
+                            std::vector<double>& best_on) {
+  const std::size_t n = grid.n;
+  const double inv_h = 1.0 / grid.h;
+  const double nlo = next.lo, nhi = next.hi;
+  for (std::size_t c = 0; c < grid.u.size(); ++c) {
+    const double p_ba = pm - grid.u[c];
+    if (p_ba > grid.dis[0]) continue;  // the battery cannot give it: infeasible at every state
+    const double off = -grid.dsoc(0, p_ba) * inv_h;  // grid shift of the next state
+    const double fl = std::floor(off);
+    const double w = off - fl;
+    const long j = static_cast<long>(fl);
+    const long last = static_cast<long>(n) - 1 - (w > 0 ? 1 : 0);  // largest usable t
+    const long i0 = std::max(0L, -j), i1 = std::min(static_cast<long>(n) - 1, last - j);
+    const double f = grid.fuel[c];
+    const double* Jn = c == 0 ? next_off.data() : next_on.data();
+    double* out = c == 0 ? off_val.data() : best_on.data();
+    for (long i = i0; i <= i1; ++i) {
+      const double o = static_cast<double>(i + j) + w;  // the next state's grid coordinate
+      if (o < nlo - 1e-9 || o > nhi + 1e-9) continue;   // outside the next stage's feasible interval
+      double v = cost_at(Jn, n, static_cast<std::size_t>(i + j), w);
+      if (v == kInf) continue;
+      v += f;
+      if (v < out[i]) out[i] = v;
+    }
+  }
+}
+
+// One stage, exact: every (state, control) pair solved.
+void backward_stage_exact(const DpGrid& grid, double pm, Band next, const std::vector<double>& next_off,
+                          const std::vector<double>& next_on, std::vector<double>& off_val,
+                          std::vector<double>& best_on) {
+  const std::size_t n = grid.n;
+  const double inv_h = 1.0 / grid.h;
   for (std::size_t i = 0; i < n; ++i)
-    next_on[i] = next_off[i] = (static_cast<double>(i) >= blo[K] - 1e-9) ? 0.0 : kInf;
+    for (std::size_t c = 0; c < grid.u.size(); ++c) {
+      const double p_ba = pm - grid.u[c];
+      if (p_ba > grid.dis[i]) continue;
+      const double o = (grid.soc[i] - grid.dsoc(i, p_ba) - grid.lo) * inv_h;
+      double& out = c == 0 ? off_val[i] : best_on[i];
+      const double v = grid.fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o, next.lo, next.hi);
+      if (v < out) out = v;
+    }
+}
+
+// The backward recursion from the terminal cost (0 at SOC >= SOC_0, else
+// infeasible). Throws UserError from the first stage whose band is empty.
+CostToGo backward(const DpGrid& grid, const EmsDemandProfile& prof, double soc0, double start_g, ProgressMode mode) {
+  const std::size_t n = grid.n, K = prof.steps.size();
+  CostToGo J;
+  J.on.resize(K * n);
+  J.off.resize(K * n);
+  std::vector<double> next_on(n), next_off(n), cur_on(n), cur_off(n), best_on(n), off_val(n);
+  const double inv_h0 = 1.0 / grid.h;
+  J.band.resize(K + 1);
+  J.band[K] = {(soc0 - grid.lo) * inv_h0, (grid.hi - grid.lo) * inv_h0};
+  for (std::size_t i = 0; i < n; ++i)
+    next_on[i] = next_off[i] = (static_cast<double>(i) >= J.band[K].lo - 1e-9) ? 0.0 : kInf;
   auto store = [&](std::size_t row) {
     for (std::size_t i = 0; i < n; ++i) {
-      Jon[row * n + i] = static_cast<float>(next_on[i]);
-      Joff[row * n + i] = static_cast<float>(next_off[i]);
+      J.on[row * n + i] = static_cast<float>(next_on[i]);
+      J.off[row * n + i] = static_cast<float>(next_off[i]);
     }
   };
   store(K - 1);
-  const double inv_h = 1.0 / h;
   // Progress in stages of the backward recursion (the forward pass is ~1 %).
   std::optional<Progress> progress;
-  if (s.progress != ProgressMode::kOff) progress.emplace("dp", K, s.progress);
+  if (mode != ProgressMode::kOff) progress.emplace("dp", K, mode);
   for (std::size_t k = K; k-- > 0;) {
     if (progress) progress->tick();
     const double pm = prof.steps[k].motor_W;
     std::fill(best_on.begin(), best_on.end(), kInf);
     std::fill(off_val.begin(), off_val.end(), kInf);
-    {  // this stage's interval (the SOC change at the interval's ends: exact on the fast path)
-      double lo_k = kInf, hi_k = -kInf;
-      for (std::size_t c = 0; c < nu; ++c) {
-        const std::size_t ia = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, blo[k + 1])));
-        const double p_ba = pm - u[c];
-        if (p_ba > dis[ia]) continue;
-        const double d = dsoc(ia, p_ba) * inv_h0;  // grid steps, > 0 discharge
-        lo_k = std::min(lo_k, blo[k + 1] + d);
-        hi_k = std::max(hi_k, bhi[k + 1] + d);
-      }
-      blo[k] = std::max(0.0, lo_k);
-      bhi[k] = std::min(static_cast<double>(n - 1), hi_k);
-      if (!(blo[k] <= bhi[k] + 1e-9))
-        throw UserError("dp", "no generator schedule keeps SOC inside " + num(100 * lo) + " .. " + num(100 * hi) +
-                                  " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " +
-                                  std::to_string(prof.repeat) + " x " + prof.cycle + " (grade " +
-                                  num(prof.grade_pct) + " %): infeasible from step " + std::to_string(k));
-    }
-    const double nlo = blo[k + 1], nhi = bhi[k + 1];
-    if (uniform) {
-      for (std::size_t c = 0; c < nu; ++c) {
-        const double p_ba = pm - u[c];
-        if (p_ba > dis[0]) continue;  // the battery cannot give it: infeasible at every state
-        const double off = -dsoc(0, p_ba) * inv_h;  // grid shift of the next state
-        const double fl = std::floor(off);
-        const double w = off - fl;
-        const long j = static_cast<long>(fl);
-        const long last = static_cast<long>(n) - 1 - (w > 0 ? 1 : 0);  // largest usable t
-        const long i0 = std::max(0L, -j), i1 = std::min(static_cast<long>(n) - 1, last - j);
-        const double f = fuel[c];
-        const double* Jn = c == 0 ? next_off.data() : next_on.data();
-        double* out = c == 0 ? off_val.data() : best_on.data();
-        for (long i = i0; i <= i1; ++i) {
-          const double o = static_cast<double>(i + j) + w;  // the next state's grid coordinate
-          if (o < nlo - 1e-9 || o > nhi + 1e-9) continue;   // outside the next stage's feasible interval
-          double v = cost_at(Jn, n, static_cast<std::size_t>(i + j), w);
-          if (v == kInf) continue;
-          v += f;
-          if (v < out[i]) out[i] = v;
-        }
-      }
-    } else {
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t c = 0; c < nu; ++c) {
-          const double p_ba = pm - u[c];
-          if (p_ba > dis[i]) continue;
-          const double o = (soc[i] - dsoc(i, p_ba) - lo) * inv_h;
-          double& out = c == 0 ? off_val[i] : best_on[i];
-          const double v = fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o, nlo, nhi);
-          if (v < out) out = v;
-        }
-    }
+    J.band[k] = stage_band(grid, pm, J.band[k + 1]);
+    if (!(J.band[k].lo <= J.band[k].hi + 1e-9))
+      throw UserError("dp", infeasible_text(grid, prof, soc0) + ": infeasible from step " + std::to_string(k));
+    if (grid.uniform) backward_stage_uniform(grid, pm, J.band[k + 1], next_off, next_on, off_val, best_on);
+    else backward_stage_exact(grid, pm, J.band[k + 1], next_off, next_on, off_val, best_on);
     for (std::size_t i = 0; i < n; ++i) {
       const double start = best_on[i] == kInf ? kInf : start_g + best_on[i];
       cur_on[i] = std::min(off_val[i], best_on[i]);  // stopping is free
@@ -208,34 +264,37 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
     if (k > 0) store(k - 1);
   }
   progress.reset();  // ends the bar
-  // The generator is off before the run (as in the simulator).
-  res.optimal_fuel_g = interp(next_off.data(), n, (soc0 - lo) * inv_h, blo[0], bhi[0]);
-  if (res.optimal_fuel_g == kInf)
-    throw UserError("dp", "no generator schedule keeps SOC inside " + num(100 * lo) + " .. " + num(100 * hi) +
-                              " % and ends at SOC >= SOC0 = " + num(100 * soc0) + " % on " + std::to_string(prof.repeat) +
-                              " x " + prof.cycle + " (grade " + num(prof.grade_pct) + " %)");
+  J.first_off = std::move(next_off);
+  return J;
+}
 
-  // Forward pass from the exact SOC_0, generator off.
-  res.genset_power_W.resize(K);
+// ---- forward: the schedule from the exact SOC_0, generator off --------------
+// At each step the control of least stage cost + interpolated cost-to-go.
+std::vector<double> forward(const DpGrid& grid, const CostToGo& J, const EmsDemandProfile& prof, double soc0,
+                            double start_g) {
+  const ScooterBattery& b = *grid.b;
+  const std::size_t n = grid.n, K = prof.steps.size(), nu = grid.u.size();
+  const double inv_h = 1.0 / grid.h, lo = grid.lo;
+  std::vector<double> schedule(K);
   double x = soc0;
   bool on = false;
   for (std::size_t k = 0; k < K; ++k) {
     const double pm = prof.steps[k].motor_W;
     const double v = b.voc(x);
-    const auto l = detail::battery_limits(b, x, v, cap_per_dt, half_inv_r);
-    const float* Jn_on = Jon.data() + k * n;
-    const float* Jn_off = Joff.data() + k * n;
+    const auto l = detail::battery_limits(b, x, v, grid.cap_per_dt, grid.half_inv_r);
+    const float* Jn_on = J.on.data() + k * n;
+    const float* Jn_off = J.off.data() + k * n;
     double best = kInf, best_near = kInf;
     std::size_t bc = nu, bc_near = nu;
     for (std::size_t c = 0; c < nu; ++c) {
-      double p_ba = pm - u[c];
+      double p_ba = pm - grid.u[c];
       if (p_ba > l.discharge_W) continue;
       if (p_ba < -l.charge_W) p_ba = -l.charge_W;
-      const double xn = x - detail::rint_current(v, b.r_ohm, half_inv_r, p_ba) * inv_cap;
+      const double xn = x - detail::rint_current(v, b.r_ohm, grid.half_inv_r, p_ba) * grid.inv_cap;
       const double o = (xn - lo) * inv_h;
       const float* Jn = c == 0 ? Jn_off : Jn_on;
-      const double stage = fuel[c] + (c > 0 && !on ? start_g : 0.0);
-      const double val = stage + interp(Jn, n, o, blo[k + 1], bhi[k + 1]);
+      const double stage = grid.fuel[c] + (c > 0 && !on ? start_g : 0.0);
+      const double val = stage + interp(Jn, n, o, J.band[k + 1].lo, J.band[k + 1].hi);
       if (val < best) {
         best = val;
         bc = c;
@@ -254,12 +313,37 @@ DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double so
     if (bc == nu)
       throw UserError("dp", "the forward pass left the feasible set at step " + std::to_string(k) + " (SOC " +
                                 num(100 * x, 6) + " %): refine dp.soc_step_pct");
-    double p_ba = pm - u[bc];
+    double p_ba = pm - grid.u[bc];
     if (p_ba < -l.charge_W) p_ba = -l.charge_W;
-    x -= detail::rint_current(v, b.r_ohm, half_inv_r, p_ba) * inv_cap;
-    res.genset_power_W[k] = u[bc];
+    x -= detail::rint_current(v, b.r_ohm, grid.half_inv_r, p_ba) * grid.inv_cap;
+    schedule[k] = grid.u[bc];
     on = bc > 0;
   }
+  return schedule;
+}
+}  // namespace
+
+DpResult solve_dp(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, const DpSettings& s) {
+  const Genset g = ideal_genset(m.genset);
+  const double lo = m.config.ems.soc_low, hi = m.config.ems.soc_high;
+  if (!(s.soc_step > 0) || !(s.power_step_W > 0) || !std::isfinite(s.soc_step) || !std::isfinite(s.power_step_W))
+    throw UserError("dp", "soc_step_pct = " + num(100 * s.soc_step) + ", power_step_kW = " + num(s.power_step_W / 1000) +
+                              ": must be finite and > 0");
+  if (soc0 < lo || soc0 > hi)
+    throw UserError("--soc0-pct", num(100 * soc0) + ": the DP keeps SOC in the window " + num(100 * lo) + " .. " +
+                                      num(100 * hi) + " %, so SOC0 must lie in it");
+  const DpGrid grid = make_grid(m, g, prof.dt_s, s);
+  DpResult res;
+  res.soc_points = grid.n;
+  res.power_levels = grid.u.size();
+  res.stages = prof.steps.size();
+  res.fast_path = grid.uniform;
+
+  const CostToGo J = backward(grid, prof, soc0, g.start_fuel_g, s.progress);
+  // The generator is off before the run (as in the simulator).
+  res.optimal_fuel_g = interp(J.first_off.data(), grid.n, (soc0 - lo) * (1.0 / grid.h), J.band[0].lo, J.band[0].hi);
+  if (res.optimal_fuel_g == kInf) throw UserError("dp", infeasible_text(grid, prof, soc0));
+  res.genset_power_W = forward(grid, J, prof, soc0, g.start_fuel_g);
 
   ScooterModel mi = m;
   mi.genset = g;
