@@ -9,11 +9,14 @@
 // interrupted or killed study keeps every finished case; running it again
 // skips the cases whose journal entry matches (same inputs hash, same
 // pipeline options, same calforge build: version, commit and the bytes of
-// the running executable), so results never mix builds.
+// the running executable), so results never mix builds; a damaged entry is
+// set aside and its case runs again (study_journal.hpp).
 //
-// Under MPI (options.mpi with more than one rank) the same phases run with
-// the cases spread over the ranks (the design note is in study_runner.cpp);
-// the outputs are byte-identical to the threaded run's.
+// The runners: study_threads.hpp (one process), study_mpi_runner.hpp (under
+// mpirun, options.mpi with more than one rank: the same phases with the
+// cases spread over the ranks, outputs byte-identical to the threaded run's);
+// the phases they share are in study_phases.hpp, the cases table in
+// study_cases_table.hpp.
 #pragma once
 
 #include <atomic>
@@ -45,7 +48,7 @@ struct StudyOutcome {
 
 StudyOutcome run_study(const StudySpec& spec, const StudyRunOptions& options);
 
-// The journal folder of a study file.
+// The journal folder of a study file (defined with the journal, study_journal.cpp).
 std::filesystem::path study_journal_dir(const std::filesystem::path& out);
 
 }  // namespace cf

@@ -293,6 +293,33 @@ TEST(CliStudy, ABadScooterOverrideIsReportedWithItsCase) {
   EXPECT_FALSE(fs::exists(d / "o.h5"));
 }
 
+// A damaged journal entry (issue 22): a case's tables file truncated (a bad
+// disk, a copy cut short) does not block the study: the rerun sets it aside
+// with one line naming it, runs that case again and writes what a clean run
+// writes.
+TEST(CliStudy, ADamagedJournalEntryIsSetAsideAndItsCaseRunsAgain) {
+  test::TempDir d;
+  test::write_text(d / "s.toml", "keep_tables = true\n" + spec_text());
+  const std::string spec = shell_quote((d / "s.toml").string());
+  auto r = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "b.h5").string()) + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path entry = d / "b.cases" / "case_000002.h5";
+  std::string bytes = test::read_text(entry);
+  bytes.resize(bytes.size() / 3);
+  test::write_text(entry, bytes);
+  auto again = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "b.h5").string()) + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("4 cases (1 run, 3 resumed)"), std::string::npos) << again.out;
+  EXPECT_NE(again.err.find("note: study journal: " + entry.generic_string() + " is damaged ("), std::string::npos)
+      << again.err;
+  EXPECT_NE(again.err.find("set aside as case_000002.h5.broken, case 2 runs again\n"), std::string::npos) << again.err;
+  EXPECT_TRUE(fs::exists(d / "b.cases" / "case_000002.h5.broken"));
+  auto clean = run_calforge("study --spec " + spec + " --out " + shell_quote((d / "c.h5").string()) + " --jobs 2");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(test::read_text(d / "b.h5"), test::read_text(d / "c.h5"));
+  EXPECT_EQ(test::read_text(d / "b.csv"), test::read_text(d / "c.csv"));
+}
+
 #if defined(CALFORGE_HAVE_MPI)
 // ---- under mpirun (built with CALFORGE_MPI) ---------------------------------
 
