@@ -88,11 +88,19 @@ struct DpGrid {
   double cap_per_dt = 0, inv_cap = 0, half_inv_r = 0;
 
   // SOC change of battery power p_ba at state i (fraction, > 0 = discharge);
-  // charge beyond the limit is cut, as in the simulator.
-  double dsoc(std::size_t i, double p_ba) const {
-    if (p_ba < -chg[i]) p_ba = -chg[i];
-    return detail::rint_current(voc[i], b->r_ohm, half_inv_r, p_ba) * inv_cap;
-  }
+  // charge beyond the limit is cut, as in the simulator. A value copy of what
+  // it reads, for the inner loops (a local the optimiser keeps in registers
+  // across the calls there).
+  struct SocChange {
+    const double *voc, *chg;
+    double r_ohm, half_inv_r, inv_cap;
+    double operator()(std::size_t i, double p_ba) const {
+      if (p_ba < -chg[i]) p_ba = -chg[i];
+      return detail::rint_current(voc[i], r_ohm, half_inv_r, p_ba) * inv_cap;
+    }
+  };
+  SocChange soc_change() const { return {voc.data(), chg.data(), b->r_ohm, half_inv_r, inv_cap}; }
+  double dsoc(std::size_t i, double p_ba) const { return soc_change()(i, p_ba); }
 };
 
 DpGrid make_grid(const ScooterModel& m, const Genset& g, double dt, const DpSettings& s) {
@@ -208,17 +216,26 @@ void backward_stage_uniform(const DpGrid& grid, double pm, Band next, const std:
 void backward_stage_exact(const DpGrid& grid, double pm, Band next, const std::vector<double>& next_off,
                           const std::vector<double>& next_on, std::vector<double>& off_val,
                           std::vector<double>& best_on) {
-  const std::size_t n = grid.n;
-  const double inv_h = 1.0 / grid.h;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t c = 0; c < grid.u.size(); ++c) {
-      const double p_ba = pm - grid.u[c];
-      if (p_ba > grid.dis[i]) continue;
-      const double o = (grid.soc[i] - grid.dsoc(i, p_ba) - grid.lo) * inv_h;
-      double& out = c == 0 ? off_val[i] : best_on[i];
-      const double v = grid.fuel[c] + interp(c == 0 ? next_off.data() : next_on.data(), n, o, next.lo, next.hi);
+  // Locals throughout (values, data pointers): the loop calls cost_at, after
+  // which anything reached through `grid` would be loaded again.
+  const std::size_t n = grid.n, nu = grid.u.size();
+  const double inv_h = 1.0 / grid.h, lo = grid.lo;
+  const double *u = grid.u.data(), *fuel = grid.fuel.data(), *soc = grid.soc.data(), *dis = grid.dis.data();
+  const double *Jn_off = next_off.data(), *Jn_on = next_on.data();
+  const DpGrid::SocChange dsoc = grid.soc_change();
+  for (std::size_t i = 0; i < n; ++i) {
+    double off = off_val[i], on = best_on[i];
+    for (std::size_t c = 0; c < nu; ++c) {
+      const double p_ba = pm - u[c];
+      if (p_ba > dis[i]) continue;
+      const double o = (soc[i] - dsoc(i, p_ba) - lo) * inv_h;
+      double& out = c == 0 ? off : on;
+      const double v = fuel[c] + interp(c == 0 ? Jn_off : Jn_on, n, o, next.lo, next.hi);
       if (v < out) out = v;
     }
+    off_val[i] = off;
+    best_on[i] = on;
+  }
 }
 
 // The backward recursion from the terminal cost (0 at SOC >= SOC_0, else
@@ -275,6 +292,9 @@ std::vector<double> forward(const DpGrid& grid, const CostToGo& J, const EmsDema
   const ScooterBattery& b = *grid.b;
   const std::size_t n = grid.n, K = prof.steps.size(), nu = grid.u.size();
   const double inv_h = 1.0 / grid.h, lo = grid.lo;
+  // Locals, as in backward_stage_exact (the loop calls cost_at).
+  const double *u = grid.u.data(), *fuel = grid.fuel.data();
+  const double r_ohm = b.r_ohm, half_inv_r = grid.half_inv_r, inv_cap = grid.inv_cap;
   std::vector<double> schedule(K);
   double x = soc0;
   bool on = false;
@@ -284,17 +304,18 @@ std::vector<double> forward(const DpGrid& grid, const CostToGo& J, const EmsDema
     const auto l = detail::battery_limits(b, x, v, grid.cap_per_dt, grid.half_inv_r);
     const float* Jn_on = J.on.data() + k * n;
     const float* Jn_off = J.off.data() + k * n;
+    const Band next = J.band[k + 1];
     double best = kInf, best_near = kInf;
     std::size_t bc = nu, bc_near = nu;
     for (std::size_t c = 0; c < nu; ++c) {
-      double p_ba = pm - grid.u[c];
+      double p_ba = pm - u[c];
       if (p_ba > l.discharge_W) continue;
       if (p_ba < -l.charge_W) p_ba = -l.charge_W;
-      const double xn = x - detail::rint_current(v, b.r_ohm, grid.half_inv_r, p_ba) * grid.inv_cap;
+      const double xn = x - detail::rint_current(v, r_ohm, half_inv_r, p_ba) * inv_cap;
       const double o = (xn - lo) * inv_h;
       const float* Jn = c == 0 ? Jn_off : Jn_on;
-      const double stage = grid.fuel[c] + (c > 0 && !on ? start_g : 0.0);
-      const double val = stage + interp(Jn, n, o, J.band[k + 1].lo, J.band[k + 1].hi);
+      const double stage = fuel[c] + (c > 0 && !on ? start_g : 0.0);
+      const double val = stage + interp(Jn, n, o, next.lo, next.hi);
       if (val < best) {
         best = val;
         bc = c;
@@ -313,10 +334,10 @@ std::vector<double> forward(const DpGrid& grid, const CostToGo& J, const EmsDema
     if (bc == nu)
       throw UserError("dp", "the forward pass left the feasible set at step " + std::to_string(k) + " (SOC " +
                                 num(100 * x, 6) + " %): refine dp.soc_step_pct");
-    double p_ba = pm - grid.u[bc];
+    double p_ba = pm - u[bc];
     if (p_ba < -l.charge_W) p_ba = -l.charge_W;
-    x -= detail::rint_current(v, b.r_ohm, grid.half_inv_r, p_ba) * grid.inv_cap;
-    schedule[k] = grid.u[bc];
+    x -= detail::rint_current(v, r_ohm, half_inv_r, p_ba) * inv_cap;
+    schedule[k] = u[bc];
     on = bc > 0;
   }
   return schedule;
