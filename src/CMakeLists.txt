@@ -39,9 +39,10 @@ function(cf_module name)
 endfunction()
 
 # core: lookups, units, errors, config reader, cycles, TableSet, HDF5 io,
-# provenance, progress. The generated version header and HDF5 are its own.
+# provenance, progress, the RAII NLopt problem. The generated version header
+# and HDF5 are its own.
 cf_module(core DEPS cf_runtime ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
-          tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads)
+          tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads NLopt::nlopt)
 target_include_directories(cf_core PUBLIC ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_core PUBLIC ${HDF5_DEFINITIONS})
 
