@@ -36,6 +36,7 @@ struct ExportOptions {
   std::string set;
   std::string tables;  // empty: default_export_tables(format)
   std::string storage = "static";
+  bool allow_unhashed = false;  // accept a foreign file without content_sha256
 };
 
 void run_export(const ExportOptions& o) {
@@ -51,7 +52,7 @@ void run_export(const ExportOptions& o) {
     throw UserError("--storage", "storage = " + o.storage + ": applies to --format c only");
   }
   const ExportTables which = o.tables.empty() ? default_export_tables(o.format) : parse_export_tables(o.tables);
-  std::vector<TableSet> sets = read_h5(o.in);
+  std::vector<TableSet> sets = read_h5(o.in, {o.allow_unhashed});
   std::string names;
   for (const auto& s : sets) names += (names.empty() ? "" : ", ") + s.name;
   if (!o.set.empty()) {
@@ -85,6 +86,8 @@ void add_export_command(CLI::App& app) {
                   "Output format: c (C99 header), csv, dcm (DCM 2.0), a2l (A2L fragment), cdfx (ASAM CDF 2.0)")
       ->required();
   cmd->add_option("--out", opts->out, "Output file (written atomically)")->required();
+  cmd->add_flag("--allow-unhashed", opts->allow_unhashed,
+                "Accept a table set without its content_sha256 (a foreign file), saying so");
   cmd->add_option("--set", opts->set, "Export only this table set (default: every set in the file)");
   cmd->add_option("--tables", opts->tables,
                   "Tables of each set: ecu (marked for the ECU), computed (all but the calforge-rt plant) or all "

@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "core/cycle.hpp"
 #include "core/hdf5_io.hpp"
+#include "core/paths.hpp"
 #include "ems/scooter_config.hpp"
 #include "ev/ev_config.hpp"
 
@@ -55,15 +56,14 @@ void validate_toml(const fs::path& file) {
   }
 }
 
-void validate_file(const std::string& name) {
+void validate_file(const std::string& name, bool allow_unhashed) {
   const fs::path file(name);
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw UserError(name, "file not found");
+  check_input_file(file, "a file to check");
   const std::string ext = file.extension().string();
   if (ext == ".toml") {
     validate_toml(file);
   } else if (ext == ".h5" || ext == ".hdf5") {
-    auto sets = read_h5(file);
+    auto sets = read_h5(file, {allow_unhashed});
     std::size_t n = 0;
     for (const auto& s : sets) n += s.tables.size();
     std::cout << name << ": ok (" << sets.size() << " table set(s), " << n << " tables, checksums verified)\n";
@@ -78,9 +78,12 @@ void validate_file(const std::string& name) {
 
 void add_validate_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
+  auto allow_unhashed = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("validate", "Check a config, component map, cycle or table file");
   cmd->add_option("FILE", *file, "File to check")->required();
-  cmd->callback([file] { validate_file(*file); });
+  cmd->add_flag("--allow-unhashed", *allow_unhashed,
+                "Accept a table set without its content_sha256 (a foreign file), saying so");
+  cmd->callback([file, allow_unhashed] { validate_file(*file, *allow_unhashed); });
 }
 
 }  // namespace cf::cli

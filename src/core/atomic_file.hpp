@@ -11,7 +11,10 @@
 namespace cf {
 
 // A temporary path beside `target` ("<target>.tmp-<pid>-<n>"); the file is not
-// created. Removed by the destructor unless commit() succeeded.
+// created. Removed by the destructor unless commit() succeeded, and by the
+// SIGINT/SIGTERM handler of core/signal_cleanup while it exists. The first
+// TempPath in a folder removes the stale temporary files of ended processes
+// there (remove_stale_temps).
 class TempPath {
  public:
   explicit TempPath(const std::filesystem::path& target);
@@ -29,9 +32,19 @@ class TempPath {
   std::filesystem::path target_;
   std::filesystem::path temp_;
   bool committed_ = false;
+  int slot_ = -1;  // core/signal_cleanup registration
 };
 
-// Writes `content` to `target` atomically (TempPath + commit).
+// Removes the temporary files "<name>.tmp-<pid>-<n>" in `dir` whose process
+// <pid> no longer exists (left by kill -9, a power cut, an old calforge), and
+// says so in one line on stderr ("<dir>: removed N stale temporary files of
+// ended runs (first: <file>)"). Files of living processes are kept. Runs once
+// per folder and process (later calls return 0 at once); errors are ignored
+// (the folder's checks report them). Returns how many files were removed.
+std::size_t remove_stale_temps(const std::filesystem::path& dir);
+
+// Writes `content` to `target` atomically (TempPath + commit). A failing
+// write names the errno text ("cannot write file: No space left on device").
 void write_file_atomic(const std::filesystem::path& target, std::string_view content);
 
 // Creates `dir` (and parents) if needed and checks that a file can be created
@@ -41,7 +54,8 @@ void ensure_writable_dir(const std::filesystem::path& dir);
 // The checks of ensure_writable_dir that need no change on disk: `dir` is a
 // folder or can be made one (its nearest existing ancestor is a writable
 // folder). Commands call it before long computations, so a bad --out fails
-// at once; ensure_writable_dir still runs when the files are written.
+// at once; ensure_writable_dir still runs when the files are written. Both
+// remove the folder's stale temporary files (remove_stale_temps).
 void check_output_dir(const std::filesystem::path& dir);
 
 // Reads a whole file; throws UserError naming the file if it cannot.

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/paths.hpp"
+
 namespace cf::config {
 namespace fs = std::filesystem;
 
@@ -59,9 +61,7 @@ std::string check_bounds(double v, const std::optional<double>& min, bool min_ex
 }
 
 toml::table parse_file(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw UserError(file.generic_string(), "file not found");
-  if (fs::is_directory(file, ec)) throw UserError(file.generic_string(), "is a folder, not a config file");
+  check_input_file(file, "a config file");
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {

@@ -4,7 +4,10 @@
 #include <hdf5_hl.h>
 
 #include <cctype>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <string>
@@ -12,6 +15,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/paths.hpp"
 
 namespace cf {
 namespace fs = std::filesystem;
@@ -134,6 +138,65 @@ class Ctx {
 };
 
 // ---- writing ---------------------------------------------------------------------
+
+// The core driver's buffer, kept when the driver frees it at file close.
+struct ImageCapture {
+  void* live = nullptr;  // the driver's current buffer
+  std::size_t size = 0;  // its size, bytes (a multiple of the growth step)
+  std::string image;     // the buffer as it was at close
+  bool captured = false, failed = false;
+};
+
+void* image_malloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* c = static_cast<ImageCapture*>(udata);
+  c->live = std::malloc(size);
+  c->size = c->live ? size : 0;
+  return c->live;
+}
+void* image_memcpy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
+  return std::memcpy(dest, src, size);
+}
+void* image_realloc(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
+  auto* c = static_cast<ImageCapture*>(udata);
+  void* p = std::realloc(ptr, size);
+  if (p != nullptr) {
+    c->live = p;
+    c->size = size;
+  }
+  return p;
+}
+herr_t image_free(void* ptr, H5FD_file_image_op_t op, void* udata) {
+  auto* c = static_cast<ImageCapture*>(udata);
+  if (ptr != nullptr && ptr == c->live && op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) {
+    try {
+      c->image.assign(static_cast<const char*>(ptr), c->size);
+      c->captured = true;
+    } catch (...) {
+      c->failed = true;
+    }
+    c->live = nullptr;
+  }
+  std::free(ptr);
+  return 0;
+}
+void* image_udata_copy(void* udata) { return udata; }  // one capture shared by the property list copies
+herr_t image_udata_free(void*) { return 0; }
+
+// The file's bytes: the buffer cut at the end-of-file address of the
+// superblock (version 2, 8-byte addresses: the only layout write_h5 makes),
+// which is where the default driver's file ends.
+std::string file_image(std::string buffer, const fs::path& file) {
+  constexpr std::size_t kEofAt = 28;  // signature 8, version, offset/length sizes, flags, base and extension addresses
+  const bool ok = buffer.size() >= kEofAt + 8 && buffer.compare(0, 8, "\x89HDF\r\n\x1a\n") == 0 &&
+                  buffer[8] == 2 && buffer[9] == 8;
+  std::uint64_t eof = 0;
+  for (int i = 7; ok && i >= 0; --i) eof = (eof << 8) | static_cast<unsigned char>(buffer[kEofAt + i]);
+  if (!ok || eof > buffer.size()) {
+    throw UserError(file.generic_string(), "cannot finish writing file (unexpected HDF5 superblock in memory)");
+  }
+  buffer.resize(static_cast<std::size_t>(eof));
+  return buffer;
+}
 
 Hid string_type(const Ctx& c, std::size_t length) {
   Hid t = c.hold(H5Tcopy(H5T_C_S1), H5Tclose, "cannot create string type");
@@ -384,7 +447,7 @@ Table read_table(const Ctx& c, hid_t ds, const std::string& set_name, const std:
   return t;
 }
 
-TableSet read_set(const Ctx& c, hid_t file, const std::string& name) {
+TableSet read_set(const Ctx& c, hid_t file, const std::string& name, const ReadH5Options& options) {
   TableSet set;
   set.name = name;
   Hid g = c.hold(H5Gopen2(file, name.c_str(), H5P_DEFAULT), H5Gclose, "cannot open group " + name, "group " + name);
@@ -395,7 +458,12 @@ TableSet read_set(const Ctx& c, hid_t file, const std::string& name) {
   p.git_commit = optional_string_attr(c, g, name, "git_commit");
   p.config_name = optional_string_attr(c, g, name, "config_name");
   p.inputs_sha256 = optional_string_attr(c, g, name, "inputs_sha256");
-  const std::string stored_hash = optional_string_attr(c, g, name, "content_sha256");
+  const bool hashed = has_attr(c, g, name, "content_sha256");
+  if (!hashed && !options.allow_unhashed) {
+    c.bad("table set " + name + " has no content_sha256 attribute: not a calforge table file, or its hash was "
+          "removed (--allow-unhashed reads a foreign file unchecked)");
+  }
+  const std::string stored_hash = hashed ? read_string_attr(c, g, name, "content_sha256") : std::string();
   const std::string prefix = kInputPrefix;
   for (const auto& an : attr_names(c, g, name)) {
     if (an.compare(0, prefix.size(), prefix) == 0) {
@@ -420,9 +488,13 @@ TableSet read_set(const Ctx& c, hid_t file, const std::string& name) {
     for (const auto& pr : e.problems()) ps.push_back({c.file(), pr.str()});
     throw UserError(ps);
   }
-  if (!stored_hash.empty() && stored_hash != set.content_sha256()) {
+  if (hashed && stored_hash != set.content_sha256()) {
     c.bad("table set " + name + ": content_sha256 " + stored_hash +
           " does not match the tables read (file edited or corrupted)");
+  }
+  if (!hashed) {
+    std::cerr << c.file() << ": table set " << name << " has no content_sha256: read unchecked (--allow-unhashed)"
+              << std::endl;
   }
   return set;
 }
@@ -446,11 +518,18 @@ void write_h5(const fs::path& file, const std::vector<TableSet>& sets) {
   }
   problems.throw_if_any();
 
-  std::lock_guard lock(g_h5_mutex);
-  quiet_errors();
-  const Ctx c(file, false);
-  TempPath tmp(file);
+  // The file is built in memory (HDF5's core driver, no backing store) and
+  // written by write_file_atomic: HDF5 never writes to the disk, so a full
+  // disk or a failing write is an ordinary write error (errno named) and
+  // leaves no half-closed file inside the library for its shutdown at exit
+  // to crash on. The image is taken when the file is closed (the driver frees
+  // its buffer through our callbacks), so it holds exactly the bytes the
+  // default driver would have written to disk.
+  ImageCapture capture;
   {
+    std::lock_guard lock(g_h5_mutex);
+    quiet_errors();
+    const Ctx c(file, false);
     const std::string what = "cannot create file";
     Hid fcpl = c.hold(H5Pcreate(H5P_FILE_CREATE), H5Pclose, what);
     set_common_ocpl(c, fcpl, what);  // the root group is created with the FCPL
@@ -458,22 +537,23 @@ void write_h5(const fs::path& file, const std::vector<TableSet>& sets) {
     Hid fapl = c.hold(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, what);
     // HDF5 1.8 file format: readable by every current tool, and a fixed format.
     c.check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), what);
-#if H5_VERSION_GE(1, 10, 7)
-    c.check(H5Pset_file_locking(fapl, 0, 1), what);  // a private temp file: no locking needed
-#endif
-    Hid f = c.hold(H5Fcreate(tmp.path().c_str(), H5F_ACC_EXCL, fcpl, fapl), H5Fclose, what);
+    c.check(H5Pset_fapl_core(fapl, std::size_t{1} << 20, 0), what);  // grows by 1 MiB, never on disk
+    H5FD_file_image_callbacks_t cb = {image_malloc, image_memcpy, image_realloc, image_free,
+                                      image_udata_copy, image_udata_free, &capture};
+    c.check(H5Pset_file_image_callbacks(fapl, &cb), what);
+    Hid f = c.hold(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl, fapl), H5Fclose, what);
     for (const TableSet& s : sets) write_set(c, f, s);
     c.check(f.close(), "cannot finish writing file");
   }
-  tmp.commit();
+  if (capture.failed || !capture.captured) throw UserError(file.generic_string(), "cannot finish writing file (out of memory)");
+  const std::string image = file_image(capture.image, file);
+  write_file_atomic(file, image);
 }
 
 void write_h5(const fs::path& file, const TableSet& set) { write_h5(file, std::vector<TableSet>{set}); }
 
-std::vector<TableSet> read_h5(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw UserError(file.generic_string(), "file not found");
-  if (fs::is_directory(file, ec)) throw UserError(file.generic_string(), "is a folder, not an HDF5 file");
+std::vector<TableSet> read_h5(const fs::path& file, const ReadH5Options& options) {
+  check_input_file(file, "an HDF5 file");
 
   std::lock_guard lock(g_h5_mutex);
   quiet_errors();
@@ -488,14 +568,14 @@ std::vector<TableSet> read_h5(const fs::path& file) {
   for (const auto& name : link_names(c, root, "/")) {
     Hid obj = c.hold(H5Oopen(root, name.c_str(), H5P_DEFAULT), H5Oclose, "cannot open " + name, name);
     if (H5Iget_type(obj) != H5I_GROUP) continue;  // not a table set: tolerated
-    sets.push_back(read_set(c, f, name));
+    sets.push_back(read_set(c, f, name, options));
   }
   if (sets.empty()) c.bad("no table sets in file (expected one group per table set)");
   return sets;
 }
 
-TableSet read_h5_single(const fs::path& file) {
-  std::vector<TableSet> sets = read_h5(file);
+TableSet read_h5_single(const fs::path& file, const ReadH5Options& options) {
+  std::vector<TableSet> sets = read_h5(file, options);
   if (sets.size() != 1) {
     std::string names;
     for (const auto& s : sets) names += (names.empty() ? "" : ", ") + s.name;

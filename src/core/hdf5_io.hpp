@@ -37,12 +37,21 @@ namespace cf {
 void write_h5(const std::filesystem::path& file, const std::vector<TableSet>& sets);
 void write_h5(const std::filesystem::path& file, const TableSet& set);
 
+struct ReadH5Options {
+  // Accept a table set without a content_sha256 attribute (a foreign file, not
+  // written by calforge): read_h5 then says so in one line on stderr
+  // ("<file>: table set <set> has no content_sha256: read unchecked
+  // (--allow-unhashed)"). Without it such a set is an error.
+  bool allow_unhashed = false;
+};
+
 // Reads every table set of `file` (in the order written) and validates each.
-// Throws UserError naming the file and the problem: missing file, not an HDF5
-// file or truncated, checksum mismatch (file corrupted), layout not as above,
-// content hash not matching the tables.
-std::vector<TableSet> read_h5(const std::filesystem::path& file);
+// Throws UserError naming the file and the problem: missing file (or a symbolic
+// link loop), not an HDF5 file or truncated, checksum mismatch (file
+// corrupted), layout not as above, content hash missing (unless allowed) or
+// not matching the tables.
+std::vector<TableSet> read_h5(const std::filesystem::path& file, const ReadH5Options& options = {});
 // As read_h5, but the file must hold exactly one table set.
-TableSet read_h5_single(const std::filesystem::path& file);
+TableSet read_h5_single(const std::filesystem::path& file, const ReadH5Options& options = {});
 
 }  // namespace cf
