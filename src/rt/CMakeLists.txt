@@ -1,6 +1,7 @@
 # calforge-rt: the lightweight runtime simulator, plain C99 over the runtime
 # library (src/runtime/). Kept out of the calforge_lib glob: it links nothing
-# but the runtime, libc, libm and (the file-reading build) the HDF5 C library.
+# but the runtime, libc, libm and (the file-reading build) the HDF5 C library
+# and libcrypto.
 set(CF_RT_STRICT -Wall -Wextra -Werror -pedantic)
 
 # The simulation core: plant, simulation, cycle reader, reports. No HDF5.
@@ -10,13 +11,14 @@ target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_rt_core PUBLIC cf_runtime m)
 
-# The table-file loader (HDF5 C library + its high-level dimension scales).
-add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c)
+# The table-file loader (HDF5 C library + its high-level dimension scales;
+# libcrypto's SHA-256 for the content hash, rt_h5_hash.c).
+add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c rt_h5_hash.c)
 target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_rt_h5 PRIVATE ${HDF5_DEFINITIONS})
 target_compile_options(cf_rt_h5 PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
 
 add_executable(calforge-rt rt_main.c)
 target_compile_options(calforge-rt PRIVATE ${CF_RT_STRICT})

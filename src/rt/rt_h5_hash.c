@@ -1,0 +1,267 @@
+/* calforge-rt: the content hash check (rt_h5_hash.h). The canonical form is
+ * fed to SHA-256 as it is produced, field by field:
+ *   "calforge table set content v1\n"
+ *   put(set, name) put(description, set's)   -- put(k, v) = "k <bytes>:v\n"
+ *   "tables <n>\n", then per table (link creation order, axes skipped):
+ *     put(table) put(unit) put(description) "axes <n>\n"
+ *     per axis: put(axis) put(unit) put(description) numbers(breakpoints)
+ *     numbers(values)                        -- "k <n> v1 v2 ...\n", %.17g
+ *     "attributes <n>\n", per "attr:<key>" attribute (name order):
+ *       put(key, <key>) put(value)
+ * Missing unit/description attributes read as "" (as read_h5 does). */
+#include "rt_h5_hash.h"
+
+#include <hdf5_hl.h>
+#include <openssl/evp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define RT_HASH_NAME_MAX 256
+#define RT_HASH_TEXT_MAX 4096
+
+typedef struct {
+  EVP_MD_CTX *md;
+  int failed; /* an HDF5 read failed */
+} rt_hasher;
+
+static void rt_feed(rt_hasher *h, const char *s, size_t n) { (void)EVP_DigestUpdate(h->md, s, n); }
+
+static void rt_feed_str(rt_hasher *h, const char *s) { rt_feed(h, s, strlen(s)); }
+
+static void rt_put(rt_hasher *h, const char *key, const char *value) {
+  char head[64];
+  snprintf(head, sizeof head, " %lu:", (unsigned long)strlen(value));
+  rt_feed_str(h, key);
+  rt_feed_str(h, head);
+  rt_feed_str(h, value);
+  rt_feed(h, "\n", 1);
+}
+
+static void rt_put_count(rt_hasher *h, const char *key, size_t n) {
+  char line[64];
+  snprintf(line, sizeof line, "%s %lu\n", key, (unsigned long)n);
+  rt_feed_str(h, line);
+}
+
+static void rt_put_numbers(rt_hasher *h, const char *key, const double *v, size_t n) {
+  char num[40];
+  size_t i;
+  char head[64];
+  snprintf(head, sizeof head, "%s %lu", key, (unsigned long)n);
+  rt_feed_str(h, head);
+  for (i = 0; i < n; ++i) {
+    snprintf(num, sizeof num, " %.17g", v[i]);
+    rt_feed_str(h, num);
+  }
+  rt_feed(h, "\n", 1);
+}
+
+/* A string attribute (fixed or variable length) into buf; "" if absent.
+ * Returns 0, or -1 if it exists but cannot be read as one string. */
+static int rt_str_attr(hid_t obj, const char *name, char *buf, size_t len) {
+  hid_t attr, ftype, mtype;
+  int rc = -1;
+  buf[0] = '\0';
+  if (H5Aexists(obj, name) <= 0) return H5Aexists(obj, name) == 0 ? 0 : -1;
+  attr = H5Aopen(obj, name, H5P_DEFAULT);
+  if (attr < 0) return -1;
+  ftype = H5Aget_type(attr);
+  if (ftype >= 0 && H5Tget_class(ftype) == H5T_STRING) {
+    if (H5Tis_variable_str(ftype) > 0) {
+      char *p = NULL;
+      mtype = H5Tcopy(H5T_C_S1);
+      if (mtype >= 0 && H5Tset_size(mtype, H5T_VARIABLE) >= 0 && H5Tset_cset(mtype, H5Tget_cset(ftype)) >= 0 &&
+          H5Aread(attr, mtype, &p) >= 0) {
+        snprintf(buf, len, "%s", p ? p : "");
+        H5free_memory(p);
+        rc = 0;
+      }
+      if (mtype >= 0) H5Tclose(mtype);
+    } else {
+      size_t n = H5Tget_size(ftype);
+      char *tmp = (char *)calloc(n + 1, 1);
+      if (tmp != NULL && H5Aread(attr, ftype, tmp) >= 0) {
+        snprintf(buf, len, "%s", tmp);
+        rc = 0;
+      }
+      free(tmp);
+    }
+  }
+  if (ftype >= 0) H5Tclose(ftype);
+  H5Aclose(attr);
+  return rc;
+}
+
+/* All values of a float64 dataset; *n their count. NULL on failure. */
+static double *rt_values(hid_t ds, size_t *n) {
+  hid_t space = H5Dget_space(ds);
+  hssize_t count = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+  double *v;
+  if (space >= 0) H5Sclose(space);
+  if (count < 0) return NULL;
+  v = (double *)malloc(((size_t)count + 1) * sizeof *v);
+  if (v == NULL) return NULL;
+  if (count > 0 && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0) {
+    free(v);
+    return NULL;
+  }
+  *n = (size_t)count;
+  return v;
+}
+
+static void rt_put_attr_strings(rt_hasher *h, hid_t obj) {
+  char unit[RT_HASH_TEXT_MAX], desc[RT_HASH_TEXT_MAX];
+  if (rt_str_attr(obj, "unit", unit, sizeof unit) != 0 || rt_str_attr(obj, "description", desc, sizeof desc) != 0)
+    h->failed = 1;
+  rt_put(h, "unit", unit);
+  rt_put(h, "description", desc);
+}
+
+static herr_t rt_scale_cb(hid_t did, unsigned dim, hid_t dsid, void *data) {
+  (void)did;
+  (void)dim;
+  if (H5Iinc_ref(dsid) < 0) return -1;
+  *(hid_t *)data = dsid;
+  return 1;
+}
+
+typedef struct {
+  rt_hasher *h;
+  int count_only;
+  size_t n;
+  hid_t ds;
+} rt_attr_walk;
+
+static herr_t rt_attr_cb(hid_t loc, const char *name, const H5A_info_t *info, void *data) {
+  rt_attr_walk *w = (rt_attr_walk *)data;
+  char value[RT_HASH_TEXT_MAX];
+  (void)loc;
+  (void)info;
+  if (strncmp(name, "attr:", 5) != 0) return 0;
+  ++w->n;
+  if (w->count_only) return 0;
+  if (rt_str_attr(w->ds, name, value, sizeof value) != 0) w->h->failed = 1;
+  rt_put(w->h, "key", name + 5);
+  rt_put(w->h, "value", value);
+  return 0;
+}
+
+static void rt_hash_table(rt_hasher *h, hid_t ds, const char *name) {
+  hid_t space = H5Dget_space(ds);
+  int rank = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
+  unsigned d;
+  size_t n = 0;
+  double *v;
+  rt_attr_walk w;
+  if (space >= 0) H5Sclose(space);
+  if (rank < 0) {
+    h->failed = 1;
+    return;
+  }
+  rt_put(h, "table", name);
+  rt_put_attr_strings(h, ds);
+  rt_put_count(h, "axes", (size_t)rank);
+  for (d = 0; d < (unsigned)rank; ++d) {
+    hid_t scale = -1;
+    char aname[RT_HASH_NAME_MAX];
+    ssize_t len;
+    if (H5DSiterate_scales(ds, d, NULL, rt_scale_cb, &scale) < 0 || scale < 0) {
+      h->failed = 1;
+      return;
+    }
+    len = H5DSget_scale_name(scale, aname, sizeof aname);
+    if (len < 0 || (size_t)len >= sizeof aname) aname[0] = '\0', h->failed = 1;
+    rt_put(h, "axis", aname);
+    rt_put_attr_strings(h, scale);
+    v = rt_values(scale, &n);
+    if (v == NULL) h->failed = 1;
+    else rt_put_numbers(h, "breakpoints", v, n);
+    free(v);
+    H5Dclose(scale);
+  }
+  v = rt_values(ds, &n);
+  if (v == NULL) h->failed = 1;
+  else rt_put_numbers(h, "values", v, n);
+  free(v);
+  memset(&w, 0, sizeof w);
+  w.h = h;
+  w.ds = ds;
+  w.count_only = 1;
+  if (H5Aiterate2(ds, H5_INDEX_NAME, H5_ITER_INC, NULL, rt_attr_cb, &w) < 0) h->failed = 1;
+  rt_put_count(h, "attributes", w.n);
+  w.count_only = 0;
+  if (H5Aiterate2(ds, H5_INDEX_NAME, H5_ITER_INC, NULL, rt_attr_cb, &w) < 0) h->failed = 1;
+}
+
+/* Walks the set's tables (datasets that are not dimension scales) in link
+ * creation order; with h NULL only counts them. */
+static long rt_walk_tables(hid_t group, rt_hasher *h) {
+  H5G_info_t info;
+  hsize_t i;
+  long tables = 0;
+  if (H5Gget_info(group, &info) < 0) return -1;
+  for (i = 0; i < info.nlinks; ++i) {
+    char name[RT_HASH_NAME_MAX];
+    ssize_t len = H5Lget_name_by_idx(group, ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+    hid_t obj;
+    if (len < 0 || (size_t)len >= sizeof name) return -1;
+    obj = H5Oopen(group, name, H5P_DEFAULT);
+    if (obj < 0) return -1;
+    if (H5Iget_type(obj) == H5I_DATASET && H5DSis_scale(obj) == 0) {
+      ++tables;
+      if (h != NULL) rt_hash_table(h, obj, name);
+    }
+    H5Oclose(obj);
+  }
+  return tables;
+}
+
+int rt_h5_hash_check(const char *path, hid_t group, const char *set, char *err, size_t errlen) {
+  char stored[128], desc[RT_HASH_TEXT_MAX], hex[2 * EVP_MAX_MD_SIZE + 1];
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int dlen = 0, k;
+  long tables;
+  rt_hasher h;
+  htri_t has = H5Aexists(group, "content_sha256");
+  if (has == 0) {
+    snprintf(err, errlen, "%s: table set %s has no content_sha256 attribute: not a calforge table file, or its hash "
+             "was removed", path, set);
+    return -1;
+  }
+  if (has < 0 || rt_str_attr(group, "content_sha256", stored, sizeof stored) != 0 ||
+      rt_str_attr(group, "description", desc, sizeof desc) != 0) {
+    snprintf(err, errlen, "%s: cannot read the attributes of table set %s", path, set);
+    return -1;
+  }
+  tables = rt_walk_tables(group, NULL);
+  if (tables < 0) {
+    snprintf(err, errlen, "%s: cannot list the tables of table set %s", path, set);
+    return -1;
+  }
+  memset(&h, 0, sizeof h);
+  h.md = EVP_MD_CTX_new();
+  if (h.md == NULL || EVP_DigestInit_ex(h.md, EVP_sha256(), NULL) != 1) {
+    EVP_MD_CTX_free(h.md);
+    snprintf(err, errlen, "%s: cannot compute SHA-256 (libcrypto)", path);
+    return -1;
+  }
+  rt_feed_str(&h, "calforge table set content v1\n");
+  rt_put(&h, "set", set);
+  rt_put(&h, "description", desc);
+  rt_put_count(&h, "tables", (size_t)tables);
+  if (rt_walk_tables(group, &h) < 0) h.failed = 1;
+  (void)EVP_DigestFinal_ex(h.md, digest, &dlen);
+  EVP_MD_CTX_free(h.md);
+  if (h.failed) {
+    snprintf(err, errlen, "%s: cannot read the tables of table set %s to check its content hash", path, set);
+    return -1;
+  }
+  for (k = 0; k < dlen; ++k) snprintf(hex + 2 * k, 3, "%02x", digest[k]);
+  if (strcmp(hex, stored) != 0) {
+    snprintf(err, errlen, "%s: table set %s: content_sha256 %s does not match the tables read (file edited or "
+             "corrupted)", path, set, stored);
+    return -1;
+  }
+  return 0;
+}
