@@ -13,11 +13,13 @@
 #include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "core/hdf5_io.hpp"
+#include "core/memory_budget.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "ems/comparison.hpp"
 #include "ems/fuzzy_io.hpp"
 #include "ems/report.hpp"
+#include "ems/run_memory.hpp"
 #include "ems/scooter_plant_tables.hpp"
 #include "ems/tuner.hpp"
 #include "regen/regen_build.hpp"
@@ -30,6 +32,7 @@ struct RunOptions {
   std::string config, strategy, cycle, trace, tables;
   std::optional<int> repeat;
   std::optional<double> grade_pct, soc0_pct, dt_s;
+  std::optional<double> max_memory_GB;  // bound of the run's memory estimate (core/memory_budget)
   bool json = false;
   bool progress = false;  // DP progress lines on stderr when it is not a terminal
 };
@@ -66,12 +69,20 @@ EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec&
   return s;
 }
 
+// Refuses (exit 1) a run whose memory estimate is over the bound, before it starts.
+void check_run_memory(const ScooterModel& m, const RunOptions& o, const EmsRunSpec& s, bool trace, bool dp) {
+  check_memory(ems_run_memory(m, {s.cycle, s.repeat, s.dt_s, trace, dp}), o.max_memory_GB,
+               o.repeat ? "--repeat" : "--cycle",
+               std::to_string(s.repeat) + " x " + s.cycle + " at dt " + num(s.dt_s) + " s" + (dp ? " with the DP" : ""));
+}
+
 void run_simulate(const RunOptions& o) {
   const StrategyKind kind = parse_strategy(o.strategy);
   ScooterModel m = load_scooter_config(o.config);
   m.dp_progress = progress_mode(o.progress);
   if (kind == StrategyKind::tuned) load_tuned(m, o.tables, true);
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
+  check_run_memory(m, o, s, !o.trace.empty(), kind == StrategyKind::dp);
   const EmsDemandProfile prof = make_ems_profile(m, s);
   EmsTrace trace;
   const EmsResult r = simulate_ems(m, prof, kind, s.soc0, o.trace.empty() ? nullptr : &trace);
@@ -94,6 +105,7 @@ void run_compare(const RunOptions& o) {
   const ExperimentParams& x = m.config.experiments;
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
                                           m.config.ems.dt_s});
+  check_run_memory(m, o, s, false, true);  // compare runs every strategy, the DP too
   const EmsDemandProfile prof = make_ems_profile(m, s);
   const EmsComparison c = compare_strategies(
       m, prof, s.soc0,
@@ -113,6 +125,7 @@ struct TuneCmdOptions {
 };
 
 void run_tune(const TuneCmdOptions& o) {
+  check_output_dir(o.out);  // before the tune's minute of work: a bad --out fails at once
   ScooterModel m = load_scooter_config(o.config);
   TuneOptions t;
   t.seed = o.seed ? *o.seed : static_cast<unsigned>(m.config.tune.seed);
@@ -179,6 +192,8 @@ void add_run_options(CLI::App* c, RunOptions& o, bool cycle_required) {
   c->add_option("--grade-pct", o.grade_pct, "Constant road grade, % (rise / run x 100)");
   c->add_option("--soc0-pct", o.soc0_pct, "Initial SOC, % (default: the config's ems.soc0_pct)");
   c->add_option("--dt", o.dt_s, "Simulation step, s (default: the config's ems.dt_s)");
+  c->add_option("--max-memory-GB", o.max_memory_GB,
+                 "Refuse a run whose memory estimate is above this, GB (default: half the available memory)");
   c->add_flag("--json", o.json, "Print JSON on stdout instead of the table");
   c->add_flag("--progress", o.progress,
               "DP progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");

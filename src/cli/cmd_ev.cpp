@@ -54,6 +54,8 @@ void run_simulate(const EvOptions& o) {
   const Cycle cycle = load_cycle(o.cycle);
   if (o.dt_s && !(*o.dt_s > 0.0)) throw UserError("--dt", "dt = " + std::to_string(*o.dt_s) + ": must be > 0 s");
   LoadedEv ev = load_ev(o);
+  check_step_count(cycle, o.dt_s.value_or(ev.model.config.simulation.dt_s), o.dt_s.has_value(), "--cycle " + o.cycle,
+                   "simulation.dt_s of " + ev.model.provenance.config_name);
   check_cycle_reachable(ev.model, cycle, "--cycle " + o.cycle);
   SimOptions so;
   so.braking = o.braking == "passive" ? Braking::kPassive : Braking::kActive;

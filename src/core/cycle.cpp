@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -257,6 +258,9 @@ fs::path resolve_cycle(const std::string& name_or_path) {
   fs::path p(name_or_path);
   std::error_code ec;
   const auto st = fs::status(p, ec);
+  if (ec.value() == ELOOP) {
+    throw UserError(name_or_path, "symbolic link loop (too many levels of symbolic links)");
+  }
   if (!fs::exists(st)) {
     throw UserError(name_or_path,
                     "no such cycle file, and not a known cycle name (known: " + known + ")");
@@ -308,6 +312,20 @@ Cycle resampled(const Cycle& cycle, double dt_s) {
     out.grade_rad.push_back(cycle.grade_rad[j] + w * (cycle.grade_rad[j + 1] - cycle.grade_rad[j]));
   }
   return out;
+}
+
+void check_step_count(const Cycle& cycle, double dt_s, bool dt_given, const std::string& cycle_where,
+                      const std::string& dt_source) {
+  if (cycle.size() < 2 || !(dt_s > 0)) return;  // the simulation's own checks report these
+  const double span = cycle.time_s.back() - cycle.time_s.front();
+  const double steps = std::floor(span / dt_s + 1e-9);
+  if (steps <= kMaxSamples) return;
+  const std::string what = std::to_string(cycle.size()) + " rows over " + fmt(span) + " s at dt = " + fmt(dt_s) +
+                           " s (" + (dt_given ? std::string("--dt") : dt_source) + ") give " +
+                           std::to_string(static_cast<long long>(steps)) + " steps: more than the limit of " +
+                           fmt(kMaxSamples);
+  if (dt_given) throw UserError("--dt", what + " (a larger --dt or a shorter cycle)");
+  throw UserError(cycle_where, what + " (a shorter cycle, or a larger --dt)");
 }
 
 Cycle repeated(const Cycle& cycle, int n) {

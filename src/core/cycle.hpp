@@ -53,6 +53,15 @@ Cycle repeated(const Cycle& cycle, int n);
 // The same trace on a constant grade (%, finite; UserError otherwise).
 Cycle with_grade(const Cycle& cycle, double grade_pct);
 
+// A fixed-step simulation of `cycle` at dt_s may take at most 1e8 steps (the
+// limit of resampled()). Throws UserError otherwise, blaming what the user
+// chose: `cycle_where` ("--cycle big.csv") when dt_s is the config's default
+// (`dt_given` false), else "--dt"; the message names the cycle's rows and
+// duration, dt_s and where dt_s came from (`dt_source`, e.g. "simulation.dt_s
+// of ev_thesis.toml").
+void check_step_count(const Cycle& cycle, double dt_s, bool dt_given, const std::string& cycle_where,
+                      const std::string& dt_source);
+
 struct CycleStats {
   double duration_s = 0.0;             // last time - first time
   double distance_m = 0.0;             // trapezoid rule
