@@ -228,4 +228,7 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:  # calforge run forwards Ctrl-C/SIGTERM as SIGINT and says so itself
+        sys.exit(130)  # the temporary files are removed by now (the finally/except blocks ran)

@@ -1,17 +1,18 @@
 // calforge run [--out DIR]: the main job. Every table the toolchain makes, for
 // every shipped config, into DIR (default tables/).
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
-#include <sys/wait.h>
 #include <thread>
 #include <memory>
 
 #include "calforge/version.hpp"
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
+#include "core/child_process.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "ems/scooter_build.hpp"
@@ -41,18 +42,9 @@ const char* const kShippedScooterConfigs[] = {"scooter_rex.toml"};
 // sanitizers sets it), one line says it was skipped and the job still succeeds.
 // The script is found in the source tree beside calib/ (CALFORGE_SCRIPTS_DIR
 // overrides); the interpreter is $CALFORGE_PYTHON, else python3 on PATH, else
-// /usr/bin/python3 (the first whose --check passes).
-std::string sh_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-int shell_status(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return (rc != -1 && WIFEXITED(rc)) ? WEXITSTATUS(rc) : -1;
-}
-
+// /usr/bin/python3 (the first whose --check passes). It runs as a child
+// (core/child_process): Ctrl-C or SIGTERM stops it and ends the job with exit
+// 130, every table kept; kill -9 of calforge stops it too.
 void write_report(const std::string& out) {
   if (const char* no = std::getenv("CALFORGE_NO_REPORT"); no != nullptr && std::string(no) == "1") {
     std::cout << "report skipped: CALFORGE_NO_REPORT=1" << std::endl;
@@ -75,7 +67,9 @@ void write_report(const std::string& out) {
   }
   std::string python;
   for (const auto& c : candidates) {
-    if (shell_status(sh_quote(c) + " " + sh_quote(script.string()) + " --check >/dev/null 2>&1") == 0) {
+    const ChildResult check = run_child({c, script.string(), "--check"}, true);
+    if (check.interrupted) throw Interrupted("report not started; every table is written");
+    if (check.exit_code == 0) {
       python = c;
       break;
     }
@@ -89,13 +83,22 @@ void write_report(const std::string& out) {
   }
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::string cmd = sh_quote(python) + " " + sh_quote(script.string()) + " --tables " + sh_quote(out) + " --calib " +
-                    sh_quote(calib_dir().string());
-  if (!ec) cmd += " --calforge " + sh_quote(self.string());  // to simulate the EV trace it draws
+  std::vector<std::string> cmd = {python, script.string(), "--tables", out, "--calib", calib_dir().string()};
+  if (!ec) {  // to simulate the EV trace it draws
+    cmd.emplace_back("--calforge");
+    cmd.push_back(self.string());
+  }
   std::cout.flush();
-  if (const int rc = shell_status(cmd); rc != 0)
-    std::cerr << "report: " << script.generic_string() << " failed (exit " << rc
+  const ChildResult r = run_child(cmd, false);
+  if (r.interrupted) {
+    throw Interrupted(std::string("report stopped (") + (r.interrupted == SIGINT ? "SIGINT" : "SIGTERM") +
+                      "); every table is written, " + out + "/report.html is not");
+  }
+  if (r.exit_code != 0) {
+    std::cerr << "report: " << script.generic_string() << " failed ("
+              << (r.term_signal ? "signal " + std::to_string(r.term_signal) : "exit " + std::to_string(r.exit_code))
               << "); every table is written, " << out << "/report.html is not" << std::endl;
+  }
 }
 
 void run_main_job(const RunOptions& o) {
