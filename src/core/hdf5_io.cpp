@@ -459,10 +459,6 @@ TableSet read_set(const Ctx& c, hid_t file, const std::string& name, const ReadH
   p.config_name = optional_string_attr(c, g, name, "config_name");
   p.inputs_sha256 = optional_string_attr(c, g, name, "inputs_sha256");
   const bool hashed = has_attr(c, g, name, "content_sha256");
-  if (!hashed && !options.allow_unhashed) {
-    c.bad("table set " + name + " has no content_sha256 attribute: not a calforge table file, or its hash was "
-          "removed (--allow-unhashed reads a foreign file unchecked)");
-  }
   const std::string stored_hash = hashed ? read_string_attr(c, g, name, "content_sha256") : std::string();
   const std::string prefix = kInputPrefix;
   for (const auto& an : attr_names(c, g, name)) {
@@ -487,6 +483,11 @@ TableSet read_set(const Ctx& c, hid_t file, const std::string& name, const ReadH
     std::vector<Problem> ps;
     for (const auto& pr : e.problems()) ps.push_back({c.file(), pr.str()});
     throw UserError(ps);
+  }
+  // After the layout and validity checks, so that their more precise messages come first.
+  if (!hashed && !options.allow_unhashed) {
+    c.bad("table set " + name + " has no content_sha256 attribute: not a calforge table file, or its hash was "
+          "removed (--allow-unhashed reads a foreign file unchecked)");
   }
   if (hashed && stored_hash != set.content_sha256()) {
     c.bad("table set " + name + ": content_sha256 " + stored_hash +

@@ -422,8 +422,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     return -1;
   }
   /* The scooter's set is told by its plant (ems/scooter_plant_tables.hpp). */
-  if (rt_h5_hash_check(path, c.group, c.set, err, errlen) != 0) rc = -1; /* rt_h5_hash.h: content_sha256 */
-  else if (H5Lexists(c.group, "plant_scooter_mass_kg", H5P_DEFAULT) > 0) {
+  if (H5Lexists(c.group, "plant_scooter_mass_kg", H5P_DEFAULT) > 0) {
     out->kind = RT_KIND_SCOOTER;
     snprintf(out->scooter.name, sizeof out->scooter.name, "%s", c.set);
     rc = rt_load_scooter(&c);
@@ -436,6 +435,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
     rc = rt_load_ev(&c);
   }
+  if (rc == 0 && rt_h5_hash_check(path, c.group, c.set, err, errlen) != 0) rc = -1; /* rt_h5_hash.h */
   H5Gclose(c.group);
   H5Fclose(file);
   if (rc != 0) rt_loaded_free(out);

@@ -402,7 +402,7 @@ TEST(Hdf5Io, InvalidSetWritesNothing) {
 TEST(Hdf5Io, UnwritableTargetIsAUserError) {
   TempDir tmp;
   const std::string err = error_text([&] { write_h5(tmp / "no_such_folder" / "t.h5", sample_set()); });
-  EXPECT_NE(err.find("cannot create file"), std::string::npos) << err;
+  EXPECT_NE(err.find("t.h5: cannot write file: No such file or directory"), std::string::npos) << err;
   EXPECT_EQ(dir_entries(tmp.path()), std::vector<std::string>{});
 }
 
