@@ -61,14 +61,14 @@ struct ReportRun {
   }
   bool report_alive_after(std::chrono::seconds limit) const {
     const auto end = std::chrono::steady_clock::now() + limit;
-    while (std::chrono::steady_clock::now() < end) {
+    do {  // at least once
       if (::kill(report, 0) != 0) return false;
       // An orphan that ended stays a zombie until some reaper waits for it.
       const std::string stat = test::read_text("/proc/" + std::to_string(report) + "/stat");
       const auto paren = stat.rfind(')');
       if (paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z') return false;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
+    } while (std::chrono::steady_clock::now() < end);
     return true;
   }
 };
