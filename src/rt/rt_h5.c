@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "rt_h5_read.h"
+#include "rt_h5_hash.h"
 
 int rt_load_reads_files(void) { return 1; }
 
@@ -434,6 +435,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
     rc = rt_load_ev(&c);
   }
+  if (rc == 0 && rt_h5_hash_check(path, c.group, c.set, err, errlen) != 0) rc = -1; /* rt_h5_hash.h */
   H5Gclose(c.group);
   H5Fclose(file);
   if (rc != 0) rt_loaded_free(out);
