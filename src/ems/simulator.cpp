@@ -6,6 +6,103 @@
 
 namespace cf {
 
+namespace detail {
+
+EmsRun::EmsRun(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, EmsTrace* trace, bool ideal_generator)
+    : m_(m), prof_(prof), trace_(trace), soc0_(soc0) {
+  const plant_genset g = genset_kernel(m.genset);
+  const plant_scooter_battery b = battery_kernel(m.battery);
+  plant_scooter_run_init(&run_, &g, &b, prof.dt_s, m.config.ems.soc_low, m.config.ems.soc_high,
+                         ideal_generator ? 1 : 0, soc0);
+  if (trace) trace->reserve(prof.steps.size());
+}
+
+void EmsRun::step(const GensetCommand& cmd) {
+  const EmsDemandStep& d = prof_.steps[k_];
+  const plant_genset_state gen = plant_scooter_run_genset(&run_, cmd.on ? 1 : 0, cmd.power_W);
+  const double voc = m_.battery.voc(run_.soc);
+  const double fuel_rate = gen.on ? m_.genset.fuel_rate_g_per_s.clamped(gen.power_W) : 0.0;
+  const plant_scooter_demand dem{d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
+                                 d.motor_drive_loss_W};
+  plant_scooter_bus bus;
+  plant_scooter_run_bus(&run_, &dem, d.wheel_W, voc, fuel_rate, trace_ ? &bus : nullptr);
+  if (trace_) {
+    EmsTrace& t = *trace_;
+    t.time_s.push_back(prof_.t0_s + static_cast<double>(k_ + 1) * prof_.dt_s);
+    t.speed_kmh.push_back(d.speed_mps * 3.6);
+    t.wheel_power_W.push_back(d.wheel_W);
+    t.motor_power_W.push_back(bus.drive_W - bus.regen_used_W - bus.unmet_W);
+    t.genset_power_W.push_back(bus.genset_W);
+    t.curtailed_power_W.push_back(bus.curtailed_W);
+    t.genset_on.push_back(gen.on ? 1.0 : 0.0);
+    t.battery_power_W.push_back(bus.battery_W);
+    t.battery_current_A.push_back(bus.current_A);
+    t.battery_voltage_V.push_back(bus.terminal_V);
+    t.soc_pct.push_back(100.0 * bus.soc);
+    t.fuel_rate_g_per_s.push_back(fuel_rate);
+    t.fuel_g.push_back(run_.ledger.fuel_run_g + run_.ledger.fuel_start_g);
+    t.unmet_power_W.push_back(bus.unmet_W);
+    t.brake_power_W.push_back(d.shaft_brake_W - bus.regen_mech_used_W);
+  }
+  ++k_;
+}
+
+EmsResult EmsRun::finish() {
+  plant_scooter_ledger& l = run_.ledger;
+  const plant_scooter_summary s = plant_scooter_ledger_finish(&l, prof_.dt_s);
+  EmsResult r;
+  r.cycle = prof_.cycle;
+  r.repeat = prof_.repeat;
+  r.grade_pct = prof_.grade_pct;
+  r.dt_s = prof_.dt_s;
+  r.duration_s = prof_.duration_s();
+  r.distance_m = prof_.distance_m;
+  r.soc_start = soc0_;
+  r.envelope_capped_steps = prof_.envelope_capped_steps;
+  r.genset_starts = static_cast<int>(l.genset_starts);
+  r.fuel_start_g = l.fuel_start_g;
+  r.unmet_steps = static_cast<int>(l.unmet_steps);
+  r.curtailed_steps = static_cast<int>(l.curtailed_steps);
+  r.regen_cut_steps = static_cast<int>(l.regen_cut_steps);
+  r.time_outside_window_s = l.time_outside_window_s;
+  r.battery_power_max_W = l.battery_power_max_W;
+  r.genset_on_time_s = l.genset_on_time_s;
+  r.soc_end = run_.soc;
+  r.soc_mean = s.soc_mean;
+  r.soc_std = s.soc_std;
+  r.soc_min = l.soc_min;
+  r.soc_max = l.soc_max;
+  r.battery_current_min_A = l.current_min_A;
+  r.battery_current_max_A = l.current_max_A;
+  r.battery_current_rms_A = s.current_rms_A;
+  r.genset_power_std_W = s.genset_power_std_W;
+  r.genset_power_rate_mean_W_per_s = s.genset_power_rate_mean_W_per_s;
+  EmsEnergyAccount& e = r.energy;
+  e.wheel_traction_J = l.wheel_traction_J;
+  e.wheel_braking_J = l.wheel_braking_J;
+  e.transmission_loss_J = l.transmission_loss_J;
+  e.motor_loss_J = l.motor_loss_J;
+  e.brake_J = l.brake_J;
+  e.motor_drive_J = l.motor_drive_J;
+  e.motor_regen_J = l.motor_regen_J;
+  e.regen_cut_J = l.regen_cut_J;
+  e.battery_chemical_J = l.battery_chemical_J;
+  e.battery_terminal_J = l.battery_terminal_J;
+  e.battery_loss_J = l.battery_loss_J;
+  e.genset_electrical_J = l.genset_electrical_J;
+  e.genset_curtailed_J = l.genset_curtailed_J;
+  e.genset_shaft_J = l.genset_shaft_J;
+  e.unmet_J = l.unmet_J;
+  e.envelope_shortfall_J = prof_.envelope_shortfall_J;
+  r.fuel_g = s.fuel_g;
+  r.bsfc_mean_g_per_kWh = s.bsfc_mean_g_per_kWh;
+  r.fuel_soc_corrected_g =
+      r.fuel_g + battery_energy_between_J(m_.battery, soc0_, run_.soc) * m_.genset.best_fuel_per_elec_g_per_J;
+  return r;
+}
+
+}  // namespace detail
+
 void EmsTrace::reserve(std::size_t n) {
   for (auto* v : {&time_s, &speed_kmh, &wheel_power_W, &motor_power_W, &genset_power_W, &genset_on, &battery_power_W,
                   &battery_current_A, &battery_voltage_V, &soc_pct, &fuel_rate_g_per_s, &fuel_g, &unmet_power_W,
@@ -35,27 +132,31 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
                                  num(c.speed_mps[k] * 3.6, 4) + " km/h is beyond the scooter's top speed " +
                                  num(vmax * 3.6, 4) + " km/h (motor " + num(mo.speed_max_rad_s / config::kRpmToRadPerS) +
                                  " rpm)");
-  const double r_w = dr.wheel_radius_m, G = dr.ratio, eta_t = dr.efficiency;
-  const double A = road_load_A_N(v), B = road_load_B_N_per_kmh2(v);
+  const plant_scooter_body body = body_kernel(v);
+  const plant_scooter_drivetrain drive = drivetrain_kernel(dr);
+  const plant_scooter_motor env = motor_kernel(mo);
+  const double A = body.road_load_A_N, B = body.road_load_B_N_per_kmh2;
   for (std::size_t k = 0; k < n; ++k) {
     const double v0 = c.speed_mps[k], v1 = c.speed_mps[k + 1];
     const double V = 0.5 * (v0 + v1), a = (v1 - v0) / dt;
     const double alpha = 0.5 * (c.grade_rad[k] + c.grade_rad[k + 1]);
-    const double F = wheel_force_N(v, V, a, alpha);
+    const double sin_a = std::sin(alpha), cos_a = std::cos(alpha);
+    const double F = plant_scooter_wheel_force_N(&body, V, a, sin_a, cos_a);
     EmsDemandStep s;
     s.speed_mps = V;
     s.wheel_W = F * V;
     p.distance_m += V * dt;
-    p.grade_J += v.mass_kg * v.gravity_mps2 * std::sin(alpha) * V * dt;
+    p.grade_J += v.mass_kg * v.gravity_mps2 * sin_a * V * dt;
     if (V > 0) {
       const double vk = V * 3.6;
-      p.rolling_J += A * std::cos(alpha) * V * dt;
+      p.rolling_J += A * cos_a * V * dt;
       p.aero_J += B * vk * vk * V * dt;
     }
-    const double w = motor_speed_rad_s(dr, V);
+    const double w = plant_scooter_motor_speed_rad_s(&drive, V);
+    plant_scooter_demand dem{0, 0, 0, 0, 0};
     if (s.wheel_W > 0) {
-      double tau = F * r_w / (G * eta_t);  // motor torque, N*m
-      const double tau_max = envelope_torque_Nm(mo, w);
+      double tau = plant_scooter_drive_torque_Nm(&drive, F);
+      const double tau_max = plant_scooter_envelope_Nm(&env, w);
       if (tau > tau_max * (1 + 1e-9)) {
         if (!cap_envelope)
           throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
@@ -69,27 +170,23 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
           p.envelope_worst_time_s = c.time_s[k];
         }
         tau = tau_max;
-        s.envelope_shortfall_W = s.wheel_W - tau * w * eta_t;
+        s.envelope_shortfall_W = s.wheel_W - tau * w * drive.efficiency;
         p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
         ++p.envelope_capped_steps;
       }
-      const double shaft = tau * w;
-      s.transmission_loss_W = shaft - (s.wheel_W - s.envelope_shortfall_W);
-      s.motor_W = drive_electrical_power_W(mo, tau, w);
-      s.motor_drive_loss_W = s.motor_W - shaft;
+      dem = plant_scooter_traction(tau, w, mo.map.drive_efficiency.clamped(w, tau), s.wheel_W - s.envelope_shortfall_W);
     } else if (s.wheel_W < 0) {
-      const double tau_brake = -F * r_w * eta_t / G;  // braking torque at the motor shaft, N*m
-      s.shaft_brake_W = tau_brake * w;
-      s.transmission_loss_W = -s.wheel_W - s.shaft_brake_W;
-      if (mo.regen && w > 0) {
-        const double tau_gen = std::min(tau_brake, envelope_torque_Nm(mo, w));
-        const double eta = mo.map.gen_efficiency.clamped(w, tau_gen);
-        if (eta > 0) {  // where 2 - 1/eta <= 0 the mirrored map says regeneration would cost power: brakes only
-          s.regen_mech_W = tau_gen * w;
-          s.motor_W = -s.regen_mech_W * eta;
-        }
-      }
+      const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
+      const bool regen = mo.regen && w > 0;
+      const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
+      dem = plant_scooter_braking(s.wheel_W, tau_brake, w, regen, tau_gen,
+                                  regen ? mo.map.gen_efficiency.clamped(w, tau_gen) : 0.0);
     }
+    s.motor_W = dem.motor_W;
+    s.regen_mech_W = dem.regen_mech_W;
+    s.shaft_brake_W = dem.shaft_brake_W;
+    s.transmission_loss_W = dem.transmission_loss_W;
+    s.motor_drive_loss_W = dem.motor_drive_loss_W;
     p.steps.push_back(s);
   }
   if (n > 0) p.kinetic_J = 0.5 * v.mass_kg * (c.speed_mps.back() * c.speed_mps.back() - c.speed_mps[0] * c.speed_mps[0]);

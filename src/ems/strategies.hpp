@@ -58,9 +58,8 @@ struct FollowerStrategy {
     return correction_max_W * x;
   }
   GensetCommand operator()(const StrategyInput& in) {
-    const double p = in.p_motor_W + correction_W(in.soc);
-    if (p < power_min_W) return {false, 0.0};
-    return {true, p > power_max_W ? power_max_W : p};
+    const plant_genset_state c = plant_genset_request(in.p_motor_W + correction_W(in.soc), power_min_W, power_max_W);
+    return {c.on != 0, c.power_W};
   }
 };
 
@@ -72,9 +71,8 @@ struct FuzzyStrategy {
   double power_min_W = 0, power_max_W = 0;
   GensetCommand operator()(const StrategyInput& in) {
     const double p_ba_W = 1000.0 * map.evaluate(100.0 * in.soc, 0.001 * in.p_motor_W);
-    const double p = in.p_motor_W - p_ba_W;
-    if (p < power_min_W) return {false, 0.0};
-    return {true, p > power_max_W ? power_max_W : p};
+    const plant_genset_state c = plant_genset_request(in.p_motor_W - p_ba_W, power_min_W, power_max_W);
+    return {c.on != 0, c.power_W};
   }
 };
 

@@ -200,8 +200,4 @@ Genset make_genset(const EngineMapData& map, const GensetParams& p, const std::s
   return g;
 }
 
-double genset_lag_factor(const Genset& g, double dt_s) {
-  return g.time_constant_s > 0 ? 1.0 - std::exp(-dt_s / g.time_constant_s) : 1.0;
-}
-
 }  // namespace cf

@@ -25,6 +25,7 @@
 #include "components/engine_map.hpp"
 #include "core/config.hpp"
 #include "core/lut.hpp"
+#include "plant/plant_genset.h"
 
 namespace cf {
 
@@ -94,25 +95,25 @@ struct GensetCommand {
   double power_W = 0;  // ignored when off; clamped into [power_min, power_max]
 };
 
-// 1 - exp(-dt / tau), or 1 when tau = 0: the lag's share per step.
-double genset_lag_factor(const Genset& g, double dt_s);
+// The generator's constants as the plant kernels take them (plant/plant_genset.h).
+inline plant_genset genset_kernel(const Genset& g) {
+  return plant_genset{g.power_min_W, g.power_max_W, g.rate_limit_W_per_s, g.time_constant_s, g.start_fuel_g,
+                      g.efficiency};
+}
 
-// The output over the next step: off -> 0; a start -> power_min; on -> the
-// lagged, rate-limited move toward the clamped command.
+// 1 - exp(-dt / tau), or 1 when tau = 0: the lag's share per step.
+inline double genset_lag_factor(const Genset& g, double dt_s) {
+  return plant_genset_lag_factor(g.time_constant_s, dt_s);
+}
+
+// The output over the next step (plant_genset_step): off -> 0; a start ->
+// power_min; on -> the lagged, rate-limited move toward the clamped command.
 inline GensetState genset_step(const Genset& g, const GensetState& s, const GensetCommand& cmd, double dt_s,
                                double lag_factor) {
-  if (!cmd.on) return {false, 0.0};
-  if (!s.on) return {true, g.power_min_W};
-  double target = cmd.power_W < g.power_min_W ? g.power_min_W : cmd.power_W;
-  if (target > g.power_max_W) target = g.power_max_W;
-  double d = (target - s.power_W) * lag_factor;
-  if (g.rate_limit_W_per_s > 0) {
-    const double lim = g.rate_limit_W_per_s * dt_s;
-    d = d > lim ? lim : (d < -lim ? -lim : d);
-  }
-  double p = s.power_W + d;
-  p = p < g.power_min_W ? g.power_min_W : (p > g.power_max_W ? g.power_max_W : p);
-  return {true, p};
+  const plant_genset k = genset_kernel(g);
+  const plant_genset_state n =
+      plant_genset_step(&k, plant_genset_state{s.on ? 1 : 0, s.power_W}, cmd.on ? 1 : 0, cmd.power_W, dt_s, lag_factor);
+  return {n.on != 0, n.power_W};
 }
 
 }  // namespace cf

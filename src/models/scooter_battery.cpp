@@ -67,19 +67,13 @@ ScooterBattery make_scooter_battery(const ScooterBatteryParams& p, const OcvCurv
 }
 
 double battery_discharge_power_max_W(const ScooterBattery& b, double soc, double dt) {
-  const double v = b.voc(soc), r = b.r_ohm;
-  const double i_soc = std::max(0.0, soc - b.soc_min) * b.capacity_As / dt;
-  const double i = std::min(b.discharge_current_max_A, i_soc);
-  const double i_pmax = v / (2.0 * r);  // the current of the Rint maximum power
-  if (i >= i_pmax) return v * v / (4.0 * r);
-  return v * i - r * i * i;
+  const plant_scooter_battery k = battery_kernel(b);
+  return plant_scooter_limits(&k, soc, b.voc(soc), b.capacity_As / dt, 0.5 / b.r_ohm).discharge_W;
 }
 
 double battery_charge_power_max_W(const ScooterBattery& b, double soc, double dt) {
-  const double v = b.voc(soc), r = b.r_ohm;
-  const double i_soc = std::max(0.0, b.soc_max - soc) * b.capacity_As / dt;
-  const double i = std::min(b.charge_current_max_A, i_soc);
-  return v * i + r * i * i;
+  const plant_scooter_battery k = battery_kernel(b);
+  return plant_scooter_limits(&k, soc, b.voc(soc), b.capacity_As / dt, 0.5 / b.r_ohm).charge_W;
 }
 
 double battery_energy_between_J(const ScooterBattery& b, double soc_a, double soc_b) {

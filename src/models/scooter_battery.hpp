@@ -15,6 +15,7 @@
 #include "core/config.hpp"
 #include "core/lut.hpp"
 #include "models/battery.hpp"
+#include "plant/plant_scooter_bus.h"
 
 namespace cf {
 
@@ -45,6 +46,12 @@ struct ScooterBattery {
 
   double voc(double soc) const { return voc_constant ? voc_const_V : voc_V.clamped(soc); }
 };
+
+// The battery as the plant kernels take it (plant/plant_scooter_bus.h).
+inline plant_scooter_battery battery_kernel(const ScooterBattery& b) {
+  return plant_scooter_battery{b.r_ohm, b.capacity_As, b.charge_current_max_A, b.discharge_current_max_A, b.soc_min,
+                               b.soc_max};
+}
 
 // `curve` is used only when p.voc_model == "curve". Throws UserError (where =
 // `where`) if soc_min >= soc_max.

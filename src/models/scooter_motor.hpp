@@ -10,6 +10,7 @@
 
 #include "core/config.hpp"
 #include "models/motor.hpp"
+#include "plant/plant_scooter.h"
 
 namespace cf {
 
@@ -38,17 +39,22 @@ struct ScooterMotor {
 // reach speed_max (the map would be clamped where the motor runs).
 ScooterMotor make_scooter_motor(const MotorMapData& map, const ScooterMotorParams& p, const std::string& where);
 
+// The envelope as the plant kernels take it (plant/plant_scooter.h).
+inline plant_scooter_motor motor_kernel(const ScooterMotor& m) {
+  return plant_scooter_motor{m.torque_max_Nm, m.power_max_W, m.speed_max_rad_s, m.corner_speed_rad_s};
+}
+
 // Envelope torque (N*m, >= 0) at speed w (rad/s): torque_max below the corner
 // speed, power_max / w above it, 0 beyond speed_max. Same for generating.
 inline double envelope_torque_Nm(const ScooterMotor& m, double w_rad_s) {
-  if (w_rad_s > m.speed_max_rad_s * (1.0 + 1e-12)) return 0.0;
-  return w_rad_s <= m.corner_speed_rad_s ? m.torque_max_Nm : m.power_max_W / w_rad_s;
+  const plant_scooter_motor k = motor_kernel(m);
+  return plant_scooter_envelope_Nm(&k, w_rad_s);
 }
 
 // Electrical power drawn (W, > 0) to give shaft torque tau (> 0) at speed w:
 // tau w / eta_drive(w, tau). Limits are not checked here.
 inline double drive_electrical_power_W(const ScooterMotor& m, double tau_Nm, double w_rad_s) {
-  return tau_Nm * w_rad_s / m.map.drive_efficiency.clamped(w_rad_s, tau_Nm);
+  return plant_scooter_drive_electrical_W(tau_Nm, w_rad_s, m.map.drive_efficiency.clamped(w_rad_s, tau_Nm));
 }
 
 }  // namespace cf

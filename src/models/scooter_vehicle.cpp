@@ -50,11 +50,8 @@ ScooterDrivetrain make_drivetrain(const ScooterTransmissionParams& t) {
 }
 
 double wheel_force_N(const ScooterVehicleParams& p, double v, double a, double alpha) {
-  const double inertia = p.mass_kg * a;
-  const double grade = p.mass_kg * p.gravity_mps2 * std::sin(alpha);
-  if (!(v > 0.0)) return inertia + grade;
-  const double v_kmh = v * 3.6;
-  return inertia + road_load_A_N(p) * std::cos(alpha) + road_load_B_N_per_kmh2(p) * v_kmh * v_kmh + grade;
+  const plant_scooter_body b = body_kernel(p);
+  return plant_scooter_wheel_force_N(&b, v, a, std::sin(alpha), std::cos(alpha));
 }
 
 }  // namespace cf

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/config.hpp"
+#include "plant/plant_scooter.h"
 
 namespace cf {
 
@@ -43,13 +44,27 @@ inline double road_load_B_N_per_kmh2(const ScooterVehicleParams& v) {
   return v.road_load_b_N_per_kmh2_per_kg * v.mass_kg + v.road_load_b0_N_per_kmh2;
 }
 
+// The body and the drivetrain as the plant kernels take them (plant/plant_scooter.h).
+inline plant_scooter_body body_kernel(const ScooterVehicleParams& v) {
+  return plant_scooter_body{v.mass_kg, road_load_A_N(v), road_load_B_N_per_kmh2(v), v.gravity_mps2};
+}
+inline plant_scooter_drivetrain drivetrain_kernel(const ScooterDrivetrain& d) {
+  return plant_scooter_drivetrain{d.ratio, d.efficiency, d.wheel_radius_m};
+}
+
 // Wheel tractive force (N, > 0 propels) at speed v (m/s), acceleration a
 // (m/s^2) on a road of angle alpha (rad, > 0 uphill). Rolling resistance and
 // drag act only while moving (v > 0): at rest the brakes hold the scooter.
 double wheel_force_N(const ScooterVehicleParams& p, double v_mps, double a_mps2, double alpha_rad);
 
 // Road speed (m/s) at motor speed w (rad/s), and back.
-inline double road_speed_mps(const ScooterDrivetrain& d, double w_rad_s) { return w_rad_s / d.ratio * d.wheel_radius_m; }
-inline double motor_speed_rad_s(const ScooterDrivetrain& d, double v_mps) { return v_mps / d.wheel_radius_m * d.ratio; }
+inline double road_speed_mps(const ScooterDrivetrain& d, double w_rad_s) {
+  const plant_scooter_drivetrain k = drivetrain_kernel(d);
+  return plant_scooter_road_speed_mps(&k, w_rad_s);
+}
+inline double motor_speed_rad_s(const ScooterDrivetrain& d, double v_mps) {
+  const plant_scooter_drivetrain k = drivetrain_kernel(d);
+  return plant_scooter_motor_speed_rad_s(&k, v_mps);
+}
 
 }  // namespace cf

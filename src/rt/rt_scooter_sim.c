@@ -1,8 +1,10 @@
-/* calforge-rt, scooter mode: demand profile and run (rt_scooter.h). Each
- * formula is the C++ one of ems/simulator.{hpp,cpp}, models/genset.hpp,
- * models/scooter_*.hpp and core/cycle.cpp (repeated, with_grade,
- * resampled), in the same operation order, so that the two simulators print
- * the same doubles; the cross-check test holds them together. */
+/* calforge-rt, scooter mode: demand profile and run (rt_scooter.h). The
+ * physics is the plant kernels' (src/plant: plant_scooter.h for the demand,
+ * plant_scooter_bus.h for the run), the ones the C++ simulator
+ * (ems/simulator.cpp) calls; the cycle resampling is core/cycle.cpp's
+ * (repeated, with_grade, resampled) in the same operation order, so that the
+ * two simulators print the same doubles; the cross-check test holds them
+ * together. */
 #include "rt_scooter.h"
 
 #include <math.h>
@@ -11,15 +13,20 @@
 #include <string.h>
 
 #include "cf_status.h"
+#include "plant_scooter_bus.h"
 #include "rt_interp.h"
 
 /* The largest run the profile builds (as core/cycle.cpp kMaxSamples). */
 #define RT_SCOOTER_MAX_SAMPLES 1e8
 
-/* Envelope torque (N*m) at motor speed w (rad/s): models/scooter_motor.hpp. */
-static double rt_envelope_Nm(const rt_scooter_plant *p, double w) {
-  if (w > p->motor_speed_max_rad_s * (1.0 + 1e-12)) return 0.0;
-  return w <= p->motor_power_max_W / p->motor_torque_max_Nm ? p->motor_torque_max_Nm : p->motor_power_max_W / w;
+/* The plant's motor envelope as the kernels take it. */
+static plant_scooter_motor rt_motor(const rt_scooter_plant *p) {
+  plant_scooter_motor m;
+  m.torque_max_Nm = p->motor_torque_max_Nm;
+  m.power_max_W = p->motor_power_max_W;
+  m.speed_max_rad_s = p->motor_speed_max_rad_s;
+  m.corner_speed_rad_s = p->motor_power_max_W / p->motor_torque_max_Nm;
+  return m;
 }
 
 /* The repeated cycle resampled at dt, sample by sample and without a copy
@@ -123,10 +130,11 @@ void rt_scooter_profile_free(rt_scooter_profile *p) {
 int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int repeat, double grade_pct, double dt,
                              rt_scooter_profile *p, char *err, size_t errlen) {
   const rt_scooter_plant *pl = &m->plant;
-  const double r_w = pl->wheel_radius_m, G = pl->gear_ratio, eta_t = pl->drivetrain_efficiency;
-  const double A = pl->road_load_A_N, B = pl->road_load_B_N_per_kmh2, mass = pl->mass_kg;
+  const plant_scooter_body body = {pl->mass_kg, pl->road_load_A_N, pl->road_load_B_N_per_kmh2, pl->gravity_mps2};
+  const plant_scooter_drivetrain drive = {pl->gear_ratio, pl->drivetrain_efficiency, pl->wheel_radius_m};
+  const plant_scooter_motor env = rt_motor(pl);
   const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
-  const double vmax = pl->motor_speed_max_rad_s / G * r_w;
+  const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
   size_t hw = 0, hd = 0, hg = 0, k, n; /* lookup hints: speed, drive and generating torque */
   double t0, v0, t1 = 0, v1 = 0, *block;
   int envelope_failed = 0; /* reported after the whole trace passed the top-speed check, as the C++ orders them */
@@ -159,29 +167,20 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   {
     const double sin_a = sin(alpha), cos_a = cos(alpha);
     for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
-      double V, a, w, F, wheel, motor = 0, regen_mech = 0, shaft_brake = 0, trans_loss = 0, drive_loss = 0;
+      double V, a, w, F, wheel;
+      plant_scooter_demand d = {0.0, 0.0, 0.0, 0.0, 0.0};
       rt_resampler_at(&rs, k + 1, &t1, &v1);
       if (rt_beyond_top_speed(pl, c, t1, v1, vmax, err, errlen)) goto fail;
       if (envelope_failed) continue; /* only the top speed is still checked */
       V = 0.5 * (v0 + v1);
       a = (v1 - v0) / dt;
-      w = V / r_w * G;
-      /* wheel_force_N (models/scooter_vehicle.cpp): road load only while moving */
-      {
-        const double inertia = mass * a, grade = mass * pl->gravity_mps2 * sin_a;
-        if (!(V > 0.0)) {
-          F = inertia + grade;
-        } else {
-          const double v_kmh = V * 3.6;
-          F = inertia + A * cos_a + B * v_kmh * v_kmh + grade;
-        }
-      }
+      w = plant_scooter_motor_speed_rad_s(&drive, V);
+      F = plant_scooter_wheel_force_N(&body, V, a, sin_a, cos_a);
       wheel = F * V;
       p->distance_m += V * dt;
       if (wheel > 0) {
-        const double tau = F * r_w / (G * eta_t);
-        const double tau_max = rt_envelope_Nm(pl, w);
-        double shaft;
+        const double tau = plant_scooter_drive_torque_Nm(&drive, F);
+        const double tau_max = plant_scooter_envelope_Nm(&env, w);
         if (tau > tau_max * (1 + 1e-9)) {
           snprintf(err, errlen,
                    "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
@@ -190,64 +189,27 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           envelope_failed = 1;
           continue;
         }
-        shaft = tau * w;
-        trans_loss = shaft - wheel;
-        motor = tau * w / rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd);
-        drive_loss = motor - shaft;
+        d = plant_scooter_traction(tau, w, rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd), wheel);
       } else if (wheel < 0) {
-        const double tau_brake = -F * r_w * eta_t / G;
-        shaft_brake = tau_brake * w;
-        trans_loss = -wheel - shaft_brake;
-        if (pl->motor_regen && w > 0) {
-          const double env = rt_envelope_Nm(pl, w);
-          const double tau_gen = env < tau_brake ? env : tau_brake;
-          const double eta = rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg);
-          if (eta > 0) { /* where 2 - 1/eta <= 0 regeneration would cost power: brakes only */
-            regen_mech = tau_gen * w;
-            motor = -regen_mech * eta;
-          }
-        }
+        const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
+        const int regen = pl->motor_regen && w > 0;
+        const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
+        d = plant_scooter_braking(wheel, tau_brake, w, regen, tau_gen,
+                                  regen ? rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg) : 0.0);
       }
       p->speed_mps[k] = V;
       p->wheel_W[k] = wheel;
-      p->motor_W[k] = motor;
-      p->regen_mech_W[k] = regen_mech;
-      p->shaft_brake_W[k] = shaft_brake;
-      p->transmission_loss_W[k] = trans_loss;
-      p->motor_drive_loss_W[k] = drive_loss;
+      p->motor_W[k] = d.motor_W;
+      p->regen_mech_W[k] = d.regen_mech_W;
+      p->shaft_brake_W[k] = d.shaft_brake_W;
+      p->transmission_loss_W[k] = d.transmission_loss_W;
+      p->motor_drive_loss_W[k] = d.motor_drive_loss_W;
     }
   }
   if (!envelope_failed) return 0;
 fail:
   rt_scooter_profile_free(p);
   return -1;
-}
-
-/* Mean and population standard deviation from sums shifted by the first
- * sample (ems/simulator.hpp detail::ShiftedMoments). */
-typedef struct {
-  double ref, n, s1, s2;
-  int has_ref;
-} rt_moments;
-
-static void rt_moments_add(rt_moments *s, double x) {
-  double d;
-  if (!s->has_ref) {
-    s->ref = x;
-    s->has_ref = 1;
-  }
-  d = x - s->ref;
-  s->n += 1;
-  s->s1 += d;
-  s->s2 += d * d;
-}
-static double rt_moments_mean(const rt_moments *s) { return s->n > 0 ? s->ref + s->s1 / s->n : 0.0; }
-static double rt_moments_std(const rt_moments *s) {
-  double m, v;
-  if (s->n <= 0) return 0.0;
-  m = s->s1 / s->n;
-  v = s->s2 / s->n - m * m;
-  return v > 0 ? sqrt(v) : 0.0;
 }
 
 double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc_a, double soc_b) {
@@ -269,163 +231,75 @@ double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc
 
 int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *prof, double soc0, rt_scooter_result *r) {
   const rt_scooter_plant *b = &m->plant;
-  const double dt = prof->dt_s;
-  const double lag = b->genset_time_constant_s > 0 ? 1.0 - exp(-dt / b->genset_time_constant_s) : 1.0;
-  const double inv_cap = dt / b->battery_capacity_As, cap_per_dt = b->battery_capacity_As / dt;
-  const double r_ohm = b->battery_r_ohm, half_inv_r = 0.5 / b->battery_r_ohm;
-  const double lo = b->ems_soc_low, hi = b->ems_soc_high;
   const double pmin = b->genset_power_min_W, pmax = b->genset_power_max_W;
-  double soc = soc0, soc_min = soc0, soc_max = soc0;
-  double i_min = 0, i_max = 0, i_sq = 0, rate_sum = 0, fuel_run = 0;
-  size_t rate_n = 0, k, h_voc = 0, h_fuel = 0;
-  int gen_on = 0;
-  double gen_W = 0;
-  rt_moments soc_stats, gen_stats;
+  const plant_genset g = {pmin, pmax, b->genset_rate_limit_W_per_s, b->genset_time_constant_s, b->genset_start_fuel_g,
+                          b->genset_efficiency};
+  const plant_scooter_battery bat = {b->battery_r_ohm, b->battery_capacity_As, b->battery_charge_current_max_A,
+                                     b->battery_discharge_current_max_A, b->battery_soc_min, b->battery_soc_max};
+  plant_scooter_run run;
+  plant_scooter_summary s;
+  const plant_scooter_ledger *l = &run.ledger;
+  size_t k, h_voc = 0, h_fuel = 0;
   memset(r, 0, sizeof *r);
   if (!(soc0 >= b->battery_soc_min && soc0 <= b->battery_soc_max)) return CF_ERR_BADPARAM;
-  memset(&soc_stats, 0, sizeof soc_stats);
-  memset(&gen_stats, 0, sizeof gen_stats);
-  r->dt_s = dt;
-  r->duration_s = dt * (double)prof->n;
-  r->distance_m = prof->distance_m;
-  r->soc_start = soc0;
-  rt_moments_add(&soc_stats, soc0);
-
+  plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
   for (k = 0; k < prof->n; ++k) {
     const double motor_W = prof->motor_W[k];
-    int cmd_on, next_on;
-    double cmd_W = 0, next_W;
     /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
-    {
-      const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * soc, 0.001 * motor_W);
-      const double p = motor_W - p_ba_W;
-      cmd_on = !(p < pmin);
-      if (cmd_on) cmd_W = p > pmax ? pmax : p;
-    }
-    /* Generator dynamics (models/genset.hpp genset_step). */
-    if (!cmd_on) {
-      next_on = 0;
-      next_W = 0.0;
-    } else if (!gen_on) {
-      next_on = 1;
-      next_W = pmin;
-    } else {
-      double target = cmd_W < pmin ? pmin : cmd_W, d, q;
-      if (target > pmax) target = pmax;
-      d = (target - gen_W) * lag;
-      if (b->genset_rate_limit_W_per_s > 0) {
-        const double lim = b->genset_rate_limit_W_per_s * dt;
-        d = d > lim ? lim : (d < -lim ? -lim : d);
-      }
-      q = gen_W + d;
-      next_on = 1;
-      next_W = q < pmin ? pmin : (q > pmax ? pmax : q);
-    }
-    if (next_on && !gen_on) {
-      ++r->genset_starts;
-      r->fuel_start_g += b->genset_start_fuel_g;
-    }
-    if (next_on && gen_on) {
-      rate_sum += fabs(next_W - gen_W);
-      ++rate_n;
-    }
-    gen_on = next_on;
-    gen_W = next_W;
-    {
-      const double p_re = gen_W;
-      const double p_drive = motor_W > 0 ? motor_W : 0.0;
-      const double regen = motor_W < 0 ? -motor_W : 0.0;
-      double p_ba = p_drive - regen - p_re;
-      double unmet = 0, curtailed = 0, cut = 0, i_dis, i_chg, dis_max, chg_max;
-      const double voc = rt_curve_at_hint(&b->battery_voc_V, soc, &h_voc);
-      /* The battery's power limits over the step (detail::battery_limits). */
-      i_dis = (soc - b->battery_soc_min) * cap_per_dt;
-      i_dis = i_dis < 0 ? 0 : (i_dis > b->battery_discharge_current_max_A ? b->battery_discharge_current_max_A : i_dis);
-      dis_max = i_dis >= voc * half_inv_r ? voc * voc / (4.0 * r_ohm) : voc * i_dis - r_ohm * i_dis * i_dis;
-      i_chg = (b->battery_soc_max - soc) * cap_per_dt;
-      i_chg = i_chg < 0 ? 0 : (i_chg > b->battery_charge_current_max_A ? b->battery_charge_current_max_A : i_chg);
-      chg_max = voc * i_chg + r_ohm * i_chg * i_chg;
-      if (p_ba > dis_max) {
-        unmet = p_ba - dis_max;
-        p_ba = dis_max;
-        ++r->unmet_steps;
-      } else if (p_ba < -chg_max) {
-        double excess = -chg_max - p_ba;
-        cut = excess < regen ? excess : regen;
-        excess -= cut;
-        if (cut > 0) ++r->regen_cut_steps;
-        if (excess > 0) {
-          curtailed = excess;
-          ++r->curtailed_steps;
-        }
-        p_ba = -chg_max;
-      }
-      {
-        const double regen_used = regen - cut;
-        const double mech_used = regen > 0 ? prof->regen_mech_W[k] * (regen_used / regen) : 0.0;
-        const double disc = voc * voc - 4.0 * r_ohm * p_ba;
-        const double i = (voc - (disc > 0.0 ? sqrt(disc) : 0.0)) * half_inv_r;
-        const double terminal_V = voc - r_ohm * i;
-        const double fuel_rate = gen_on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, p_re, &h_fuel) : 0.0;
-        fuel_run += fuel_rate * dt;
-        soc -= i * inv_cap;
-        /* Rounding guard only (as the C++): the limits land SOC on its bounds. */
-        soc = soc < b->battery_soc_min ? b->battery_soc_min : (soc > b->battery_soc_max ? b->battery_soc_max : soc);
-
-        /* Powers summed (W x steps), scaled by dt once after the loop. */
-        r->wheel_traction_J += (prof->wheel_W[k] > 0 ? prof->wheel_W[k] : 0.0);
-        r->wheel_braking_J += (prof->wheel_W[k] < 0 ? -prof->wheel_W[k] : 0.0);
-        r->transmission_loss_J += prof->transmission_loss_W[k];
-        r->motor_loss_J += (prof->motor_drive_loss_W[k] + (mech_used - regen_used));
-        r->brake_J += (prof->shaft_brake_W[k] - mech_used);
-        r->motor_drive_J += p_drive;
-        r->motor_regen_J += regen_used;
-        r->regen_cut_J += cut;
-        r->battery_chemical_J += voc * i;
-        r->battery_terminal_J += terminal_V * i;
-        r->battery_loss_J += i * i * r_ohm;
-        r->genset_electrical_J += (p_re - curtailed);
-        r->genset_curtailed_J += curtailed;
-        r->genset_shaft_J += p_re / b->genset_efficiency;
-        r->unmet_J += unmet;
-
-        rt_moments_add(&soc_stats, soc);
-        soc_min = soc < soc_min ? soc : soc_min;
-        soc_max = soc > soc_max ? soc : soc_max;
-        if (soc < lo || soc > hi) r->time_outside_window_s += dt;
-        i_min = k == 0 || i < i_min ? i : i_min;
-        i_max = k == 0 || i > i_max ? i : i_max;
-        i_sq += i * i;
-        if (p_ba > r->battery_power_max_W) r->battery_power_max_W = p_ba;
-        if (gen_on) {
-          rt_moments_add(&gen_stats, p_re);
-          r->genset_on_time_s += dt;
-        }
-      }
-    }
+    const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run.soc, 0.001 * motor_W);
+    const plant_genset_state cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
+    const plant_genset_state gen = plant_scooter_run_genset(&run, cmd.on, cmd.power_W);
+    const double voc = rt_curve_at_hint(&b->battery_voc_V, run.soc, &h_voc);
+    const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
+    plant_scooter_demand d;
+    d.motor_W = motor_W;
+    d.regen_mech_W = prof->regen_mech_W[k];
+    d.shaft_brake_W = prof->shaft_brake_W[k];
+    d.transmission_loss_W = prof->transmission_loss_W[k];
+    d.motor_drive_loss_W = prof->motor_drive_loss_W[k];
+    plant_scooter_run_bus(&run, &d, prof->wheel_W[k], voc, fuel, NULL);
   }
-  r->soc_end = soc;
-  r->soc_mean = rt_moments_mean(&soc_stats);
-  r->soc_std = rt_moments_std(&soc_stats);
-  r->soc_min = soc_min;
-  r->soc_max = soc_max;
-  r->battery_current_min_A = i_min;
-  r->battery_current_max_A = i_max;
-  r->battery_current_rms_A = prof->n > 0 ? sqrt(i_sq / (double)prof->n) : 0.0;
-  r->genset_power_std_W = rt_moments_std(&gen_stats);
-  r->genset_power_rate_mean_W_per_s = rate_n ? rate_sum / dt / (double)rate_n : 0.0;
-  {
-    double *const sums[] = {&r->wheel_traction_J,    &r->wheel_braking_J,     &r->transmission_loss_J,
-                            &r->motor_loss_J,        &r->brake_J,             &r->motor_drive_J,
-                            &r->motor_regen_J,       &r->regen_cut_J,         &r->battery_chemical_J,
-                            &r->battery_terminal_J,  &r->battery_loss_J,      &r->genset_electrical_J,
-                            &r->genset_curtailed_J,  &r->genset_shaft_J,      &r->unmet_J};
-    size_t s;
-    for (s = 0; s < sizeof sums / sizeof sums[0]; ++s) *sums[s] *= dt;
-  }
-  r->fuel_g = fuel_run + r->fuel_start_g;
-  r->bsfc_mean_g_per_kWh = r->genset_shaft_J > 0 ? fuel_run / (r->genset_shaft_J / 3.6e6) : 0.0;
+  s = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
+  r->dt_s = prof->dt_s;
+  r->duration_s = prof->dt_s * (double)prof->n;
+  r->distance_m = prof->distance_m;
+  r->soc_start = soc0;
+  r->fuel_g = s.fuel_g;
+  r->fuel_start_g = l->fuel_start_g;
   r->fuel_soc_corrected_g =
-      r->fuel_g + rt_scooter_battery_energy_between_J(b, soc0, soc) * b->genset_best_fuel_per_elec_g_per_J;
+      r->fuel_g + rt_scooter_battery_energy_between_J(b, soc0, run.soc) * b->genset_best_fuel_per_elec_g_per_J;
+  r->soc_end = run.soc;
+  r->soc_mean = s.soc_mean;
+  r->soc_std = s.soc_std;
+  r->soc_min = l->soc_min;
+  r->soc_max = l->soc_max;
+  r->battery_current_min_A = l->current_min_A;
+  r->battery_current_max_A = l->current_max_A;
+  r->battery_current_rms_A = s.current_rms_A;
+  r->battery_power_max_W = l->battery_power_max_W;
+  r->genset_power_std_W = s.genset_power_std_W;
+  r->genset_power_rate_mean_W_per_s = s.genset_power_rate_mean_W_per_s;
+  r->genset_on_time_s = l->genset_on_time_s;
+  r->bsfc_mean_g_per_kWh = s.bsfc_mean_g_per_kWh;
+  r->genset_starts = l->genset_starts;
+  r->unmet_steps = l->unmet_steps;
+  r->curtailed_steps = l->curtailed_steps;
+  r->regen_cut_steps = l->regen_cut_steps;
+  r->time_outside_window_s = l->time_outside_window_s;
+  r->wheel_traction_J = l->wheel_traction_J;
+  r->wheel_braking_J = l->wheel_braking_J;
+  r->transmission_loss_J = l->transmission_loss_J;
+  r->motor_loss_J = l->motor_loss_J;
+  r->brake_J = l->brake_J;
+  r->motor_drive_J = l->motor_drive_J;
+  r->motor_regen_J = l->motor_regen_J;
+  r->regen_cut_J = l->regen_cut_J;
+  r->battery_chemical_J = l->battery_chemical_J;
+  r->battery_terminal_J = l->battery_terminal_J;
+  r->battery_loss_J = l->battery_loss_J;
+  r->genset_electrical_J = l->genset_electrical_J;
+  r->genset_curtailed_J = l->genset_curtailed_J;
+  r->genset_shaft_J = l->genset_shaft_J;
+  r->unmet_J = l->unmet_J;
   return CF_OK;
 }

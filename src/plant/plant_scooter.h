@@ -1,0 +1,136 @@
+/* calforge plant kernels: the range-extender scooter's body, transmission and
+ * traction motor (SPEC B.1, B.5; paper eqs 5-9), the one home of these
+ * equations for the C++ simulator (ems/simulator.cpp, models/scooter_*.hpp)
+ * and calforge-rt's scooter mode (rt/rt_scooter_sim.c).
+ *
+ * Backward (quasi-static) model: the speed trace is followed exactly. Per step
+ * the caller gives the mean speed V (m/s), the acceleration a (m/s^2) and the
+ * road angle alpha (as sin and cos, > 0 uphill); the kernels give the wheel
+ * force, the motor's operating point and the electrical power of the drive.
+ * Efficiency-map lookups stay with the caller (each simulator has its own
+ * hinted search over the same tables, bit for bit the same value), so a
+ * demand step is: force -> torque and envelope -> lookup -> power split.
+ *
+ * The transmission's torque conversion in traction and in braking follows the
+ * drivetrain convention of runtime/cf_regen_blend.h (one efficiency, both
+ * directions).
+ *
+ * Plain C99 (static inline, also valid C++), no heap, no state.
+ */
+#ifndef PLANT_SCOOTER_H
+#define PLANT_SCOOTER_H
+
+/* Body and road load: F = m a + A cos(alpha) + B V_kmh^2 + m g sin(alpha). */
+typedef struct {
+  double mass_kg;                /* m0 = scooter + rider, > 0 */
+  double road_load_A_N;          /* A(m0) = a m0, >= 0 */
+  double road_load_B_N_per_kmh2; /* B(m0) = b1 m0 + b0, >= 0 */
+  double gravity_mps2;           /* > 0 */
+} plant_scooter_body;
+
+/* Gearbox x belt between motor and wheel, and the tyre. */
+typedef struct {
+  double ratio;          /* motor speed / wheel speed, > 0 */
+  double efficiency;     /* (0, 1], both directions */
+  double wheel_radius_m; /* > 0 */
+} plant_scooter_drivetrain;
+
+/* The motor's envelope: torque_max up to the corner speed power_max /
+ * torque_max, then power_max / w, 0 beyond speed_max; the same envelope
+ * limits generating torque. */
+typedef struct {
+  double torque_max_Nm, power_max_W, speed_max_rad_s; /* > 0 */
+  double corner_speed_rad_s;                          /* power_max / torque_max */
+} plant_scooter_motor;
+
+/* Wheel tractive force (N, > 0 propels) at mean speed v (m/s), acceleration
+ * a (m/s^2), road angle with sine sin_a and cosine cos_a. Rolling resistance
+ * and drag act only while moving (v > 0): at rest the brakes hold the
+ * scooter. */
+static inline double plant_scooter_wheel_force_N(const plant_scooter_body *b, double v_mps, double a_mps2,
+                                                 double sin_a, double cos_a) {
+  const double inertia = b->mass_kg * a_mps2;
+  const double grade = b->mass_kg * b->gravity_mps2 * sin_a;
+  double v_kmh;
+  if (!(v_mps > 0.0)) return inertia + grade;
+  v_kmh = v_mps * 3.6;
+  return inertia + b->road_load_A_N * cos_a + b->road_load_B_N_per_kmh2 * v_kmh * v_kmh + grade;
+}
+
+/* Motor speed (rad/s) at road speed v (m/s), and back. */
+static inline double plant_scooter_motor_speed_rad_s(const plant_scooter_drivetrain *d, double v_mps) {
+  return v_mps / d->wheel_radius_m * d->ratio;
+}
+static inline double plant_scooter_road_speed_mps(const plant_scooter_drivetrain *d, double w_rad_s) {
+  return w_rad_s / d->ratio * d->wheel_radius_m;
+}
+
+/* Motor torque (N*m, > 0) that gives wheel force F > 0 in traction. */
+static inline double plant_scooter_drive_torque_Nm(const plant_scooter_drivetrain *d, double force_N) {
+  return force_N * d->wheel_radius_m / (d->ratio * d->efficiency);
+}
+/* Braking torque (N*m, magnitude >= 0) at the motor shaft for a wheel force
+ * F < 0. */
+static inline double plant_scooter_brake_torque_Nm(const plant_scooter_drivetrain *d, double force_N) {
+  return -force_N * d->wheel_radius_m * d->efficiency / d->ratio;
+}
+
+/* Envelope torque (N*m, >= 0) at motor speed w (rad/s). */
+static inline double plant_scooter_envelope_Nm(const plant_scooter_motor *m, double w_rad_s) {
+  if (w_rad_s > m->speed_max_rad_s * (1.0 + 1e-12)) return 0.0;
+  return w_rad_s <= m->corner_speed_rad_s ? m->torque_max_Nm : m->power_max_W / w_rad_s;
+}
+
+/* Electrical power (W, > 0) drawn to give shaft torque tau (N*m, > 0) at
+ * speed w (rad/s) with motoring efficiency eta (looked up at (w, tau)). */
+static inline double plant_scooter_drive_electrical_W(double tau_Nm, double w_rad_s, double eta) {
+  return tau_Nm * w_rad_s / eta;
+}
+
+/* What one step asks of the DC bus and where the wheel power goes (W). */
+typedef struct {
+  double motor_W;             /* electrical: > 0 drawn for traction, < 0 regeneration available */
+  double regen_mech_W;        /* mechanical power into the motor for that full regeneration, >= 0 */
+  double shaft_brake_W;       /* braking power at the motor shaft, >= 0 */
+  double transmission_loss_W; /* >= 0 */
+  double motor_drive_loss_W;  /* >= 0, when driving */
+} plant_scooter_demand;
+
+/* Traction: the motor gives tau (N*m) at w (rad/s) with motoring efficiency
+ * eta; the wheel receives wheel_delivered_W (the wheel power, less what an
+ * envelope cap could not give). */
+static inline plant_scooter_demand plant_scooter_traction(double tau_Nm, double w_rad_s, double eta,
+                                                          double wheel_delivered_W) {
+  plant_scooter_demand s = {0.0, 0.0, 0.0, 0.0, 0.0};
+  const double shaft = tau_Nm * w_rad_s;
+  s.transmission_loss_W = shaft - wheel_delivered_W;
+  s.motor_W = plant_scooter_drive_electrical_W(tau_Nm, w_rad_s, eta);
+  s.motor_drive_loss_W = s.motor_W - shaft;
+  return s;
+}
+
+/* The generating torque of a braking step: the shaft's braking torque under
+ * the envelope. Whether to regenerate at all (the motor's regen flag, w > 0)
+ * is the caller's, who looks up the generating efficiency at this torque. */
+static inline double plant_scooter_regen_torque_Nm(const plant_scooter_motor *m, double w_rad_s, double tau_brake_Nm) {
+  const double env = plant_scooter_envelope_Nm(m, w_rad_s);
+  return env < tau_brake_Nm ? env : tau_brake_Nm;
+}
+
+/* Braking with wheel power wheel_W < 0 and shaft braking torque tau_brake
+ * (N*m) at w (rad/s): regenerates tau_gen at generating efficiency eta when
+ * `regen` (else eta is ignored). Where eta <= 0 (the mirrored map's
+ * 2 - 1/eta says regeneration would cost power) only the brakes act. */
+static inline plant_scooter_demand plant_scooter_braking(double wheel_W, double tau_brake_Nm, double w_rad_s,
+                                                         int regen, double tau_gen_Nm, double eta) {
+  plant_scooter_demand s = {0.0, 0.0, 0.0, 0.0, 0.0};
+  s.shaft_brake_W = tau_brake_Nm * w_rad_s;
+  s.transmission_loss_W = -wheel_W - s.shaft_brake_W;
+  if (regen && eta > 0) {
+    s.regen_mech_W = tau_gen_Nm * w_rad_s;
+    s.motor_W = -s.regen_mech_W * eta;
+  }
+  return s;
+}
+
+#endif /* PLANT_SCOOTER_H */
