@@ -9,6 +9,12 @@ target_compile_options(cf_runtime PRIVATE -Wall -Wextra -Werror -pedantic)
 set_target_properties(cf_runtime PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_runtime PUBLIC m)
 
+# ---- plant kernels: C99 static inline headers, the one home of each equation --
+# (src/plant/README.md). Header only; calforge_lib and calforge-rt include them.
+add_library(cf_plant INTERFACE)
+target_include_directories(cf_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/plant)
+target_link_libraries(cf_plant INTERFACE m)
+
 # ---- the C++ toolchain library -----------------------------------------------
 set(CF_MODULES core components models regen ev ems export study)
 set(CF_LIB_SOURCES "")
@@ -22,7 +28,7 @@ target_include_directories(calforge_lib PUBLIC
 target_compile_definitions(calforge_lib PUBLIC ${HDF5_DEFINITIONS})
 target_compile_options(calforge_lib PRIVATE ${CALFORGE_WARNINGS})
 target_link_libraries(calforge_lib PUBLIC
-  cf_runtime Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
+  cf_plant cf_runtime Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
   ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
   OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2)

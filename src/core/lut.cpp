@@ -91,13 +91,9 @@ Axis::Axis(std::vector<double> breakpoints, std::string what)
 
   const std::size_t n = v_.size();
   n_ = n;
-  front_ = v_.front();
-  back_ = v_.back();
-  last_i_ = n >= 2 ? n - 2 : 0;
-  last_t_ = n >= 2 ? 1.0 : 0.0;
   uniform_ = true;
   if (n >= 2) {
-    const double span = back_ - front_;
+    const double span = v_.back() - v_.front();
     uniform_ = std::isfinite(span);
     const double step = span / static_cast<double>(n - 1);
     const double tol = 1e-12 * span;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "plant_interp.h"  // the search and the lerp (src/plant/), shared with calforge-rt
+
 namespace cf {
 
 class Axis {
@@ -51,66 +53,34 @@ class Axis {
     return a;
   }
 
-  struct Cell {
-    std::size_t i;  // interval [x_i, x_{i+1}]
-    double t;       // fraction of the way from x_i to x_{i+1}, in [0, 1]
-  };
+  // {i, t}: interval [x_i, x_{i+1}] and the fraction of the way along it, in [0, 1].
+  using Cell = plant_cell;
   // Below front (or NaN) -> {0, 0}; at or above back -> {n-2, 1}; size 1 -> {0, 0}.
   // Inside, x_i <= x < x_{i+1}, so a breakpoint x_k gives {k, 0}.
   Cell locate_clamped(double x) const {
     const double* v = v_.data();
-    if (!(x > front_)) return {0, 0.0};
-    if (x >= back_) return {last_i_, last_t_};  // size 1 always ends here: front == back
-    std::size_t i;
-    if (fast_) {
-      // 0 < x - front < span, so the product is in [0, n-1] up to rounding.
-      // Converted through int64 (one instruction): double -> unsigned 64-bit
-      // is a branchy sequence on x86-64.
-      i = static_cast<std::size_t>(static_cast<std::int64_t>((x - front_) * inv_step_));
-      if (i > last_i_) i = last_i_;
-      // Rounding, or steps that are only nearly equal, can land one interval off.
-      while (x < v[i]) --i;
-      while (x >= v[i + 1]) ++i;
-    } else {
-      // Largest i in [0, n-2] with v[i] <= x (v[0] < x holds here).
-      const double* base = v;
-      std::size_t len = last_i_ + 1;
-      while (len > 1) {
-        const std::size_t half = len / 2;
-        base = (base[half] <= x) ? base + half : base;
-        len -= half;
-      }
-      i = static_cast<std::size_t>(base - v);
-    }
-    return {i, fraction(x, i)};
+    Cell c;
+    if (plant_locate_edge(v, n_, x, &c)) return c;  // size 1 always ends here: front == back
+    const std::size_t i = fast_ ? plant_guess_inside(v, n_, x, inv_step_) : plant_search_inside(v, n_, x);
+    return {i, plant_fraction(v, i, x)};
   }
   // locate_clamped(x) bit for bit, searching from `hint` (the interval of a
   // previous query; any value is safe) and leaving x's interval there. A
   // simulator's queries move little between steps: the hinted interval
   // usually holds x, and the lookup costs two comparisons and no search.
   Cell locate_near(double x, std::size_t& hint) const {
-    const double* v = v_.data();
     const std::size_t i = hint;
-    // x_i <= x < x_{i+1} (i <= n-2) is exactly the cell locate_clamped finds:
-    // never NaN, never at or above the last breakpoint.
-    if (i + 1 < n_ && x >= v[i] && x < v[i + 1]) return {i, fraction(x, i)};
+    if (plant_interval_holds(v_.data(), n_, i, x)) return {i, plant_fraction(v_.data(), i, x)};
     const Cell c = locate_clamped(x);
     hint = c.i;
     return c;
   }
 
  private:
-  // The fraction of the way from x_i to x_{i+1}: the one formula of both searches.
-  double fraction(double x, std::size_t i) const { return (x - v_[i]) / (v_[i + 1] - v_[i]); }
-
   std::vector<double> v_;
   std::string what_;
-  double front_ = 0.0;
-  double back_ = 0.0;
   double inv_step_ = 0.0;    // (n-1) / span on uniform axes
   std::size_t n_ = 0;        // v_.size(), kept for the hinted test that runs every step
-  std::size_t last_i_ = 0;   // n-2, or 0 for a single breakpoint
-  double last_t_ = 0.0;      // 1, or 0 for a single breakpoint
   bool uniform_ = false;
   bool fast_ = false;
 };
@@ -126,9 +96,8 @@ class Lut1 {  // y(x), linear, CLAMPED at the ends (never extrapolates)
   double clamped_near(double x, std::size_t& hint) const { return value(x_.locate_near(x, hint)); }
   // The linear value in cell c of axis().
   double value(const Axis::Cell& c) const {
-    const double* y = y_.data() + c.i;
     // Two-weight form: exact at t = 0 and t = 1, so the ends clamp to the stored values.
-    return (1.0 - c.t) * y[0] + c.t * y[next_];
+    return plant_curve_value(y_.data(), next_, c);
   }
 
   const Axis& axis() const { return x_; }
@@ -157,10 +126,7 @@ class Lut2 {  // z(x, y), bilinear, CLAMPED at the edges; z[i*ny + j] = z(x_i, y
   }
   // The bilinear value in cells cx (of x()) and cy (of y()).
   double value(const Axis::Cell& cx, const Axis::Cell& cy) const {
-    const double* z = z_.data() + cx.i * ny_ + cy.i;
-    const double lo = (1.0 - cy.t) * z[0] + cy.t * z[next_y_];
-    const double hi = (1.0 - cy.t) * z[next_x_] + cy.t * z[next_x_ + next_y_];
-    return (1.0 - cx.t) * lo + cx.t * hi;
+    return plant_map_value(z_.data(), ny_, next_x_, next_y_, cx, cy);
   }
   double at(std::size_t i, std::size_t j) const { return z_[i * ny_ + j]; }
 

@@ -8,7 +8,7 @@ add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt
 target_include_directories(cf_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_core PUBLIC cf_runtime m)
+target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime m)
 
 # The table-file loader (HDF5 C library + its high-level dimension scales).
 add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c)
