@@ -167,9 +167,10 @@ inline BatteryLimits battery_limits(const ScooterBattery& b, double soc, double 
 }
 
 // The Rint current (A, > 0 discharge) for terminal power p_W (W) inside the
-// limits (plant_scooter_rint_current). One formula for the simulator, DP and ECMS.
-inline double rint_current(double voc, double r_ohm, double half_inv_r, double p_W) {
-  return plant_scooter_rint_current(voc, r_ohm, half_inv_r, p_W);
+// limits (plant_scooter_rint_current). One formula for the simulator, DP and
+// ECMS. half_inv_r is no longer needed (the solve divides by V + sqrt D).
+inline double rint_current(double voc, double r_ohm, double /*half_inv_r*/, double p_W) {
+  return plant_scooter_rint_current(voc, r_ohm, p_W);
 }
 }  // namespace detail
 

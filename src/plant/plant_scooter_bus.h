@@ -27,6 +27,7 @@
 #include <math.h>
 
 #include "plant_genset.h"
+#include "plant_rint.h"
 #include "plant_scooter.h"
 #include "plant_scooter_ledger.h"
 
@@ -62,10 +63,10 @@ static inline plant_scooter_battery_limits plant_scooter_limits(const plant_scoo
 }
 
 /* The Rint current (A, > 0 discharge) for terminal power p_W (W) inside the
- * limits; at the maximum power (and beyond, a guard) voc / 2R. */
-static inline double plant_scooter_rint_current(double voc, double r_ohm, double half_inv_r, double p_W) {
-  const double disc = voc * voc - 4.0 * r_ohm * p_W;
-  return (voc - (disc > 0.0 ? sqrt(disc) : 0.0)) * half_inv_r;
+ * limits: plant_rint_solve, the cancellation-free solve (at the maximum
+ * power, and beyond as a guard, voc / 2R). */
+static inline double plant_scooter_rint_current(double voc, double r_ohm, double p_W) {
+  return plant_rint_solve(voc, r_ohm, p_W).current_A;
 }
 
 /* One step's bus, as the trace records it. */
@@ -164,7 +165,7 @@ static inline void plant_scooter_run_bus(plant_scooter_run *r, const plant_scoot
   {
     const double regen_used = regen - cut;
     const double mech_used = regen > 0 ? d->regen_mech_W * (regen_used / regen) : 0.0;
-    const double i = plant_scooter_rint_current(voc, b->r_ohm, r->half_inv_r, p_ba);
+    const double i = plant_scooter_rint_current(voc, b->r_ohm, p_ba);
     const double terminal_V = voc - b->r_ohm * i;
     l->fuel_run_g += fuel_rate * dt;
     soc -= i * r->inv_cap;
