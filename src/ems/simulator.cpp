@@ -7,58 +7,40 @@
 namespace cf {
 
 namespace detail {
+namespace {
 
-EmsRun::EmsRun(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, EmsTrace* trace, bool ideal_generator)
-    : m_(m), prof_(prof), trace_(trace), soc0_(soc0) {
-  const plant_genset g = genset_kernel(m.genset);
-  const plant_scooter_battery b = battery_kernel(m.battery);
-  plant_scooter_run_init(&run_, &g, &b, prof.dt_s, m.config.ems.soc_low, m.config.ems.soc_high,
-                         ideal_generator ? 1 : 0, soc0);
-  if (trace) trace->reserve(prof.steps.size());
+void record(EmsTrace& t, const EmsDemandProfile& prof, std::size_t k, const plant_scooter_bus& bus, bool gen_on,
+            const plant_scooter_ledger& l) {
+  const EmsDemandStep& d = prof.steps[k];
+  t.time_s.push_back(prof.t0_s + static_cast<double>(k + 1) * prof.dt_s);
+  t.speed_kmh.push_back(d.speed_mps * 3.6);
+  t.wheel_power_W.push_back(d.wheel_W);
+  t.motor_power_W.push_back(bus.drive_W - bus.regen_used_W - bus.unmet_W);
+  t.genset_power_W.push_back(bus.genset_W);
+  t.curtailed_power_W.push_back(bus.curtailed_W);
+  t.genset_on.push_back(gen_on ? 1.0 : 0.0);
+  t.battery_power_W.push_back(bus.battery_W);
+  t.battery_current_A.push_back(bus.current_A);
+  t.battery_voltage_V.push_back(bus.terminal_V);
+  t.soc_pct.push_back(100.0 * bus.soc);
+  t.fuel_rate_g_per_s.push_back(bus.fuel_rate_g_per_s);
+  t.fuel_g.push_back(l.fuel_run_g + l.fuel_start_g);
+  t.unmet_power_W.push_back(bus.unmet_W);
+  t.brake_power_W.push_back(d.shaft_brake_W - bus.regen_mech_used_W);
 }
 
-void EmsRun::step(const GensetCommand& cmd) {
-  const EmsDemandStep& d = prof_.steps[k_];
-  const plant_genset_state gen = plant_scooter_run_genset(&run_, cmd.on ? 1 : 0, cmd.power_W);
-  const double voc = m_.battery.voc(run_.soc);
-  const double fuel_rate = gen.on ? m_.genset.fuel_rate_g_per_s.clamped(gen.power_W) : 0.0;
-  const plant_scooter_demand dem{d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
-                                 d.motor_drive_loss_W};
-  plant_scooter_bus bus;
-  plant_scooter_run_bus(&run_, &dem, d.wheel_W, voc, fuel_rate, trace_ ? &bus : nullptr);
-  if (trace_) {
-    EmsTrace& t = *trace_;
-    t.time_s.push_back(prof_.t0_s + static_cast<double>(k_ + 1) * prof_.dt_s);
-    t.speed_kmh.push_back(d.speed_mps * 3.6);
-    t.wheel_power_W.push_back(d.wheel_W);
-    t.motor_power_W.push_back(bus.drive_W - bus.regen_used_W - bus.unmet_W);
-    t.genset_power_W.push_back(bus.genset_W);
-    t.curtailed_power_W.push_back(bus.curtailed_W);
-    t.genset_on.push_back(gen.on ? 1.0 : 0.0);
-    t.battery_power_W.push_back(bus.battery_W);
-    t.battery_current_A.push_back(bus.current_A);
-    t.battery_voltage_V.push_back(bus.terminal_V);
-    t.soc_pct.push_back(100.0 * bus.soc);
-    t.fuel_rate_g_per_s.push_back(fuel_rate);
-    t.fuel_g.push_back(run_.ledger.fuel_run_g + run_.ledger.fuel_start_g);
-    t.unmet_power_W.push_back(bus.unmet_W);
-    t.brake_power_W.push_back(d.shaft_brake_W - bus.regen_mech_used_W);
-  }
-  ++k_;
-}
-
-EmsResult EmsRun::finish() {
-  plant_scooter_ledger& l = run_.ledger;
-  const plant_scooter_summary s = plant_scooter_ledger_finish(&l, prof_.dt_s);
+EmsResult finish(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, plant_scooter_run& run) {
+  plant_scooter_ledger& l = run.ledger;
+  const plant_scooter_summary s = plant_scooter_ledger_finish(&l, prof.dt_s);
   EmsResult r;
-  r.cycle = prof_.cycle;
-  r.repeat = prof_.repeat;
-  r.grade_pct = prof_.grade_pct;
-  r.dt_s = prof_.dt_s;
-  r.duration_s = prof_.duration_s();
-  r.distance_m = prof_.distance_m;
-  r.soc_start = soc0_;
-  r.envelope_capped_steps = prof_.envelope_capped_steps;
+  r.cycle = prof.cycle;
+  r.repeat = prof.repeat;
+  r.grade_pct = prof.grade_pct;
+  r.dt_s = prof.dt_s;
+  r.duration_s = prof.duration_s();
+  r.distance_m = prof.distance_m;
+  r.soc_start = soc0;
+  r.envelope_capped_steps = prof.envelope_capped_steps;
   r.genset_starts = static_cast<int>(l.genset_starts);
   r.fuel_start_g = l.fuel_start_g;
   r.unmet_steps = static_cast<int>(l.unmet_steps);
@@ -67,7 +49,7 @@ EmsResult EmsRun::finish() {
   r.time_outside_window_s = l.time_outside_window_s;
   r.battery_power_max_W = l.battery_power_max_W;
   r.genset_on_time_s = l.genset_on_time_s;
-  r.soc_end = run_.soc;
+  r.soc_end = run.soc;
   r.soc_mean = s.soc_mean;
   r.soc_std = s.soc_std;
   r.soc_min = l.soc_min;
@@ -93,13 +75,53 @@ EmsResult EmsRun::finish() {
   e.genset_curtailed_J = l.genset_curtailed_J;
   e.genset_shaft_J = l.genset_shaft_J;
   e.unmet_J = l.unmet_J;
-  e.envelope_shortfall_J = prof_.envelope_shortfall_J;
+  e.envelope_shortfall_J = prof.envelope_shortfall_J;
   r.fuel_g = s.fuel_g;
   r.bsfc_mean_g_per_kWh = s.bsfc_mean_g_per_kWh;
   r.fuel_soc_corrected_g =
-      r.fuel_g + battery_energy_between_J(m_.battery, soc0_, run_.soc) * m_.genset.best_fuel_per_elec_g_per_J;
+      r.fuel_g + battery_energy_between_J(m.battery, soc0, run.soc) * m.genset.best_fuel_per_elec_g_per_J;
   return r;
 }
+
+}  // namespace
+
+template <class S>
+EmsResult run_ems(const ScooterModel& m, const EmsDemandProfile& prof, S& strategy, double soc0, EmsTrace* trace,
+                  bool ideal_generator) {
+  const plant_genset g = genset_kernel(m.genset);
+  const plant_scooter_battery b = battery_kernel(m.battery);
+  plant_scooter_run run;
+  plant_scooter_run_init(&run, &g, &b, prof.dt_s, m.config.ems.soc_low, m.config.ems.soc_high,
+                         ideal_generator ? 1 : 0, soc0);
+  if (trace) trace->reserve(prof.steps.size());
+  const std::size_t n = prof.steps.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const EmsDemandStep& d = prof.steps[k];
+    const GensetCommand cmd = strategy(StrategyInput{run.soc, d.motor_W, GensetState{run.gen.on != 0, run.gen.power_W}});
+    const plant_genset_state gen = plant_scooter_run_genset(&run, cmd.on ? 1 : 0, cmd.power_W);
+    const double voc = m.battery.voc(run.soc);
+    const double fuel_rate = gen.on ? m.genset.fuel_rate_g_per_s.clamped(gen.power_W) : 0.0;
+    const plant_scooter_demand dem{d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
+                                   d.motor_drive_loss_W};
+    if (trace) {
+      plant_scooter_bus bus;
+      plant_scooter_run_bus(&run, &dem, d.wheel_W, voc, fuel_rate, &bus);
+      record(*trace, prof, k, bus, gen.on != 0, run.ledger);
+    } else {
+      plant_scooter_run_bus(&run, &dem, d.wheel_W, voc, fuel_rate, nullptr);
+    }
+  }
+  return finish(m, prof, soc0, run);
+}
+
+#define CF_RUN_EMS(S)                                                                                           \
+  template EmsResult run_ems<S>(const ScooterModel&, const EmsDemandProfile&, S&, double, EmsTrace*, bool);
+CF_RUN_EMS(ElectricStrategy)
+CF_RUN_EMS(ThermostatStrategy)
+CF_RUN_EMS(FollowerStrategy)
+CF_RUN_EMS(FuzzyStrategy)
+CF_RUN_EMS(StrategyRef)
+#undef CF_RUN_EMS
 
 }  // namespace detail
 

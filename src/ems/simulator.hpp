@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/cycle.hpp"
@@ -112,28 +113,23 @@ struct EmsResult {
 };
 
 namespace detail {
-// One run of the simulator loop (ems/simulator.cpp): the plant kernels'
-// plant_scooter_run over the profile, with the trace. simulate_ems_with()
-// asks the strategy for each step's command and hands it to step().
-class EmsRun {
- public:
-  EmsRun(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, EmsTrace* trace, bool ideal_generator);
-  bool done() const { return k_ == prof_.steps.size(); }
-  // The state at the start of the step: SOC, the drive's demand, the generator.
-  StrategyInput input() const {
-    return StrategyInput{run_.soc, prof_.steps[k_].motor_W, GensetState{run_.gen.on != 0, run_.gen.power_W}};
-  }
-  void step(const GensetCommand& cmd);
-  EmsResult finish();
-
- private:
-  const ScooterModel& m_;
-  const EmsDemandProfile& prof_;
-  EmsTrace* trace_;
-  double soc0_;
-  std::size_t k_ = 0;
-  plant_scooter_run run_;
+// A strategy behind a function pointer: how simulate_ems_with runs the
+// strategies the loop is not compiled for (the DP's replay, ECMS, tests).
+struct StrategyRef {
+  void* obj;
+  GensetCommand (*call)(void* obj, const StrategyInput& in);
+  GensetCommand operator()(const StrategyInput& in) const { return call(obj, in); }
 };
+// The simulator loop (ems/simulator.cpp) over the plant kernels'
+// plant_scooter_run, compiled there for the strategies of ems/strategies.hpp
+// (the benchmarked ones and the tuner's) and for StrategyRef.
+template <class S>
+EmsResult run_ems(const ScooterModel& m, const EmsDemandProfile& prof, S& strategy, double soc0, EmsTrace* trace,
+                  bool ideal_generator);
+template <class S>
+inline constexpr bool kCompiledStrategy =
+    std::is_same_v<S, ElectricStrategy> || std::is_same_v<S, ThermostatStrategy> ||
+    std::is_same_v<S, FollowerStrategy> || std::is_same_v<S, FuzzyStrategy>;
 }  // namespace detail
 
 // A strategy object as in ems/strategies.hpp (reset before calling).
@@ -143,9 +139,13 @@ class EmsRun {
 template <class Strategy>
 EmsResult simulate_ems_with(const ScooterModel& m, const EmsDemandProfile& prof, Strategy& strategy, double soc0,
                             EmsTrace* trace = nullptr, bool ideal_generator = false) {
-  detail::EmsRun run(m, prof, soc0, trace, ideal_generator);
-  while (!run.done()) run.step(strategy(run.input()));
-  return run.finish();
+  if constexpr (detail::kCompiledStrategy<Strategy>) {
+    return detail::run_ems(m, prof, strategy, soc0, trace, ideal_generator);
+  } else {
+    detail::StrategyRef ref{const_cast<void*>(static_cast<const void*>(&strategy)),
+                            [](void* o, const StrategyInput& in) { return (*static_cast<Strategy*>(o))(in); }};
+    return detail::run_ems(m, prof, ref, soc0, trace, ideal_generator);
+  }
 }
 
 // Builds the named strategy from the model and runs it.
