@@ -243,8 +243,12 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
   memset(r, 0, sizeof *r);
   if (!(soc0 >= b->battery_soc_min && soc0 <= b->battery_soc_max)) return CF_ERR_BADPARAM;
   plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
-  for (k = 0; k < prof->n; ++k) {
-    const double motor_W = prof->motor_W[k];
+  const double *const motor = prof->motor_W, *const wheel = prof->wheel_W, *const regen_mech = prof->regen_mech_W;
+  const double *const shaft_brake = prof->shaft_brake_W, *const trans_loss = prof->transmission_loss_W;
+  const double *const drive_loss = prof->motor_drive_loss_W;
+  const size_t n = prof->n; /* the profile's arrays held in registers: the run writes only its own state */
+  for (k = 0; k < n; ++k) {
+    const double motor_W = motor[k];
     /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
     const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run.soc, 0.001 * motor_W);
     const plant_genset_state cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
@@ -253,11 +257,11 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
     const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
     plant_scooter_demand d;
     d.motor_W = motor_W;
-    d.regen_mech_W = prof->regen_mech_W[k];
-    d.shaft_brake_W = prof->shaft_brake_W[k];
-    d.transmission_loss_W = prof->transmission_loss_W[k];
-    d.motor_drive_loss_W = prof->motor_drive_loss_W[k];
-    plant_scooter_run_bus(&run, &d, prof->wheel_W[k], voc, fuel, NULL);
+    d.regen_mech_W = regen_mech[k];
+    d.shaft_brake_W = shaft_brake[k];
+    d.transmission_loss_W = trans_loss[k];
+    d.motor_drive_loss_W = drive_loss[k];
+    plant_scooter_run_bus(&run, &d, wheel[k], voc, fuel, NULL);
   }
   s = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
   r->dt_s = prof->dt_s;
