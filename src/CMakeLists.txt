@@ -18,6 +18,13 @@ target_compile_options(cf_runtime PRIVATE -Wall -Wextra -Werror -pedantic)
 set_target_properties(cf_runtime PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_runtime PUBLIC m)
 
+# ---- plant kernels: C99 static inline headers, the one home of each equation --
+# (src/plant/README.md). Header only; the C++ models and calforge-rt include
+# them as "plant_<name>.h".
+add_library(cf_plant INTERFACE)
+target_include_directories(cf_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/plant)
+target_link_libraries(cf_plant INTERFACE m)
+
 # ---- the C++ toolchain: one static library per module ------------------------
 set(CF_MODULE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/module_include)
 
@@ -41,7 +48,7 @@ endfunction()
 # core: lookups, units, errors, config reader, cycles, TableSet, HDF5 io,
 # provenance, progress, the RAII NLopt problem. The generated version header
 # and HDF5 are its own.
-cf_module(core DEPS cf_runtime ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
+cf_module(core DEPS cf_plant cf_runtime ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
           tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads NLopt::nlopt)
 target_include_directories(cf_core PUBLIC ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_core PUBLIC ${HDF5_DEFINITIONS})
