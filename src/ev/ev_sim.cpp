@@ -84,7 +84,7 @@ std::vector<StopRecord> find_stops(const Cycle& c) {
 }
 
 double top_speed_mps(const EvModel& m) {
-  return m.motor.speed_max_rad_s * m.config.vehicle.wheel_radius_m / m.config.drivetrain.gear_ratio;
+  return plant_vehicle_speed_mps(m.motor.speed_max_rad_s, m.config.drivetrain.gear_ratio, m.config.vehicle.wheel_radius_m);
 }
 
 void check_cycle_reachable(const EvModel& m, const Cycle& c, const std::string& where) {
@@ -264,12 +264,12 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
 
     // 1-2. Feed-forward of the reference and the driver.
     const RoadLoad rl_ref = road_load(road_k, v_ref, slope);
-    const double f_ff = m_eq_over_dt * (v_ref_next - v_ref) + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
+    const double f_ff = plant_feed_forward_N(m_eq_over_dt, v_ref, v_ref_next, rl_ref);
     const DriverOutput drv = driver_step(driver, ds, {v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt});
     ds = drv.next;
 
     // 3. Motor torque or brakes.
-    const double w = v * gear_ratio / wheel_radius;
+    const double w = plant_motor_speed_rad_s(v, gear_ratio, wheel_radius);
     double tau_drive = 0.0;
     if (drv.accelerator > 0.0) {
       tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w, hints.torque_max));
@@ -298,7 +298,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     q.roll_N = ls.road.roll_N;
     q.aero_N = ls.road.aero_N;
     q.grade_N = ls.road.grade_N;
-    q.motor_speed_mean_rad_s = ls.speed_mean_mps * gear_ratio / wheel_radius;
+    q.motor_speed_mean_rad_s = plant_motor_speed_rad_s(ls.speed_mean_mps, gear_ratio, wheel_radius);
     q.drive_torque_Nm = tau_drive * ls.moving_fraction;
     q.regen_torque_Nm = bout.regen_torque_Nm * ls.moving_fraction;
     q.p_dis_W = drive_electrical_power(model.motor, q.drive_torque_Nm, q.motor_speed_mean_rad_s, hints.drive_eff);

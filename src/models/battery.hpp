@@ -14,6 +14,7 @@
 #include "components/battery_cells.hpp"
 #include "core/config.hpp"
 #include "core/lut.hpp"
+#include "plant_rint.h"
 
 namespace cf {
 
@@ -54,29 +55,22 @@ BatteryPack make_battery_pack(const CellTableData& cells, const BatteryParams& p
                               const std::string& where = "battery.temperature_C");
 
 // Rint terminal solution for a terminal power P (W, > 0 discharges) at open
-// circuit voltage voc (V) and resistance r (ohm) (SPEC A.5, thesis eq 2.3):
-//   I = (voc - sqrt(voc^2 - 4 r P)) / (2 r),  V = voc - I r.
-// Written as I = 2P / (voc + sqrt(voc^2 - 4 r P)), which has no cancellation
-// at small P. If the discharge power exceeds P_max = voc^2 / (4 r), the cell
-// delivers P_max (I = voc / 2r) and power_limited is set: never NaN.
+// circuit voltage voc (V) and resistance r (ohm) (SPEC A.5): the one solve of
+// src/plant/plant_rint.h, I = 2P / (voc + sqrt(voc^2 - 4 r P)), with V = voc
+// - I r. Beyond P_max = voc^2 / (4 r) it delivers P_max (I = voc / 2r) and
+// sets power_limited: never NaN.
 struct RintSolution {
   double current_A = 0;   // > 0 discharge, < 0 charge
   double terminal_V = 0;
   double power_W = 0;     // the power actually delivered (= P unless limited)
   bool power_limited = false;
 };
-// Inline: the simulators call it every step.
 inline RintSolution rint_solve(double voc, double r, double power) {
+  const plant_rint_solution k = plant_rint_solve(voc, r, power);
   RintSolution s;
-  const double disc = voc * voc - 4.0 * r * power;
-  if (disc < 0.0) {  // more discharge power than the cell can give: deliver P_max
-    s.current_A = voc / (2.0 * r);
-    s.power_W = voc * voc / (4.0 * r);
-    s.power_limited = true;
-  } else {
-    s.current_A = 2.0 * power / (voc + std::sqrt(disc));
-    s.power_W = power;
-  }
+  s.current_A = k.current_A;
+  s.power_W = k.power_W;
+  s.power_limited = k.power_limited != 0;
   s.terminal_V = voc - s.current_A * r;
   return s;
 }

@@ -1,21 +1,12 @@
-// The driver (SPEC A.3, thesis eqs 2.11, 3.1, 3.2): a PI speed follower with
-// anti-windup and an optional feed-forward of the force the reference needs.
-//
-//   u = K_p dV + K_i Int(dV dt) + u_ff,  dV = V_ref - V,  u clamped to [-1, 1]
-//   u > 0: accelerator alpha_mtr = u,  tau_mtr,cmd = G_mtr alpha_mtr
-//   u < 0: brake pedal alpha_brk = -u, F_brk,cmd  = G_brk alpha_brk
-// u_ff = F_ff / F_full, with F_full the wheel force of a full pedal (G_mtr
-// through the drivetrain when F_ff > 0, G_brk when F_ff < 0). With the
-// feed-forward off the driver is the thesis's pure PI.
-//
-// Anti-windup by conditional integration: the integral does not grow while u
-// is saturated in the direction the error pushes.
-// At a standing reference (V_ref = 0 now and at the next step) the driver
-// releases the accelerator and resets the integral, so that a stop does not
-// carry wind-up into the next drive-away.
+// The driver (SPEC A.3) with the config's types: a PI speed follower with
+// anti-windup and an optional feed-forward, u = K_p dV + K_i Int(dV dt) +
+// u_ff clamped to [-1, 1] (u > 0 accelerator, u < 0 brake pedal). The law is
+// written once, in src/plant/plant_driver.h; this is its typed wrapper and
+// the [driver] schema.
 #pragma once
 
 #include "core/config.hpp"
+#include "plant_driver.h"
 
 namespace cf {
 
@@ -48,26 +39,16 @@ struct DriverOutput {
   DriverState next;
 };
 
+// One step (plant_driver.h: the one PI + feed-forward law of both simulators).
 inline DriverOutput driver_step(const DriverParams& p, const DriverState& s, const DriverInput& in) {
+  const plant_driver_params k{p.kp_per_mps, p.ki_per_m, p.feed_forward ? 1 : 0};
+  const plant_driver_out d = plant_driver_step(&k, s.integral_m, in.speed_ref_mps, in.speed_ref_next_mps, in.speed_mps,
+                                               in.feed_forward_N, in.drive_force_full_N, in.brake_force_full_N, in.dt_s);
   DriverOutput o;
-  const double err = in.speed_ref_mps - in.speed_mps;
-  double ff = 0.0;
-  // Multiplying by the inverse lets a loop hoist it (the full forces are constant).
-  if (p.feed_forward) ff = in.feed_forward_N >= 0.0 ? in.feed_forward_N * (1.0 / in.drive_force_full_N)
-                                                     : in.feed_forward_N * (1.0 / in.brake_force_full_N);
-  const bool standing = in.speed_ref_mps == 0.0 && in.speed_ref_next_mps == 0.0;
-  double integral = standing ? 0.0 : s.integral_m + err * in.dt_s;
-  double u = p.kp_per_mps * err + p.ki_per_m * integral + ff;
-  if ((u > 1.0 && err > 0.0) || (u < -1.0 && err < 0.0)) {  // saturated: hold the integral
-    integral = standing ? 0.0 : s.integral_m;
-    u = p.kp_per_mps * err + p.ki_per_m * integral + ff;
-  }
-  if (standing && u > 0.0) u = 0.0;
-  u = u > 1.0 ? 1.0 : (u < -1.0 ? -1.0 : u);
-  o.u = u;
-  o.accelerator = u > 0.0 ? u : 0.0;
-  o.brake_pedal = u < 0.0 ? -u : 0.0;
-  o.next.integral_m = integral;
+  o.u = d.u;
+  o.accelerator = d.accelerator;
+  o.brake_pedal = d.brake_pedal;
+  o.next.integral_m = d.integral_m;
   return o;
 }
 

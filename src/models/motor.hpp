@@ -12,6 +12,7 @@
 #include "components/motor_map.hpp"
 #include "core/config.hpp"
 #include "core/lut.hpp"
+#include "plant_motor.h"
 
 namespace cf {
 
@@ -51,7 +52,7 @@ double gen_torque_max(const Motor& m, double w_rad_s);
 // `hint`: the map cell of a previous call, where the search starts
 // (Lut2::clamped_near); the result does not depend on it.
 inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
-  return tau_Nm * w_rad_s * m.gen_efficiency.clamped_near(w_rad_s, tau_Nm, hint);
+  return plant_motor_gen_power(tau_Nm, w_rad_s, m.gen_efficiency.clamped_near(w_rad_s, tau_Nm, hint));
 }
 inline double gen_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
   Lut2::Hint hint;

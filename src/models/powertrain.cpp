@@ -5,14 +5,10 @@
 namespace cf {
 
 namespace {
-// Largest P_e = V_oc I - I^2 (R_b + R_conn) with I <= I_dis,max and
-// V_b = V_oc - I R_b >= V_min. P_e rises with I up to V_oc / 2(R_b + R_conn).
+// Largest P_e with I <= I_dis,max and V_b >= V_min (plant_rint.h).
 double power_limit(const BatteryPack& pack, double voc, double r) {
-  const double i_v = r > 0.0 ? (voc - pack.voltage_min_V) / r : pack.discharge_current_max_A;
-  const double i = std::max(0.0, std::min(pack.discharge_current_max_A, i_v));
-  const double r_tot = r + pack.connection_resistance_ohm;
-  const double ii = r_tot > 0.0 ? std::min(i, voc / (2.0 * r_tot)) : i;
-  return voc * ii - ii * ii * r_tot;
+  return plant_rint_discharge_power_limit(voc, r, pack.connection_resistance_ohm, pack.voltage_min_V,
+                                          pack.discharge_current_max_A);
 }
 }  // namespace
 

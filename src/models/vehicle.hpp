@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/config.hpp"
+#include "plant_road.h"
 
 namespace cf {
 
@@ -27,6 +28,6 @@ struct DrivetrainParams {
 const config::Schema<DrivetrainParams>& drivetrain_schema();
 
 // m_eq = m_v + 4 m_w (SPEC A.2).
-inline double equivalent_mass_kg(const VehicleParams& v) { return v.mass_kg + 4.0 * v.wheel_mass_kg; }
+inline double equivalent_mass_kg(const VehicleParams& v) { return plant_equivalent_mass_kg(v.mass_kg, v.wheel_mass_kg); }
 
 }  // namespace cf

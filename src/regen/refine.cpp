@@ -8,6 +8,8 @@
 #include "core/config.hpp"
 #include "core/format.hpp"
 #include "core/parallel.hpp"
+#include "plant_motor.h"
+#include "plant_rint.h"
 
 namespace cf {
 
@@ -21,7 +23,7 @@ PowerSlope gen_power_and_slope(const Motor& m, double tau, double w) {
   }
   const double eta = m.gen_efficiency.clamped(w, tau);
   PowerSlope s;
-  s.p_W = tau * w * eta;
+  s.p_W = plant_motor_gen_power(tau, w, eta);
   s.dp_dtau = w * (eta + b * tau);  // d(tau eta)/d tau = eta + tau b
   s.d2p_dtau2 = 2.0 * w * b;
   return s;
@@ -37,16 +39,16 @@ struct CellProblem {
   int evaluations = 0;
 };
 
-// Charge current and its derivative w.r.t. P_e (P_e >= 0, charging):
+// Charge current and its derivative w.r.t. P_e (P_e >= 0, charging): the
+// Rint kernel (plant_rint.h) at discharge power -P_e, as magnitudes:
 // I = 2P / (V_oc + sqrt(D)), D = V_oc^2 + 4 R P, dI/dP = 1 / sqrt(D).
 struct CurrentSlope {
   double i, di_dp;
 };
 CurrentSlope current_of_power(const RegenBatteryState& b, double p) {
   const double r = b.r_chg_ohm + b.r_conn_ohm;
-  const double d = std::max(0.0, b.voc_V * b.voc_V + 4.0 * r * p);
-  const double sq = std::sqrt(d);
-  return {2.0 * p / (b.voc_V + sq), sq > 0 ? 1.0 / sq : 0.0};
+  const double d = std::max(0.0, plant_rint_discriminant(b.voc_V, r, -p));
+  return {-plant_rint_current_d(b.voc_V, -p, d), plant_rint_di_dp(d)};
 }
 
 // NLopt callbacks: no exception may cross them (catch, stop, rethrow outside).

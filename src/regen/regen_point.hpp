@@ -24,6 +24,7 @@
 
 #include "models/battery.hpp"
 #include "models/motor.hpp"
+#include "plant_rint.h"
 
 namespace cf {
 
@@ -82,12 +83,14 @@ inline RegenPoint evaluate_regen_point(const RegenBatteryState& b, double tau, d
   const bool charging = p_e >= 0.0;
   const double r_b = charging ? b.r_chg_ohm : b.r_dis_ohm;
   const double r_tot = r_b + b.r_conn_ohm;
-  const double disc = b.voc_V * b.voc_V + 4.0 * r_tot * p_e;
+  // The Rint kernel (plant_rint.h) at discharge power -P_e, as a charge
+  // magnitude; beyond P_max (a strong discharge) the point is inadmissible.
+  const double disc = plant_rint_discriminant(b.voc_V, r_tot, -p_e);
   std::uint8_t v = 0;
   if (disc < 0.0) {
     v |= kViolPower;
   } else {
-    p.current_A = 2.0 * p_e / (b.voc_V + std::sqrt(disc));
+    p.current_A = -plant_rint_current_d(b.voc_V, -p_e, disc);
   }
   p.terminal_V = b.voc_V + p.current_A * r_b;
   p.p_terminal_W = p.terminal_V * p.current_A;

@@ -12,6 +12,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "plant_rint.h"
 #include "regen/refine.hpp"
 
 namespace cf {
@@ -100,13 +101,14 @@ class SmoothNlp : public Ipopt::TNLP {
     const PowerSlope ps = gen_power_and_slope(pb_.motor, x, w_[c % ns_]);
     const double r = b.r_chg_ohm + b.r_conn_ohm;
     const double pe = std::max(0.0, ps.p_W);
-    const double d = b.voc_V * b.voc_V + 4.0 * r * pe;
+    // The Rint kernel (plant_rint.h) at discharge power -P_e, as magnitudes.
+    const double d = plant_rint_discriminant(b.voc_V, r, -pe);
     const double sq = std::sqrt(d);
-    const double i = 2.0 * pe / (b.voc_V + sq);
+    const double i = -plant_rint_current_d(b.voc_V, -pe, d);
     const double k = b.voc_V * b.eta_coulomb;
     p = k * i;
     dp = k / sq * ps.dp_dtau;
-    if (d2p) *d2p = k * (-2.0 * r / (d * sq) * ps.dp_dtau * ps.dp_dtau + ps.d2p_dtau2 / sq);
+    if (d2p) *d2p = k * (-plant_rint_d2i_dp2(r, d) * ps.dp_dtau * ps.dp_dtau + ps.d2p_dtau2 / sq);
   }
 
   bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index,

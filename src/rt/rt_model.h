@@ -71,7 +71,6 @@ typedef struct {
 /* Clamped lookups (the two-weight form of core/lut.hpp: exact at the ends). */
 double rt_curve_at(const rt_curve *c, double x);
 double rt_map_at(const rt_map *m, double x, double y);
-/* Hinted forms of the same lookups, inline: rt_interp.h. */
 
 /* Checks the plant for what the simulator divides by or indexes: positive
  * masses, radii, ratios, capacities; curves bound (n >= 1, arrays present,

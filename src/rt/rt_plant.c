@@ -1,44 +1,19 @@
 #include "rt_model.h"
-#include "rt_interp.h"
+#include "plant_interp.h"
 #include "rt_scooter.h"
 
 #include <math.h>
 
-/* Interval i and fraction t of x in an axis, clamped: below the first point
- * (or NaN) {0, 0}, at or above the last {n-2, 1}, one point {0, 0}; inside
- * x_i <= x < x_{i+1}. The toolchain's Axis::locate_clamped, same arithmetic. */
-static size_t rt_locate(const rt_axis *a, double x, double *t) {
-  size_t lo = 0, len;
-  const size_t n = a->n;
-  if (n < 2 || !(x > a->x[0])) {
-    *t = 0.0;
-    return 0;
-  }
-  if (x >= a->x[n - 1]) {
-    *t = 1.0;
-    return n - 2;
-  }
-  len = n - 1;
-  while (len > 1) {
-    const size_t half = len / 2;
-    lo = (a->x[lo + half] <= x) ? lo + half : lo;
-    len -= half;
-  }
-  *t = (x - a->x[lo]) / (a->x[lo + 1] - a->x[lo]);
-  return lo;
-}
-
+/* Clamped lookups by binary search (plant_interp.h: the toolchain's
+ * Axis::locate_clamped and Lut1/Lut2 values, same arithmetic). */
 double rt_curve_at(const rt_curve *c, double x) {
-  double t;
-  const size_t i = rt_locate(&c->x, x, &t);
-  return rt_curve_value(c, i, t);
+  return plant_curve_value(c->v, c->x.n > 1 ? 1 : 0, plant_locate(c->x.x, c->x.n, x));
 }
 
 double rt_map_at(const rt_map *m, double x, double y) {
-  double tx, ty;
-  const size_t ix = rt_locate(&m->x, x, &tx);
-  const size_t iy = rt_locate(&m->y, y, &ty);
-  return rt_map_value(m, ix, tx, iy, ty);
+  const size_t ny = m->y.n;
+  return plant_map_value(m->z, ny, m->x.n > 1 ? ny : 0, ny > 1 ? 1 : 0, plant_locate(m->x.x, m->x.n, x),
+                         plant_locate(m->y.x, ny, y));
 }
 
 static int rt_finite(double x) { return isfinite(x) ? 1 : 0; }
@@ -86,7 +61,9 @@ const char *rt_plant_problem(const rt_plant *p) {
   if (!rt_nonneg(p->frontal_area_m2) || !rt_nonneg(p->drag_coefficient) || !rt_nonneg(p->air_density_kg_m3))
     return "aerodynamic parameters must be finite and >= 0";
   if (!rt_pos(p->wheel_radius_m)) return "wheel radius must be > 0 m";
-  if (!rt_nonneg(p->rolling_resistance) || !rt_pos(p->gravity_mps2)) return "rolling resistance / gravity out of range";
+  if (!rt_nonneg(p->rolling_resistance)) return "rolling resistance must be finite and >= 0";
+  /* The config schema's range (models/vehicle.cpp: vehicle.gravity_mps2). */
+  if (!(p->gravity_mps2 >= 9.7 && p->gravity_mps2 <= 9.9)) return "gravity must be in 9.7 .. 9.9 m/s^2";
   if (!rt_pos(p->gear_ratio)) return "gear ratio must be > 0";
   if (!rt_pos(p->drivetrain_efficiency) || p->drivetrain_efficiency > 1.0)
     return "drivetrain efficiency must be in (0, 1]";
@@ -106,7 +83,7 @@ const char *rt_plant_problem(const rt_plant *p) {
       !rt_positive_values(p->battery_r_dis_ohm.v, p->battery_r_dis_ohm.x.n) ||
       !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
     return "battery voltage and resistances must be > 0";
-  /* The simulator's hinted lookups (rt_locate_near2) need 2 points an axis. */
+  /* The simulator's lookups take the next breakpoint as +1: 2 points an axis. */
   if (p->motor_drive_torque_max_Nm.x.n < 2 || p->motor_drive_efficiency.y.n < 2 || p->motor_gen_efficiency.x.n < 2 ||
       p->motor_gen_efficiency.y.n < 2 || p->motor_drive_efficiency.x.n < 2 || p->battery_voc_V.x.n < 2)
     return "motor and battery tables need at least 2 breakpoints on every axis";

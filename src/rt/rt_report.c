@@ -32,7 +32,7 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   rt_num(out, "distance_km", r->distance_m / 1000.0, 0);
   rt_num(out, "e_dis_J", L->e_dis_J, 0);
   rt_num(out, "e_reg_J", L->e_reg_J, 0);
-  rt_num(out, "err_pct", rt_err_pct(L), 0);
+  rt_num(out, "err_pct", plant_ev_err_pct(L), 0);
   rt_num(out, "e_traction_J", L->e_traction_J, 0);
   rt_num(out, "e_kin_start_J", L->e_kin_start_J, 0);
   rt_num(out, "e_kin_end_J", L->e_kin_end_J, 0);
@@ -58,8 +58,8 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   rt_num(out, "speed_error_max_kmh", r->speed_error_max_mps * RT_KMH, 0);
   fprintf(out, "  \"tracking_ok\": %s,\n",
           r->speed_error_rms_mps * RT_KMH <= RT_TRACKING_RMS_LIMIT_KMH ? "true" : "false");
-  rt_num(out, "energy_balance_rel_error", rt_wheel_balance_rel_error(L), 0);
-  rt_num(out, "powertrain_balance_rel_error", rt_powertrain_balance_rel_error(L), 0);
+  rt_num(out, "energy_balance_rel_error", plant_ev_wheel_balance(L).rel_error, 0);
+  rt_num(out, "powertrain_balance_rel_error", plant_ev_powertrain_balance(L).rel_error, 0);
   fprintf(out, "  \"flagged_steps\": %lu\n}\n", (unsigned long)L->flagged_steps);
 }
 
@@ -70,13 +70,13 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
   fprintf(out, "duration %.1f s, distance %.3f km, %lu stops\n", r->duration_s, r->distance_m / 1000.0,
           (unsigned long)r->stops);
   fprintf(out, "E_dis %.1f kJ, E_reg %.1f kJ, ERR %.2f %%\n", L->e_dis_J / 1000.0, L->e_reg_J / 1000.0,
-          rt_err_pct(L));
+          plant_ev_err_pct(L));
   fprintf(out, "at the wheels: traction %.1f kJ, friction brake %.1f kJ, regen brake %.1f kJ\n",
           L->e_traction_J / 1000.0, L->e_brake_friction_J / 1000.0, L->e_brake_regen_wheel_J / 1000.0);
   fprintf(out, "SOC %.3f -> %.3f %%; speed error RMS %.3f km/h, max %.3f km/h\n", r->soc_start * 100.0,
           r->soc_end * 100.0, r->speed_error_rms_mps * RT_KMH, r->speed_error_max_mps * RT_KMH);
   fprintf(out, "energy balance: wheel %.2e, powertrain %.2e of the largest term; flagged steps %lu\n",
-          rt_wheel_balance_rel_error(L), rt_powertrain_balance_rel_error(L), (unsigned long)L->flagged_steps);
+          plant_ev_wheel_balance(L).rel_error, plant_ev_powertrain_balance(L).rel_error, (unsigned long)L->flagged_steps);
   if (r->speed_error_rms_mps * RT_KMH > RT_TRACKING_RMS_LIMIT_KMH)
     fprintf(out, "WARNING: speed-tracking RMS error above %.1f km/h: these energies are not to be trusted\n",
             RT_TRACKING_RMS_LIMIT_KMH);

@@ -4,106 +4,20 @@
 #include <string.h>
 
 #include "cf_regen_blend_step.h"
+#include "plant_driver.h"
+#include "plant_ev_ledger.h"
+#include "plant_interp.h"
+#include "plant_motor.h"
+#include "plant_road.h"
 #include "rt_interp.h"
 
-/* ---- plant models (the C++ models' formulas, see the named headers) ---- */
+/* The plant's equations are the kernels of src/plant/ (plant_road.h,
+ * plant_driver.h, plant_motor.h, plant_battery.h, plant_ev_ledger.h), the
+ * very functions the C++ simulator (src/ev/ev_sim.cpp) calls: this file holds
+ * only the run's loop, its lookups and the cycle's bookkeeping. */
 
-static double rt_min(double a, double b) { return a < b ? a : b; }
 static double rt_max(double a, double b) { return a > b ? a : b; }
-
-/* Run constants, derived once from the plant with the C++ models' operation
- * order (so the products are the same doubles the models form per step). */
-typedef struct {
-  double roll_N;      /* (C_rr m) g: rolling force on the flat */
-  double aero_per_v2; /* ((1/2 rho) C_d) A: aero force / V^2 */
-  double weight_N;    /* m g */
-} rt_road_coeffs;
-
-static rt_road_coeffs rt_road_coeffs_of(const rt_plant *p) {
-  rt_road_coeffs k;
-  k.roll_N = p->rolling_resistance * p->mass_kg * p->gravity_mps2;
-  k.aero_per_v2 = 0.5 * p->air_density_kg_m3 * p->drag_coefficient * p->frontal_area_m2;
-  k.weight_N = p->mass_kg * p->gravity_mps2;
-  return k;
-}
-
-/* models/longitudinal.hpp; cos_g, sin_g of the step's grade angle (1, 0 on
- * the flat without calling libm). */
-typedef struct {
-  double roll_N, aero_N, grade_N;
-} rt_road;
-
-static rt_road rt_road_load(const rt_road_coeffs *k, double v, double cos_g, double sin_g) {
-  rt_road r;
-  r.roll_N = v > 0.0 ? k->roll_N * cos_g : 0.0;
-  r.aero_N = k->aero_per_v2 * v * v;
-  r.grade_N = k->weight_N * sin_g;
-  return r;
-}
-
-typedef struct {
-  double speed_end_mps, speed_mean_mps, distance_m, moving_fraction;
-  double drive_N, friction_N, regen_N;
-  rt_road road;
-} rt_long_step;
-
-static rt_long_step rt_longitudinal_step(double m_eq, double inv_m_eq, double v, double drive_N, double friction_N,
-                                         double regen_N, rt_road road, double dt) {
-  rt_long_step st;
-  double net, v_end;
-  st.road = road;
-  st.drive_N = drive_N;
-  st.friction_N = friction_N;
-  st.regen_N = regen_N;
-  st.moving_fraction = 1.0;
-  net = drive_N - friction_N - regen_N - st.road.roll_N - st.road.aero_N - st.road.grade_N;
-  v_end = v + dt * net * inv_m_eq;
-  if (v_end < 0.0) { /* the car stops inside the step, at fraction s of it */
-    const double prop = drive_N + (st.road.grade_N < 0.0 ? -st.road.grade_N : 0.0);
-    const double res =
-        friction_N + regen_N + st.road.roll_N + st.road.aero_N + (st.road.grade_N > 0.0 ? st.road.grade_N : 0.0);
-    const double s = m_eq * v / (dt * (res - prop));
-    st.moving_fraction = s;
-    st.drive_N *= s;
-    st.friction_N *= s;
-    st.regen_N *= s;
-    st.road.roll_N *= s;
-    st.road.aero_N *= s;
-    st.road.grade_N *= s;
-    v_end = 0.0;
-  }
-  st.speed_end_mps = v_end;
-  st.speed_mean_mps = 0.5 * (v + v_end);
-  st.distance_m = st.speed_mean_mps * dt;
-  return st;
-}
-
-/* models/driver.hpp: PI + feed-forward with conditional-integration anti-windup. */
-typedef struct {
-  double accelerator, brake_pedal, integral_m;
-} rt_driver_out;
-
-static rt_driver_out rt_driver_step(const rt_plant *p, double integral_m, double v_ref, double v_ref_next, double v,
-                                    double ff_N, double drive_full_N, double brake_full_N, double dt) {
-  rt_driver_out o;
-  const double err = v_ref - v;
-  double ff = 0.0, integral, u;
-  int standing;
-  if (p->feed_forward) ff = ff_N >= 0.0 ? ff_N * (1.0 / drive_full_N) : ff_N * (1.0 / brake_full_N);
-  standing = v_ref == 0.0 && v_ref_next == 0.0;
-  integral = standing ? 0.0 : integral_m + err * dt;
-  u = p->kp_per_mps * err + p->ki_per_m * integral + ff;
-  if ((u > 1.0 && err > 0.0) || (u < -1.0 && err < 0.0)) {
-    integral = standing ? 0.0 : integral_m;
-    u = p->kp_per_mps * err + p->ki_per_m * integral + ff;
-  }
-  if (standing && u > 0.0) u = 0.0;
-  u = u > 1.0 ? 1.0 : (u < -1.0 ? -1.0 : u);
-  o.accelerator = u > 0.0 ? u : 0.0;
-  o.brake_pedal = u < 0.0 ? -u : 0.0;
-  o.integral_m = integral;
-  return o;
-}
+static double rt_min(double a, double b) { return a < b ? a : b; }
 
 /* The blending step's input: brake pedal [0, 1], force demand (N), table
  * limit (N*m), step (s). */
@@ -118,27 +32,25 @@ static cf_blend_input rt_blend_in(double pedal, double cmd_N, double regen_max_N
 
 /* Interval hints of the plant's lookups (values as without them). */
 typedef struct {
-  size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_lim_voc, soc_lim_r;
+  size_t tmax_w, drive_w, drive_t, gen_w, gen_t, soc_voc, soc_lim;
 } rt_hints;
 
-/* models/powertrain.hpp */
+/* models/powertrain.hpp's motor powers: no lookup when not driving. */
 static double rt_drive_power(const rt_plant *p, double tau, double w, rt_hints *h) {
-  if (tau <= 0.0 || w <= 0.0) return 0.0;
-  return tau * w / rt_map_at_hint2(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t);
+  if (!plant_motor_drives(tau, w)) return 0.0;
+  return plant_motor_drive_power(tau, w, rt_map_at_hint(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t));
 }
 static double rt_gen_power(const rt_plant *p, double tau, double w, rt_hints *h) {
-  return tau * w * rt_map_at_hint2(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t);
+  return plant_motor_gen_power(tau, w, rt_map_at_hint(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t));
 }
 static double rt_power_limit(const rt_plant *p, double voc, double r) {
-  const double i_v = r > 0.0 ? (voc - p->battery_voltage_min_V) / r : p->battery_discharge_current_max_A;
-  const double i = rt_max(0.0, rt_min(p->battery_discharge_current_max_A, i_v));
-  const double r_tot = r + p->battery_connection_resistance_ohm;
-  const double ii = r_tot > 0.0 ? rt_min(i, voc / (2.0 * r_tot)) : i;
-  return voc * ii - ii * ii * r_tot;
+  return plant_rint_discharge_power_limit(voc, r, p->battery_connection_resistance_ohm, p->battery_voltage_min_V,
+                                          p->battery_discharge_current_max_A);
 }
+/* The battery curves share one SOC axis (rt_plant_problem checks it). */
 static double rt_discharge_power_limit(const rt_plant *p, double soc, rt_hints *h) {
-  return rt_power_limit(p, rt_curve_at_hint2(&p->battery_voc_V, soc, &h->soc_lim_voc),
-                        rt_curve_at_hint2(&p->battery_r_dis_ohm, soc, &h->soc_lim_r));
+  const plant_cell c = plant_locate_near(p->battery_voc_V.x.x, p->battery_voc_V.x.n, soc, &h->soc_lim);
+  return rt_power_limit(p, plant_curve_value(p->battery_voc_V.v, 1, c), plant_curve_value(p->battery_r_dis_ohm.v, 1, c));
 }
 static double rt_discharge_power_floor(const rt_plant *p) {
   size_t i;
@@ -148,109 +60,13 @@ static double rt_discharge_power_floor(const rt_plant *p) {
   return rt_power_limit(p, voc_min, r_max);
 }
 
-typedef struct {
-  double current_A, voc_V, r_ohm, terminal_V, p_bus_W, p_terminal_W, p_chemical_W;
-  double loss_internal_W, loss_connection_W, p_stored_W, soc_end;
-  int power_limited;
-} rt_battery_step;
-
-/* models/battery.hpp rint_solve + models/powertrain.hpp battery_step. */
-static rt_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, double dt, rt_hints *h) {
-  rt_battery_step b;
-  double disc, r_tot, i, delivered, eta;
+/* models/powertrain.hpp battery_step: one SOC locate for V_oc and R_b. */
+static plant_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, double dt, rt_hints *h) {
   const rt_curve *r = p_bus < 0.0 ? &p->battery_r_chg_ohm : &p->battery_r_dis_ohm;
-  double t;
-  /* The three battery curves share one SOC axis (rt_plant_problem checks it):
-   * one locate serves both lookups, as in models/powertrain.hpp. */
-  const size_t i_soc = rt_locate_near2(&p->battery_voc_V.x, soc, &t, &h->soc_voc);
-  b.voc_V = rt_curve_value2(&p->battery_voc_V, i_soc, t);
-  b.r_ohm = rt_curve_value2(r, i_soc, t);
-  r_tot = b.r_ohm + p->battery_connection_resistance_ohm;
-  disc = b.voc_V * b.voc_V - 4.0 * r_tot * p_bus;
-  if (disc < 0.0) { /* beyond P_max: deliver P_max, flagged */
-    i = b.voc_V / (2.0 * r_tot);
-    delivered = b.voc_V * b.voc_V / (4.0 * r_tot);
-    b.power_limited = 1;
-  } else {
-    i = 2.0 * p_bus / (b.voc_V + sqrt(disc));
-    delivered = p_bus;
-    b.power_limited = 0;
-  }
-  b.current_A = i;
-  b.p_bus_W = delivered;
-  b.terminal_V = b.voc_V - i * b.r_ohm;
-  b.p_terminal_W = b.terminal_V * i;
-  b.p_chemical_W = b.voc_V * i;
-  b.loss_internal_W = i * i * b.r_ohm;
-  b.loss_connection_W = i * i * p->battery_connection_resistance_ohm;
-  eta = i < 0.0 ? p->battery_coulombic_eff : 1.0;
-  b.p_stored_W = -b.p_chemical_W * eta;
-  b.soc_end = soc - i * eta * (dt / (3600.0 * p->battery_capacity_Ah));
-  return b;
-}
-
-/* ---- the ledger (ev/energy_ledger.hpp: EvLedgerSums) ----
- * Per-step power sums (every step has the same dt, so the ledger is the sums
- * times dt, formed once at the end); battery sums split by the sign of the
- * current, which the chemical, terminal and bus powers share. */
-
-typedef struct {
-  double distance_mps;
-  double traction_W, roll_W, aero_W, grade_W, friction_W, regen_wheel_W;
-  double shaft_drive_W, shaft_regen_W, dis_W, reg_W;
-  double bus_out_W, bus_in_W, chem_out_W, chem_in_W, i2r_W, i2r_in_W, i2_A2, unmet_W;
-  size_t flagged_steps;
-} rt_sums;
-
-static void rt_ledger_of_sums(const rt_sums *S, double dt, double r_conn, double eta_c, rt_ledger *L) {
-  L->e_traction_J = S->traction_W * dt;
-  L->e_roll_J = S->roll_W * dt;
-  L->e_aero_J = S->aero_W * dt;
-  L->e_grade_J = S->grade_W * dt;
-  L->e_brake_friction_J = S->friction_W * dt;
-  L->e_brake_regen_wheel_J = S->regen_wheel_W * dt;
-  L->e_shaft_drive_J = S->shaft_drive_W * dt;
-  L->e_shaft_regen_J = S->shaft_regen_W * dt;
-  L->e_drivetrain_loss_J = (S->shaft_drive_W - S->traction_W + S->regen_wheel_W - S->shaft_regen_W) * dt;
-  L->e_dis_J = S->dis_W * dt;
-  L->e_reg_J = S->reg_W * dt;
-  L->e_motor_loss_J = (S->dis_W - S->shaft_drive_W + S->shaft_regen_W - S->reg_W) * dt;
-  L->e_bus_out_J = S->bus_out_W * dt;
-  L->e_bus_in_J = -S->bus_in_W * dt;
-  L->e_battery_out_J = (S->chem_out_W - (S->i2r_W - S->i2r_in_W)) * dt; /* V_b I = V_oc I - I^2 R_b */
-  L->e_battery_in_J = -(S->chem_in_W - S->i2r_in_W) * dt;
-  L->e_i2r_loss_J = S->i2r_W * dt;
-  L->e_connection_loss_J = r_conn * S->i2_A2 * dt;
-  L->e_chemical_J = (S->chem_out_W + S->chem_in_W) * dt;
-  L->e_stored_change_J = -(S->chem_out_W + eta_c * S->chem_in_W) * dt;
-  L->e_coulombic_loss_J = -(1.0 - eta_c) * S->chem_in_W * dt;
-  L->e_unmet_J = S->unmet_W * dt;
-  L->flagged_steps = S->flagged_steps;
-}
-
-double rt_err_pct(const rt_ledger *l) { return l->e_dis_J > 0.0 ? 100.0 * l->e_reg_J / l->e_dis_J : 0.0; }
-
-static double rt_balance(double lhs, const double *terms, size_t n) {
-  double rhs = 0.0, largest = fabs(lhs);
-  size_t i;
-  for (i = 0; i < n; ++i) {
-    rhs += terms[i];
-    largest = rt_max(largest, fabs(terms[i]));
-  }
-  return largest > 0.0 ? fabs(lhs - rhs) / largest : 0.0;
-}
-
-double rt_wheel_balance_rel_error(const rt_ledger *l) {
-  const double t[6] = {l->e_kin_end_J - l->e_kin_start_J, l->e_roll_J, l->e_aero_J, l->e_grade_J,
-                       l->e_brake_friction_J, l->e_brake_regen_wheel_J};
-  return rt_balance(l->e_traction_J, t, 6);
-}
-
-double rt_powertrain_balance_rel_error(const rt_ledger *l) {
-  const double t[9] = {l->e_kin_end_J - l->e_kin_start_J, l->e_roll_J, l->e_aero_J, l->e_grade_J,
-                       l->e_brake_friction_J, l->e_drivetrain_loss_J, l->e_motor_loss_J, l->e_i2r_loss_J,
-                       l->e_connection_loss_J};
-  return rt_balance(l->e_chemical_J + l->e_unmet_J, t, 9);
+  const plant_cell c = plant_locate_near(p->battery_voc_V.x.x, p->battery_voc_V.x.n, soc, &h->soc_voc);
+  return plant_battery_step_at(plant_curve_value(p->battery_voc_V.v, 1, c), plant_curve_value(r->v, 1, c),
+                               p->battery_connection_resistance_ohm, p->battery_coulombic_eff, p->battery_capacity_Ah,
+                               soc, p_bus, dt);
 }
 
 /* ---- cycle ---- */
@@ -322,7 +138,7 @@ static double rt_cur_grade(const rt_cursor *k) { return k->flat ? 0.0 : (1.0 - k
 
 double rt_top_speed_mps(const rt_plant *p) {
   const rt_axis *w = &p->motor_drive_torque_max_Nm.x;
-  return w->x[w->n - 1] * p->wheel_radius_m / p->gear_ratio;
+  return plant_vehicle_speed_mps(w->x[w->n - 1], p->gear_ratio, p->wheel_radius_m);
 }
 
 /* The first step k (of n) whose start t0 + k dt is at or after t - snap:
@@ -360,12 +176,13 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
    * them in registers across the stores to stops[] and the table lookup. */
   const rt_plant plant = m->plant;
   const rt_plant *p = &plant;
+  plant_driver_params driver;
   cf_blend_params bp, bp_checked;
   cf_blend_state bs, bs_reset;
   rt_cursor cur;
   rt_hints hints;
-  rt_road_coeffs road_k;
-  rt_sums sums; /* accumulated here (no aliasing with *m), the ledger formed at the end */
+  plant_road_coeffs road_k;
+  plant_ev_sums sums; /* accumulated here (no aliasing with *m), the ledger formed at the end */
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, eta_drive_min,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, kw_to_rpm, e_kin_start;
   size_t n, k, i, n_stops, stop_i, stop_k;
@@ -384,10 +201,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   n_stops = rt_find_stops(c, stops, stops_cap);
   if (n_stops > stops_cap) return CF_ERR_BADPARAM;
 
-  m_eq = p->mass_kg + 4.0 * p->wheel_mass_kg;
+  m_eq = plant_equivalent_mass_kg(p->mass_kg, p->wheel_mass_kg);
   inv_m_eq = 1.0 / m_eq;
   m_eq_over_dt = m_eq / dt;
-  fpt_drive = p->gear_ratio * p->drivetrain_efficiency / p->wheel_radius_m;
+  fpt_drive = plant_drive_force_per_torque(p->gear_ratio, p->drivetrain_efficiency, p->wheel_radius_m);
   g_mtr = p->motor_drive_torque_max_Nm.v[0];
   for (i = 1; i < p->motor_drive_torque_max_Nm.x.n; ++i) g_mtr = rt_max(g_mtr, p->motor_drive_torque_max_Nm.v[i]);
   drive_full_N = g_mtr * fpt_drive;
@@ -399,6 +216,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   }
   p_limit_floor = rt_discharge_power_floor(p);
   kw_to_rpm = 1.0 / RT_RPM_TO_RAD_PER_S;
+  driver.kp_per_mps = p->kp_per_mps;
+  driver.ki_per_m = p->ki_per_m;
+  driver.feed_forward = p->feed_forward;
 
   memset(&bp, 0, sizeof bp);
   bp.strategy = braking;
@@ -423,7 +243,8 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   r->soc_start = soc0;
   r->stops = n_stops;
   memset(&sums, 0, sizeof sums);
-  road_k = rt_road_coeffs_of(p);
+  road_k = plant_road_coeffs_of(p->mass_kg, p->gravity_mps2, p->rolling_resistance, p->air_density_kg_m3,
+                                p->drag_coefficient, p->frontal_area_m2);
 
   rt_cursor_init(&cur, c);
   rt_seek(&cur, t0);
@@ -435,14 +256,15 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
   for (k = 0; k < n; ++k) {
     const double grade = rt_cur_grade(&cur);
-    double cos_g, sin_g, v_ref_next, err, f_ff, w, tau_drive = 0.0, regen_max_Nm = 0.0;
-    rt_road rl_ref;
-    rt_driver_out drv;
+    double v_ref_next, err, w, tau_drive = 0.0, regen_max_Nm = 0.0;
+    plant_slope slope;
+    plant_driver_out drv;
     cf_blend_input bin;
     cf_blend_output bout;
-    rt_long_step ls;
-    rt_battery_step bat;
-    double vm, w_mean, drive_tau, regen_tau, p_dis, p_reg, i2, i2r;
+    plant_longitudinal ls;
+    plant_battery_step bat;
+    plant_ev_step q;
+    double w_mean, drive_tau, regen_tau, p_dis, p_reg;
 
     rt_seek(&cur, t0 + (double)(k + 1) * dt);
     v_ref_next = rt_cur_speed(&cur);
@@ -458,22 +280,21 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
       if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
       continue;
     }
-    cos_g = grade == 0.0 ? 1.0 : cos(grade);
-    sin_g = grade == 0.0 ? 0.0 : sin(grade);
+    slope = plant_slope_of(grade);
     err = v_ref - v;
     err_sq += err * err;
     err_max = rt_max(err_max, fabs(err));
 
     /* 1-2. feed-forward of the reference, driver */
-    rl_ref = rt_road_load(&road_k, v_ref, cos_g, sin_g);
-    f_ff = m_eq_over_dt * (v_ref_next - v_ref) + rl_ref.roll_N + rl_ref.aero_N + rl_ref.grade_N;
-    drv = rt_driver_step(p, integral, v_ref, v_ref_next, v, f_ff, drive_full_N, g_brk, dt);
+    drv = plant_driver_step(&driver, integral, v_ref, v_ref_next, v,
+                            plant_feed_forward_N(m_eq_over_dt, v_ref, v_ref_next, plant_road_load_at(&road_k, v_ref, slope)),
+                            drive_full_N, g_brk, dt);
     integral = drv.integral_m;
 
     /* 3. motor torque, or the brakes through the ECU's blending */
-    w = v * p->gear_ratio / p->wheel_radius_m;
+    w = plant_motor_speed_rad_s(v, p->gear_ratio, p->wheel_radius_m);
     if (drv.accelerator > 0.0) {
-      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
+      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w / eta_drive_min > p_limit_floor) {
         const double p_lim = rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
@@ -494,46 +315,18 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     }
 
     /* 4. dynamics */
-    ls = rt_longitudinal_step(m_eq, inv_m_eq, v, tau_drive * fpt_drive, bout.friction_force_N, bout.regen_force_N,
-                              rt_road_load(&road_k, v, cos_g, sin_g), dt);
+    ls = plant_longitudinal_step(m_eq, inv_m_eq, v, plant_road_load_at(&road_k, v, slope), tau_drive * fpt_drive,
+                                 bout.friction_force_N, bout.regen_force_N, dt);
 
-    /* 5. motor power at the mean speed, battery */
-    vm = ls.speed_mean_mps;
-    w_mean = vm * p->gear_ratio / p->wheel_radius_m;
+    /* 5. motor power at the mean speed, battery, the ledger's sums */
+    w_mean = plant_motor_speed_rad_s(ls.speed_mean_mps, p->gear_ratio, p->wheel_radius_m);
     drive_tau = tau_drive * ls.moving_fraction;
     regen_tau = bout.regen_torque_Nm * ls.moving_fraction;
     p_dis = rt_drive_power(p, drive_tau, w_mean, &hints);
     p_reg = regen_tau > 0.0 ? rt_gen_power(p, regen_tau, w_mean, &hints) : 0.0;
     bat = rt_battery(p, soc, p_dis - p_reg, dt, &hints);
-
-    /* the ledger's sums (EvLedgerSums::add) */
-    sums.distance_mps += vm;
-    sums.traction_W += ls.drive_N * vm;
-    sums.roll_W += ls.road.roll_N * vm;
-    sums.aero_W += ls.road.aero_N * vm;
-    sums.grade_W += ls.road.grade_N * vm;
-    sums.friction_W += ls.friction_N * vm;
-    sums.regen_wheel_W += ls.regen_N * vm;
-    sums.shaft_drive_W += drive_tau * w_mean;
-    sums.shaft_regen_W += regen_tau * w_mean;
-    sums.dis_W += p_dis;
-    sums.reg_W += p_reg;
-    i2 = bat.current_A * bat.current_A;
-    i2r = i2 * bat.r_ohm;
-    sums.i2_A2 += i2;
-    sums.i2r_W += i2r;
-    if (bat.current_A >= 0.0) {
-      sums.bus_out_W += bat.p_bus_W;
-      sums.chem_out_W += bat.p_chemical_W;
-    } else {
-      sums.bus_in_W += bat.p_bus_W;
-      sums.chem_in_W += bat.p_chemical_W;
-      sums.i2r_in_W += i2r;
-    }
-    if (bat.power_limited) {
-      sums.unmet_W += (p_dis - p_reg) - bat.p_bus_W;
-      ++sums.flagged_steps;
-    }
+    q = plant_ev_step_of(&ls, w_mean, drive_tau, regen_tau, p_dis, p_reg, &bat);
+    plant_ev_sums_add(&sums, &q);
 
     /* a stop of the reference begins: its kinetic energy */
     if (k == stop_k) {
@@ -545,7 +338,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     v_ref = v_ref_next;
     soc = bat.soc_end;
   }
-  rt_ledger_of_sums(&sums, dt, p->battery_connection_resistance_ohm, p->battery_coulombic_eff, &r->ledger);
+  r->ledger = plant_ev_ledger_of(&sums, dt, p->battery_connection_resistance_ohm, p->battery_coulombic_eff);
   r->ledger.e_kin_start_J = e_kin_start;
   r->ledger.e_kin_end_J = 0.5 * m_eq * v * v;
   r->distance_m = sums.distance_mps * dt;

@@ -2,8 +2,9 @@
  * C++ simulator (src/ev/ev_sim.cpp) over the runtime: the regen limit is
  * looked up in the ECU's float table with cf_table2_lookup and the brakes are
  * blended by cf_regen_blend, the code an ECU runs; the plant (longitudinal
- * car, PI + feed-forward driver, motor maps, Rint battery) follows the C++
- * models formula for formula, so both give the same energies.
+ * car, PI + feed-forward driver, motor maps, Rint battery, ledger) is the
+ * plant kernels of src/plant/, the same functions the C++ simulator calls,
+ * so both give the same energies.
  *
  * One step k, from t_k to t_k + dt: reference and feed-forward, driver,
  * motor torque or brake blending, longitudinal step (stopping inside the
@@ -19,22 +20,17 @@
 
 #include "cf_regen_blend.h"
 #include "rt_cycle.h"
+#include "plant_ev_ledger.h"
 #include "rt_model.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The energy ledger (J), as ev/energy_ledger.hpp. */
-typedef struct {
-  double e_traction_J, e_roll_J, e_aero_J, e_grade_J, e_brake_friction_J, e_brake_regen_wheel_J;
-  double e_kin_start_J, e_kin_end_J;
-  double e_shaft_drive_J, e_shaft_regen_J, e_drivetrain_loss_J, e_motor_loss_J;
-  double e_dis_J, e_reg_J;
-  double e_bus_out_J, e_bus_in_J, e_battery_out_J, e_battery_in_J;
-  double e_i2r_loss_J, e_connection_loss_J, e_chemical_J, e_stored_change_J, e_coulombic_loss_J, e_unmet_J;
-  size_t flagged_steps;
-} rt_ledger;
+/* The energy ledger (J): the plant kernels' (plant_ev_ledger.h), as the C++
+ * simulator's EnergyLedger. ERR and the balances: plant_ev_err_pct,
+ * plant_ev_wheel_balance, plant_ev_powertrain_balance. */
+typedef plant_ev_ledger rt_ledger;
 
 /* One stop of the reference: its final strictly decreasing run of samples
  * down to standstill, [t_start, t_end]. */
@@ -68,13 +64,6 @@ double rt_top_speed_mps(const rt_plant *p);
  * table), CF_ERR_BADINPUT (the blending step rejected an input). */
 int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt_s, double soc0,
                 rt_stop *stops, size_t stops_cap, rt_result *r);
-
-/* ERR = E_reg / E_dis in % (0 when nothing was driven); the balances'
- * relative errors |lhs - rhs| / largest term (wheel: SPEC A.7; powertrain:
- * from the cells' EMF to the road). */
-double rt_err_pct(const rt_ledger *l);
-double rt_wheel_balance_rel_error(const rt_ledger *l);
-double rt_powertrain_balance_rel_error(const rt_ledger *l);
 
 #ifdef __cplusplus
 }

@@ -38,17 +38,14 @@ TEST(RtInterp, HintedCurveLookupsAreTheSearchedAndTheToolchainsBitForBit) {
   const rt_curve c{{x.data(), x.size()}, v.data()};
   const cf::Lut1 lut(cf::Axis(x), v);
   std::uniform_int_distribution<std::size_t> any_hint(0, x.size() - 2);
-  size_t h_keep = 0, h2_keep = 0;
+  size_t h_keep = 0;
   for (double q : queries(x, rng)) {
     SCOPED_TRACE(q);
-    size_t h_rand = any_hint(rng), h2_rand = any_hint(rng);
+    size_t h_rand = any_hint(rng);
     const double ref = rt_curve_at(&c, q);
     EXPECT_TRUE(same(ref, lut.clamped(q)));
     EXPECT_TRUE(same(rt_curve_at_hint(&c, q, &h_keep), ref));   // the hint a run leaves
-    EXPECT_TRUE(same(rt_curve_at_hint2(&c, q, &h2_keep), ref));
     EXPECT_TRUE(same(rt_curve_at_hint(&c, q, &h_rand), ref));   // any valid hint
-    EXPECT_TRUE(same(rt_curve_at_hint2(&c, q, &h2_rand), ref));
-    EXPECT_LE(h2_rand, x.size() - 2);  // the near2 precondition holds for the next call
     size_t wild = 1000;                 // the general form takes any hint at all
     EXPECT_TRUE(same(rt_curve_at_hint(&c, q, &wild), ref));
   }
@@ -73,13 +70,12 @@ TEST(RtInterp, HintedMapLookupsAreTheSearchedAndTheToolchainsBitForBit) {
   const rt_map m{{x.data(), x.size()}, {y.data(), y.size()}, z.data()};
   const cf::Lut2 lut(cf::Axis(x), cf::Axis(y), z);
   const auto qx = queries(x, rng), qy = queries(y, rng);
-  size_t hx = 0, hy = 0, hx2 = 0, hy2 = 0;
+  size_t hx = 0, hy = 0;
   for (std::size_t k = 0; k < qx.size() && k < qy.size(); ++k) {
     SCOPED_TRACE(::testing::Message() << qx[k] << ", " << qy[k]);
     const double ref = rt_map_at(&m, qx[k], qy[k]);
     EXPECT_TRUE(same(ref, lut.clamped(qx[k], qy[k])));
     EXPECT_TRUE(same(rt_map_at_hint(&m, qx[k], qy[k], &hx, &hy), ref));
-    EXPECT_TRUE(same(rt_map_at_hint2(&m, qx[k], qy[k], &hx2, &hy2), ref));
   }
 }
 
