@@ -38,10 +38,10 @@ typedef struct {
 /* models/powertrain.hpp's motor powers: no lookup when not driving. */
 static double rt_drive_power(const rt_plant *p, double tau, double w, rt_hints *h) {
   if (!plant_motor_drives(tau, w)) return 0.0;
-  return plant_motor_drive_power(tau, w, rt_map_at_hint(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t));
+  return plant_motor_drive_power(tau, w, rt_map_at_hint2(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t));
 }
 static double rt_gen_power(const rt_plant *p, double tau, double w, rt_hints *h) {
-  return plant_motor_gen_power(tau, w, rt_map_at_hint(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t));
+  return plant_motor_gen_power(tau, w, rt_map_at_hint2(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t));
 }
 static double rt_power_limit(const rt_plant *p, double voc, double r) {
   return plant_rint_discharge_power_limit(voc, r, p->battery_connection_resistance_ohm, p->battery_voltage_min_V,
@@ -49,7 +49,7 @@ static double rt_power_limit(const rt_plant *p, double voc, double r) {
 }
 /* The battery curves share one SOC axis (rt_plant_problem checks it). */
 static double rt_discharge_power_limit(const rt_plant *p, double soc, rt_hints *h) {
-  const plant_cell c = plant_locate_near(p->battery_voc_V.x.x, p->battery_voc_V.x.n, soc, &h->soc_lim);
+  const plant_cell c = rt_locate_near2(&p->battery_voc_V.x, soc, &h->soc_lim);
   return rt_power_limit(p, plant_curve_value(p->battery_voc_V.v, 1, c), plant_curve_value(p->battery_r_dis_ohm.v, 1, c));
 }
 static double rt_discharge_power_floor(const rt_plant *p) {
@@ -63,7 +63,7 @@ static double rt_discharge_power_floor(const rt_plant *p) {
 /* models/powertrain.hpp battery_step: one SOC locate for V_oc and R_b. */
 static plant_battery_step rt_battery(const rt_plant *p, double soc, double p_bus, double dt, rt_hints *h) {
   const rt_curve *r = p_bus < 0.0 ? &p->battery_r_chg_ohm : &p->battery_r_dis_ohm;
-  const plant_cell c = plant_locate_near(p->battery_voc_V.x.x, p->battery_voc_V.x.n, soc, &h->soc_voc);
+  const plant_cell c = rt_locate_near2(&p->battery_voc_V.x, soc, &h->soc_voc);
   return plant_battery_step_at(plant_curve_value(p->battery_voc_V.v, 1, c), plant_curve_value(r->v, 1, c),
                                p->battery_connection_resistance_ohm, p->battery_coulombic_eff, p->battery_capacity_Ah,
                                soc, p_bus, dt);
@@ -294,7 +294,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     /* 3. motor torque, or the brakes through the ECU's blending */
     w = plant_motor_speed_rad_s(v, p->gear_ratio, p->wheel_radius_m);
     if (drv.accelerator > 0.0) {
-      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
+      tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w / eta_drive_min > p_limit_floor) {
         const double p_lim = rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
