@@ -37,20 +37,9 @@ TEST(EvLedgerSums, EqualsTheStepByStepLedger) {
     const double voc = 300.0 + 50.0 * u(rng), r_b = 0.1 + 0.05 * u(rng);
     const double demand = q.p_dis_W - q.p_reg_W;
     const bool limited = demand > 0.0 && u(rng) < 0.01;  // a few steps beyond P_max
-    const RintSolution s = rint_solve(voc, r_b + r_conn, limited ? 1e9 : demand);
-    BatteryStep& b = q.battery;
-    b.current_A = s.current_A;
-    b.voc_V = voc;
-    b.r_ohm = r_b;
-    b.power_limited = s.power_limited;
-    b.p_bus_W = s.power_W;
-    b.terminal_V = voc - s.current_A * r_b;
-    b.p_terminal_W = b.terminal_V * s.current_A;
-    b.p_chemical_W = voc * s.current_A;
-    b.loss_internal_W = s.current_A * s.current_A * r_b;
-    b.loss_connection_W = s.current_A * s.current_A * r_conn;
-    const double eta = s.current_A < 0.0 ? eta_c : 1.0;
-    b.p_stored_W = -b.p_chemical_W * eta;
+    // The battery step of the kernel (its own tests: tests/unit/plant); SOC is not the ledger's.
+    q.battery = plant_battery_step_at(voc, r_b, r_conn, eta_c, 50.0, 0.5, limited ? 1e9 : demand, dt);
+    const BatteryStep& b = q.battery;
     if (limited) q.p_dis_W = demand + q.p_reg_W + 1e5;  // the demand the battery could not meet
     sums.add(q);
 
