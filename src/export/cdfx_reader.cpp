@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "export/ecu_naming.hpp"
 
 namespace cf {
 
@@ -64,14 +66,14 @@ class Reader {
     }
   }
 
-  double number(const xmlNode* v) const {
+  double number(const xmlNode* v, const char* what = "V") const {
     const std::string s = text(v);
     const char* b = s.data();
     const char* e = b + s.size();
     if (b != e && *b == '+') ++b;
     double x = 0;
     const auto r = std::from_chars(b, e, x);
-    if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x)) fail(v, "V = " + s + ": not a finite number");
+    if (r.ec != std::errc() || r.ptr != e || !std::isfinite(x)) fail(v, std::string(what) + " = " + s + ": not a finite number");
     return x;
   }
 
@@ -84,6 +86,26 @@ class Reader {
     return out;
   }
 
+  // A MAP's VGs in the CDF 2.0 order: one per Y breakpoint (SW-AXIS-CONT 2),
+  // each with the values over X (SW-AXIS-CONT 1), its LABEL that Y value. A
+  // file with the VGs over X instead is refused, not read transposed.
+  void check_map_groups(const std::string& where, const CdfxInstance& in, const std::vector<std::vector<double>>& groups,
+                        const std::vector<std::optional<double>>& labels,
+                        const std::vector<const xmlNode*>& nodes) const {
+    const std::size_t nx = in.axes[0].values.size(), ny = in.axes[1].values.size();
+    if (groups.size() != ny || groups.front().size() != nx) {
+      fail(nodes.front(), where + ": " + std::to_string(groups.size()) + " VGs of " +
+                              std::to_string(groups.front().size()) + " values, CDF 2.0 wants one VG per Y breakpoint (" +
+                              std::to_string(ny) + ") holding the values over X (" + std::to_string(nx) + ")");
+    }
+    for (std::size_t i = 0; i < ny; ++i) {
+      if (labels[i] && *labels[i] != in.axes[1].values[i]) {
+        fail(nodes[i], where + ": VG #" + std::to_string(i + 1) + " LABEL = " + text(child(nodes[i], "LABEL")) +
+                           ", the Y breakpoint #" + std::to_string(i + 1) + " is " + ecu::number(in.axes[1].values[i]));
+      }
+    }
+  }
+
   CdfxInstance instance(const xmlNode* n) {
     CdfxInstance in;
     in.line = static_cast<long>(xmlGetLineNo(n));
@@ -93,14 +115,19 @@ class Reader {
     in.category = text(child(n, "CATEGORY"));
     const std::string where = "SW-INSTANCE " + in.name;
     const xmlNode* cont = child(n, "SW-VALUE-CONT");
+    std::vector<std::vector<double>> groups;   // the VGs of SW-VALUES-PHYS
+    std::vector<std::optional<double>> labels;  // their LABELs
+    std::vector<const xmlNode*> label_nodes;
     if (cont) {
       in.unit = text(child(cont, "UNIT-DISPLAY-NAME"));
       const xmlNode* phys = child(cont, "SW-VALUES-PHYS");
       if (!phys) fail(cont, where + ": SW-VALUE-CONT has no SW-VALUES-PHYS");
-      std::vector<std::vector<double>> groups;
       for (const xmlNode* c = phys->children; c; c = c->next) {
         if (is(c, "VG")) {
           groups.push_back(vs(c));
+          const xmlNode* label = child(c, "LABEL");
+          labels.push_back(label ? std::optional<double>(number(label, "LABEL")) : std::nullopt);
+          label_nodes.push_back(c);
           if (groups.back().size() != groups.front().size()) {
             fail(c, where + ": VG #" + std::to_string(groups.size()) + " has " + std::to_string(groups.back().size()) +
                         " values, VG #1 has " + std::to_string(groups.front().size()));
@@ -110,12 +137,8 @@ class Reader {
       if (groups.empty()) {
         in.values = vs(phys);
       } else {
-        // One VG per X breakpoint with the values over Y: transpose to Y outer.
-        const std::size_t nx = groups.size(), ny = groups.front().size();
-        in.values.resize(nx * ny);
-        for (std::size_t j = 0; j < nx; ++j) {
-          for (std::size_t i = 0; i < ny; ++i) in.values[i * nx + j] = groups[j][i];
-        }
+        // One VG per Y breakpoint with the values over X: Y outer, X fastest.
+        for (const auto& g : groups) in.values.insert(in.values.end(), g.begin(), g.end());
       }
       if (const xmlNode* size = child(cont, "SW-ARRAYSIZE")) {
         std::size_t product = 1;
@@ -141,6 +164,7 @@ class Reader {
         fail(axes, where + ": the axes have " + std::to_string(product) + " points, the values " +
                        std::to_string(in.values.size()));
       }
+      if (in.axes.size() == 2 && !groups.empty()) check_map_groups(where, in, groups, labels, label_nodes);
     }
     return in;
   }

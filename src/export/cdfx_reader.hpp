@@ -1,10 +1,13 @@
 // CDFX reader (ASAM CDF 2.0 XML), parsed with libxml2: every SW-INSTANCE under
 // the MSRSW root with numeric values (VALUE, CURVE, MAP; other categories are
 // read with their values as found). Values come back in TableSet order (see
-// ecu_naming.hpp): for a MAP stored as one VG per X breakpoint holding the
-// values over Y, value(iy, ix) = values[iy * nx + ix]. Checks: well-formed XML
-// (libxml2's message with its line), the MSRSW root, finite numbers, VG sizes
-// equal and matching the axes. The first problem throws a UserError naming
+// ecu_naming.hpp). A MAP is read in the CDF 2.0 order: SW-AXIS-CONT 1 is X,
+// 2 is Y, and SW-VALUES-PHYS holds one VG per Y breakpoint (its LABEL, when
+// present, is that Y value) with the values over X, so that
+// value(iy, ix) = values[iy * nx + ix]. Checks: well-formed XML (libxml2's
+// message with its line), the MSRSW root, finite numbers, VG sizes equal, a
+// MAP's VG count = its Y size and VG length = its X size, each VG LABEL equal
+// to its Y breakpoint. The first problem throws a UserError naming
 // "file:line".
 // The parser never loads external DTDs or entities and never uses the network.
 #pragma once

@@ -49,7 +49,8 @@ class Writer {
     if (!p.config_name.empty()) s_ += "<!-- config: " + xml_comment(p.config_name) + " -->\n";
     if (!p.inputs_sha256.empty()) s_ += "<!-- inputs SHA-256: " + xml_comment(p.inputs_sha256) + " -->\n";
     s_ += "<!-- content SHA-256: " + set_.content_sha256() + " -->\n";
-    s_ += "<!-- MAP: X = the table's second axis, Y = its first; one VG per X breakpoint holding the values over Y -->\n";
+    s_ += "<!-- MAP (CDF 2.0 order): SW-AXIS-CONT 1 is X = the table's second axis, 2 is Y = its first; "
+          "SW-VALUES-PHYS holds one VG per Y breakpoint (LABEL = that Y value) with the values over X -->\n";
     s_ += "<MSRSW>\n";
     line(1, "<SHORT-NAME>" + esc(set_.name) + "</SHORT-NAME>");
     line(1, "<CATEGORY>CDF20</CATEGORY>");
@@ -99,11 +100,14 @@ class Writer {
       const std::size_t nx = ecu::x_axis(t).breakpoints.size(), ny = ecu::y_axis(t).breakpoints.size();
       line(7, "<SW-ARRAYSIZE>" + v(static_cast<double>(nx)) + v(static_cast<double>(ny)) + "</SW-ARRAYSIZE>");
       line(7, "<SW-VALUES-PHYS>");
-      for (std::size_t j = 0; j < nx; ++j) {
-        std::vector<double> col(ny);
-        for (std::size_t i = 0; i < ny; ++i) col[i] = t.at(i, j);
+      // CDF 2.0: one VG per Y breakpoint, labelled with it, holding the values
+      // over X: row i of the table (Y = a0[i]), in memory order.
+      const std::vector<double>& y = ecu::y_axis(t).breakpoints;
+      for (std::size_t i = 0; i < ny; ++i) {
+        const auto row = t.values.begin() + static_cast<std::ptrdiff_t>(i * nx);
         line(8, "<VG>");
-        values_line(9, col);
+        line(9, "<LABEL>" + ecu::number(y[i]) + "</LABEL>");
+        values_line(9, std::vector<double>(row, row + static_cast<std::ptrdiff_t>(nx)));
         line(8, "</VG>");
       }
       line(7, "</SW-VALUES-PHYS>");
