@@ -33,6 +33,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)   # SHA-256 for provenance
 find_package(Boost 1.74 REQUIRED)                   # Boost.Math (header-only) root finding
 find_package(Threads REQUIRED)
 find_package(LibXml2 REQUIRED)                      # CDFX reader (export/cdfx_reader)
+pkg_check_modules(LIBELF REQUIRED IMPORTED_TARGET libelf)  # calforge a2l update (export/elf_symbols)
 
 # MPI for `calforge study` under mpirun (issue 8): on when OpenMPI is found
 # (the Debian packages libopenmpi-dev openmpi-bin); OFF builds without it.

@@ -17,6 +17,7 @@ PACKAGES=(
   libboost-math-dev      # Boost.Math: bracketed root finding
   libssl-dev             # OpenSSL libcrypto: SHA-256 provenance
   libxml2-dev            # libxml2: CDFX (ASAM CDF 2.0 XML) reader
+  libelf-dev             # elfutils libelf: calforge a2l update reads the ECU image's symbols
   libopenmpi-dev openmpi-bin   # OpenMPI: calforge study under mpirun (CMake option CALFORGE_MPI)
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev

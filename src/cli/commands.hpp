@@ -17,5 +17,6 @@ void add_run_command(CLI::App& app);       // calforge run
 void add_ev_command(CLI::App& app);        // calforge ev simulate|experiments
 void add_ems_command(CLI::App& app);       // calforge ems simulate|compare|experiments
 void add_study_command(CLI::App& app);     // calforge study
+void add_a2l_command(CLI::App& app);       // calforge a2l update
 
 }  // namespace cf::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cf::cli::add_validate_command(app);
   cf::cli::add_ems_command(app);
   cf::cli::add_study_command(app);
+  cf::cli::add_a2l_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
