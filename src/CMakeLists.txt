@@ -16,6 +16,18 @@ foreach(m IN LISTS CF_MODULES)
   file(GLOB _s CONFIGURE_DEPENDS ${m}/*.cpp)
   list(APPEND CF_LIB_SOURCES ${_s})
 endforeach()
+# The runtime files a generated C header needs, embedded in calforge so that
+# every C export writes them beside the header (export/c_runtime_files.hpp).
+set(CF_EMITTED_RUNTIME cf_lut.h cf_lut.c)
+set(_cf_rt_inc ${CMAKE_BINARY_DIR}/generated/export/c_runtime_files.inc)
+list(TRANSFORM CF_EMITTED_RUNTIME PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/ OUTPUT_VARIABLE _cf_rt_deps)
+string(REPLACE ";" "," _cf_rt_files "${CF_EMITTED_RUNTIME}")
+add_custom_command(OUTPUT ${_cf_rt_inc}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_cf_rt_inc} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/runtime
+          -DFILES=${_cf_rt_files} -P ${CMAKE_CURRENT_SOURCE_DIR}/export/embed_runtime.cmake
+  DEPENDS ${_cf_rt_deps} ${CMAKE_CURRENT_SOURCE_DIR}/export/embed_runtime.cmake
+  COMMENT "Embedding the emitted runtime sources" VERBATIM)
+list(APPEND CF_LIB_SOURCES ${_cf_rt_inc})
 add_library(calforge_lib STATIC ${CF_LIB_SOURCES})
 target_include_directories(calforge_lib PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
@@ -25,7 +37,7 @@ target_link_libraries(calforge_lib PUBLIC
   cf_runtime Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
   ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus CLI11::CLI11 nlohmann_json::nlohmann_json
-  OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2)
+  OpenSSL::Crypto Boost::headers Threads::Threads LibXml2::LibXml2 PkgConfig::LIBELF)
 if(CALFORGE_MPI)  # study/study_mpi.cpp: the only file that includes <mpi.h>
   target_link_libraries(calforge_lib PUBLIC MPI::MPI_C)
   target_compile_definitions(calforge_lib PUBLIC CALFORGE_HAVE_MPI=1)

@@ -11,6 +11,9 @@
 // gives the shipped <set>.dcm, .a2l, .cdfx, .h, _calib.h and .csv.
 // --storage calib (c only) writes the calibratable header: const volatile
 // records in a named linker section, the memory the A2L fragment describes.
+// A C export also writes, beside the header, the runtime files it includes
+// (cf_lut.h, cf_lut.c: export/c_runtime_files.hpp), so that the output folder
+// compiles with only itself on the include path.
 // The input is fully checked first (read_h5: datasets, dims, checksums, NaN,
 // increasing axes, content hash); the output is written atomically: on any
 // error no output file appears and an existing one is left as it was.
@@ -23,6 +26,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/hdf5_io.hpp"
+#include "export/c_runtime_files.hpp"
 #include "export/ecu_exports.hpp"
 
 namespace cf::cli {
@@ -73,6 +77,10 @@ void run_export(const ExportOptions& o) {
     text += export_text(export_selection(s, which), o.format, storage);
   }
   write_file_atomic(o.out, text);
+  if (o.format == "c") {
+    const std::filesystem::path dir = std::filesystem::path(o.out).parent_path();
+    write_c_runtime_files(dir.empty() ? std::filesystem::path(".") : dir);
+  }
 }
 
 }  // namespace

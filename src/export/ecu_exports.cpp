@@ -3,6 +3,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "export/a2l.hpp"
+#include "export/c_runtime_files.hpp"
 #include "export/cdfx_writer.hpp"
 #include "export/csv.hpp"
 #include "export/dcm_writer.hpp"
@@ -66,6 +67,8 @@ EcuExports ecu_exports(const TableSet& set) {
       {n + "_calib.h", text("c", CStorage::calib)},
       {n + ".csv", text("csv")},
   };
+  // What the C headers include, so that the output folder compiles alone.
+  for (const auto& f : c_runtime_files()) e.files.push_back(f);
   return e;
 }
 

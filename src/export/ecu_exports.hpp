@@ -43,7 +43,9 @@ std::string export_text(const TableSet& set, const std::string& format, CStorage
 // `calforge export` makes of <set>.h5): <set>.dcm, <set>.a2l, <set>.cdfx and
 // <set>_calib.h (CStorage::calib, the memory the A2L describes) of the
 // tables that go into the ECU, the same ones as <set>.h, and <set>.csv of
-// every table but a calforge-rt plant, for people and spreadsheets.
+// every table but a calforge-rt plant, for people and spreadsheets; and the
+// runtime files the C headers include (export/c_runtime_files.hpp: cf_lut.h,
+// cf_lut.c), so that the folder compiles with only itself on the include path.
 // ecu_exports() generates them all in memory (and throws before anything is
 // written if one cannot be made); write_ecu_exports() writes each atomically.
 struct EcuExports {

@@ -170,6 +170,10 @@ TEST_F(ExportTablesOption, DefaultIsWhatTheMainJobWritesPerFormat) {
   const EcuExports e = ecu_exports(mixed_);
   for (const auto& [name, text] : e.files) {
     SCOPED_TRACE(name);
+    if (name.rfind("cf_", 0) == 0) {  // a runtime file: every C export writes it beside the header
+      EXPECT_EQ(test::read_text(dir_ / name), text);
+      continue;
+    }
     const std::string ext = fs::path(name).extension().string().substr(1);
     const bool calib = name == "demo_calib.h";
     ASSERT_EQ(run("--format " + std::string(calib || ext == "h" ? "c" : ext) + (calib ? " --storage calib" : "") +

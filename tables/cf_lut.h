@@ -1,0 +1,42 @@
+/* calforge runtime: clamped table lookups for the arrays in generated headers.
+ *
+ * Plain C99, no heap, no state. Axes are strictly increasing float arrays
+ * (checked by calforge when the tables were generated). Outside an axis the
+ * lookup CLAMPS to the end breakpoint: the value at the edge is returned, the
+ * table is never extrapolated.
+ *
+ * These raw lookups trust their arguments (the generated headers pass arrays
+ * whose sizes the generator checked); a NULL array or a zero size returns 0
+ * rather than reading anything. For tables that arrive at run time (a file, a
+ * calibration tool) bind them first: cf_table.h checks sizes, order and
+ * finiteness once, so that lookups can never read out of bounds.
+ *
+ * 2-D layout: z is row-major with the SECOND axis varying fastest:
+ *   z[ix * ny + iy] is the value at (x[ix], y[iy]).
+ */
+#ifndef CF_LUT_H
+#define CF_LUT_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Linear interpolation of y over breakpoints x (n >= 1), clamped at the ends. */
+float cf_lut1(const float *x, size_t n, const float *y, float xq);
+
+/* Bilinear interpolation of z over (x, y), clamped at the edges. */
+float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float *z, float xq,
+              float yq);
+
+/* Index i of the interval [x[i], x[i+1]] holding xq (0 <= i <= n-2, clamped),
+ * and the fraction f in [0, 1] of xq within it. For n <= 1 or x == NULL:
+ * i = 0, f = 0. f may be NULL. */
+size_t cf_lut_locate(const float *x, size_t n, float xq, float *f);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CF_LUT_H */
