@@ -13,6 +13,12 @@
  *
  * 2-D layout: z is row-major with the SECOND axis varying fastest:
  *   z[ix * ny + iy] is the value at (x[ix], y[iy]).
+ *
+ * The arrays are read through pointers to const volatile float, so the same
+ * functions serve the static const arrays of a generated header (converted
+ * implicitly) and the const volatile calibration records of a _calib.h
+ * (read as volatile, every call, with no cast that drops the qualifier:
+ * MISRA C:2012 rule 11.8). Each element is read once per call.
  */
 #ifndef CF_LUT_H
 #define CF_LUT_H
@@ -24,16 +30,16 @@ extern "C" {
 #endif
 
 /* Linear interpolation of y over breakpoints x (n >= 1), clamped at the ends. */
-float cf_lut1(const float *x, size_t n, const float *y, float xq);
+float cf_lut1(const volatile float *x, size_t n, const volatile float *y, float xq);
 
 /* Bilinear interpolation of z over (x, y), clamped at the edges. */
-float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float *z, float xq,
-              float yq);
+float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
+              const volatile float *z, float xq, float yq);
 
 /* Index i of the interval [x[i], x[i+1]] holding xq (0 <= i <= n-2, clamped),
  * and the fraction f in [0, 1] of xq within it. For n <= 1 or x == NULL:
  * i = 0, f = 0. f may be NULL. */
-size_t cf_lut_locate(const float *x, size_t n, float xq, float *f);
+size_t cf_lut_locate(const volatile float *x, size_t n, float xq, float *f);
 
 #ifdef __cplusplus
 }

@@ -81,8 +81,8 @@ struct ev_thesis_regen_torque_opt_Nm_rec {
 extern const volatile struct ev_thesis_regen_torque_opt_Nm_rec ev_thesis_regen_torque_opt_Nm;
 /* Bilinear interpolation over (soc_pct, motor_speed_rpm), clamped at the edges. */
 static inline float ev_thesis_regen_torque_opt_Nm_lookup(float soc_pct, float motor_speed_rpm) {
-    return cf_lut2((const float *)ev_thesis_regen_torque_opt_Nm.y, EV_THESIS_SOC_PCT_N, (const float *)ev_thesis_regen_torque_opt_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N,
-                   (const float *)ev_thesis_regen_torque_opt_Nm.v, soc_pct, motor_speed_rpm);
+    return cf_lut2(ev_thesis_regen_torque_opt_Nm.y, EV_THESIS_SOC_PCT_N, ev_thesis_regen_torque_opt_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N,
+                   ev_thesis_regen_torque_opt_Nm.v, soc_pct, motor_speed_rpm);
 }
 
 /* current_limit_torque_Nm [N*m]: generating torque at which the battery charge current reaches its limit (TOMS 748 root)
@@ -99,8 +99,8 @@ struct ev_thesis_current_limit_torque_Nm_rec {
 extern const volatile struct ev_thesis_current_limit_torque_Nm_rec ev_thesis_current_limit_torque_Nm;
 /* Bilinear interpolation over (soc_pct, motor_speed_rpm), clamped at the edges. */
 static inline float ev_thesis_current_limit_torque_Nm_lookup(float soc_pct, float motor_speed_rpm) {
-    return cf_lut2((const float *)ev_thesis_current_limit_torque_Nm.y, EV_THESIS_SOC_PCT_N, (const float *)ev_thesis_current_limit_torque_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N,
-                   (const float *)ev_thesis_current_limit_torque_Nm.v, soc_pct, motor_speed_rpm);
+    return cf_lut2(ev_thesis_current_limit_torque_Nm.y, EV_THESIS_SOC_PCT_N, ev_thesis_current_limit_torque_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N,
+                   ev_thesis_current_limit_torque_Nm.v, soc_pct, motor_speed_rpm);
 }
 
 /* motor_gen_torque_max_Nm [N*m]: motor generating-torque limit (magnitude)
@@ -115,7 +115,7 @@ struct ev_thesis_motor_gen_torque_max_Nm_rec {
 extern const volatile struct ev_thesis_motor_gen_torque_max_Nm_rec ev_thesis_motor_gen_torque_max_Nm;
 /* Linear interpolation over motor_speed_rpm, clamped at the ends. */
 static inline float ev_thesis_motor_gen_torque_max_Nm_lookup(float motor_speed_rpm) {
-    return cf_lut1((const float *)ev_thesis_motor_gen_torque_max_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N, (const float *)ev_thesis_motor_gen_torque_max_Nm.v, motor_speed_rpm);
+    return cf_lut1(ev_thesis_motor_gen_torque_max_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N, ev_thesis_motor_gen_torque_max_Nm.v, motor_speed_rpm);
 }
 
 /* current_limit_torque_nominal_Nm [N*m]: current_limit_torque_Nm at the nominal SOC 70 %
@@ -131,7 +131,7 @@ struct ev_thesis_current_limit_torque_nominal_Nm_rec {
 extern const volatile struct ev_thesis_current_limit_torque_nominal_Nm_rec ev_thesis_current_limit_torque_nominal_Nm;
 /* Linear interpolation over motor_speed_rpm, clamped at the ends. */
 static inline float ev_thesis_current_limit_torque_nominal_Nm_lookup(float motor_speed_rpm) {
-    return cf_lut1((const float *)ev_thesis_current_limit_torque_nominal_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N, (const float *)ev_thesis_current_limit_torque_nominal_Nm.v, motor_speed_rpm);
+    return cf_lut1(ev_thesis_current_limit_torque_nominal_Nm.x, EV_THESIS_MOTOR_SPEED_RPM_N, ev_thesis_current_limit_torque_nominal_Nm.v, motor_speed_rpm);
 }
 
 /* regen_force_opt_N [N]: tau* as braking force at the wheels (tau * n / (R_w * eta_trans))
@@ -148,8 +148,8 @@ struct ev_thesis_regen_force_opt_N_rec {
 extern const volatile struct ev_thesis_regen_force_opt_N_rec ev_thesis_regen_force_opt_N;
 /* Bilinear interpolation over (soc_pct, vehicle_speed_kmh), clamped at the edges. */
 static inline float ev_thesis_regen_force_opt_N_lookup(float soc_pct, float vehicle_speed_kmh) {
-    return cf_lut2((const float *)ev_thesis_regen_force_opt_N.y, EV_THESIS_SOC_PCT_N, (const float *)ev_thesis_regen_force_opt_N.x, EV_THESIS_VEHICLE_SPEED_KMH_N,
-                   (const float *)ev_thesis_regen_force_opt_N.v, soc_pct, vehicle_speed_kmh);
+    return cf_lut2(ev_thesis_regen_force_opt_N.y, EV_THESIS_SOC_PCT_N, ev_thesis_regen_force_opt_N.x, EV_THESIS_VEHICLE_SPEED_KMH_N,
+                   ev_thesis_regen_force_opt_N.v, soc_pct, vehicle_speed_kmh);
 }
 
 /* ---- definitions: in the one file that defines EV_THESIS_CALIB_DEFINE ---- */

@@ -69,7 +69,7 @@ struct scooter_rex_genset_engine_speed_rpm_rec {
 extern const volatile struct scooter_rex_genset_engine_speed_rpm_rec scooter_rex_genset_engine_speed_rpm;
 /* Linear interpolation over genset_power_kW, clamped at the ends. */
 static inline float scooter_rex_genset_engine_speed_rpm_lookup(float genset_power_kW) {
-    return cf_lut1((const float *)scooter_rex_genset_engine_speed_rpm.x, SCOOTER_REX_GENSET_POWER_KW_N, (const float *)scooter_rex_genset_engine_speed_rpm.v, genset_power_kW);
+    return cf_lut1(scooter_rex_genset_engine_speed_rpm.x, SCOOTER_REX_GENSET_POWER_KW_N, scooter_rex_genset_engine_speed_rpm.v, genset_power_kW);
 }
 
 /* genset_engine_torque_Nm [N*m]: engine torque on the optimal operating line
@@ -84,7 +84,7 @@ struct scooter_rex_genset_engine_torque_Nm_rec {
 extern const volatile struct scooter_rex_genset_engine_torque_Nm_rec scooter_rex_genset_engine_torque_Nm;
 /* Linear interpolation over genset_power_kW, clamped at the ends. */
 static inline float scooter_rex_genset_engine_torque_Nm_lookup(float genset_power_kW) {
-    return cf_lut1((const float *)scooter_rex_genset_engine_torque_Nm.x, SCOOTER_REX_GENSET_POWER_KW_N, (const float *)scooter_rex_genset_engine_torque_Nm.v, genset_power_kW);
+    return cf_lut1(scooter_rex_genset_engine_torque_Nm.x, SCOOTER_REX_GENSET_POWER_KW_N, scooter_rex_genset_engine_torque_Nm.v, genset_power_kW);
 }
 
 /* fuzzy_battery_power_kW [kW]: battery power P_ba(SOC, P_m): the 42-rule fuzzy system as its exact bilinear map
@@ -102,8 +102,8 @@ struct scooter_rex_fuzzy_battery_power_kW_rec {
 extern const volatile struct scooter_rex_fuzzy_battery_power_kW_rec scooter_rex_fuzzy_battery_power_kW;
 /* Bilinear interpolation over (fuzzy_soc_pct, fuzzy_motor_power_kW), clamped at the edges. */
 static inline float scooter_rex_fuzzy_battery_power_kW_lookup(float fuzzy_soc_pct, float fuzzy_motor_power_kW) {
-    return cf_lut2((const float *)scooter_rex_fuzzy_battery_power_kW.y, SCOOTER_REX_FUZZY_SOC_PCT_N, (const float *)scooter_rex_fuzzy_battery_power_kW.x, SCOOTER_REX_FUZZY_MOTOR_POWER_KW_N,
-                   (const float *)scooter_rex_fuzzy_battery_power_kW.v, fuzzy_soc_pct, fuzzy_motor_power_kW);
+    return cf_lut2(scooter_rex_fuzzy_battery_power_kW.y, SCOOTER_REX_FUZZY_SOC_PCT_N, scooter_rex_fuzzy_battery_power_kW.x, SCOOTER_REX_FUZZY_MOTOR_POWER_KW_N,
+                   scooter_rex_fuzzy_battery_power_kW.v, fuzzy_soc_pct, fuzzy_motor_power_kW);
 }
 
 /* genset_power_min_kW [kW]: generator minimum electrical output when on

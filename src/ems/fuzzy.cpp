@@ -87,7 +87,7 @@ FuzzyMap::FuzzyMap(const FuzzySystem& f) {
   for (std::size_t s = 0; s < kFuzzySocSets; ++s)
     for (std::size_t p = 0; p < kFuzzyPmSets; ++p) z[s * kFuzzyPmSets + p] = f.consequent_kW(s, p);
   const int rc = cf_fuzzy_map_bind(&map_, f.soc_peaks_pct.data(), f.pm_peaks_kW.data(), z.data());
-  if (rc != CF_FUZZY_OK) throw UserError("fuzzy system", std::string("cf_fuzzy_map_bind: ") + cf_fuzzy_map_message(rc));
+  if (rc != CF_OK) throw UserError("fuzzy system", std::string("cf_fuzzy_map_bind: ") + cf_strerror(rc));
 }
 
 }  // namespace cf

@@ -315,26 +315,25 @@ class Writer {
     s_ += "#ifdef " + define_macro() + "\n" + defs + "#endif /* " + define_macro() + " */\n";
   }
 
-  // Lookups over a record. The object is volatile so that the compiler never
-  // folds its values into code; cf_lut1/cf_lut2 take plain const pointers and,
-  // compiled in their own translation unit (cf_lut.c), read the memory on
-  // every call, so a value changed by the calibration tool is what they see.
+  // Lookups over a record. The object is const volatile so that the compiler
+  // never folds its values into code; cf_lut1/cf_lut2 read it through
+  // pointers to const volatile float (no cast drops the qualifier: MISRA
+  // C:2012 rule 11.8), so a value changed by the calibration tool is what
+  // every call sees.
   void calib_lookup(const Table& t, const std::string& obj) {
     const std::string fn = claim(obj + "_lookup");
     const TableAxis& a0 = t.axes[0];
     if (t.axes.size() == 1) {
       s_ += "/* Linear interpolation over " + a0.name + ", clamped at the ends. */\n";
       s_ += "static inline float " + fn + "(float " + a0.name + ") {\n";
-      s_ += "    return cf_lut1((const float *)" + obj + ".x, " + axis_macro(a0.name) + ", (const float *)" + obj +
-            ".v, " + a0.name + ");\n}\n";
+      s_ += "    return cf_lut1(" + obj + ".x, " + axis_macro(a0.name) + ", " + obj + ".v, " + a0.name + ");\n}\n";
       return;
     }
     const TableAxis& a1 = t.axes[1];
     s_ += "/* Bilinear interpolation over (" + a0.name + ", " + a1.name + "), clamped at the edges. */\n";
     s_ += "static inline float " + fn + "(float " + a0.name + ", float " + a1.name + ") {\n";
-    s_ += "    return cf_lut2((const float *)" + obj + ".y, " + axis_macro(a0.name) + ", (const float *)" + obj +
-          ".x, " + axis_macro(a1.name) + ",\n                   (const float *)" + obj + ".v, " + a0.name + ", " +
-          a1.name + ");\n}\n";
+    s_ += "    return cf_lut2(" + obj + ".y, " + axis_macro(a0.name) + ", " + obj + ".x, " + axis_macro(a1.name) +
+          ",\n                   " + obj + ".v, " + a0.name + ", " + a1.name + ");\n}\n";
   }
 
   void lookup(const Table& t, const std::string& array) {

@@ -188,9 +188,9 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_widen(pm, RT_T(fuzzy_motor_power_kW), CF_FUZZY_PM_SETS);
   rt_widen(map, RT_T(fuzzy_battery_power_kW), CF_FUZZY_MAP_SIZE);
   rc = cf_fuzzy_map_bind(&out->scooter.fuzzy, soc, pm, map);
-  if (rc != CF_FUZZY_OK) {
+  if (rc != CF_OK) {
     snprintf(err, errlen, "compiled-in map %s_fuzzy_battery_power_kW rejected by the runtime: %s", RT_STR(CF_RT_SET),
-             cf_fuzzy_map_message(rc));
+             cf_strerror(rc));
     return -1;
   }
   p->mass_kg = rt_widen1(RT_P(scooter_mass_kg));

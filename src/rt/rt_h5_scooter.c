@@ -22,9 +22,9 @@ static int rt_load_fuzzy(rt_ctx *c) {
   if (rt_map_read(c, "fuzzy_battery_power_kW", "kW", &soc, "fuzzy_soc_pct", &pm, "fuzzy_motor_power_kW", &map))
     return -1;
   rc = cf_fuzzy_map_bind(&c->out->scooter.fuzzy, soc.x, pm.x, map.z);
-  if (rc != CF_FUZZY_OK) {
+  if (rc != CF_OK) {
     snprintf(msg, sizeof msg, "map %s/fuzzy_battery_power_kW rejected by the runtime: %s", c->set,
-             cf_fuzzy_map_message(rc));
+             cf_strerror(rc));
     return rt_fail(c, msg);
   }
   return 0;

@@ -21,18 +21,18 @@ static int strictly_increasing(const double *v, size_t n) {
 int cf_fuzzy_map_bind(cf_fuzzy_map *m, const double *soc_peaks_pct, const double *pm_peaks_kW,
                       const double *map_kW) {
   size_t i;
-  if (m == NULL || soc_peaks_pct == NULL || pm_peaks_kW == NULL || map_kW == NULL) return CF_FUZZY_ENULL;
-  if (!all_finite(soc_peaks_pct, CF_FUZZY_SOC_SETS)) return CF_FUZZY_ESOC_NOT_FINITE;
-  if (!strictly_increasing(soc_peaks_pct, CF_FUZZY_SOC_SETS)) return CF_FUZZY_ESOC_ORDER;
-  if (!all_finite(pm_peaks_kW, CF_FUZZY_PM_SETS)) return CF_FUZZY_EPM_NOT_FINITE;
-  if (!strictly_increasing(pm_peaks_kW, CF_FUZZY_PM_SETS)) return CF_FUZZY_EPM_ORDER;
-  if (!all_finite(map_kW, CF_FUZZY_MAP_SIZE)) return CF_FUZZY_EMAP_NOT_FINITE;
+  if (m == NULL || soc_peaks_pct == NULL || pm_peaks_kW == NULL || map_kW == NULL) return CF_ERR_NULL;
+  if (!all_finite(soc_peaks_pct, CF_FUZZY_SOC_SETS)) return CF_ERR_AXIS_NONFINITE;
+  if (!strictly_increasing(soc_peaks_pct, CF_FUZZY_SOC_SETS)) return CF_ERR_AXIS_ORDER;
+  if (!all_finite(pm_peaks_kW, CF_FUZZY_PM_SETS)) return CF_ERR_AXIS_NONFINITE;
+  if (!strictly_increasing(pm_peaks_kW, CF_FUZZY_PM_SETS)) return CF_ERR_AXIS_ORDER;
+  if (!all_finite(map_kW, CF_FUZZY_MAP_SIZE)) return CF_ERR_VALUE_NONFINITE;
   for (i = 0; i < CF_FUZZY_SOC_SETS; ++i) m->soc_peaks_pct[i] = soc_peaks_pct[i];
   for (i = 0; i < CF_FUZZY_PM_SETS; ++i) m->pm_peaks_kW[i] = pm_peaks_kW[i];
   for (i = 0; i < CF_FUZZY_MAP_SIZE; ++i) m->map_kW[i] = map_kW[i];
   for (i = 0; i + 1 < CF_FUZZY_SOC_SETS; ++i) m->soc_inv_width[i] = 1.0 / (soc_peaks_pct[i + 1] - soc_peaks_pct[i]);
   for (i = 0; i + 1 < CF_FUZZY_PM_SETS; ++i) m->pm_inv_width[i] = 1.0 / (pm_peaks_kW[i + 1] - pm_peaks_kW[i]);
-  return CF_FUZZY_OK;
+  return CF_OK;
 }
 
 /* Interval i (0 .. n-2) of x among the n peaks c and the fraction in [0, 1],
@@ -67,18 +67,5 @@ double cf_fuzzy_map_eval(const cf_fuzzy_map *m, double soc_pct, double pm_kW) {
     const double a = z0[0] + fp * (z0[1] - z0[0]);
     const double b = z1[0] + fp * (z1[1] - z1[0]);
     return a + fs * (b - a);
-  }
-}
-
-const char *cf_fuzzy_map_message(int code) {
-  switch (code) {
-    case CF_FUZZY_OK: return "ok";
-    case CF_FUZZY_ENULL: return "a null pointer was passed";
-    case CF_FUZZY_ESOC_NOT_FINITE: return "an SOC set peak is not finite";
-    case CF_FUZZY_ESOC_ORDER: return "the SOC set peaks are not strictly increasing";
-    case CF_FUZZY_EPM_NOT_FINITE: return "a motor-power set peak is not finite";
-    case CF_FUZZY_EPM_ORDER: return "the motor-power set peaks are not strictly increasing";
-    case CF_FUZZY_EMAP_NOT_FINITE: return "a map value is not finite";
-    default: return "unknown cf_fuzzy_map return code";
   }
 }

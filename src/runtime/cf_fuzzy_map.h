@@ -27,6 +27,8 @@
 #ifndef CF_FUZZY_MAP_H
 #define CF_FUZZY_MAP_H
 
+#include "cf_status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,15 +36,6 @@ extern "C" {
 #define CF_FUZZY_SOC_SETS 7
 #define CF_FUZZY_PM_SETS 6
 #define CF_FUZZY_MAP_SIZE (CF_FUZZY_SOC_SETS * CF_FUZZY_PM_SETS)
-
-/* Return codes of cf_fuzzy_map_bind(). */
-#define CF_FUZZY_OK 0
-#define CF_FUZZY_ENULL (-1)           /* a null pointer */
-#define CF_FUZZY_ESOC_NOT_FINITE (-2) /* an SOC peak is NaN or infinite */
-#define CF_FUZZY_ESOC_ORDER (-3)      /* SOC peaks not strictly increasing */
-#define CF_FUZZY_EPM_NOT_FINITE (-4)  /* a P_m peak is NaN or infinite */
-#define CF_FUZZY_EPM_ORDER (-5)       /* P_m peaks not strictly increasing */
-#define CF_FUZZY_EMAP_NOT_FINITE (-6) /* a map value is NaN or infinite */
 
 typedef struct {
   double soc_peaks_pct[CF_FUZZY_SOC_SETS];
@@ -54,17 +47,16 @@ typedef struct {
 } cf_fuzzy_map;
 
 /* Checks and copies the 7 SOC peaks (%), the 6 P_m peaks (kW) and the 42 map
- * values (kW) into *m. Returns CF_FUZZY_OK or a negative code; on error *m is
- * left unchanged. */
+ * values (kW) into *m. Returns CF_OK or the runtime's shared code of the first
+ * problem (cf_status.h, named by cf_strerror): CF_ERR_NULL, CF_ERR_AXIS_NONFINITE
+ * or CF_ERR_AXIS_ORDER (SOC peaks checked before P_m peaks),
+ * CF_ERR_VALUE_NONFINITE (a map value); on error *m is left unchanged. */
 int cf_fuzzy_map_bind(cf_fuzzy_map *m, const double *soc_peaks_pct, const double *pm_peaks_kW,
                       const double *map_kW);
 
 /* P_ba (kW) at (soc_pct, pm_kW); both inputs clamped to the end peaks first
  * (the end sets are shoulders). A NaN input returns NaN. m must be bound. */
 double cf_fuzzy_map_eval(const cf_fuzzy_map *m, double soc_pct, double pm_kW);
-
-/* A short English text for a return code of cf_fuzzy_map_bind(). */
-const char *cf_fuzzy_map_message(int code);
 
 #ifdef __cplusplus
 }

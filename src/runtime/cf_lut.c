@@ -4,7 +4,7 @@
  * at or beyond an edge returns the stored edge value bit for bit. */
 static float cf_lerp(float a, float b, float f) { return ((1.0f - f) * a) + (f * b); }
 
-size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
+size_t cf_lut_locate(const volatile float *x, size_t n, float xq, float *f) {
   size_t lo = 0u;
   float frac = 0.0f;
   if ((x == NULL) || (n < 2u) || !(xq > x[0])) {
@@ -22,7 +22,10 @@ size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
       lo = ((x[lo + half] <= xq) ? (lo + half) : lo);
       len -= half;
     }
-    frac = (xq - x[lo]) / (x[lo + 1u] - x[lo]);
+    {
+      const float x0 = x[lo]; /* one read of each (volatile) breakpoint */
+      frac = (xq - x0) / (x[lo + 1u] - x0);
+    }
   }
   if (f != NULL) {
     *f = frac;
@@ -30,18 +33,24 @@ size_t cf_lut_locate(const float *x, size_t n, float xq, float *f) {
   return lo;
 }
 
-float cf_lut1(const float *x, size_t n, const float *y, float xq) {
+float cf_lut1(const volatile float *x, size_t n, const volatile float *y, float xq) {
   float r = 0.0f; /* nothing to read: 0, never out of bounds */
   if ((x != NULL) && (y != NULL) && (n > 0u)) {
     float f;
     const size_t i = cf_lut_locate(x, n, xq, &f);
-    r = (n < 2u) ? y[0] : cf_lerp(y[i], y[i + 1u], f);
+    if (n < 2u) {
+      r = y[0];
+    } else {
+      const float y0 = y[i];
+      const float y1 = y[i + 1u];
+      r = cf_lerp(y0, y1, f);
+    }
   }
   return r;
 }
 
-float cf_lut2(const float *x, size_t nx, const float *y, size_t ny, const float *z, float xq,
-              float yq) {
+float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
+              const volatile float *z, float xq, float yq) {
   float r = 0.0f;
   if ((x != NULL) && (y != NULL) && (z != NULL) && (nx > 0u) && (ny > 0u)) {
     float fx;

@@ -23,7 +23,7 @@ fi
 rt="$src/src/runtime"
 exe="$work/fuzz_runtime_tables"
 "$cc" -std=c99 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I"$rt" "$src/tests/fuzz/fuzz_runtime_tables.c" "$rt/cf_lut.c" "$rt/cf_table.c" -o "$exe"
+  -I"$rt" "$src/tests/fuzz/fuzz_runtime_tables.c" "$rt/cf_lut.c" "$rt/cf_table.c" "$rt/cf_status.c" -o "$exe"
 corpus="$work/corpus"
 rm -rf "$corpus"
 mkdir -p "$corpus"

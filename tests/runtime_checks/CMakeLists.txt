@@ -5,8 +5,8 @@ set(_rt_src ${CMAKE_SOURCE_DIR}/src/runtime)
 
 # cppcheck over src/runtime/: no findings allowed.
 add_test(NAME runtime_cppcheck COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cppcheck.sh ${CMAKE_SOURCE_DIR} strict)
-# The MISRA C:2012 add-on: informational (findings are listed in the README);
-# fails only if the add-on cannot run.
+# The MISRA C:2012 add-on over the runtime and every emitted header: fails on a
+# finding that misra_deviations.txt does not list.
 add_test(NAME runtime_misra_report
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_cppcheck.sh ${CMAKE_SOURCE_DIR} misra ${CMAKE_CURRENT_BINARY_DIR}/misra)
 
@@ -25,3 +25,5 @@ add_test(NAME fuzz_runtime_tables
                  ${CMAKE_CURRENT_BINARY_DIR}/fuzz_runtime 200000)
 set_tests_properties(runtime_cppcheck runtime_misra_report runtime_build_gcc runtime_build_clang
                      runtime_build_cortex-m4f fuzz_runtime_tables PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The add-on over every emitted header takes minutes on a loaded machine.
+set_tests_properties(runtime_misra_report PROPERTIES TIMEOUT 1800)

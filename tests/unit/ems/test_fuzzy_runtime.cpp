@@ -31,46 +31,46 @@ Raw raw_default() {
 TEST(FuzzyRuntime, BindRejectsBadInputWithItsCode) {
   cf_fuzzy_map m{};
   Raw r = raw_default();
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_FUZZY_OK);
-  EXPECT_EQ(cf_fuzzy_map_bind(nullptr, r.soc.data(), r.pm.data(), r.z.data()), CF_FUZZY_ENULL);
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), nullptr, r.z.data()), CF_FUZZY_ENULL);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_OK);
+  EXPECT_EQ(cf_fuzzy_map_bind(nullptr, r.soc.data(), r.pm.data(), r.z.data()), CF_ERR_NULL);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), nullptr, r.z.data()), CF_ERR_NULL);
   Raw a = r;
   a.soc[4] = a.soc[3];
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_FUZZY_ESOC_ORDER);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_ERR_AXIS_ORDER);
   a = r;
   a.soc[0] = INFINITY;
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_FUZZY_ESOC_NOT_FINITE);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_ERR_AXIS_NONFINITE);
   a = r;
   a.pm[5] = 3.5;  // below pm[4] = 4
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_FUZZY_EPM_ORDER);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_ERR_AXIS_ORDER);
   a = r;
   a.pm[2] = NAN;
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_FUZZY_EPM_NOT_FINITE);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_ERR_AXIS_NONFINITE);
   a = r;
   a.z[17] = NAN;
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_FUZZY_EMAP_NOT_FINITE);
-  // Each code has its own message; unknown codes say so.
-  EXPECT_NE(std::string(cf_fuzzy_map_message(CF_FUZZY_ESOC_ORDER)).find("strictly increasing"), std::string::npos);
-  EXPECT_NE(std::string(cf_fuzzy_map_message(CF_FUZZY_EMAP_NOT_FINITE)).find("map value"), std::string::npos);
-  EXPECT_NE(std::string(cf_fuzzy_map_message(42)).find("unknown"), std::string::npos);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, a.soc.data(), a.pm.data(), a.z.data()), CF_ERR_VALUE_NONFINITE);
+  // The runtime's one message function names them; the codes are the shared ones.
+  EXPECT_NE(std::string(cf_strerror(CF_ERR_AXIS_ORDER)).find("strictly increasing"), std::string::npos);
+  EXPECT_NE(std::string(cf_strerror(CF_ERR_VALUE_NONFINITE)).find("value is NaN or infinite"), std::string::npos);
+  EXPECT_NE(std::string(cf_strerror(42)).find("unknown"), std::string::npos);
 }
 
 TEST(FuzzyRuntime, FailedBindLeavesTheMapUnchanged) {
   cf_fuzzy_map m{};
   Raw r = raw_default();
-  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_FUZZY_OK);
+  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_OK);
   const double before = cf_fuzzy_map_eval(&m, 40.0, 2.5);
   Raw bad = r;
   for (double& z : bad.z) z = 100.0;
   bad.pm[1] = -5;  // out of order: rejected after nothing was copied
-  EXPECT_EQ(cf_fuzzy_map_bind(&m, bad.soc.data(), bad.pm.data(), bad.z.data()), CF_FUZZY_EPM_ORDER);
+  EXPECT_EQ(cf_fuzzy_map_bind(&m, bad.soc.data(), bad.pm.data(), bad.z.data()), CF_ERR_AXIS_ORDER);
   EXPECT_EQ(cf_fuzzy_map_eval(&m, 40.0, 2.5), before);
 }
 
 TEST(FuzzyRuntime, ClampsAtTheEndPeaksAndPropagatesNaN) {
   cf_fuzzy_map m{};
   Raw r = raw_default();
-  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_FUZZY_OK);
+  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_OK);
   EXPECT_EQ(cf_fuzzy_map_eval(&m, -20.0, -3.0), r.z[0]);
   EXPECT_EQ(cf_fuzzy_map_eval(&m, 150.0, 9.0), r.z[41]);
   EXPECT_EQ(cf_fuzzy_map_eval(&m, 50.0, 3.0), r.z[3 * 6 + 3]);
@@ -86,7 +86,7 @@ TEST(FuzzyRuntime, FuzzyMapIsTheRuntimeCode) {
   const FuzzyMap map(f);
   cf_fuzzy_map m{};
   Raw r = raw_default();
-  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_FUZZY_OK);
+  ASSERT_EQ(cf_fuzzy_map_bind(&m, r.soc.data(), r.pm.data(), r.z.data()), CF_OK);
   for (double soc = -5; soc <= 105; soc += 1.3)
     for (double pm = -1; pm <= 6; pm += 0.17) EXPECT_EQ(map.evaluate(soc, pm), cf_fuzzy_map_eval(&m, soc, pm));
 }

@@ -236,10 +236,12 @@ TEST(CHeaderCalib, RecordsWithTheirAxesXFirstInTheSection) {
   // No shared axis arrays (each record carries its axes); lookups read the records.
   EXPECT_EQ(h.find("demo_soc_pct["), std::string::npos);
   EXPECT_EQ(h.find("static const"), std::string::npos);
-  EXPECT_NE(h.find("return cf_lut2((const float *)demo_torque_Nm.y, DEMO_SOC_PCT_N, (const float *)demo_torque_Nm.x, "
-                   "DEMO_SPEED_RPM_N,"),
+  // ... as const volatile: no cast drops the qualifier (MISRA C:2012 rule 11.8).
+  EXPECT_NE(h.find("return cf_lut2(demo_torque_Nm.y, DEMO_SOC_PCT_N, demo_torque_Nm.x, DEMO_SPEED_RPM_N,\n"
+                   "                   demo_torque_Nm.v, soc_pct, speed_rpm);"),
             std::string::npos)
       << h;
+  EXPECT_EQ(h.find("(const float *)"), std::string::npos);
   EXPECT_EQ(h, calib_header(small_set()));
 }
 
