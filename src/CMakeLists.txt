@@ -58,7 +58,19 @@ cf_module(models DEPS cf_components cf_core)
 cf_module(regen DEPS cf_models Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT Boost::headers)
 cf_module(ev DEPS cf_regen cf_models nlohmann_json::nlohmann_json)
 cf_module(ems DEPS cf_models NLopt::nlopt nlohmann_json::nlohmann_json)
-cf_module(export DEPS cf_core LibXml2::LibXml2)
+cf_module(export DEPS cf_core LibXml2::LibXml2 PkgConfig::LIBELF)
+# The runtime files a generated C header needs, embedded in calforge so that
+# every C export writes them beside the header (export/c_runtime_files.hpp).
+set(CF_EMITTED_RUNTIME cf_lut.h cf_lut.c)
+set(_cf_rt_inc ${CMAKE_BINARY_DIR}/generated/export/c_runtime_files.inc)
+list(TRANSFORM CF_EMITTED_RUNTIME PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/ OUTPUT_VARIABLE _cf_rt_deps)
+string(REPLACE ";" "," _cf_rt_files "${CF_EMITTED_RUNTIME}")
+add_custom_command(OUTPUT ${_cf_rt_inc}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_cf_rt_inc} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/runtime
+          -DFILES=${_cf_rt_files} -P ${CMAKE_CURRENT_SOURCE_DIR}/export/embed_runtime.cmake
+  DEPENDS ${_cf_rt_deps} ${CMAKE_CURRENT_SOURCE_DIR}/export/embed_runtime.cmake
+  COMMENT "Embedding the emitted runtime sources" VERBATIM)
+target_sources(cf_export PRIVATE ${_cf_rt_inc})
 # pipeline: config -> tables -> files for each product (regen, scooter),
 # shared by the CLI and the study runner.
 cf_module(pipeline DEPS cf_ev cf_ems cf_export)
