@@ -5,7 +5,9 @@
 #include <utility>
 #include <vector>
 
+#include "core/plant_table_add.hpp"
 #include "models/brake_blend.hpp"
+#include "plant_ev_tables.h"
 #include "models/longitudinal.hpp"
 
 namespace cf {
@@ -19,61 +21,61 @@ TableSet plant_table_set(const EvModel& m) {
   set.provenance = m.provenance;
   // Vehicle and drivetrain (SPEC A.1, A.2).
   const VehicleParams& v = c.vehicle;
-  set.add_scalar("plant_vehicle_mass_kg", "kg", "vehicle mass m_v", v.mass_kg);
-  set.add_scalar("plant_wheel_mass_kg", "kg", "mass of each of the 4 wheels m_w (m_eq = m_v + 4 m_w)", v.wheel_mass_kg);
-  set.add_scalar("plant_frontal_area_m2", "m^2", "frontal area A_f", v.frontal_area_m2);
-  set.add_scalar("plant_drag_coefficient", "-", "aerodynamic drag coefficient C_d", v.drag_coefficient);
-  set.add_scalar("plant_wheel_radius_m", "m", "tyre rolling radius R_w", v.wheel_radius_m);
-  set.add_scalar("plant_rolling_resistance", "-", "rolling resistance coefficient c_rr", v.rolling_resistance);
-  set.add_scalar("plant_air_density_kg_m3", "kg/m^3", "air density", v.air_density_kg_m3);
-  set.add_scalar("plant_gravity_mps2", "m/s^2", "gravitational acceleration", v.gravity_mps2);
-  set.add_scalar("plant_gear_ratio", "-", "motor speed / wheel speed", c.drivetrain.gear_ratio);
-  set.add_scalar("plant_drivetrain_efficiency", "-", "drivetrain efficiency eta_trans", c.drivetrain.efficiency);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_vehicle_mass_kg), v.mass_kg);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_wheel_mass_kg), v.wheel_mass_kg);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_frontal_area_m2), v.frontal_area_m2);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_drag_coefficient), v.drag_coefficient);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_wheel_radius_m), v.wheel_radius_m);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_rolling_resistance), v.rolling_resistance);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_air_density_kg_m3), v.air_density_kg_m3);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_gravity_mps2), v.gravity_mps2);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_gear_ratio), c.drivetrain.gear_ratio);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_drivetrain_efficiency), c.drivetrain.efficiency);
   // Driver (SPEC A.3), SI gains.
-  set.add_scalar("plant_driver_kp_per_mps", "1/(m/s)", "PI driver: pedal fraction per m/s of speed error", c.driver.kp_per_mps);
-  set.add_scalar("plant_driver_ki_per_m", "1/m", "PI driver: pedal fraction per m of integrated speed error", c.driver.ki_per_m);
-  set.add_scalar("plant_driver_feed_forward", "-", "1: feed-forward of the force the reference needs, 0: pure PI",
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_driver_kp_per_mps), c.driver.kp_per_mps);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_driver_ki_per_m), c.driver.ki_per_m);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_driver_feed_forward),
          c.driver.feed_forward ? 1.0 : 0.0);
   // Friction brake and blending (SPEC A.6), scaled as the runtime gets them.
   const cf_blend_params bp = make_blend_params(c.brake, c.blending, v, c.drivetrain, Braking::kActive, m.name);
-  const TableAxis pedal{"plant_brake_pedal_frac", "-", "brake pedal position (0 .. 1)",
-                        std::vector<double>(bp.curve_pedal, bp.curve_pedal + bp.curve_n)};
-  set.add("plant_brake_force_N", "N", "friction force on the whole car at a pedal position (friction_scale applied)",
+  const TableAxis pedal = plant_axis(plant_ev_table(PLANT_EV_brake_pedal_frac),
+                        std::vector<double>(bp.curve_pedal, bp.curve_pedal + bp.curve_n));
+  add_plant_table(set, plant_ev_table(PLANT_EV_brake_force_N),
       {pedal}, std::vector<double>(bp.curve_force_N, bp.curve_force_N + bp.curve_n));
-  set.add_scalar("plant_brake_capacity_N", "N", "most force the friction brake gives (friction_scale applied)",
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_brake_capacity_N),
          bp.friction_capacity_N);
-  set.add_scalar("plant_brake_pedal_gain_N", "N", "G_brk: friction force of a full brake pedal", brake_pedal_gain_N(c.brake));
-  set.add_scalar("plant_blend_sample_time_s", "s", "regen torque command sample period (zero-order hold)",
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_brake_pedal_gain_N), brake_pedal_gain_N(c.brake));
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_sample_time_s),
          c.blending.sample_time_s);
-  set.add_scalar("plant_blend_torque_rate_limit_Nm", "N*m", "most change of the regen torque command per sample",
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_torque_rate_limit_Nm),
          c.blending.torque_rate_limit_Nm);
   // Simulation defaults.
-  set.add_scalar("plant_sim_dt_s", "s", "fixed simulation step", c.simulation.dt_s);
-  set.add_scalar("plant_sim_initial_soc_frac", "-", "battery SOC at the start of a run (fraction)", c.simulation.initial_soc);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_sim_dt_s), c.simulation.dt_s);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_sim_initial_soc_frac), c.simulation.initial_soc);
   // Motor + inverter (SPEC A.4), the scaled model's tables.
   const Motor& mo = m.motor;
-  const TableAxis w{"plant_motor_speed_rad_s", "rad/s", "motor speed", mo.drive_torque_max_Nm.axis().values()};
-  const TableAxis td{"plant_motor_drive_torque_Nm", "N*m", "motoring torque", mo.drive_efficiency.y().values()};
-  const TableAxis tg{"plant_motor_gen_torque_Nm", "N*m", "generating torque (magnitude)",
-                     mo.gen_efficiency.y().values()};
-  set.add("plant_motor_drive_torque_max_Nm", "N*m", "motoring torque limit over speed", {w},
+  const TableAxis w = plant_axis(plant_ev_table(PLANT_EV_motor_speed_rad_s), mo.drive_torque_max_Nm.axis().values());
+  const TableAxis td = plant_axis(plant_ev_table(PLANT_EV_motor_drive_torque_Nm), mo.drive_efficiency.y().values());
+  const TableAxis tg = plant_axis(plant_ev_table(PLANT_EV_motor_gen_torque_Nm),
+                     mo.gen_efficiency.y().values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_motor_drive_torque_max_Nm), {w},
       mo.drive_torque_max_Nm.values());
-  set.add("plant_motor_drive_efficiency", "-", "motoring efficiency (mechanical out / electrical in)", {w, td},
+  add_plant_table(set, plant_ev_table(PLANT_EV_motor_drive_efficiency), {w, td},
       mo.drive_efficiency.values());
-  set.add("plant_motor_gen_efficiency", "-", "generating efficiency (electrical out / mechanical in)", {w, tg},
+  add_plant_table(set, plant_ev_table(PLANT_EV_motor_gen_efficiency), {w, tg},
       mo.gen_efficiency.values());
   // Rint battery pack (SPEC A.5) at the configured temperature.
   const BatteryPack& b = m.pack;
-  const TableAxis soc{"plant_battery_soc_frac", "-", "battery state of charge (fraction)",
-                      b.voc_V.axis().values()};
-  set.add("plant_battery_voc_V", "V", "pack open-circuit voltage", {soc}, b.voc_V.values());
-  set.add("plant_battery_r_dis_ohm", "ohm", "pack resistance while discharging", {soc}, b.r_dis_ohm.values());
-  set.add("plant_battery_r_chg_ohm", "ohm", "pack resistance while charging", {soc}, b.r_chg_ohm.values());
-  set.add_scalar("plant_battery_capacity_Ah", "A*h", "pack capacity", b.capacity_Ah);
-  set.add_scalar("plant_battery_coulombic_efficiency", "-", "coulombic efficiency (on charge)", b.coulombic_eff);
-  set.add_scalar("plant_battery_voltage_min_V", "V", "pack terminal-voltage limit on discharge", b.voltage_min_V);
-  set.add_scalar("plant_battery_discharge_current_max_A", "A", "pack discharge-current limit", b.discharge_current_max_A);
-  set.add_scalar("plant_battery_connection_resistance_ohm", "ohm", "inverter <-> battery connection resistance",
+  const TableAxis soc = plant_axis(plant_ev_table(PLANT_EV_battery_soc_frac),
+                      b.voc_V.axis().values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_V), {soc}, b.voc_V.values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_dis_ohm), {soc}, b.r_dis_ohm.values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_chg_ohm), {soc}, b.r_chg_ohm.values());
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_capacity_Ah), b.capacity_Ah);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_coulombic_efficiency), b.coulombic_eff);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_voltage_min_V), b.voltage_min_V);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_discharge_current_max_A), b.discharge_current_max_A);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_connection_resistance_ohm),
          b.connection_resistance_ohm);
   mark_plant(set);
   return set;

@@ -13,8 +13,10 @@
 // (models/motor.hpp, models/battery.hpp), so that the C plant reproduces
 // `calforge ev simulate`.
 //
-// The names, units and shapes are the contract with src/rt/rt_tables.c: a
-// change here needs the same change there (the cross-check test notices).
+// The names, units and descriptions are declared once, in the list
+// plant/plant_ev_tables.h, which calforge-rt's readers (rt/rt_h5.c,
+// rt/rt_embedded.c) and problem checks (rt/rt_plant.c) expand too; the writer
+// here keeps the order of the file and supplies the values.
 #pragma once
 
 #include "core/table_set.hpp"

@@ -15,6 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "plant_ev_tables.h"
+#include "plant_scooter_tables.h"
 #include "rt_load.h"
 
 #define RT_STR_(a) #a
@@ -58,6 +60,9 @@ static void rt_widen(double *d, const float *f, size_t n) {
 /* Plant: set <set>_plant, tables plant_<name>: <set>_plant_plant_<name>. */
 #define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
 #define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
+/* Every scalar of the plant's list (plant_ev_tables.h, plant_scooter_tables.h):
+ * p->field = the header's plant_<id>, widened. */
+#define RT_WIDEN_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) p->field = rt_widen1(RT_P(id));
 
 /* Both plants' headers hold the motor maps (speed axis shared by the drive
  * and generating maps) and V_oc over SOC under the same names. */
@@ -100,6 +105,7 @@ static double rt_tmax[RT_NW], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
 int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_plant *p = &out->model.plant;
+  char why[256];
   const char *problem;
   size_t i;
   int rc;
@@ -113,30 +119,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
              cf_strerror(rc));
     return -1;
   }
-  p->mass_kg = rt_widen1(RT_P(vehicle_mass_kg));
-  p->wheel_mass_kg = rt_widen1(RT_P(wheel_mass_kg));
-  p->frontal_area_m2 = rt_widen1(RT_P(frontal_area_m2));
-  p->drag_coefficient = rt_widen1(RT_P(drag_coefficient));
-  p->wheel_radius_m = rt_widen1(RT_P(wheel_radius_m));
-  p->rolling_resistance = rt_widen1(RT_P(rolling_resistance));
-  p->air_density_kg_m3 = rt_widen1(RT_P(air_density_kg_m3));
-  p->gravity_mps2 = rt_widen1(RT_P(gravity_mps2));
-  p->gear_ratio = rt_widen1(RT_P(gear_ratio));
-  p->drivetrain_efficiency = rt_widen1(RT_P(drivetrain_efficiency));
-  p->kp_per_mps = rt_widen1(RT_P(driver_kp_per_mps));
-  p->ki_per_m = rt_widen1(RT_P(driver_ki_per_m));
-  p->feed_forward = RT_P(driver_feed_forward) == 1.0f;
-  p->brake_capacity_N = rt_widen1(RT_P(brake_capacity_N));
-  p->brake_pedal_gain_N = rt_widen1(RT_P(brake_pedal_gain_N));
-  p->blend_sample_time_s = rt_widen1(RT_P(blend_sample_time_s));
-  p->blend_torque_rate_limit_Nm = rt_widen1(RT_P(blend_torque_rate_limit_Nm));
-  p->dt_s = rt_widen1(RT_P(sim_dt_s));
-  p->initial_soc = rt_widen1(RT_P(sim_initial_soc_frac));
-  p->battery_capacity_Ah = rt_widen1(RT_P(battery_capacity_Ah));
-  p->battery_coulombic_eff = rt_widen1(RT_P(battery_coulombic_efficiency));
-  p->battery_voltage_min_V = rt_widen1(RT_P(battery_voltage_min_V));
-  p->battery_discharge_current_max_A = rt_widen1(RT_P(battery_discharge_current_max_A));
-  p->battery_connection_resistance_ohm = rt_widen1(RT_P(battery_connection_resistance_ohm));
+  PLANT_EV_SCALARS(RT_WIDEN_SCALAR)
   if (RT_NPEDAL > CF_BLEND_CURVE_MAX) {
     snprintf(err, errlen, "compiled-in brake curve has more than %d points", CF_BLEND_CURVE_MAX);
     return -1;
@@ -156,7 +139,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   p->battery_r_dis_ohm.v = rt_rdis;
   p->battery_r_chg_ohm.x = p->battery_voc_V.x;
   p->battery_r_chg_ohm.v = rt_rchg;
-  problem = rt_plant_problem(p);
+  problem = rt_plant_problem(p, why, sizeof why);
   if (problem != NULL) {
     snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
     return -1;
@@ -173,6 +156,7 @@ static double rt_gp[RT_NGP], rt_fuel[RT_NGP];
 int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
   rt_scooter_plant *p = &out->scooter.plant;
   double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], map[CF_FUZZY_MAP_SIZE];
+  char why[256];
   const char *problem;
   int rc;
   (void)path;
@@ -193,41 +177,14 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
              cf_strerror(rc));
     return -1;
   }
-  p->mass_kg = rt_widen1(RT_P(scooter_mass_kg));
-  p->road_load_A_N = rt_widen1(RT_P(road_load_A_N));
-  p->road_load_B_N_per_kmh2 = rt_widen1(RT_P(road_load_B_N_per_kmh2));
-  p->gravity_mps2 = rt_widen1(RT_P(gravity_mps2));
-  p->gear_ratio = rt_widen1(RT_P(gear_ratio));
-  p->drivetrain_efficiency = rt_widen1(RT_P(drivetrain_efficiency));
-  p->wheel_radius_m = rt_widen1(RT_P(wheel_radius_m));
-  p->motor_torque_max_Nm = rt_widen1(RT_P(motor_torque_max_Nm));
-  p->motor_power_max_W = rt_widen1(RT_P(motor_power_max_W));
-  p->motor_speed_max_rad_s = rt_widen1(RT_P(motor_speed_max_rad_s));
-  p->motor_regen = RT_P(motor_regen) == 1.0f;
-  p->battery_r_ohm = rt_widen1(RT_P(battery_r_ohm));
-  p->battery_capacity_As = rt_widen1(RT_P(battery_capacity_As));
-  p->battery_charge_current_max_A = rt_widen1(RT_P(battery_charge_current_max_A));
-  p->battery_discharge_current_max_A = rt_widen1(RT_P(battery_discharge_current_max_A));
-  p->battery_soc_min = rt_widen1(RT_P(battery_soc_min_frac));
-  p->battery_soc_max = rt_widen1(RT_P(battery_soc_max_frac));
-  p->genset_power_min_W = rt_widen1(RT_P(genset_power_min_W));
-  p->genset_power_max_W = rt_widen1(RT_P(genset_power_max_W));
-  p->genset_efficiency = rt_widen1(RT_P(genset_efficiency));
-  p->genset_rate_limit_W_per_s = rt_widen1(RT_P(genset_rate_limit_W_per_s));
-  p->genset_time_constant_s = rt_widen1(RT_P(genset_time_constant_s));
-  p->genset_start_fuel_g = rt_widen1(RT_P(genset_start_fuel_g));
-  p->genset_best_fuel_per_elec_g_per_J = rt_widen1(RT_P(genset_best_fuel_per_elec_g_per_J));
-  p->ems_soc_low = rt_widen1(RT_P(ems_soc_low_frac));
-  p->ems_soc_high = rt_widen1(RT_P(ems_soc_high_frac));
-  p->dt_s = rt_widen1(RT_P(sim_dt_s));
-  p->initial_soc = rt_widen1(RT_P(sim_initial_soc_frac));
+  PLANT_SCOOTER_SCALARS(RT_WIDEN_SCALAR)
   rt_motor_maps_and_voc(&p->motor_drive_efficiency, &p->motor_gen_efficiency, &p->battery_voc_V);
   rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);
   rt_widen(rt_fuel, RT_P(genset_fuel_rate_g_per_s), RT_NGP);
   p->genset_fuel_rate_g_per_s.x.x = rt_gp;
   p->genset_fuel_rate_g_per_s.x.n = RT_NGP;
   p->genset_fuel_rate_g_per_s.v = rt_fuel;
-  problem = rt_scooter_plant_problem(p);
+  problem = rt_scooter_plant_problem(p, why, sizeof why);
   if (problem != NULL) {
     snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
     return -1;

@@ -16,6 +16,11 @@
 
 #include "rt_h5_read.h"
 #include "rt_h5_hash.h"
+#include "plant_ev_tables.h"
+#include "plant_scooter_tables.h"
+
+/* Name and unit of plant table <id> (the list), as two arguments. */
+#define RT_NU(id) PLANT_EV_NAME_UNIT(id)
 
 int rt_load_reads_files(void) { return 1; }
 
@@ -176,6 +181,7 @@ int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
   }
   a->x = v;
   a->n = (size_t)dims[0];
+  a->name = name;
   return 0;
 }
 
@@ -209,52 +215,35 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsi
   return 0;
 }
 
-int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
-                         rt_curve *out) {
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out) {
   hsize_t dims[2];
   double *v;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
-  if (rt_check_dim(c, name, 0, xname, dims[0], x->n) != 0) return -1;
+  if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
   out->x = *x;
   out->v = v;
   return 0;
 }
 
-int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname,
-                       const rt_axis *y, const char *yname, rt_map *out) {
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out) {
   hsize_t dims[2];
   double *v;
   if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
-  if (rt_check_size(c, name, 0, xname, dims[0], x->n) || rt_check_size(c, name, 1, yname, dims[1], y->n)) return -1;
-  if (rt_check_dim(c, name, 0, xname, dims[0], x->n) != 0) return -1;
-  if (rt_check_dim(c, name, 1, yname, dims[1], y->n) != 0) return -1;
+  if (rt_check_size(c, name, 0, x->name, dims[0], x->n) || rt_check_size(c, name, 1, y->name, dims[1], y->n)) return -1;
+  if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
+  if (rt_check_dim(c, name, 1, y->name, dims[1], y->n) != 0) return -1;
   out->x = *x;
   out->y = *y;
   out->z = v;
   return 0;
 }
 
-int rt_flag(rt_ctx *c, const char *name, int *out) {
-  char msg[512];
-  double v;
-  if (rt_scalar(c, name, "-", &v) != 0) return -1;
-  if (v != 0.0 && v != 1.0) {
-    snprintf(msg, sizeof msg, "dataset %s/%s = %g: must be 0 or 1", c->set, name, v);
-    return rt_fail(c, msg);
-  }
-  *out = v == 1.0;
-  return 0;
-}
-
 int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
   rt_axis td, tg;
-  return rt_axis_read(c, "plant_motor_speed_rad_s", "rad/s", w) ||
-                 rt_axis_read(c, "plant_motor_drive_torque_Nm", "N*m", &td) ||
-                 rt_axis_read(c, "plant_motor_gen_torque_Nm", "N*m", &tg) ||
-                 rt_map_read(c, "plant_motor_drive_efficiency", "-", w, "plant_motor_speed_rad_s", &td,
-                             "plant_motor_drive_torque_Nm", drive) ||
-                 rt_map_read(c, "plant_motor_gen_efficiency", "-", w, "plant_motor_speed_rad_s", &tg,
-                             "plant_motor_gen_torque_Nm", gen)
+  return rt_axis_read(c, RT_NU(motor_speed_rad_s), w) || rt_axis_read(c, RT_NU(motor_drive_torque_Nm), &td) ||
+                 rt_axis_read(c, RT_NU(motor_gen_torque_Nm), &tg) ||
+                 rt_map_read(c, RT_NU(motor_drive_efficiency), w, &td, drive) ||
+                 rt_map_read(c, RT_NU(motor_gen_efficiency), w, &tg, gen)
              ? -1
              : 0;
 }
@@ -300,35 +289,14 @@ static int rt_load_ev(rt_ctx *c) {
     return rt_fail(c, msg);
   }
   /* The plant (ev/plant_tables.cpp). */
-  if (rt_scalar(c, "plant_vehicle_mass_kg", "kg", &p->mass_kg) ||
-      rt_scalar(c, "plant_wheel_mass_kg", "kg", &p->wheel_mass_kg) ||
-      rt_scalar(c, "plant_frontal_area_m2", "m^2", &p->frontal_area_m2) ||
-      rt_scalar(c, "plant_drag_coefficient", "-", &p->drag_coefficient) ||
-      rt_scalar(c, "plant_wheel_radius_m", "m", &p->wheel_radius_m) ||
-      rt_scalar(c, "plant_rolling_resistance", "-", &p->rolling_resistance) ||
-      rt_scalar(c, "plant_air_density_kg_m3", "kg/m^3", &p->air_density_kg_m3) ||
-      rt_scalar(c, "plant_gravity_mps2", "m/s^2", &p->gravity_mps2) ||
-      rt_scalar(c, "plant_gear_ratio", "-", &p->gear_ratio) ||
-      rt_scalar(c, "plant_drivetrain_efficiency", "-", &p->drivetrain_efficiency) ||
-      rt_scalar(c, "plant_driver_kp_per_mps", "1/(m/s)", &p->kp_per_mps) ||
-      rt_scalar(c, "plant_driver_ki_per_m", "1/m", &p->ki_per_m) ||
-      rt_flag(c, "plant_driver_feed_forward", &p->feed_forward) ||
-      rt_scalar(c, "plant_brake_capacity_N", "N", &p->brake_capacity_N) ||
-      rt_scalar(c, "plant_brake_pedal_gain_N", "N", &p->brake_pedal_gain_N) ||
-      rt_scalar(c, "plant_blend_sample_time_s", "s", &p->blend_sample_time_s) ||
-      rt_scalar(c, "plant_blend_torque_rate_limit_Nm", "N*m", &p->blend_torque_rate_limit_Nm) ||
-      rt_scalar(c, "plant_sim_dt_s", "s", &p->dt_s) ||
-      rt_scalar(c, "plant_sim_initial_soc_frac", "-", &p->initial_soc) ||
-      rt_scalar(c, "plant_battery_capacity_Ah", "A*h", &p->battery_capacity_Ah) ||
-      rt_scalar(c, "plant_battery_coulombic_efficiency", "-", &p->battery_coulombic_eff) ||
-      rt_scalar(c, "plant_battery_voltage_min_V", "V", &p->battery_voltage_min_V) ||
-      rt_scalar(c, "plant_battery_discharge_current_max_A", "A", &p->battery_discharge_current_max_A) ||
-      rt_scalar(c, "plant_battery_connection_resistance_ohm", "ohm", &p->battery_connection_resistance_ohm))
-    return -1;
+  /* every scalar of the list (plant_ev_tables.h); their bounds: rt_plant.c */
+#define RT_EV_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) \
+  rt_scalar(c, plant_ev_table(PLANT_EV_##id)->name, unit, &p->field) ||
+  if (PLANT_EV_SCALARS(RT_EV_SCALAR) 0) return -1;
+#undef RT_EV_SCALAR
   {
     rt_curve brake;
-    if (rt_axis_read(c, "plant_brake_pedal_frac", "-", &pedal) ||
-        rt_curve_read(c, "plant_brake_force_N", "N", &pedal, "plant_brake_pedal_frac", &brake))
+    if (rt_axis_read(c, RT_NU(brake_pedal_frac), &pedal) || rt_curve_read(c, RT_NU(brake_force_N), &pedal, &brake))
       return -1;
     if (pedal.n < 2 || pedal.n > CF_BLEND_CURVE_MAX) {
       snprintf(msg, sizeof msg, "axis %s/plant_brake_pedal_frac has %lu points: the runtime takes 2 .. %d", c->set,
@@ -342,15 +310,15 @@ static int rt_load_ev(rt_ctx *c) {
     }
   }
   if (rt_motor_maps_read(c, &w, &p->motor_drive_efficiency, &p->motor_gen_efficiency) ||
-      rt_curve_read(c, "plant_motor_drive_torque_max_Nm", "N*m", &w, "plant_motor_speed_rad_s",
-                    &p->motor_drive_torque_max_Nm) ||
-      rt_axis_read(c, "plant_battery_soc_frac", "-", &bsoc) ||
-      rt_curve_read(c, "plant_battery_voc_V", "V", &bsoc, "plant_battery_soc_frac", &p->battery_voc_V) ||
-      rt_curve_read(c, "plant_battery_r_dis_ohm", "ohm", &bsoc, "plant_battery_soc_frac", &p->battery_r_dis_ohm) ||
-      rt_curve_read(c, "plant_battery_r_chg_ohm", "ohm", &bsoc, "plant_battery_soc_frac", &p->battery_r_chg_ohm))
+      rt_curve_read(c, RT_NU(motor_drive_torque_max_Nm), &w, &p->motor_drive_torque_max_Nm) ||
+      rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
+      rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||
+      rt_curve_read(c, RT_NU(battery_r_dis_ohm), &bsoc, &p->battery_r_dis_ohm) ||
+      rt_curve_read(c, RT_NU(battery_r_chg_ohm), &bsoc, &p->battery_r_chg_ohm))
     return -1;
   {
-    const char *problem = rt_plant_problem(p);
+    char why[256];
+    const char *problem = rt_plant_problem(p, why, sizeof why);
     cf_blend_params bp;
     if (problem != NULL) {
       snprintf(msg, sizeof msg, "plant of %s: %s", c->set, problem);
@@ -422,7 +390,7 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     return -1;
   }
   /* The scooter's set is told by its plant (ems/scooter_plant_tables.hpp). */
-  if (H5Lexists(c.group, "plant_scooter_mass_kg", H5P_DEFAULT) > 0) {
+  if (H5Lexists(c.group, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name, H5P_DEFAULT) > 0) {
     out->kind = RT_KIND_SCOOTER;
     snprintf(out->scooter.name, sizeof out->scooter.name, "%s", c.set);
     rc = rt_load_scooter(&c);

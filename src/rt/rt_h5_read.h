@@ -31,12 +31,11 @@ int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a);
  * and that axis is attached to it as its dimension scale). */
 int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
 int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
-int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname, rt_curve *out);
-int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const char *xname, const rt_axis *y,
-                const char *yname, rt_map *out);
+/* A curve over axis x / a map over axes x, y (as rt_axis_read returned them,
+ * names set): the sizes match and the file attaches those axes. */
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out);
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out);
 
-/* A 0/1 flag stored as a unitless scalar ("dataset S/N = v: must be 0 or 1"). */
-int rt_flag(rt_ctx *c, const char *name, int *out);
 /* The motor's efficiency maps, as both plants store them: the shared speed
  * axis plant_motor_speed_rad_s (out in w), the drive and generating maps on
  * their own torque axes. */

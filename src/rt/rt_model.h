@@ -27,6 +27,7 @@ extern "C" {
 typedef struct {
   const double *x;
   size_t n;
+  const char *name; /* the axis table's name (for messages; NULL if none) */
 } rt_axis;
 typedef struct {
   rt_axis x;
@@ -43,8 +44,7 @@ typedef struct {
   double rolling_resistance, air_density_kg_m3, gravity_mps2;
   double gear_ratio, drivetrain_efficiency;
   /* PI driver: pedal fraction per m/s and per m; feed-forward on (1) / off (0) */
-  double kp_per_mps, ki_per_m;
-  int feed_forward;
+  double kp_per_mps, ki_per_m, feed_forward;
   /* friction brake (scaled) and regen blending */
   size_t brake_n;
   double brake_pedal[CF_BLEND_CURVE_MAX]; /* fraction, strictly increasing */
@@ -72,11 +72,11 @@ typedef struct {
 double rt_curve_at(const rt_curve *c, double x);
 double rt_map_at(const rt_map *m, double x, double y);
 
-/* Checks the plant for what the simulator divides by or indexes: positive
- * masses, radii, ratios, capacities; curves bound (n >= 1, arrays present,
- * axes increasing, values finite). Returns NULL if fine, else a static
- * sentence naming the first problem. */
-const char *rt_plant_problem(const rt_plant *p);
+/* Checks the plant: every scalar against its bounds in the table list
+ * (plant_ev_tables.h), then what the simulator divides by or indexes (curves
+ * bound, axes increasing, values finite, shared axes). Returns NULL if fine,
+ * else one line naming the first problem (in buf, or a static sentence). */
+const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len);
 
 #ifdef __cplusplus
 }

@@ -37,8 +37,7 @@ typedef struct {
   double gear_ratio, drivetrain_efficiency, wheel_radius_m;
   /* motor envelope: torque_max up to corner = power_max / torque_max, then
    * power_max / w, 0 beyond speed_max; regen 1 / 0 */
-  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s;
-  int motor_regen;
+  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen;
   rt_map motor_drive_efficiency, motor_gen_efficiency; /* over (rad/s, N*m) */
   /* Rint battery: V_oc over SOC (one point: constant) */
   rt_curve battery_voc_V;
@@ -59,9 +58,10 @@ typedef struct {
   rt_scooter_plant plant;
 } rt_scooter_model;
 
-/* NULL if the plant is usable, else a static sentence naming the first
- * problem (what the simulator divides by or indexes). In rt_plant.c. */
-const char *rt_scooter_plant_problem(const rt_scooter_plant *p);
+/* NULL if the plant is usable, else one line naming the first problem (in
+ * buf, or a static sentence): the scalars against their bounds in the table
+ * list (plant_scooter_tables.h), then the rules between tables. In rt_plant.c. */
+const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_t len);
 
 /* Per step of dt: the demand the strategy sees and what the ledger needs. */
 typedef struct {

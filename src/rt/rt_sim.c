@@ -189,7 +189,10 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
   memset(r, 0, sizeof *r);
   memset(&hints, 0, sizeof hints);
-  if (rt_plant_problem(&m->plant) != NULL) return CF_ERR_BADPARAM;
+  {
+    char why[256];
+    if (rt_plant_problem(&m->plant, why, sizeof why) != NULL) return CF_ERR_BADPARAM;
+  }
   if (cf_table2_check(&m->regen) != CF_OK) return CF_ERR_UNBOUND;
   if (c == NULL || c->n < 2) return CF_ERR_BADPARAM;
   if (!(dt > 0.0) || !(dt <= 1e300) || !(soc0 >= 0.0 && soc0 <= 1.0)) return CF_ERR_BADPARAM;
@@ -218,7 +221,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   kw_to_rpm = 1.0 / RT_RPM_TO_RAD_PER_S;
   driver.kp_per_mps = p->kp_per_mps;
   driver.ki_per_m = p->ki_per_m;
-  driver.feed_forward = p->feed_forward;
+  driver.feed_forward = p->feed_forward == 1.0;
 
   memset(&bp, 0, sizeof bp);
   bp.strategy = braking;

@@ -234,6 +234,17 @@ TEST_F(CalforgeRtBadTables, UnitNotTheRuntimes) {
   expect_rejected(g, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
 }
 
+// The plant's scalars are checked against the bounds of the table list
+// (plant/plant_ev_tables.h), which are the config schema's: gravity 9.7 .. 9.9.
+TEST_F(CalforgeRtBadTables, PlantScalarOutsideTheSchemasRange) {
+  const fs::path f = copy("gravity");
+  H5Edit(f).write("plant_gravity_mps2", {9.6});
+  expect_rejected(f, "plant of ev_thesis: plant_gravity_mps2 = 9.6: must be in 9.7 .. 9.9 m/s^2");
+  const fs::path g = copy("feed_forward");
+  H5Edit(g).write("plant_driver_feed_forward", {0.5});
+  expect_rejected(g, "plant of ev_thesis: plant_driver_feed_forward = 0.5: must be 0 or 1");
+}
+
 TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {
   expect_rejected(tmp_ / "absent.h5", "cannot open the table file");
   cf::test::write_text(tmp_ / "text.h5", "not an HDF5 file\n");

@@ -238,7 +238,7 @@ TEST_F(CalforgeRtScooterBadTables, UnitOrPlantOutOfRange) {
   expect_rejected(f, "plant_road_load_B_N_per_kmh2 has unit \"N/(m/s)^2\": calforge-rt expects \"N/(km/h)^2\"", kEce);
   const fs::path g = copy("soc_range");
   set_scalar(g, "plant_battery_soc_max_frac", 1.5);
-  expect_rejected(g, "plant of scooter_rex_fuzzy: battery SOC range must satisfy 0 <= min < max <= 1", kEce);
+  expect_rejected(g, "plant of scooter_rex_fuzzy: plant_battery_soc_max_frac = 1.5: must be in 0 .. 1", kEce);
   const fs::path h = copy("genset");
   set_scalar(h, "plant_genset_power_max_W", 500.0);
   expect_rejected(h, "genset power range must satisfy 0 < min < max", kEce);

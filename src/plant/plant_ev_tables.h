@@ -1,0 +1,91 @@
+/* The EV plant tables (ev/plant_tables.hpp: the set <name>_plant), declared
+ * once. PLANT_EV_SCALARS(X) lists the scalars as
+ *   X(kind, field, id, unit, min, min_open, max, description)
+ * with `field` the member of calforge-rt's rt_plant (rt/rt_model.h), `id`
+ * the table name without its "plant_" prefix (also the identifier the
+ * emitted C header uses: <set>_plant_plant_<id>), and the bounds: where the
+ * value comes straight from a config key they are the config schema's
+ * (models/vehicle.cpp, models/brake_blend.cpp, ev/sim_params.cpp; the test
+ * tests/unit/plant/test_plant_tables.cpp holds them together), elsewhere the
+ * least the simulator needs (> 0 where it divides). PLANT_EV_ARRAYS(Y) lists
+ * the axes, curves and maps as Y(id, unit, description); their checks are
+ * structural (rt/rt_plant.c).
+ *
+ * The order here is not the file's: the writer (ev/plant_tables.cpp) adds the
+ * tables in its own order. Plain C99, valid C++. */
+#ifndef PLANT_EV_TABLES_H
+#define PLANT_EV_TABLES_H
+
+#include "plant_tables.h"
+
+#define PLANT_EV_SCALARS(X)                                                                                           \
+  X(PLANT_REAL, mass_kg, vehicle_mass_kg, "kg", 0.0, 1, 100000.0, "vehicle mass m_v")                                \
+  X(PLANT_REAL, wheel_mass_kg, wheel_mass_kg, "kg", 0.0, 0, 1000.0,                                                  \
+    "mass of each of the 4 wheels m_w (m_eq = m_v + 4 m_w)")                                                         \
+  X(PLANT_REAL, frontal_area_m2, frontal_area_m2, "m^2", 0.0, 1, 50.0, "frontal area A_f")                            \
+  X(PLANT_REAL, drag_coefficient, drag_coefficient, "-", 0.0, 0, 3.0, "aerodynamic drag coefficient C_d")             \
+  X(PLANT_REAL, wheel_radius_m, wheel_radius_m, "m", 0.0, 1, 3.0, "tyre rolling radius R_w")                          \
+  X(PLANT_REAL, rolling_resistance, rolling_resistance, "-", 0.0, 0, 0.5, "rolling resistance coefficient c_rr")      \
+  X(PLANT_REAL, air_density_kg_m3, air_density_kg_m3, "kg/m^3", 0.0, 1, 2.0, "air density")                          \
+  X(PLANT_REAL, gravity_mps2, gravity_mps2, "m/s^2", 9.7, 0, 9.9, "gravitational acceleration")                      \
+  X(PLANT_REAL, gear_ratio, gear_ratio, "-", 0.0, 1, 100.0, "motor speed / wheel speed")                              \
+  X(PLANT_REAL, drivetrain_efficiency, drivetrain_efficiency, "-", 0.0, 1, 1.0, "drivetrain efficiency eta_trans")    \
+  X(PLANT_REAL, kp_per_mps, driver_kp_per_mps, "1/(m/s)", 0.0, 0, PLANT_NO_MAX,                                      \
+    "PI driver: pedal fraction per m/s of speed error")                                                              \
+  X(PLANT_REAL, ki_per_m, driver_ki_per_m, "1/m", 0.0, 0, PLANT_NO_MAX,                                              \
+    "PI driver: pedal fraction per m of integrated speed error")                                                     \
+  X(PLANT_FLAG, feed_forward, driver_feed_forward, "-", 0.0, 0, 1.0,                                                 \
+    "1: feed-forward of the force the reference needs, 0: pure PI")                                                  \
+  X(PLANT_REAL, brake_capacity_N, brake_capacity_N, "N", 0.0, 0, PLANT_NO_MAX,                                       \
+    "most force the friction brake gives (friction_scale applied)")                                                  \
+  X(PLANT_REAL, brake_pedal_gain_N, brake_pedal_gain_N, "N", 0.0, 1, PLANT_NO_MAX,                                   \
+    "G_brk: friction force of a full brake pedal")                                                                   \
+  X(PLANT_REAL, blend_sample_time_s, blend_sample_time_s, "s", 0.0, 1, 10.0,                                         \
+    "regen torque command sample period (zero-order hold)")                                                          \
+  X(PLANT_REAL, blend_torque_rate_limit_Nm, blend_torque_rate_limit_Nm, "N*m", 0.0, 1, 10000.0,                      \
+    "most change of the regen torque command per sample")                                                            \
+  X(PLANT_REAL, dt_s, sim_dt_s, "s", 1e-4, 0, 1.0, "fixed simulation step")                                           \
+  X(PLANT_REAL, initial_soc, sim_initial_soc_frac, "-", 0.0, 0, 1.0, "battery SOC at the start of a run (fraction)")  \
+  X(PLANT_REAL, battery_capacity_Ah, battery_capacity_Ah, "A*h", 0.0, 1, PLANT_NO_MAX, "pack capacity")               \
+  X(PLANT_REAL, battery_coulombic_eff, battery_coulombic_efficiency, "-", 0.0, 1, 1.0,                               \
+    "coulombic efficiency (on charge)")                                                                              \
+  X(PLANT_REAL, battery_voltage_min_V, battery_voltage_min_V, "V", 0.0, 0, PLANT_NO_MAX,                             \
+    "pack terminal-voltage limit on discharge")                                                                      \
+  X(PLANT_REAL, battery_discharge_current_max_A, battery_discharge_current_max_A, "A", 0.0, 1, PLANT_NO_MAX,         \
+    "pack discharge-current limit")                                                                                  \
+  X(PLANT_REAL, battery_connection_resistance_ohm, battery_connection_resistance_ohm, "ohm", 0.0, 0, 10.0,           \
+    "inverter <-> battery connection resistance")
+
+#define PLANT_EV_ARRAYS(Y)                                                                                            \
+  Y(brake_pedal_frac, "-", "brake pedal position (0 .. 1)")                                                           \
+  Y(brake_force_N, "N", "friction force on the whole car at a pedal position (friction_scale applied)")               \
+  Y(motor_speed_rad_s, "rad/s", "motor speed")                                                                        \
+  Y(motor_drive_torque_Nm, "N*m", "motoring torque")                                                                  \
+  Y(motor_gen_torque_Nm, "N*m", "generating torque (magnitude)")                                                      \
+  Y(motor_drive_torque_max_Nm, "N*m", "motoring torque limit over speed")                                             \
+  Y(motor_drive_efficiency, "-", "motoring efficiency (mechanical out / electrical in)")                              \
+  Y(motor_gen_efficiency, "-", "generating efficiency (electrical out / mechanical in)")                              \
+  Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
+  Y(battery_voc_V, "V", "pack open-circuit voltage")                                                                  \
+  Y(battery_r_dis_ohm, "ohm", "pack resistance while discharging")                                                    \
+  Y(battery_r_chg_ohm, "ohm", "pack resistance while charging")
+
+/* PLANT_EV_<id>: the index of each table in plant_ev_table(). */
+#define PLANT_EV_ENUM_X_(kind, field, id, unit, lo, lo_open, hi, desc) PLANT_EV_##id,
+#define PLANT_EV_ENUM_Y_(id, unit, desc) PLANT_EV_##id,
+enum { PLANT_EV_SCALARS(PLANT_EV_ENUM_X_) PLANT_EV_ARRAYS(PLANT_EV_ENUM_Y_) PLANT_EV_TABLE_COUNT };
+
+/* The spec of table `i` (0 <= i < PLANT_EV_TABLE_COUNT). */
+static inline const plant_table_spec *plant_ev_table(int i) {
+#define PLANT_EV_SPEC_X_(kind, field, id, unit, lo, lo_open, hi, desc) {"plant_" #id, unit, desc, kind, lo, lo_open, hi},
+#define PLANT_EV_SPEC_Y_(id, unit, desc) {"plant_" #id, unit, desc, PLANT_REAL, 0.0, 0, 0.0},
+  static const plant_table_spec specs[] = {PLANT_EV_SCALARS(PLANT_EV_SPEC_X_) PLANT_EV_ARRAYS(PLANT_EV_SPEC_Y_)};
+#undef PLANT_EV_SPEC_X_
+#undef PLANT_EV_SPEC_Y_
+  return &specs[i];
+}
+
+/* Name and unit of table <id>, as two arguments ("plant_<id>", "<unit>"). */
+#define PLANT_EV_NAME_UNIT(id) plant_ev_table(PLANT_EV_##id)->name, plant_ev_table(PLANT_EV_##id)->unit
+
+#endif /* PLANT_EV_TABLES_H */
