@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -66,14 +67,20 @@ struct KeyOf {
   double scale;  // list value = config value * scale
 };
 
-// The config error text for `key` = v ("" if the config loads).
+// The config reader's bound rule broken by `key` = v ("" if none): its line
+// "<key> = <v>: must be ...", not a rule between two keys ("must be greater
+// than <other key>"), which the plant checks hold separately (rt_plant.c).
 template <class Load>
 std::string error_at(Load load, const std::string& key, double v) {
+  std::string what;
   try {
     load(std::vector<config::Override>{{key, v}});
   } catch (const UserError& e) {
-    return e.what();
+    what = e.what();
   }
+  std::istringstream lines(what);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find(key + " = ") != std::string::npos && line.find(" than ") == std::string::npos) return line;
   return "";
 }
 
