@@ -324,17 +324,7 @@ static int rt_load_ev(rt_ctx *c) {
       snprintf(msg, sizeof msg, "plant of %s: %s", c->set, problem);
       return rt_fail(c, msg);
     }
-    memset(&bp, 0, sizeof bp);
-    bp.strategy = CF_BRAKING_ACTIVE;
-    bp.curve_n = p->brake_n;
-    for (i = 0; i < p->brake_n; ++i) {
-      bp.curve_pedal[i] = p->brake_pedal[i];
-      bp.curve_force_N[i] = p->brake_force_N[i];
-    }
-    bp.friction_capacity_N = p->brake_capacity_N;
-    bp.sample_time_s = p->blend_sample_time_s;
-    bp.torque_rate_limit_Nm = p->blend_torque_rate_limit_Nm;
-    bp.force_per_torque = cf_regen_force_per_torque(p->gear_ratio, p->wheel_radius_m, p->drivetrain_efficiency);
+    rt_blend_params_of(p, CF_BRAKING_ACTIVE, &bp);
     rc = cf_blend_check_params(&bp);
     if (rc != CF_OK) {
       snprintf(msg, sizeof msg, "brake/blending tables of %s rejected by cf_blend_check_params: %s", c->set,

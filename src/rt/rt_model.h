@@ -78,6 +78,12 @@ double rt_map_at(const rt_map *m, double x, double y);
  * else one line naming the first problem (in buf, or a static sentence). */
 const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len);
 
+/* The blending parameters of the runtime (cf_regen_blend.h) for the plant's
+ * brake curve, capacity, regen sample time, rate limit and drivetrain, with
+ * strategy `braking`: the one place calforge-rt forms them (the loader checks
+ * them with cf_blend_check_params, the simulation runs them). */
+void rt_blend_params_of(const rt_plant *p, cf_braking_t braking, cf_blend_params *bp);
+
 #ifdef __cplusplus
 }
 #endif

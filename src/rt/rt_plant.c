@@ -5,6 +5,7 @@
 #include "plant_scooter_tables.h"
 
 #include <math.h>
+#include <string.h>
 
 /* Clamped lookups by binary search (plant_interp.h: the toolchain's
  * Axis::locate_clamped and Lut1/Lut2 values, same arithmetic). */
@@ -100,4 +101,19 @@ const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_
   if (!(p->initial_soc >= p->battery_soc_min && p->initial_soc <= p->battery_soc_max))
     return "initial SOC must lie in the battery's SOC range";
   return NULL;
+}
+
+void rt_blend_params_of(const rt_plant *p, cf_braking_t braking, cf_blend_params *bp) {
+  size_t i;
+  memset(bp, 0, sizeof *bp);
+  bp->strategy = braking;
+  bp->curve_n = p->brake_n;
+  for (i = 0; i < p->brake_n && i < CF_BLEND_CURVE_MAX; ++i) {
+    bp->curve_pedal[i] = p->brake_pedal[i];
+    bp->curve_force_N[i] = p->brake_force_N[i];
+  }
+  bp->friction_capacity_N = p->brake_capacity_N;
+  bp->sample_time_s = p->blend_sample_time_s;
+  bp->torque_rate_limit_Nm = p->blend_torque_rate_limit_Nm;
+  bp->force_per_torque = cf_regen_force_per_torque(p->gear_ratio, p->wheel_radius_m, p->drivetrain_efficiency);
 }

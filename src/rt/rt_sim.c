@@ -223,17 +223,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   driver.ki_per_m = p->ki_per_m;
   driver.feed_forward = p->feed_forward == 1.0;
 
-  memset(&bp, 0, sizeof bp);
-  bp.strategy = braking;
-  bp.curve_n = p->brake_n;
-  for (i = 0; i < p->brake_n && i < CF_BLEND_CURVE_MAX; ++i) {
-    bp.curve_pedal[i] = p->brake_pedal[i];
-    bp.curve_force_N[i] = p->brake_force_N[i];
-  }
-  bp.friction_capacity_N = p->brake_capacity_N;
-  bp.sample_time_s = p->blend_sample_time_s;
-  bp.torque_rate_limit_Nm = p->blend_torque_rate_limit_Nm;
-  bp.force_per_torque = cf_regen_force_per_torque(p->gear_ratio, p->wheel_radius_m, p->drivetrain_efficiency);
+  rt_blend_params_of(p, braking, &bp);
   bp_checked = bp;
   if (cf_blend_check_params(&bp_checked) != CF_OK) return CF_ERR_BADPARAM;
   cf_blend_reset(&bs_reset);
