@@ -85,6 +85,32 @@ EmsResult finish(const ScooterModel& m, const EmsDemandProfile& prof, double soc
 
 }  // namespace
 
+// The steps of a run (the strategy, the generator, the bus), out of line
+// (PLANT_NOINLINE, plant_scooter_bus.h says why): the run is reached
+// through a pointer, not kept as a local of the loop.
+template <class S>
+PLANT_NOINLINE void run_steps(const ScooterModel& m, const EmsDemandProfile& prof, S& strategy, EmsTrace* trace,
+                              plant_scooter_run* run) {
+  const std::size_t n = prof.steps.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const EmsDemandStep& d = prof.steps[k];
+    const GensetCommand cmd =
+        strategy(StrategyInput{run->soc, d.motor_W, GensetState{run->gen.on != 0, run->gen.power_W}});
+    const plant_genset_state gen = plant_scooter_run_genset(run, cmd.on ? 1 : 0, cmd.power_W);
+    const double voc = m.battery.voc(run->soc);
+    const double fuel_rate = gen.on ? m.genset.fuel_rate_g_per_s.clamped(gen.power_W) : 0.0;
+    const plant_scooter_demand dem{d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
+                                   d.motor_drive_loss_W};
+    if (trace) {
+      plant_scooter_bus bus;
+      plant_scooter_run_bus(run, dem, d.wheel_W, voc, fuel_rate, &bus);
+      record(*trace, prof, k, bus, gen.on != 0, run->ledger);
+    } else {
+      plant_scooter_run_bus(run, dem, d.wheel_W, voc, fuel_rate, nullptr);
+    }
+  }
+}
+
 template <class S>
 EmsResult run_ems(const ScooterModel& m, const EmsDemandProfile& prof, S& strategy, double soc0, EmsTrace* trace,
                   bool ideal_generator) {
@@ -94,23 +120,7 @@ EmsResult run_ems(const ScooterModel& m, const EmsDemandProfile& prof, S& strate
   plant_scooter_run_init(&run, &g, &b, prof.dt_s, m.config.ems.soc_low, m.config.ems.soc_high,
                          ideal_generator ? 1 : 0, soc0);
   if (trace) trace->reserve(prof.steps.size());
-  const std::size_t n = prof.steps.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const EmsDemandStep& d = prof.steps[k];
-    const GensetCommand cmd = strategy(StrategyInput{run.soc, d.motor_W, GensetState{run.gen.on != 0, run.gen.power_W}});
-    const plant_genset_state gen = plant_scooter_run_genset(&run, cmd.on ? 1 : 0, cmd.power_W);
-    const double voc = m.battery.voc(run.soc);
-    const double fuel_rate = gen.on ? m.genset.fuel_rate_g_per_s.clamped(gen.power_W) : 0.0;
-    const plant_scooter_demand dem{d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
-                                   d.motor_drive_loss_W};
-    if (trace) {
-      plant_scooter_bus bus;
-      plant_scooter_run_bus(&run, &dem, d.wheel_W, voc, fuel_rate, &bus);
-      record(*trace, prof, k, bus, gen.on != 0, run.ledger);
-    } else {
-      plant_scooter_run_bus(&run, &dem, d.wheel_W, voc, fuel_rate, nullptr);
-    }
-  }
+  run_steps(m, prof, strategy, trace, &run);
   return finish(m, prof, soc0, run);
 }
 

@@ -31,6 +31,17 @@
 #include "plant_scooter.h"
 #include "plant_scooter_ledger.h"
 
+/* For the loop that drives a plant_scooter_run: keep it in a function of its
+ * own that reaches the run through a pointer. When the run is a local of the
+ * function that holds the loop, GCC (12, -O3) scalarises the ledger's sums
+ * and still stores every one of them back into the struct at each step: about
+ * 30 instructions a step more (callgrind, bench_runtime / bench_ems). */
+#if defined(__GNUC__)
+#define PLANT_NOINLINE __attribute__((noinline))
+#else
+#define PLANT_NOINLINE
+#endif
+
 /* The Rint battery of the scooter, with the step's constants. */
 typedef struct {
   double r_ohm;                                         /* R_b, > 0, charge and discharge */
@@ -136,14 +147,14 @@ static inline plant_genset_state plant_scooter_run_genset(plant_scooter_run *r, 
 /* Second half: the bus balance with the demand d (and the step's wheel
  * power wheel_W), V_oc at the step's starting SOC (voc) and the generator's
  * fuel rate at its output (fuel_rate, 0 when off); SOC moves, the ledger
- * adds the step. *out (may be NULL) gets the step's values. */
-static inline void plant_scooter_run_bus(plant_scooter_run *r, const plant_scooter_demand *d, double wheel_W,
+ * adds the step (d by value: the compiler keeps its fields in registers). *out (may be NULL) gets the step's values. */
+static inline void plant_scooter_run_bus(plant_scooter_run *r, plant_scooter_demand d, double wheel_W,
                                          double voc, double fuel_rate, plant_scooter_bus *out) {
   const plant_scooter_battery *b = &r->battery;
   plant_scooter_ledger *l = &r->ledger;
   const double p_re = r->gen.power_W, dt = r->dt_s;
-  const double p_drive = d->motor_W > 0 ? d->motor_W : 0.0;
-  const double regen = d->motor_W < 0 ? -d->motor_W : 0.0;
+  const double p_drive = d.motor_W > 0 ? d.motor_W : 0.0;
+  const double regen = d.motor_W < 0 ? -d.motor_W : 0.0;
   double p_ba = p_drive - regen - p_re;
   double unmet = 0, curtailed = 0, cut = 0, soc = r->soc;
   const plant_scooter_battery_limits lim = plant_scooter_limits(b, soc, voc, r->cap_per_dt, r->half_inv_r);
@@ -164,7 +175,7 @@ static inline void plant_scooter_run_bus(plant_scooter_run *r, const plant_scoot
   }
   {
     const double regen_used = regen - cut;
-    const double mech_used = regen > 0 ? d->regen_mech_W * (regen_used / regen) : 0.0;
+    const double mech_used = regen > 0 ? d.regen_mech_W * (regen_used / regen) : 0.0;
     const double i = plant_scooter_rint_current(voc, b->r_ohm, p_ba);
     const double terminal_V = voc - b->r_ohm * i;
     l->fuel_run_g += fuel_rate * dt;
@@ -176,9 +187,9 @@ static inline void plant_scooter_run_bus(plant_scooter_run *r, const plant_scoot
 
     l->wheel_traction_J += (wheel_W > 0 ? wheel_W : 0.0);
     l->wheel_braking_J += (wheel_W < 0 ? -wheel_W : 0.0);
-    l->transmission_loss_J += d->transmission_loss_W;
-    l->motor_loss_J += (d->motor_drive_loss_W + (mech_used - regen_used));
-    l->brake_J += (d->shaft_brake_W - mech_used);
+    l->transmission_loss_J += d.transmission_loss_W;
+    l->motor_loss_J += (d.motor_drive_loss_W + (mech_used - regen_used));
+    l->brake_J += (d.shaft_brake_W - mech_used);
     l->motor_drive_J += p_drive;
     l->motor_regen_J += regen_used;
     l->regen_cut_J += cut;

@@ -229,6 +229,36 @@ double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc
   return p->battery_capacity_As * integral * (soc_a >= soc_b ? 1.0 : -1.0);
 }
 
+/* The run's steps: the ECU's fuzzy manager, the generator, the bus. Kept
+ * out of line (PLANT_NOINLINE, plant_scooter_bus.h says why) so that the run
+ * is reached through a pointer, not kept as a local of the loop. */
+static PLANT_NOINLINE void rt_scooter_steps(const rt_scooter_model *m, const rt_scooter_profile *prof,
+                                            plant_scooter_run *run) {
+  const rt_scooter_plant *b = &m->plant;
+  const double pmin = b->genset_power_min_W, pmax = b->genset_power_max_W;
+  size_t k, h_voc = 0, h_fuel = 0;
+  const double *const motor = prof->motor_W, *const wheel = prof->wheel_W, *const regen_mech = prof->regen_mech_W;
+  const double *const shaft_brake = prof->shaft_brake_W, *const trans_loss = prof->transmission_loss_W;
+  const double *const drive_loss = prof->motor_drive_loss_W;
+  const size_t n = prof->n; /* the profile's arrays held in registers: the run writes only its own state */
+  for (k = 0; k < n; ++k) {
+    const double motor_W = motor[k];
+    /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
+    const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run->soc, 0.001 * motor_W);
+    const plant_genset_state cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
+    const plant_genset_state gen = plant_scooter_run_genset(run, cmd.on, cmd.power_W);
+    const double voc = rt_curve_at_hint(&b->battery_voc_V, run->soc, &h_voc);
+    const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
+    plant_scooter_demand d;
+    d.motor_W = motor_W;
+    d.regen_mech_W = regen_mech[k];
+    d.shaft_brake_W = shaft_brake[k];
+    d.transmission_loss_W = trans_loss[k];
+    d.motor_drive_loss_W = drive_loss[k];
+    plant_scooter_run_bus(run, d, wheel[k], voc, fuel, NULL);
+  }
+}
+
 int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *prof, double soc0, rt_scooter_result *r) {
   const rt_scooter_plant *b = &m->plant;
   const double pmin = b->genset_power_min_W, pmax = b->genset_power_max_W;
@@ -239,30 +269,10 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
   plant_scooter_run run;
   plant_scooter_summary s;
   const plant_scooter_ledger *l = &run.ledger;
-  size_t k, h_voc = 0, h_fuel = 0;
   memset(r, 0, sizeof *r);
   if (!(soc0 >= b->battery_soc_min && soc0 <= b->battery_soc_max)) return CF_ERR_BADPARAM;
   plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
-  const double *const motor = prof->motor_W, *const wheel = prof->wheel_W, *const regen_mech = prof->regen_mech_W;
-  const double *const shaft_brake = prof->shaft_brake_W, *const trans_loss = prof->transmission_loss_W;
-  const double *const drive_loss = prof->motor_drive_loss_W;
-  const size_t n = prof->n; /* the profile's arrays held in registers: the run writes only its own state */
-  for (k = 0; k < n; ++k) {
-    const double motor_W = motor[k];
-    /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
-    const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run.soc, 0.001 * motor_W);
-    const plant_genset_state cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
-    const plant_genset_state gen = plant_scooter_run_genset(&run, cmd.on, cmd.power_W);
-    const double voc = rt_curve_at_hint(&b->battery_voc_V, run.soc, &h_voc);
-    const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
-    plant_scooter_demand d;
-    d.motor_W = motor_W;
-    d.regen_mech_W = regen_mech[k];
-    d.shaft_brake_W = shaft_brake[k];
-    d.transmission_loss_W = trans_loss[k];
-    d.motor_drive_loss_W = drive_loss[k];
-    plant_scooter_run_bus(&run, &d, wheel[k], voc, fuel, NULL);
-  }
+  rt_scooter_steps(m, prof, &run);
   s = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
   r->dt_s = prof->dt_s;
   r->duration_s = prof->dt_s * (double)prof->n;

@@ -88,7 +88,7 @@ TEST(PlantScooterBus, BalanceRintAndCoulombCountingOnEveryKindOfStep) {
     plant_scooter_run_genset(&r, c.gen_W > 0, c.gen_W);
     const plant_scooter_demand d{c.motor_W, c.regen_mech_W, 0.0, 0.0, 0.0};
     plant_scooter_bus b;
-    plant_scooter_run_bus(&r, &d, 0.0, 53.0, 0.0, &b);
+    plant_scooter_run_bus(&r, d, 0.0, 53.0, 0.0, &b);
     SCOPED_TRACE(c.motor_W);
     EXPECT_NEAR(b.battery_W + (b.genset_W - b.curtailed_W) + b.regen_used_W, b.drive_W - b.unmet_W, 1e-9);
     EXPECT_NEAR(53.0 * b.current_A - 0.12 * b.current_A * b.current_A, b.battery_W, 1e-9 * (1 + std::fabs(b.battery_W)));
