@@ -6,7 +6,7 @@
  *   table set:       scooter_rex_fuzzy
  *   config:          scooter_rex.toml
  *   inputs SHA-256:  265f68fa818e1d07d3b791b939b9d622a19d1afa61cd3dc9f7afff3fff8d7d02
- *   content SHA-256: 0dc85c24bdd62846d3edcedc16519c4028ff567c3a022f80e0220b67055230e2
+ *   content SHA-256: 9e423117278826800d8c7749372c5c33150a59c38f18494e4ccc2904045a28e0
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -47,13 +47,13 @@ static const float scooter_rex_fuzzy_fuzzy_pm_set[SCOOTER_REX_FUZZY_FUZZY_PM_SET
 /* fuzzy_soc_pct [%]: SOC set peaks (ON .. SE) */
 #define SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N 7
 static const float scooter_rex_fuzzy_fuzzy_soc_pct[SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N] CF_GEN_UNUSED = {
-    25.9805717f, 26.2705936f, 48.8372917f, 49.1459045f, 49.4625549f, 78.2540665f, 99.999733f,
+    25.9813499f, 26.2892685f, 48.8578529f, 49.1464806f, 49.4598389f, 78.2523346f, 100.0f,
 };
 
 /* fuzzy_motor_power_kW [kW]: motor electrical power set peaks */
 #define SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N 6
 static const float scooter_rex_fuzzy_fuzzy_motor_power_kW[SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
-    -1.45281136f, -0.0366459563f, 0.769510686f, 2.35437775f, 4.92482376f, 5.33938074f,
+    -1.45273376f, -0.0365693867f, 0.769671798f, 2.35444975f, 4.92476273f, 5.33942175f,
 };
 
 /* ---- tables ---- */
@@ -64,7 +64,7 @@ static const float scooter_rex_fuzzy_fuzzy_motor_power_kW[SCOOTER_REX_FUZZY_FUZZ
  * ecu: yes
  */
 static const float scooter_rex_fuzzy_fuzzy_soc_peaks_pct[SCOOTER_REX_FUZZY_FUZZY_SOC_SET_N] CF_GEN_UNUSED = {
-    25.9805717f, 26.2705936f, 48.8372917f, 49.1459045f, 49.4625549f, 78.2540665f, 99.999733f,
+    25.9813499f, 26.2892685f, 48.8578529f, 49.1464806f, 49.4598389f, 78.2523346f, 100.0f,
 };
 /* Linear interpolation over fuzzy_soc_set, clamped at the ends. */
 static inline float scooter_rex_fuzzy_fuzzy_soc_peaks_pct_lookup(float fuzzy_soc_set) {
@@ -77,7 +77,7 @@ static inline float scooter_rex_fuzzy_fuzzy_soc_peaks_pct_lookup(float fuzzy_soc
  * ecu: yes
  */
 static const float scooter_rex_fuzzy_fuzzy_pm_peaks_kW[SCOOTER_REX_FUZZY_FUZZY_PM_SET_N] CF_GEN_UNUSED = {
-    -1.45281136f, -0.0366459563f, 0.769510686f, 2.35437775f, 4.92482376f, 5.33938074f,
+    -1.45273376f, -0.0365693867f, 0.769671798f, 2.35444975f, 4.92476273f, 5.33942175f,
 };
 /* Linear interpolation over fuzzy_pm_set, clamped at the ends. */
 static inline float scooter_rex_fuzzy_fuzzy_pm_peaks_kW_lookup(float fuzzy_pm_set) {
@@ -91,20 +91,20 @@ static inline float scooter_rex_fuzzy_fuzzy_pm_peaks_kW_lookup(float fuzzy_pm_se
  * interpolation: bilinear, clamped at the edges (identical to the rule form)
  */
 static const float scooter_rex_fuzzy_fuzzy_battery_power_kW[SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N * SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
-    /* i = 0: fuzzy_soc_pct = 25.9805717 */
-    -8.62773418f, -8.62773418f, -8.62773418f, -6.99788666f, -5.60049438f, -4.8890295f,
-    /* i = 1: fuzzy_soc_pct = 26.2705936 */
-    -8.62773418f, -6.99788666f, -5.60049438f, -4.8890295f, -3.43639898f, -1.74119878f,
-    /* i = 2: fuzzy_soc_pct = 48.8372917 */
-    -6.99788666f, -5.60049438f, -4.8890295f, -3.43639898f, -1.74119878f, -0.502702296f,
-    /* i = 3: fuzzy_soc_pct = 49.1459045 */
-    -4.8890295f, -3.43639898f, -1.74119878f, -0.5290609f, -0.502702296f, -0.201277271f,
-    /* i = 4: fuzzy_soc_pct = 49.4625549 */
-    -3.43639898f, -1.74119878f, -0.502702296f, -0.201277271f, 1.99200118f, 3.17701769f,
-    /* i = 5: fuzzy_soc_pct = 78.2540665 */
-    -0.5290609f, -0.502702296f, -0.201277271f, 1.99200118f, 3.17701769f, 3.21965146f,
-    /* i = 6: fuzzy_soc_pct = 99.999733 */
-    -0.201277271f, 1.99200118f, 3.17701769f, 3.21965146f, 5.73026133f, 5.73026133f,
+    /* i = 0: fuzzy_soc_pct = 25.9813499 */
+    -8.62738609f, -8.62738609f, -8.62738609f, -6.9888401f, -5.59154415f, -4.88013697f,
+    /* i = 1: fuzzy_soc_pct = 26.2892685 */
+    -8.62738609f, -6.9888401f, -5.59154415f, -4.88013697f, -3.43380213f, -1.7410748f,
+    /* i = 2: fuzzy_soc_pct = 48.8578529 */
+    -6.9888401f, -5.59154415f, -4.88013697f, -3.43380213f, -1.7410748f, -0.502662539f,
+    /* i = 3: fuzzy_soc_pct = 49.1464806 */
+    -4.88013697f, -3.43380213f, -1.7410748f, -0.529034555f, -0.502662539f, -0.201179191f,
+    /* i = 4: fuzzy_soc_pct = 49.4598389 */
+    -3.43380213f, -1.7410748f, -0.502662539f, -0.201179191f, 1.99206758f, 3.17711926f,
+    /* i = 5: fuzzy_soc_pct = 78.2523346 */
+    -0.529034555f, -0.502662539f, -0.201179191f, 1.99206758f, 3.17711926f, 3.21971083f,
+    /* i = 6: fuzzy_soc_pct = 100 */
+    -0.201179191f, 1.99206758f, 3.17711926f, 3.21971083f, 5.73036194f, 5.73036194f,
 };
 /* Bilinear interpolation over (fuzzy_soc_pct, fuzzy_motor_power_kW), clamped at the edges. */
 static inline float scooter_rex_fuzzy_fuzzy_battery_power_kW_lookup(float fuzzy_soc_pct, float fuzzy_motor_power_kW) {
