@@ -103,13 +103,14 @@ static void rt_motor_maps_and_voc(rt_map *drive, rt_map *gen, rt_curve *voc) {
 
 static double rt_tmax[RT_NW], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
-int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
   rt_plant *p = &out->model.plant;
   char why[256];
   const char *problem;
   size_t i;
   int rc;
   (void)path;
+  (void)opt;
   memset(out, 0, sizeof *out);
   snprintf(out->model.name, sizeof out->model.name, "%s", RT_STR(CF_RT_SET));
   rc = cf_table2_bind(&out->model.regen, RT_T(soc_pct), RT_TN(SOC_PCT), RT_T(motor_speed_rpm),
@@ -153,13 +154,14 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
 
 static double rt_gp[RT_NGP], rt_fuel[RT_NGP];
 
-int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
   rt_scooter_plant *p = &out->scooter.plant;
   double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], map[CF_FUZZY_MAP_SIZE];
   char why[256];
   const char *problem;
   int rc;
   (void)path;
+  (void)opt;
   memset(out, 0, sizeof *out);
   out->kind = RT_KIND_SCOOTER;
   snprintf(out->scooter.name, sizeof out->scooter.name, "%s", RT_STR(CF_RT_SET));

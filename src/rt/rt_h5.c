@@ -335,7 +335,7 @@ static int rt_load_ev(rt_ctx *c) {
   return 0;
 }
 
-int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
+int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
   rt_ctx c;
   FILE *probe;
   hid_t file;
@@ -393,7 +393,8 @@ int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen) {
     snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
     rc = rt_load_ev(&c);
   }
-  if (rc == 0 && rt_h5_hash_check(path, c.group, c.set, err, errlen) != 0) rc = -1; /* rt_h5_hash.h */
+  if (rc == 0 && rt_h5_hash_check(path, c.group, c.set, opt != NULL && opt->allow_unhashed, err, errlen) != 0)
+    rc = -1; /* rt_h5_hash.h */
   H5Gclose(c.group);
   H5Fclose(file);
   if (rc != 0) rt_loaded_free(out);

@@ -217,13 +217,18 @@ static long rt_walk_tables(hid_t group, rt_hasher *h) {
   return tables;
 }
 
-int rt_h5_hash_check(const char *path, hid_t group, const char *set, char *err, size_t errlen) {
+int rt_h5_hash_check(const char *path, hid_t group, const char *set, int allow_unhashed, char *err, size_t errlen) {
   char stored[128], desc[RT_HASH_TEXT_MAX], hex[2 * EVP_MAX_MD_SIZE + 1];
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int dlen = 0, k;
   long tables;
   rt_hasher h;
   htri_t has = H5Aexists(group, "content_sha256");
+  if (has == 0 && allow_unhashed) {
+    fprintf(stderr, "calforge-rt: note: %s: table set %s has no content_sha256: read unchecked (--allow-unhashed)\n",
+            path, set);
+    return 0;
+  }
   if (has == 0) {
     snprintf(err, errlen, "%s: table set %s has no content_sha256 attribute: not a calforge table file, or its hash "
              "was removed", path, set);

@@ -16,8 +16,12 @@ extern "C" {
 
 /* 0 if the set `set` (open as `group`) of `path` carries a content_sha256
  * that matches its tables; else -1 with one line in err ("<path>: table set
- * <set> has no content_sha256 attribute: ..." or "... does not match ..."). */
-int rt_h5_hash_check(const char *path, hid_t group, const char *set, char *err, size_t errlen);
+ * <set> has no content_sha256 attribute: ..." or "... does not match ...").
+ * allow_unhashed = 1 (--allow-unhashed): a set without the attribute is
+ * accepted, with one note on stderr ("<path>: table set <set> has no
+ * content_sha256: read unchecked (--allow-unhashed)", as calforge says it);
+ * a hash that does not match is still refused. */
+int rt_h5_hash_check(const char *path, hid_t group, const char *set, int allow_unhashed, char *err, size_t errlen);
 
 #ifdef __cplusplus
 }

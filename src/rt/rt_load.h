@@ -37,10 +37,18 @@ typedef struct {
 /* 1 if this build reads table files (HDF5), 0 if the tables are compiled in. */
 int rt_load_reads_files(void);
 
-/* Loads and checks the model (`path` is the table file; ignored by the
- * embedded build). 0 on success; -1 with one line in err otherwise, naming
- * the file, the dataset and the rule broken. */
-int rt_load(const char *path, rt_loaded *out, char *err, size_t errlen);
+/* How a table file is read (NULL: the defaults, all 0). */
+typedef struct {
+  /* 1: a set without its content_sha256 attribute (a foreign file) is read
+   * without the content check, saying so in one line on stderr
+   * (--allow-unhashed); a hash that does not match is refused all the same. */
+  int allow_unhashed;
+} rt_load_options;
+
+/* Loads and checks the model (`path` is the table file; `path` and `opt` are
+ * ignored by the embedded build). 0 on success; -1 with one line in err
+ * otherwise, naming the file, the dataset and the rule broken. */
+int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen);
 void rt_loaded_free(rt_loaded *l);
 
 #ifdef __cplusplus

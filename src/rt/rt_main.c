@@ -4,7 +4,7 @@
  *
  *   EV (regen table, cf_regen_blend):
  *   calforge-rt --tables tables/ev_thesis.h5 --cycle calib/cycles/ftp75.csv
- *               [--braking active|passive] [--dt S] [--json]
+ *               [--braking active|passive] [--dt S] [--json] [--allow-unhashed]
  *   scooter (tuned fuzzy energy manager, cf_fuzzy_map):
  *   calforge-rt --tables tables/scooter_rex_fuzzy.h5 --cycle calib/cycles/ece15.csv
  *               [--repeat N] [--grade-pct G] [--soc0-pct S] [--dt S] [--json]
@@ -25,7 +25,7 @@
 
 static int rt_usage(FILE *out) {
   if (rt_load_reads_files())
-    fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--dt S] [--json]\n"
+    fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--dt S] [--json] [--allow-unhashed]\n"
                  "  EV table file:      [--braking active|passive]\n"
                  "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
   else
@@ -117,6 +117,7 @@ int main(int argc, char **argv) {
   const char *scooter_opt = NULL; /* the first scooter-only option given */
   double dt = 0.0, grade_pct = 0.0, soc0_pct = 0.0, repeat_d = 1.0;
   int json = 0, have_soc0 = 0, i, rc;
+  rt_load_options load_opt = {0};
   cf_braking_t braking = CF_BRAKING_ACTIVE;
   char err[1024];
   rt_loaded model;
@@ -127,6 +128,10 @@ int main(int argc, char **argv) {
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return rt_usage(stdout);
     if (strcmp(a, "--json") == 0) {
       json = 1;
+    } else if (strcmp(a, "--allow-unhashed") == 0) {
+      /* A foreign file without content_sha256, read unchecked (rt_load.h). */
+      if (!rt_load_reads_files()) return rt_die("--allow-unhashed: this build has its tables compiled in and reads no table file");
+      load_opt.allow_unhashed = 1;
     } else if ((strcmp(a, "--tables") == 0 || strcmp(a, "--cycle") == 0 || strcmp(a, "--braking") == 0 ||
                 strcmp(a, "--dt") == 0 || strcmp(a, "--repeat") == 0 || strcmp(a, "--grade-pct") == 0 ||
                 strcmp(a, "--soc0-pct") == 0) && i + 1 < argc) {
@@ -167,7 +172,7 @@ int main(int argc, char **argv) {
     return rt_die("--tables: this build has its tables compiled in and reads no table file");
   if (cycle_path == NULL) return rt_die("--cycle FILE.csv is required (see --help)");
 
-  if (rt_load(tables, &model, err, sizeof err) != 0) return rt_die(err);
+  if (rt_load(tables, &load_opt, &model, err, sizeof err) != 0) return rt_die(err);
   if (model.kind == RT_KIND_EV && scooter_opt != NULL) {
     snprintf(err, sizeof err, "%s: only for a scooter table file; %s is an EV's (regen table)", scooter_opt,
              tables ? tables : "the compiled-in set");

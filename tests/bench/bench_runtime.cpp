@@ -49,7 +49,7 @@ Setup& setup() {
     x.h5 = cf::write_table_outputs(x.dir, b.tables, "", b.plant).h5;
     x.cycle_csv = std::string(CF_SOURCE_DIR) + "/calib/cycles/ftp75.csv";
     char err[1024];
-    if (rt_load(x.h5.c_str(), &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
+    if (rt_load(x.h5.c_str(), nullptr, &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
     if (rt_cycle_load(x.cycle_csv.c_str(), &x.cycle, err, sizeof err) != 0) throw std::runtime_error(err);
     x.stops.resize(rt_find_stops(&x.cycle, nullptr, 0) + 1);
     return x;
@@ -81,7 +81,7 @@ void BM_RtLoadTableFile(benchmark::State& state) {
   char err[1024];
   for (auto _ : state) {
     rt_loaded m;
-    if (rt_load(s.h5.c_str(), &m, err, sizeof err) != 0) state.SkipWithError(err);
+    if (rt_load(s.h5.c_str(), nullptr, &m, err, sizeof err) != 0) state.SkipWithError(err);
     benchmark::DoNotOptimize(m.model.plant.mass_kg);
     rt_loaded_free(&m);
   }
@@ -137,7 +137,7 @@ ScooterSetup& scooter_setup() {
     const auto h5 = cf::write_table_outputs(x.dir, cf::fuzzy_table_set(tuned, m.name + "_fuzzy", "bench", m.provenance),
                                             "", cf::scooter_plant_table_set(m)).h5;
     char err[1024];
-    if (rt_load(h5.c_str(), &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
+    if (rt_load(h5.c_str(), nullptr, &x.model, err, sizeof err) != 0) throw std::runtime_error(err);
     const std::string csv = std::string(CF_SOURCE_DIR) + "/calib/cycles/ece15.csv";
     if (rt_cycle_load(csv.c_str(), &x.cycle, err, sizeof err) != 0) throw std::runtime_error(err);
     return x;

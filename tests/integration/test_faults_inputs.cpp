@@ -111,6 +111,34 @@ TEST(FaultsInputs, CalforgeRtRefusesAMissingOrMismatchedHash) {
   const auto r = run_rt_on(built_h5());  // the file as calforge wrote it passes (the scooter's: test_calforge_rt_scooter)
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
+
+TEST(FaultsInputs, CalforgeRtAllowUnhashedReadsAForeignFileSayingSo) {
+  test::TempDir d;
+  const fs::path f = edited_copy(d, true, false);  // hash removed, tables as written
+  const auto refused = run_rt_on(f);
+  EXPECT_EQ(refused.exit_code, 1) << refused.out;
+  const auto r = test::run_shell(std::string("'") + CF_CALFORGE_RT_EXE + "' --allow-unhashed --json --tables " +
+                                 shell_quote(f.string()) + " --cycle " +
+                                 shell_quote((test::calib_dir() / "cycles" / "ece15.csv").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::count_lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find(f.generic_string() + ": table set ev_thesis has no content_sha256: read unchecked (--allow-unhashed)"),
+            std::string::npos)
+      << r.err;
+  // The same run as on the hashed file: dropping the hash changed no table.
+  const auto ref = test::run_shell(std::string("'") + CF_CALFORGE_RT_EXE + "' --json --tables " +
+                                   shell_quote(built_h5().string()) + " --cycle " +
+                                   shell_quote((test::calib_dir() / "cycles" / "ece15.csv").string()));
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  EXPECT_EQ(r.out, ref.out);
+  // A hash that does not match is refused all the same.
+  test::TempDir d2;
+  const auto m = test::run_shell(std::string("'") + CF_CALFORGE_RT_EXE + "' --allow-unhashed --tables " +
+                                 shell_quote(edited_copy(d2, false, true).string()) + " --cycle " +
+                                 shell_quote((test::calib_dir() / "cycles" / "ece15.csv").string()));
+  EXPECT_EQ(m.exit_code, 1) << m.out;
+  EXPECT_NE(m.err.find("does not match the tables read"), std::string::npos) << m.err;
+}
 #endif
 
 TEST(FaultsInputs, SymlinkLoopIsNamedAsSuch) {

@@ -34,7 +34,7 @@ struct Loaded {
                                         scooter_plant_table_set(m))
                         .h5;
     char err[1024];
-    EXPECT_EQ(rt_load(h5.c_str(), &rt, err, sizeof err), 0) << err;
+    EXPECT_EQ(rt_load(h5.c_str(), nullptr, &rt, err, sizeof err), 0) << err;
     EXPECT_EQ(rt.kind, RT_KIND_SCOOTER);
   }
   ~Loaded() { rt_loaded_free(&rt); }
