@@ -9,6 +9,7 @@
 // is written; --json prints one JSON object on stdout and nothing else.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -16,6 +17,7 @@
 #include "core/hdf5_io.hpp"
 #include "ev/ev_report.hpp"
 #include "ev/experiments.hpp"
+#include "ev/sim_memory.hpp"
 #include "pipeline/regen_build.hpp"
 
 namespace cf::cli {
@@ -30,6 +32,7 @@ struct EvOptions {
   std::optional<double> dt_s;
   std::string trace;
   bool json = false;
+  std::optional<double> max_memory_GB;  // bound of the run's memory estimate (ev/sim_memory.hpp)
 };
 
 struct LoadedEv {
@@ -56,6 +59,8 @@ void run_simulate(const EvOptions& o) {
   LoadedEv ev = load_ev(o);
   check_step_count(cycle, o.dt_s.value_or(ev.model.config.simulation.dt_s), o.dt_s.has_value(), "--cycle " + o.cycle,
                    "simulation.dt_s of " + ev.model.provenance.config_name);
+  check_memory(ev_sim_memory(cycle, o.dt_s.value_or(ev.model.config.simulation.dt_s), !o.trace.empty()),
+               o.max_memory_GB, o.dt_s ? "--dt" : "--cycle " + o.cycle, "ev simulate");
   check_cycle_reachable(ev.model, cycle, "--cycle " + o.cycle);
   SimOptions so;
   so.braking = o.braking == "passive" ? Braking::kPassive : Braking::kActive;
@@ -99,6 +104,9 @@ void add_ev_command(CLI::App& app) {
   sim->add_option("--dt", so->dt_s, "Fixed step, s (default: [simulation] dt_s of the config)");
   sim->add_flag("--json", so->json, "Print one JSON object on stdout instead of the report");
   sim->add_option("--trace", so->trace, "Write the time series to this HDF5 file (atomically)");
+  sim->add_option("--max-memory-GB", so->max_memory_GB,
+                  "Refuse a run whose memory estimate (cycle, --trace) is above this (default: half the available "
+                  "memory)");
   sim->callback([so] { run_simulate(*so); });
 
   auto eo = std::make_shared<EvOptions>();

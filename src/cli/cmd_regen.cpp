@@ -4,9 +4,11 @@
 #include <thread>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "core/atomic_file.hpp"
+#include "core/progress.hpp"
 #include "pipeline/regen_build.hpp"
 #include "pipeline/table_outputs.hpp"
 
@@ -19,13 +21,15 @@ struct RegenOptions {
   std::string method;  // empty: the config's regen.method
   bool verbose = false;
   bool quiet = false;
+  bool progress = false;  // progress lines on stderr when it is not a terminal
+  std::optional<double> max_memory_GB;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
 };
 
 void run_regen_build(const RegenOptions& o) {
   check_output_dir(o.out);  // before the solve: a bad --out fails at once
   const auto t0 = std::chrono::steady_clock::now();
-  RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose});
+  RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose, progress_mode(o.progress), o.max_memory_GB});
   const auto t1 = std::chrono::steady_clock::now();
   OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
   if (o.verbose && !b.final.solver_log.empty()) std::cerr << b.final.solver_log;
@@ -50,6 +54,11 @@ void add_regen_command(CLI::App& app) {
       ->check(CLI::IsMember({"grid", "refined", "smooth"}));
   build->add_flag("--verbose", opts->verbose, "Print the solver's log (Ipopt) on stderr");
   build->add_flag("--quiet", opts->quiet, "Print nothing on success");
+  build->add_flag("--progress", opts->progress,
+                  "Progress lines on stderr when it is not a terminal, for large grids (on a terminal a bar is "
+                  "shown for them)");
+  build->add_option("--max-memory-GB", opts->max_memory_GB,
+                    "Refuse a build whose memory estimate is above this (default: half the available memory)");
   build->add_option("--jobs", opts->jobs, "Threads for the sweep (default: the core count); tables do not depend on it")
       ->check(CLI::Range(1u, 1024u));
   build->callback([opts] { run_regen_build(*opts); });

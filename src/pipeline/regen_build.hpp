@@ -3,8 +3,10 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "core/progress.hpp"
 #include "core/table_set.hpp"
 #include "ev/ev_config.hpp"
 #include "regen/current_limit.hpp"
@@ -17,6 +19,12 @@ struct RegenBuildOptions {
   std::string method;  // empty: the config's regen.method
   unsigned threads = 1;
   bool verbose = false;  // keep Ipopt's iteration log (RegenBuild::final.solver_log)
+  // Progress of a large sweep / refinement on stderr (core/progress.hpp;
+  // shown only above the sizes of regen/regen_memory.hpp).
+  ProgressMode progress = ProgressMode::kOff;
+  // The bound of the build's memory estimate (regen/regen_memory.hpp),
+  // GB; unset: half the available memory (core/memory_budget.hpp).
+  std::optional<double> max_memory_GB;
 };
 
 struct RegenBuild {
@@ -30,8 +38,10 @@ struct RegenBuild {
   std::string summary;  // regen_summary(); deterministic (no timings)
 };
 
-// Loads the EV config, sweeps the grid, runs the method, assembles the
-// tables. The tables do not depend on options.threads.
+// Loads the EV config, checks the memory estimate (UserError naming the
+// config when it is over the bound), sweeps the grid, runs the method,
+// assembles the tables. The tables do not depend on options.threads or
+// options.progress.
 RegenBuild build_regen(const std::filesystem::path& config, const RegenBuildOptions& options = {});
 // The same for an already loaded model (a study case: config + overrides).
 RegenBuild build_regen(EvModel model, const RegenBuildOptions& options = {});

@@ -8,6 +8,7 @@
 #include "core/config.hpp"
 #include "core/parallel.hpp"
 #include "core/format.hpp"
+#include "regen/regen_memory.hpp"
 
 namespace cf {
 
@@ -113,7 +114,7 @@ inline double speed_rad_s(const RegenProblem& pb, std::size_t j) {
 
 }  // namespace
 
-RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
+RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads, ProgressMode progress_mode) {
   RegenSweep s = allocate(pb);
   const std::size_t ns = s.n_speed, nt = s.n_torque;
   // Motor side, independent of SOC: P_e(speed, torque) and the torque limit.
@@ -171,10 +172,18 @@ RegenSweep sweep_regen_grid(const RegenProblem& pb, unsigned threads) {
   // threads does both loops: the motor rows (2 speeds a block), then, once
   // all are written, the cells (a thread start costs ~2 % of the sweep).
   constexpr std::size_t kCellsPerBlock = 32;
+  const std::size_t n_cells = s.n_soc * ns;
+  const double points = static_cast<double>(n_cells) * static_cast<double>(nt);
+  // One tick per block of cells (a mutex each: ~1e-4 of a block's work).
+  std::unique_ptr<Progress> progress;
+  if (progress_mode != ProgressMode::kOff && points >= kRegenProgressPoints)
+    progress = std::make_unique<Progress>("regen sweep (blocks of " + std::to_string(kCellsPerBlock) + " cells)",
+                                          (n_cells + kCellsPerBlock - 1) / kCellsPerBlock, progress_mode);
   parallel_phases_blocks(
-      ns, 2, motor_rows, s.n_soc * ns, kCellsPerBlock,
+      ns, 2, motor_rows, n_cells, kCellsPerBlock,
       [&](std::size_t begin, std::size_t end) {
         for (std::size_t c = begin; c < end; ++c) cell(c);
+        if (progress) progress->tick();
       },
       threads);
   return s;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/lut.hpp"
+#include "core/progress.hpp"
 #include "models/battery.hpp"
 #include "models/motor.hpp"
 #include "regen/regen_params.hpp"
@@ -56,8 +57,11 @@ struct RegenSweep {
 // reused for every SOC; identical table to the reference (a test checks).
 // `threads` > 1 spreads the motor rows, then the cells, over that many
 // threads (one thread start for both, see parallel_phases_blocks); the table is
-// the same whatever the count.
-RegenSweep sweep_regen_grid(const RegenProblem& problem, unsigned threads = 1);
+// the same whatever the count. `progress`: a bar (or lines) over the cell
+// blocks when the grid has at least kRegenProgressPoints points
+// (regen_memory.hpp); output on stderr only, the table does not depend on it.
+RegenSweep sweep_regen_grid(const RegenProblem& problem, unsigned threads = 1,
+                            ProgressMode progress = ProgressMode::kOff);
 
 // Literal reference implementation of the thesis loop: SOC outermost, torque
 // in the middle, speed innermost, every lookup done at every point.

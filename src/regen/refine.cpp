@@ -3,11 +3,13 @@
 #include <nlopt.h>
 
 #include <cmath>
+#include <memory>
 
 #include "core/config.hpp"
 #include "core/format.hpp"
 #include "core/nlopt_problem.hpp"
 #include "core/parallel.hpp"
+#include "regen/regen_memory.hpp"
 #include "plant_motor.h"
 #include "plant_rint.h"
 
@@ -161,10 +163,16 @@ RefinedCell refine_cell(const RegenProblem& pb, const RegenSweep& grid, std::siz
 }  // namespace
 
 RefinedTable refine_regen_table(const RegenProblem& pb, const RegenSweep& grid, const RefineOptions& o,
-                                unsigned threads) {
+                                unsigned threads, ProgressMode progress_mode) {
   RefinedTable t;
   t.cells.resize(grid.torque_Nm.size());
-  parallel_for(t.cells.size(), threads, [&](std::size_t c) { t.cells[c] = refine_cell(pb, grid, c, o); });
+  std::unique_ptr<Progress> progress;
+  if (progress_mode != ProgressMode::kOff && static_cast<double>(t.cells.size()) >= kRegenProgressCells)
+    progress = std::make_unique<Progress>("regen refine (cells)", t.cells.size(), progress_mode);
+  parallel_for(t.cells.size(), threads, [&](std::size_t c) {
+    t.cells[c] = refine_cell(pb, grid, c, o);
+    if (progress) progress->tick();
+  });
   double sum_imp = 0;
   for (std::size_t c = 0; c < t.cells.size(); ++c) {
     const double imp = t.cells[c].point.objective_W - grid.optimum[c].objective_W;

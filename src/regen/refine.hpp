@@ -40,8 +40,11 @@ struct RefinedTable {
   std::size_t fallbacks = 0;
 };
 
+// `progress`: a bar (or lines) over the cells when there are at least
+// kRegenProgressCells of them (regen_memory.hpp); stderr only.
 RefinedTable refine_regen_table(const RegenProblem& problem, const RegenSweep& grid,
-                                const RefineOptions& options = {}, unsigned threads = 1);
+                                const RefineOptions& options = {}, unsigned threads = 1,
+                                ProgressMode progress = ProgressMode::kOff);
 
 // P_e and its first two derivatives in tau at (tau, w), analytic: at fixed w
 // the bilinear efficiency map is linear in tau within a torque cell,

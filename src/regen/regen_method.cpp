@@ -49,11 +49,11 @@ RegenTable table_from_grid(const RegenProblem& pb, const RegenSweep& g) {
 }
 
 RegenTable solve_regen_table(const RegenProblem& pb, const RegenSweep& grid, RegenMethod method,
-                             const SmoothOptions& so, unsigned threads) {
+                             const SmoothOptions& so, unsigned threads, ProgressMode progress) {
   RegenTable t = table_from_grid(pb, grid);
   if (method == RegenMethod::kGrid) return t;
   const RefineOptions ro;
-  RefinedTable r = refine_regen_table(pb, grid, ro, threads);
+  RefinedTable r = refine_regen_table(pb, grid, ro, threads, progress);
   t.method = RegenMethod::kRefined;
   t.settings["regen.method"] = "refined";
   t.settings["regen.refined.algorithm"] = "NLopt LD_SLSQP + boundary polish";

@@ -39,9 +39,11 @@ struct RegenTable {
 
 RegenTable table_from_grid(const RegenProblem& pb, const RegenSweep& grid);
 
-// Runs `method` (refined and smooth start from the grid optimum).
+// Runs `method` (refined and smooth start from the grid optimum);
+// `progress` is the refinement's (refine.hpp).
 RegenTable solve_regen_table(const RegenProblem& pb, const RegenSweep& grid, RegenMethod method,
-                             const SmoothOptions& smooth, unsigned threads);
+                             const SmoothOptions& smooth, unsigned threads,
+                             ProgressMode progress = ProgressMode::kOff);
 
 // What binds at a continuous optimum: the constraint that is active within
 // tolerance (current 1e-6 A, voltage 1e-6 V, torque 1e-9 N*m), else interior.

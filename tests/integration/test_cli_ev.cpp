@@ -3,6 +3,8 @@
 // nothing written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -189,6 +191,25 @@ TEST(CliEvBadInput, UnknownBrakingIsAUsageError) {
   auto r = run_calforge("ev simulate --config " + config() + " --cycle ece15 --braking regen");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--braking"), std::string::npos) << r.err;
+}
+
+// Issue 22 item 4: the trace's memory is estimated before the run and refused
+// over the bound (naming --dt when the step came from it); without --trace the
+// same run fits.
+TEST(CliEvLimits, TraceOverTheMemoryBoundIsRefused) {
+  test::TempDir d;
+  const std::string base = "ev simulate --config " + shell_quote((test::calib_dir() / "ev_thesis.toml").string()) +
+                           " --cycle ftp75 --braking active --dt 0.01 --max-memory-GB 0.02";
+  // FTP-75: 1874 s at 0.01 s = 187401 steps; 12 series x 8 B x 3 copies = 54 MB.
+  auto r = run_calforge(base + " --trace " + shell_quote((d / "t.h5").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("--dt: ev simulate needs about "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("series x 187401 steps, 3 copies)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("over the bound of 20 MB (--max-memory-GB)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "t.h5"));
+  r = run_calforge(base + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 }  // namespace

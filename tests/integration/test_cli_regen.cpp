@@ -3,6 +3,7 @@
 // per problem, nothing written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "core/hdf5_io.hpp"
@@ -227,6 +228,47 @@ TEST(CliValidate, ShippedFilesAreValid) {
   }
 }
 
+// Issue 22 item 4: the build's memory estimate is checked before the sweep,
+// and a large grid shows its progress.
+TEST(CliRegenLimits, RefusedOverTheMemoryBoundBeforeAnyWork) {
+  test::TempDir out;
+  auto r = run_calforge("regen build --config " + shell_quote((test::calib_dir() / "ev_thesis.toml").string()) +
+                        " --max-memory-GB 0.001 --out " + shell_quote((out / "t").string()));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("ev_thesis.toml: regen build (smooth) needs about "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("motor P_e table (171 speeds x 511 torques x 8 B)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("over the bound of 1 MB (--max-memory-GB)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "t"));
+  // The same build under a bound it fits: runs.
+  r = run_calforge("regen build --quiet --config " + shell_quote((test::calib_dir() / "ev_thesis.toml").string()) +
+                   " --max-memory-GB 0.1 --out " + shell_quote((out / "t").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(CliRegenLimits, LargeGridShowsProgressLines) {
+  // 5 SOC x 851 speeds x 25501 torques = 1.09e8 points (over the progress
+  // threshold of 1e8), cheap to sweep: every SOC is above soc_max_regen, so
+  // each cell evaluates tau = 0 only (the motor table is still 2.2e7 points).
+  CalibCopy calib;
+  calib.replace(calib.config(), "soc_min_pct = 0.0", "soc_min_pct = 96.0");
+  calib.replace(calib.config(), "soc_step_pct = 5.0", "soc_step_pct = 1.0");
+  calib.replace(calib.config(), "speed_step_rpm = 50.0", "speed_step_rpm = 10.0");
+  calib.replace(calib.config(), "torque_step_Nm = 0.5", "torque_step_Nm = 0.01");
+  test::TempDir out;
+  auto r = run_calforge("regen build --quiet --progress --config " + shell_quote(calib.config().string()) +
+                        " --out " + shell_quote(out.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 5 x 851 = 4255 cells in blocks of 32: 133 blocks; the last line is the end.
+  EXPECT_NE(r.err.find("regen sweep (blocks of 32 cells): 133/133"), std::string::npos) << r.err;
+  // The shipped grid (1.8e6 points) stays silent even with --progress.
+  r = run_calforge("regen build --quiet --progress --config " +
+                   shell_quote((test::calib_dir() / "ev_thesis.toml").string()) + " --out " +
+                   shell_quote((out / "s").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
 }  // namespace
 }  // namespace cf
 
@@ -276,6 +318,5 @@ TEST(CliRegenMethods, InfeasibleSettingsExitOne) {
     EXPECT_FALSE(fs::exists(out / "t"));
   }
 }
-
 }  // namespace
 }  // namespace cf
