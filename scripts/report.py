@@ -122,7 +122,7 @@ def safe(fn, fig_id, title, *a):
 
 def build(args) -> str:
     sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from plots import ev_trace as ev_plot, fuzzy, regen_map, scooter, study
+    from plots import ev_experiments, ev_trace as ev_plot, fuzzy, regen_map, scooter, study
 
     tables = Path(args.tables)
     ev = list(EV_CONFIGS)
@@ -135,6 +135,9 @@ def build(args) -> str:
     with tempfile.TemporaryDirectory(prefix="calforge-report-") as tmp:
         trace, why = ev_trace(args, tables, Path(tmp))
         sections.append(("EV run", [safe(ev_plot.make, "ev-trace", "EV run on a drive cycle", trace, why)]))
+    sections.append(("EV experiments (the thesis's, and what the regen table buys)",
+                     [safe(ev_experiments.make, f"ev-experiments-{c}", f"{c}: EV experiments",
+                           tables / f"{c}_experiments.json", c) for c in ev]))
 
     for c in sc:
         exp = tables / f"{c}_experiments.json"

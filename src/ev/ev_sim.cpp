@@ -190,7 +190,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   const auto& tmax_values = model.motor.drive_torque_max_Nm.values();
   const double g_mtr = *std::max_element(tmax_values.begin(), tmax_values.end());  // G_mtr: peak torque
   const double drive_full_N = g_mtr * fpt_drive;
-  const double g_brk = brake_pedal_gain_N(cfg.brake);
+  const double g_brk = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
   const auto& eta_values = model.motor.drive_efficiency.values();
   const double eta_drive_min = *std::min_element(eta_values.begin(), eta_values.end());
   // No discharge limit can bind below this inverter power: skip its lookups.
@@ -214,6 +214,9 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   EvLedgerSums sums, stop_start_sums;  // the run's, and the run's at the start of the present stop
   if (opt.trace) reserve_trace(r.trace, n);
   LookupHints hints;
+  BatteryExtremes ext;
+  const double i_charge_over = model.pack.charge_current_max_A * (1.0 + kBatteryLimitTolerance);
+  const double v_over = model.pack.voltage_max_V * (1.0 + kBatteryLimitTolerance);
 
   CycleCursor cur(cycle);
   cur.seek(t0);
@@ -307,6 +310,11 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
                     : 0.0;
     q.battery = battery_step(model.pack, soc, q.p_dis_W - q.p_reg_W, dt, hints.battery_soc);
     sums.add(q);
+    const double i_charge = -q.battery.current_A;
+    ext.charge_current_max_A = std::max(ext.charge_current_max_A, i_charge);
+    ext.terminal_voltage_max_V = std::max(ext.terminal_voltage_max_V, q.battery.terminal_V);
+    if (i_charge > i_charge_over) ext.over_charge_current_s += dt;
+    if (q.battery.terminal_V > v_over) ext.over_voltage_s += dt;
 
     if (opt.trace)
       record_trace(r.trace, {t, v_ref * kKmh, v * kKmh, q.drive_torque_Nm - q.regen_torque_Nm,
@@ -328,6 +336,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   r.speed_error_rms_mps = std::sqrt(err_sq / static_cast<double>(n));
   r.speed_error_max_mps = err_max;
   for (const auto& s : r.stops) r.e_kin_stops_J += s.e_kin_start_J;
+  r.battery = ext;
   return r;
 }
 

@@ -56,6 +56,21 @@ struct SimTrace {
       friction_force_N, regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct;
 };
 
+// The battery's extremes over a run and the time it spends above its charge
+// limits (SPEC A.11 item 4: what a regen limit that ignores the battery
+// costs). The limits are the pack's charge_current_max_A and voltage_max_V;
+// a step counts as over a limit when it exceeds it by more than
+// kBatteryLimitTolerance (relative), so that a table that holds the limit
+// exactly (its cells sit on it to 1e-12) is not counted for the round-off of
+// a step's mean speed.
+inline constexpr double kBatteryLimitTolerance = 1e-3;
+struct BatteryExtremes {
+  double charge_current_max_A = 0;    // largest charge current (magnitude, >= 0), A
+  double terminal_voltage_max_V = 0;  // highest terminal voltage, V
+  double over_charge_current_s = 0;   // time above charge_current_max_A, s
+  double over_voltage_s = 0;          // time above voltage_max_V, s
+};
+
 struct SimResult {
   std::string cycle;
   Braking braking = Braking::kActive;
@@ -68,6 +83,7 @@ struct SimResult {
   double speed_error_rms_mps = 0, speed_error_max_mps = 0;
   std::vector<StopRecord> stops;
   double e_kin_stops_J = 0;  // sum of the stops' E_kin
+  BatteryExtremes battery;
   SimTrace trace;
 };
 

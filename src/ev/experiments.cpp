@@ -1,5 +1,6 @@
 #include "ev/experiments.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -10,7 +11,8 @@ namespace {
 constexpr double kKmh = 3.6;
 constexpr double kStopFromKmh[] = {30.0, 60.0, 90.0};
 constexpr double kStopDurationS[] = {10.0, 15.0, 20.0};  // SPEC A.9.4
-const char* const kCycles[] = {"ftp75", "ece15"};
+const char* const kCycles[] = {"ftp75", "ece15", "ece_r40"};
+constexpr double kTableValueStopS[] = {10.0, 15.0, 20.0};  // item 4: the 90 km/h stops
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -36,6 +38,15 @@ Cycle constant_slope_stop(double v0, double stop_s, double run_s) {
   c.grade_rad = {0.0, 0.0, 0.0};
   return c;
 }
+
+Cycle capped_cycle(const Cycle& cycle, double v_max) {
+  Cycle c = cycle;
+  c.name = cycle.name + "_capped_" + fixed(v_max * kKmh, 0) + "kmh";
+  for (double& v : c.speed_mps) v = std::min(v, v_max);
+  return c;
+}
+
+bool EvStopExperiment::followed() const { return speed_error_max_kmh <= kStopFollowedKmh; }
 
 std::optional<double> EvCycleExperiment::e_reg_ratio() const {
   if (!(passive.ledger.e_reg_J > 0.0)) return std::nullopt;
@@ -68,6 +79,9 @@ EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit) 
         s.speed_error_max_kmh = r.speed_error_max_mps * kKmh;
         e.stops.push_back(s);
       }
+      EvStopExperiment& p = e.stops[e.stops.size() - 2];
+      EvStopExperiment& a = e.stops.back();
+      if (p.e_reg_stop_J > 0.0) p.e_reg_ratio = a.e_reg_ratio = a.e_reg_stop_J / p.e_reg_stop_J;
     }
   }
   for (const char* name : kCycles) {
@@ -94,6 +108,23 @@ EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit) 
   e.udds.stops = r.stops.size();
   e.udds.distance_km = r.distance_m / 1000.0;
   e.udds.speed_error_rms_kmh = r.speed_error_rms_mps * kKmh;
+
+  // 4. What the optimal table buys: the same active runs under the
+  // generating-torque curve alone. US06 (129 km/h) is capped at the car's
+  // top speed, whole km/h, so that the shipped gear can run it.
+  const RegenLimit curve = regen_limit_generating_curve(model.motor);
+  e.charge_current_limit_A = model.pack.charge_current_max_A;
+  e.voltage_limit_V = model.pack.voltage_max_V;
+  std::vector<Cycle> runs{load_cycle("ftp75")};
+  const Cycle us06 = load_cycle("us06");
+  runs.push_back(capped_cycle(us06, std::floor(top_speed_mps(model) * kKmh) / kKmh));
+  for (double T : kTableValueStopS) runs.push_back(constant_slope_stop(90.0 / kKmh, T));
+  for (const Cycle& c : runs) {
+    check_cycle_reachable(model, c, c.name);
+    SimOptions active;
+    active.braking = Braking::kActive;
+    e.table_value.push_back({c.name, simulate_ev(model, limit, c, active), simulate_ev(model, curve, c, active)});
+  }
   return e;
 }
 
@@ -115,6 +146,9 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
     row["e_dis_J"] = r_J(s.e_dis_J);
     row["err_pct"] = r_pct(s.err_pct);
     row["speed_error_max_kmh"] = r_pct(s.speed_error_max_kmh);
+    row["followed"] = s.followed();
+    if (s.e_reg_ratio) row["e_reg_active_over_passive"] = round_to(*s.e_reg_ratio, 1e9);
+    else row["e_reg_active_over_passive"] = nullptr;  // passive recovers nothing
     j["stops"].push_back(row);
   }
   j["cycles"] = nlohmann::ordered_json::array();
@@ -144,6 +178,25 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
   u["distance_km"] = round_to(e.udds.distance_km, 1e9);
   u["speed_error_rms_kmh"] = r_pct(e.udds.speed_error_rms_kmh);
   j["udds_braking"] = nlohmann::ordered_json::array({u});  // one row, like stops and cycles
+  j["table_value"] = nlohmann::ordered_json::array();
+  for (const auto& tv : e.table_value) {
+    for (const SimResult* r : {&tv.table, &tv.curve}) {
+      nlohmann::ordered_json row;
+      row["run"] = tv.run;
+      row["braking"] = "active";
+      row["limit"] = r == &tv.table ? "regen_table" : "generating_curve";
+      row["e_reg_J"] = r_J(r->ledger.e_reg_J);
+      row["err_pct"] = r_pct(r->ledger.err_pct());
+      row["charge_current_max_A"] = round_to(r->battery.charge_current_max_A, 1e6);
+      row["charge_current_limit_A"] = e.charge_current_limit_A;
+      row["terminal_voltage_max_V"] = round_to(r->battery.terminal_voltage_max_V, 1e6);
+      row["voltage_limit_V"] = e.voltage_limit_V;
+      row["over_charge_current_s"] = round_to(r->battery.over_charge_current_s, 1e6);
+      row["over_voltage_s"] = round_to(r->battery.over_voltage_s, 1e6);
+      row["speed_error_max_kmh"] = r_pct(r->speed_error_max_mps * kKmh);
+      j["table_value"].push_back(row);
+    }
+  }
   return j;
 }
 
@@ -155,14 +208,25 @@ std::string ev_experiments_text(const EvExperiments& e) {
   const std::size_t w = 12;
   o << cell("from", 10) << cell("stop", 7) << cell("braking", 9) << cell("E_kin", w) << cell("E_aero", w)
     << cell("E_roll", w) << cell("recoverable", w) << cell("E_reg(stop)", w) << cell("E_reg", w) << cell("E_dis", w)
-    << cell("ERR", 9) << cell("max err", 12) << "\n";
+    << cell("ERR", 9) << cell("max err", 12) << cell("act/pas", 9) << "\n";
+  std::size_t not_followed = 0;
   for (const auto& s : e.stops) {
     o << cell(fixed(s.v0_kmh, 0) + " km/h", 10) << cell(fixed(s.stop_s, 0) + " s", 7)
       << cell(braking_name(s.braking), 9) << cell(kj(s.e_kin_J), w) << cell(kj(s.e_aero_J), w)
       << cell(kj(s.e_roll_J), w) << cell(kj(s.e_recoverable_J), w) << cell(kj(s.e_reg_stop_J), w)
       << cell(kj(s.e_reg_J), w) << cell(kj(s.e_dis_J), w) << cell(fixed(s.err_pct, 2) + " %", 9)
-      << cell(fixed(s.speed_error_max_kmh, 2) + " km/h", 12) << "\n";
+      << cell(fixed(s.speed_error_max_kmh, 2) + " km/h", 12);
+    if (s.braking == Braking::kActive) o << cell(s.e_reg_ratio ? fixed(*s.e_reg_ratio, 2) + " x" : "n/a", 9);
+    else o << cell("", 9);
+    if (!s.followed()) {
+      o << "  NOT FOLLOWED (max error > " << fixed(kStopFollowedKmh, 1) << " km/h)";
+      ++not_followed;
+    }
+    o << "\n";
   }
+  o << (not_followed == 0 ? "   every stop is followed within " + fixed(kStopFollowedKmh, 1) + " km/h\n"
+                          : "   " + std::to_string(not_followed) + " stop run(s) not followed within " +
+                                fixed(kStopFollowedKmh, 1) + " km/h: their energies are not those of the stop\n");
   o << "\n2. drive cycles\n";
   o << cell("cycle", 7) << cell("braking", 9) << cell("E_reg", w) << cell("E_dis", w) << cell("ERR", 9)
     << cell("active/passive E_reg", 22) << cell("RMS speed err", 15) << "\n";
@@ -180,6 +244,24 @@ std::string ev_experiments_text(const EvExperiments& e) {
     << "kinetic energy at the start of its " << e.udds.stops << " stops " << kj(e.udds.e_kin_stops_J) << "; "
     << fixed(e.udds.distance_km, 3) << " km, RMS speed error " << fixed(e.udds.speed_error_rms_kmh, 3)
     << " km/h\n";
+
+  o << "\n4. what the optimal table buys: active braking limited by the regen table or by the motor's "
+       "generating-torque curve alone\n   (battery limits: charge current "
+    << fixed(e.charge_current_limit_A, 1) << " A, terminal voltage " << fixed(e.voltage_limit_V, 1)
+    << " V; time over = above a limit by more than " << fixed(kBatteryLimitTolerance * 100, 1) << " %)\n";
+  o << cell("run", 20) << cell("limit", 18) << cell("E_reg", w) << cell("ERR", 9) << cell("max I_chg", 11)
+    << cell("max V_b", 10) << cell("t over I", 10) << cell("t over V", 10) << cell("max err", 12) << "\n";
+  for (const auto& tv : e.table_value) {
+    for (const SimResult* r : {&tv.table, &tv.curve}) {
+      o << cell(tv.run, 20) << cell(r == &tv.table ? "regen table" : "generating curve", 18)
+        << cell(kj(r->ledger.e_reg_J), w) << cell(fixed(r->ledger.err_pct(), 2) + " %", 9)
+        << cell(fixed(r->battery.charge_current_max_A, 1) + " A", 11)
+        << cell(fixed(r->battery.terminal_voltage_max_V, 1) + " V", 10)
+        << cell(fixed(r->battery.over_charge_current_s, 2) + " s", 10)
+        << cell(fixed(r->battery.over_voltage_s, 2) + " s", 10)
+        << cell(fixed(r->speed_error_max_mps * kKmh, 2) + " km/h", 12) << "\n";
+    }
+  }
   return o.str();
 }
 

@@ -2,8 +2,15 @@
 //   1. constant-slope stops from 30/60/90 km/h in 10/15/20 s, ending at
 //      t = 100 s of a 100 s run (constant speed before), both strategies:
 //      E_kin, E_aero, E_roll and recoverable energy over the stop, E_reg, ERR;
-//   2. FTP-75 and ECE-15, both strategies: E_reg, E_dis, ERR, active/passive;
-//   3. UDDS, passive: the total braking energy at the wheels.
+//      and the active/passive ratio of the energy recovered over the stop;
+//   2. FTP-75, ECE-15 and ECE-40 (6 x ECE-15), both strategies: E_reg, E_dis,
+//      ERR, active/passive;
+//   3. UDDS, passive: the total braking energy at the wheels;
+//   4. what the optimal table buys: FTP-75, US06 (capped at the car's top
+//      speed) and the 90 km/h stops, active, limited once by the regen table
+//      and once by the motor's generating-torque curve alone: E_reg, the
+//      battery's largest charge current and terminal voltage, and the time
+//      spent above the charge-current and voltage limits.
 // Both strategies are limited by the same regen table (SPEC A.6).
 #pragma once
 
@@ -26,7 +33,13 @@ struct EvStopExperiment {
   double e_reg_stop_J = 0;  // recovered (electrical) over the stop
   double e_reg_J = 0, e_dis_J = 0, err_pct = 0;  // over the whole run (ERR = E_reg / E_dis, eq 2.21)
   double speed_error_max_kmh = 0;
+  // E_reg over the stop, active / passive, on both rows of the pair; empty
+  // when the passive run recovers nothing.
+  std::optional<double> e_reg_ratio;
+  bool followed() const;  // max speed error <= kStopFollowedKmh
 };
+// SPEC A.11 item 1: every stop is followed within this (km/h).
+inline constexpr double kStopFollowedKmh = 0.5;
 
 struct EvCycleExperiment {
   std::string cycle;
@@ -42,17 +55,31 @@ struct EvUddsBraking {
   double distance_km = 0, speed_error_rms_kmh = 0;
 };
 
+// One run of item 4 under both limits (active braking, without traces).
+struct EvTableValue {
+  std::string run;        // e.g. "ftp75", "us06_capped_115kmh", "stop_90kmh_10s"
+  SimResult table;        // limited by the regen table tau*(SOC, speed)
+  SimResult curve;        // limited by the generating-torque curve alone
+};
+
 struct EvExperiments {
   std::string config;  // config name, e.g. "ev_thesis"
   std::vector<EvStopExperiment> stops;
   std::vector<EvCycleExperiment> cycles;
   EvUddsBraking udds;
+  std::vector<EvTableValue> table_value;
+  double charge_current_limit_A = 0, voltage_limit_V = 0;  // the pack's, for item 4
 };
+
+// `cycle` with its speed capped at v_max (m/s), named NAME_capped_<km/h>kmh:
+// for a cycle faster than the car's top speed (US06 on the shipped gear).
+Cycle capped_cycle(const Cycle& cycle, double v_max_mps);
 
 // Runs the matrix; the shipped cycles are loaded by name.
 EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit);
 
-// `--json`: {"config", "stops": [...], "cycles": [...], "udds_braking": [{...}]},
+// `--json`: {"config", "stops": [...], "cycles": [...], "udds_braking": [{...}],
+// "table_value": [...]},
 // one object per row;
 // numbers rounded to what the model resolves (mJ, 1e-6 %, 1e-6 km/h), so
 // the committed report is stable.

@@ -22,7 +22,7 @@ TableSet plant_table_set(const EvModel& m) {
   // Vehicle and drivetrain (SPEC A.1, A.2).
   const VehicleParams& v = c.vehicle;
   add_plant_scalar(set, plant_ev_table(PLANT_EV_vehicle_mass_kg), v.mass_kg);
-  add_plant_scalar(set, plant_ev_table(PLANT_EV_wheel_mass_kg), v.wheel_mass_kg);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_rotating_mass_kg), v.rotating_mass_kg);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_frontal_area_m2), v.frontal_area_m2);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_drag_coefficient), v.drag_coefficient);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_wheel_radius_m), v.wheel_radius_m);
@@ -44,7 +44,9 @@ TableSet plant_table_set(const EvModel& m) {
       {pedal}, std::vector<double>(bp.curve_force_N, bp.curve_force_N + bp.curve_n));
   add_plant_scalar(set, plant_ev_table(PLANT_EV_brake_capacity_N),
          bp.friction_capacity_N);
-  add_plant_scalar(set, plant_ev_table(PLANT_EV_brake_pedal_gain_N), brake_pedal_gain_N(c.brake));
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_brake_pedal_gain_N), c.driver.brake_gain_N);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_passive_curve), bp.passive_model == CF_PASSIVE_CURVE ? 1.0 : 0.0);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_passive_regen_share), bp.passive_regen_share);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_sample_time_s),
          c.blending.sample_time_s);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_blend_torque_rate_limit_Nm),

@@ -19,6 +19,18 @@ RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where
   return r;
 }
 
+RegenLimit regen_limit_generating_curve(const Motor& motor) {
+  const Lut1& curve = motor.gen_torque_max_Nm;
+  std::vector<double> rpm;
+  for (double w : curve.axis().values()) rpm.push_back(w / config::kRpmToRadPerS);
+  std::vector<double> z;  // two SOC rows, 0 % and 100 %, both the curve
+  for (int row = 0; row < 2; ++row) z.insert(z.end(), curve.values().begin(), curve.values().end());
+  RegenLimit r;
+  r.torque_Nm = Lut2(Axis({0.0, 100.0}, "soc_pct"), Axis(rpm, "generating curve: motor_speed_rpm"), std::move(z),
+                     "generating-torque curve");
+  return r;
+}
+
 void check_tables_match_config(const TableSet& set, const EvModel& model, const std::string& where) {
   const std::string cfg = model.provenance.config_name;
   if (set.provenance.inputs_sha256 != model.provenance.inputs_sha256)

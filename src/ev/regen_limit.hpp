@@ -33,6 +33,12 @@ struct RegenLimit {
 // Throws UserError naming `where` if the table is missing or malformed.
 RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where);
 
+// The limit the thesis's controller knows without the regen tables: the
+// motor's generating-torque curve tau_gen,max(speed) alone, the same at every
+// SOC (SPEC A.11 item 4). Bilinear over (SOC, speed) on the curve's own
+// speed breakpoints, so it is the curve's linear interpolation exactly.
+RegenLimit regen_limit_generating_curve(const Motor& motor);
+
 // Checks that a table set read from a file was built for this config: the
 // provenance's inputs hash (config and every file it names) and the SOC and
 // speed axes of the config's regen grid must match. Throws UserError naming

@@ -17,10 +17,10 @@ const config::Schema<FrictionBrakeParams>& friction_brake_schema() {
                 .min = 0.0, .max = 1e6, .doc = "friction force on the whole car at each pedal breakpoint, N"})
         .real("friction_scale", &P::friction_scale,
               {.default_value = 1.0, .min = 0.0, .max = 10.0, .min_exclusive = true,
-               .doc = "multiplies the friction curve, the pedal gain and the capacity"})
-        .optional_real("capacity_N", &P::capacity_N,
-                       {.min = 0.0, .max = 1e6, .min_exclusive = true,
-                        .doc = "most friction force, N, before friction_scale (default: the full-pedal force)"});
+               .doc = "multiplies the friction curve (the passive curve model's friction force)"})
+        .real("capacity_N", &P::capacity_N,
+              {.default_value = 10000.0, .min = 0.0, .max = 1e6, .min_exclusive = true,
+               .doc = "most force the friction brake gives, N"});
     return d;
   }();
   return s;
@@ -29,7 +29,13 @@ const config::Schema<FrictionBrakeParams>& friction_brake_schema() {
 const config::Schema<BlendParams>& blend_schema() {
   static const config::Schema<BlendParams> s = [] {
     config::Schema<BlendParams> d;
-    d.real("sample_time_s", &BlendParams::sample_time_s,
+    d.text("passive_model", &BlendParams::passive_model,
+           {.default_value = "share", .choices = {"share", "curve"},
+            .doc = "passive braking: share (fixed brake power ratio) or curve (pedal -> friction map)"})
+        .real("passive_regen_share", &BlendParams::passive_regen_share,
+              {.default_value = 0.0575, .min = 0.0, .max = 1.0,
+               .doc = "passive share model: regen share BPR_p of the braking demand"})
+        .real("sample_time_s", &BlendParams::sample_time_s,
            {.default_value = 0.2, .min = 0.0, .max = 10.0, .min_exclusive = true,
             .doc = "regen torque command sample period (zero-order hold), s"})
         .real("torque_rate_limit_Nm", &BlendParams::torque_rate_limit_Nm,
@@ -41,10 +47,6 @@ const config::Schema<BlendParams>& blend_schema() {
 }
 
 const char* braking_name(Braking b) { return b == Braking::kActive ? "active" : "passive"; }
-
-double brake_pedal_gain_N(const FrictionBrakeParams& b) {
-  return b.force_N.empty() ? 0.0 : b.force_N.back() * b.friction_scale;
-}
 
 cf_blend_params make_blend_params(const FrictionBrakeParams& b, const BlendParams& bl, const VehicleParams& v,
                                   const DrivetrainParams& d, Braking braking, const std::string& where) {
@@ -66,12 +68,14 @@ cf_blend_params make_blend_params(const FrictionBrakeParams& b, const BlendParam
   pr.throw_if_any();
   cf_blend_params p{};
   p.strategy = braking == Braking::kActive ? CF_BRAKING_ACTIVE : CF_BRAKING_PASSIVE;
+  p.passive_model = bl.passive_model == "curve" ? CF_PASSIVE_CURVE : CF_PASSIVE_SHARE;
+  p.passive_regen_share = bl.passive_regen_share;
   p.curve_n = n;
   for (std::size_t i = 0; i < n; ++i) {
     p.curve_pedal[i] = b.pedal_pct[i] * config::kPctToFraction;
     p.curve_force_N[i] = b.force_N[i] * b.friction_scale;
   }
-  p.friction_capacity_N = b.capacity_N.value_or(b.force_N.back()) * b.friction_scale;
+  p.friction_capacity_N = b.capacity_N;
   p.sample_time_s = bl.sample_time_s;
   p.torque_rate_limit_Nm = bl.torque_rate_limit_Nm;
   p.force_per_torque = regen_force_per_torque(v, d);

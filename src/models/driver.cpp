@@ -17,7 +17,10 @@ const config::Schema<DriverParams>& driver_schema() {
               {.scale = kPctPerKmhToPerMps, .default_value = 3.0, .min = 0.0, .max = 1000.0,
                .doc = "integral gain, pedal % per km/h*s of integrated speed error"})
         .boolean("feed_forward", &DriverParams::feed_forward,
-                 {.default_value = true, .doc = "add the force the reference needs (false: the thesis's pure PI)"});
+                 {.default_value = true, .doc = "add the force the reference needs (false: the thesis's pure PI)"})
+        .real("brake_gain_N", &DriverParams::brake_gain_N,
+              {.default_value = 4000.0, .min = 0.0, .max = 1e6, .min_exclusive = true,
+               .doc = "G_brk: braking-force demand of a full brake pedal, N"});
     return d;
   }();
   return s;

@@ -2,7 +2,9 @@
 // anti-windup and an optional feed-forward, u = K_p dV + K_i Int(dV dt) +
 // u_ff clamped to [-1, 1] (u > 0 accelerator, u < 0 brake pedal). The law is
 // written once, in src/plant/plant_driver.h; this is its typed wrapper and
-// the [driver] schema.
+// the [driver] schema. The brake pedal asks for F_brk,cmd = G_brk alpha_brk,
+// G_brk = brake_gain_N, a value of its own, independent of the friction
+// curve (SPEC A.3): 4000 N lets the thesis car follow 90 -> 0 km/h in 10 s.
 #pragma once
 
 #include "core/config.hpp"
@@ -15,6 +17,7 @@ struct DriverParams {
   double kp_per_mps = 0;   // pedal fraction per m/s of speed error
   double ki_per_m = 0;     // pedal fraction per m of integrated speed error
   bool feed_forward = true;
+  double brake_gain_N = 4000;  // G_brk: braking-force demand of a full brake pedal, N (SPEC A.3)
 };
 const config::Schema<DriverParams>& driver_schema();
 

@@ -7,8 +7,9 @@ const config::Schema<VehicleParams>& vehicle_schema() {
     config::Schema<VehicleParams> d;
     d.real("mass_kg", &VehicleParams::mass_kg,
            {.min = 0.0, .max = 100000.0, .min_exclusive = true, .doc = "vehicle mass m_v, kg"})
-        .real("wheel_mass_kg", &VehicleParams::wheel_mass_kg,
-              {.default_value = 0.0, .min = 0.0, .max = 1000.0, .doc = "mass of each of 4 wheels, kg"})
+        .real("rotating_mass_kg", &VehicleParams::rotating_mass_kg,
+              {.default_value = 0.0, .min = 0.0, .max = 10000.0,
+               .doc = "equivalent mass of the rotating parts (wheels, drivetrain, motor) m_rot, kg: m_eq = m_v + m_rot"})
         .real("frontal_area_m2", &VehicleParams::frontal_area_m2,
               {.min = 0.0, .max = 50.0, .min_exclusive = true, .doc = "frontal area A_f, m^2"})
         .real("drag_coefficient", &VehicleParams::drag_coefficient,

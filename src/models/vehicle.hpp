@@ -10,7 +10,7 @@ namespace cf {
 // [vehicle] in a config. SI values.
 struct VehicleParams {
   double mass_kg = 0;             // m_v, vehicle mass (with the wheels)
-  double wheel_mass_kg = 0;       // m_w, each of 4; m_eq = m_v + 4 m_w (rotating inertia)
+  double rotating_mass_kg = 0;    // m_rot: equivalent mass of wheels, drivetrain, motor; m_eq = m_v + m_rot
   double frontal_area_m2 = 0;     // A_f
   double drag_coefficient = 0;    // C_d, -
   double wheel_radius_m = 0;      // R_w, tyre rolling radius
@@ -27,7 +27,7 @@ struct DrivetrainParams {
 };
 const config::Schema<DrivetrainParams>& drivetrain_schema();
 
-// m_eq = m_v + 4 m_w (SPEC A.2).
-inline double equivalent_mass_kg(const VehicleParams& v) { return plant_equivalent_mass_kg(v.mass_kg, v.wheel_mass_kg); }
+// m_eq = m_v + m_rot (SPEC A.2).
+inline double equivalent_mass_kg(const VehicleParams& v) { return plant_equivalent_mass_kg(v.mass_kg, v.rotating_mass_kg); }
 
 }  // namespace cf

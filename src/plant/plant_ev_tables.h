@@ -20,8 +20,8 @@
 
 #define PLANT_EV_SCALARS(X)                                                                                           \
   X(PLANT_REAL, mass_kg, vehicle_mass_kg, "kg", 0.0, 1, 100000.0, "vehicle mass m_v")                                \
-  X(PLANT_REAL, wheel_mass_kg, wheel_mass_kg, "kg", 0.0, 0, 1000.0,                                                  \
-    "mass of each of the 4 wheels m_w (m_eq = m_v + 4 m_w)")                                                         \
+  X(PLANT_REAL, rotating_mass_kg, rotating_mass_kg, "kg", 0.0, 0, 10000.0,                                          \
+    "equivalent mass of the rotating parts m_rot (m_eq = m_v + m_rot)")                                              \
   X(PLANT_REAL, frontal_area_m2, frontal_area_m2, "m^2", 0.0, 1, 50.0, "frontal area A_f")                            \
   X(PLANT_REAL, drag_coefficient, drag_coefficient, "-", 0.0, 0, 3.0, "aerodynamic drag coefficient C_d")             \
   X(PLANT_REAL, wheel_radius_m, wheel_radius_m, "m", 0.0, 1, 3.0, "tyre rolling radius R_w")                          \
@@ -36,10 +36,13 @@
     "PI driver: pedal fraction per m of integrated speed error")                                                     \
   X(PLANT_FLAG, feed_forward, driver_feed_forward, "-", 0.0, 0, 1.0,                                                 \
     "1: feed-forward of the force the reference needs, 0: pure PI")                                                  \
-  X(PLANT_REAL, brake_capacity_N, brake_capacity_N, "N", 0.0, 0, PLANT_NO_MAX,                                       \
-    "most force the friction brake gives (friction_scale applied)")                                                  \
-  X(PLANT_REAL, brake_pedal_gain_N, brake_pedal_gain_N, "N", 0.0, 1, PLANT_NO_MAX,                                   \
-    "G_brk: friction force of a full brake pedal")                                                                   \
+  X(PLANT_REAL, brake_capacity_N, brake_capacity_N, "N", 0.0, 1, 1e6, "most force the friction brake gives")        \
+  X(PLANT_REAL, brake_pedal_gain_N, brake_pedal_gain_N, "N", 0.0, 1, 1e6,                                            \
+    "G_brk: braking-force demand of a full brake pedal")                                                             \
+  X(PLANT_FLAG, blend_passive_curve, blend_passive_curve, "-", 0.0, 0, 1.0,                                          \
+    "passive braking model: 0 fixed brake power ratio (share), 1 pedal -> friction curve")                           \
+  X(PLANT_REAL, blend_passive_regen_share, blend_passive_regen_share, "-", 0.0, 0, 1.0,                              \
+    "passive share model: regen share BPR_p of the braking demand")                                                  \
   X(PLANT_REAL, blend_sample_time_s, blend_sample_time_s, "s", 0.0, 1, 10.0,                                         \
     "regen torque command sample period (zero-order hold)")                                                          \
   X(PLANT_REAL, blend_torque_rate_limit_Nm, blend_torque_rate_limit_Nm, "N*m", 0.0, 1, 10000.0,                      \

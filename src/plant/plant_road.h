@@ -2,7 +2,7 @@
  * longitudinal step of a car (SPEC A.2, thesis eqs 2.7-2.10, 3.12-3.15).
  *
  *   m_eq dV/dt = F_drv - F_brk,mech - F_brk,reg - F_roll - F_aero - F_grade
- *   m_eq    = m_v + 4 m_w                        (kg)
+ *   m_eq    = m_v + m_rot                        (kg, m_rot a config value)
  *   F_drv   = tau_motor n eta / R_w              (N, driving, tau_motor > 0)
  *   F_roll  = c_rr m_v g cos(theta)              (N, only while V > 0)
  *   F_aero  = 1/2 rho C_d A_f V^2                (N)
@@ -37,9 +37,10 @@ static inline double plant_motor_speed_rad_s(double speed_mps, double gear_ratio
 static inline double plant_vehicle_speed_mps(double w_rad_s, double gear_ratio, double wheel_radius_m) {
   return w_rad_s * wheel_radius_m / gear_ratio;
 }
-/* m_eq = m_v + 4 m_w (kg): the wheels' rotational inertia as mass. */
-static inline double plant_equivalent_mass_kg(double mass_kg, double wheel_mass_kg) {
-  return mass_kg + 4.0 * wheel_mass_kg;
+/* m_eq = m_v + m_rot (kg): the rotating parts' inertia as mass, given as it
+ * is (SPEC A.2: no hidden 4 m_w). */
+static inline double plant_equivalent_mass_kg(double mass_kg, double rotating_mass_kg) {
+  return mass_kg + rotating_mass_kg;
 }
 
 /* The car's road-load coefficients, formed once per run. */

@@ -40,7 +40,7 @@ typedef struct {
 
 typedef struct {
   /* vehicle and drivetrain (SI) */
-  double mass_kg, wheel_mass_kg, frontal_area_m2, drag_coefficient, wheel_radius_m;
+  double mass_kg, rotating_mass_kg, frontal_area_m2, drag_coefficient, wheel_radius_m;
   double rolling_resistance, air_density_kg_m3, gravity_mps2;
   double gear_ratio, drivetrain_efficiency;
   /* PI driver: pedal fraction per m/s and per m; feed-forward on (1) / off (0) */
@@ -50,7 +50,8 @@ typedef struct {
   double brake_pedal[CF_BLEND_CURVE_MAX]; /* fraction, strictly increasing */
   double brake_force_N[CF_BLEND_CURVE_MAX];
   double brake_capacity_N, brake_pedal_gain_N;
-  double blend_sample_time_s, blend_torque_rate_limit_Nm;
+  double blend_passive_curve; /* 1: passive curve model, 0: fixed share (cf_passive_model_t) */
+  double blend_passive_regen_share, blend_sample_time_s, blend_torque_rate_limit_Nm;
   /* simulation defaults */
   double dt_s, initial_soc;
   /* motor + inverter: speed in rad/s, torque magnitudes in N*m */

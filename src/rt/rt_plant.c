@@ -107,6 +107,8 @@ void rt_blend_params_of(const rt_plant *p, cf_braking_t braking, cf_blend_params
   size_t i;
   memset(bp, 0, sizeof *bp);
   bp->strategy = braking;
+  bp->passive_model = p->blend_passive_curve == 1.0 ? CF_PASSIVE_CURVE : CF_PASSIVE_SHARE;
+  bp->passive_regen_share = p->blend_passive_regen_share;
   bp->curve_n = p->brake_n;
   for (i = 0; i < p->brake_n && i < CF_BLEND_CURVE_MAX; ++i) {
     bp->curve_pedal[i] = p->brake_pedal[i];

@@ -204,7 +204,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   n_stops = rt_find_stops(c, stops, stops_cap);
   if (n_stops > stops_cap) return CF_ERR_BADPARAM;
 
-  m_eq = plant_equivalent_mass_kg(p->mass_kg, p->wheel_mass_kg);
+  m_eq = plant_equivalent_mass_kg(p->mass_kg, p->rotating_mass_kg);
   inv_m_eq = 1.0 / m_eq;
   m_eq_over_dt = m_eq / dt;
   fpt_drive = plant_drive_force_per_torque(p->gear_ratio, p->drivetrain_efficiency, p->wheel_radius_m);

@@ -16,7 +16,11 @@ double cf_regen_force_per_torque(double gear_ratio, double wheel_radius_m, doubl
 int cf_blend_check_params(const cf_blend_params *p) {
   size_t i;
   if (p == NULL) return CF_BLEND_ENULL;
-  if (p->strategy != CF_BRAKING_PASSIVE && p->strategy != CF_BRAKING_ACTIVE) return CF_BLEND_EBADPARAM;
+  if (((p->strategy != CF_BRAKING_PASSIVE) && (p->strategy != CF_BRAKING_ACTIVE)) ||
+      ((p->passive_model != CF_PASSIVE_SHARE) && (p->passive_model != CF_PASSIVE_CURVE)) ||
+      !cf_finite(p->passive_regen_share) || (p->passive_regen_share < 0.0) || (p->passive_regen_share > 1.0)) {
+    return CF_BLEND_EBADPARAM;
+  }
   if (p->curve_n < 2 || p->curve_n > CF_BLEND_CURVE_MAX) return CF_BLEND_EBADPARAM;
   for (i = 0; i < p->curve_n; ++i) {
     if (!cf_finite(p->curve_pedal[i]) || !cf_finite(p->curve_force_N[i])) return CF_BLEND_EBADPARAM;

@@ -10,7 +10,12 @@
  * [0, 1].
  *
  * Two strategies:
- *   passive ("mechanical first"): F_mech = f_mech(pedal);
+ *   passive ("mechanical first"), two models of it:
+ *     share (the thesis's eq 3.3/3.4, the default): a fixed brake power
+ *       ratio BPR_p = passive_regen_share, F_reg = min(BPR_p F_cmd,
+ *       F_reg,max), F_mech = F_cmd - F_reg (friction makes up the rest),
+ *       clamped to the friction brake's capacity;
+ *     curve (a measured pedal map): F_mech = f_mech(pedal);
  *       F_reg = min(max(0, F_cmd - F_mech), F_reg,max)
  *   active  ("regen first"):      F_reg  = min(F_cmd, F_reg,max);
  *       F_mech = F_cmd - F_reg, clamped to the friction brake's capacity.
@@ -49,6 +54,10 @@ extern "C" {
 
 typedef enum { CF_BRAKING_PASSIVE = 0, CF_BRAKING_ACTIVE = 1 } cf_braking_t;
 
+/* The passive strategy's model (SPEC A.6): a fixed brake power ratio, or the
+ * pedal -> friction curve with the motor filling the gap above it. */
+typedef enum { CF_PASSIVE_SHARE = 0, CF_PASSIVE_CURVE = 1 } cf_passive_model_t;
+
 /* The regen drivetrain convention (SPEC A.2), stated once for the whole
  * toolchain: in regeneration the drivetrain keeps a share of the wheel power
  * (P_shaft = eta * P_wheel), so a motor braking torque tau (magnitude) holds
@@ -58,9 +67,12 @@ double cf_regen_force_per_torque(double gear_ratio, double wheel_radius_m, doubl
 
 typedef struct {
   cf_braking_t strategy;
+  cf_passive_model_t passive_model; /* passive only: share or curve */
+  double passive_regen_share;       /* BPR_p in [0, 1] (passive share model) */
   /* Pedal -> friction force curve, already scaled (friction_scale applied):
    * n points, pedal strictly increasing in [0, 1], forces >= 0 N. Linear
-   * between points, clamped at the ends. */
+   * between points, clamped at the ends. Used by the passive curve model
+   * only; always checked. */
   size_t curve_n;
   double curve_pedal[CF_BLEND_CURVE_MAX];
   double curve_force_N[CF_BLEND_CURVE_MAX];

@@ -65,12 +65,17 @@ static inline int cf_blend_step_inline(const cf_blend_params *p, cf_blend_state 
   if (!((in->regen_torque_max_Nm >= 0.0) && (in->regen_torque_max_Nm <= DBL_MAX))) return CF_BLEND_EBADINPUT;
   if (!((in->dt_s > 0.0) && (in->dt_s <= DBL_MAX))) return CF_BLEND_EBADINPUT;
 
-  /* What the driver's demand asks of the motor now (N*m), per strategy. */
-  f_mech_pedal = cf_blend_friction_curve_inline(p, in->pedal);
-  if (p->strategy == CF_BRAKING_PASSIVE) {
+  /* What the driver's demand asks of the motor now (N*m), per strategy:
+   * passive curve: what the demand asks above the pedal's friction force;
+   * passive share: the fixed share BPR_p of the demand; active: all of it. */
+  f_mech_pedal = 0.0;
+  if (p->strategy == CF_BRAKING_ACTIVE) {
+    regen_wanted_N = in->brake_force_cmd_N;
+  } else if (p->passive_model == CF_PASSIVE_CURVE) {
+    f_mech_pedal = cf_blend_friction_curve_inline(p, in->pedal);
     regen_wanted_N = cf_blend_max_(0.0, in->brake_force_cmd_N - f_mech_pedal);
   } else {
-    regen_wanted_N = in->brake_force_cmd_N;
+    regen_wanted_N = p->passive_regen_share * in->brake_force_cmd_N;
   }
   limit_Nm = in->regen_torque_max_Nm;
   wanted_Nm = cf_blend_min_(regen_wanted_N / p->force_per_torque, limit_Nm);
@@ -109,9 +114,9 @@ static inline int cf_blend_step_inline(const cf_blend_params *p, cf_blend_state 
   s->applied_Nm = applied;
   out->regen_torque_Nm = applied;
   out->regen_force_N = applied * p->force_per_torque;
-  if (p->strategy == CF_BRAKING_PASSIVE) {
+  if ((p->strategy == CF_BRAKING_PASSIVE) && (p->passive_model == CF_PASSIVE_CURVE)) {
     out->friction_force_N = f_mech_pedal;
-  } else {
+  } else { /* friction makes up what the motor does not give */
     out->friction_force_N =
         cf_blend_min_(cf_blend_max_(0.0, in->brake_force_cmd_N - out->regen_force_N), p->friction_capacity_N);
   }

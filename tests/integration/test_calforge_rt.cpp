@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -98,6 +99,41 @@ TEST_F(CalforgeRt, AgreesWithTheCppSimulatorOnFtp75AndUddsBothStrategies) {
       EXPECT_LT(rt["powertrain_balance_rel_error"].get<double>(), 1e-9);
       EXPECT_TRUE(rt["tracking_ok"].get<bool>());
     }
+  }
+}
+
+// SPEC A.6's second passive model ("curve", for a measured pedal map), on a
+// curve that recovers (half the thesis's forces under a 4000 N demand): the
+// model travels in the plant tables, and calforge-rt runs it as the C++ does,
+// to every digit of every number both print.
+TEST_F(CalforgeRt, AgreesWithTheCppSimulatorInThePassiveCurveModel) {
+  TempDir d;
+  fs::copy(cf::test::calib_dir(), d.path(), fs::copy_options::recursive);
+  const fs::path config = d.path() / "ev_thesis.toml";
+  std::string text;
+  {
+    std::ifstream in(config);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"passive_model = \"share\"", "passive_model = \"curve\""},
+                                 {"friction_scale = 1.0", "friction_scale = 0.5"}}) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  std::ofstream(config) << text;
+  const auto b = run_calforge("regen build --quiet --config " + shell_quote(config.string()) + " --out " +
+                              shell_quote((d.path() / "out").string()));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string t = shell_quote((d.path() / "out" / "ev_thesis.h5").string());
+  const std::string common = " --cycle " + shell_quote(cycle_file("udds")) + " --braking passive --json";
+  const auto cpp = parse(run_calforge("ev simulate --config " + shell_quote(config.string()) + " --tables " + t + common));
+  const auto rt = parse(run_rt("--tables " + t + common));
+  EXPECT_GT(cpp["e_reg_J"].get<double>(), 1e4);
+  for (auto it = cpp.begin(); it != cpp.end(); ++it) {
+    if (!it.value().is_number()) continue;
+    ASSERT_TRUE(rt.contains(it.key())) << it.key();
+    EXPECT_EQ(rt[it.key()].get<double>(), it.value().get<double>()) << it.key();
   }
 }
 

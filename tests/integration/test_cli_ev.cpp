@@ -88,7 +88,8 @@ TEST(CliEv, TextReportAndTrace) {
                         shell_quote(grid_tables("ev_thesis.toml").string()) + " --trace " + shell_quote(trace.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("passive braking, dt 0.0500 s (3900 steps)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("E_reg 0.0 kJ"), std::string::npos) << r.out;
+  // Passive braking recovers its fixed share (SPEC A.6), a few kJ on ECE-15.
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("E_reg [1-9][0-9]*\\.[0-9] kJ, ERR 0\\.[0-9]+ %"))) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("speed error: RMS [0-9.]+ km/h, max [0-9.]+ km/h"))) << r.out;
   const TableSet t = read_h5_single(trace);
   EXPECT_EQ(t.name, "ev_trace");
@@ -118,13 +119,26 @@ TEST(CliEv, ExperimentsJsonAndText) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["config"], "ev_thesis");
   ASSERT_EQ(j["stops"].size(), 18u);
-  ASSERT_EQ(j["cycles"].size(), 4u);
+  ASSERT_EQ(j["cycles"].size(), 6u);  // ftp75, ece15, ece_r40 x passive, active
   for (const auto& row : j["stops"])
     for (const char* k : {"from_speed_kmh", "stop_duration_s", "braking", "e_kin_J", "e_aero_J", "e_roll_J",
                           "e_recoverable_J", "e_reg_J", "err_pct"})
       EXPECT_TRUE(row.contains(k)) << k;
-  for (std::size_t i = 0; i < 18; i += 2)
+  for (std::size_t i = 0; i < 18; i += 2) {
     EXPECT_GE(j["stops"][i + 1]["e_reg_J"].get<double>(), j["stops"][i]["e_reg_J"].get<double>());
+    EXPECT_GT(j["stops"][i + 1]["e_reg_active_over_passive"].get<double>(), 1.0);
+    EXPECT_EQ(j["stops"][i + 1]["e_reg_active_over_passive"], j["stops"][i]["e_reg_active_over_passive"]);
+    EXPECT_TRUE(j["stops"][i]["followed"].get<bool>());
+  }
+  EXPECT_EQ(j["cycles"][4]["cycle"], "ece_r40");
+  for (const auto& row : j["cycles"]) EXPECT_GT(row["e_reg_active_over_passive"].get<double>(), 1.0);
+  ASSERT_EQ(j["table_value"].size(), 10u);  // ftp75, us06 capped, 3 stops x table, curve
+  for (const auto& row : j["table_value"])
+    for (const char* k : {"run", "limit", "e_reg_J", "charge_current_max_A", "terminal_voltage_max_V",
+                          "over_charge_current_s", "over_voltage_s"})
+      EXPECT_TRUE(row.contains(k)) << k;
+  EXPECT_EQ(j["table_value"][3]["run"], "us06_capped_115kmh");
+  EXPECT_EQ(j["table_value"][3]["limit"], "generating_curve");
   EXPECT_EQ(j["cycles"][0]["cycle"], "ftp75");
   ASSERT_EQ(j["udds_braking"].size(), 1u);
   EXPECT_GT(j["udds_braking"][0]["e_brake_total_wheel_J"].get<double>(), 1e6);
@@ -132,8 +146,11 @@ TEST(CliEv, ExperimentsJsonAndText) {
   auto t = run_calforge(args);
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("1. constant-slope stops"), std::string::npos);
-  EXPECT_NE(t.out.find(" 30 km/h   10 s   active    49.93 kJ"), std::string::npos) << t.out;
+  // E_kin = 1/2 1400 (30/3.6)^2: no rotating mass on ev_thesis (SPEC A.1).
+  EXPECT_NE(t.out.find(" 30 km/h   10 s   active    48.61 kJ"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("every stop is followed within 0.5 km/h"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("3. UDDS, passive braking"), std::string::npos);
+  EXPECT_NE(t.out.find("4. what the optimal table buys"), std::string::npos);
 }
 
 struct BadEv {

@@ -45,7 +45,8 @@ cf::test::RunResult python(const std::string& py, const fs::path& script, const 
 // Every figure of the page for these outputs: fig id = drawn|skipped.
 std::string figures(bool with_realistic) {
   return std::string("regen-map-ev_thesis=drawn regen-map-ev_realistic=") + (with_realistic ? "drawn" : "skipped") +
-         " ev-trace=drawn scooter_rex-traces=drawn scooter_rex-traces-zoom=drawn scooter_rex-fuel=drawn"
+         " ev-trace=drawn ev-experiments-ev_thesis=drawn ev-experiments-ev_realistic=drawn"
+         " scooter_rex-traces=drawn scooter_rex-traces-zoom=drawn scooter_rex-fuel=drawn"
          " scooter_rex-comparison-fuel=drawn"
          " scooter_rex-fuzzy=drawn study-study_small=drawn study-study_tableset=drawn";
 }
@@ -92,7 +93,8 @@ TEST(Report, FreshOutputsGiveACompleteSelfContainedDeterministicPage) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   // Units reach the page: axis labels and the strategy table's unit row.
   for (const char* s : {"motor speed (rpm)", "battery SOC (%)", "braking force at wheels (N)", "fuel (g)",
-                        "<span class=unit>g</span>", "vehicle.mass_kg (kg)", "tuned (", "DP optimum"})
+                        "<span class=unit>g</span>", "vehicle.mass_kg (kg)", "tuned (", "DP optimum",
+                        "E_reg active / passive (-)", "generating curve alone"})
     EXPECT_NE(page.find(s), std::string::npos) << s;
   // Every committed summary text is on the page.
   EXPECT_NE(page.find("ev_thesis_summary.txt"), std::string::npos);
@@ -109,6 +111,7 @@ TEST(Report, MissingInputsAreSkippedWithANoteNotACrash) {
   ASSERT_TRUE(fs::exists(page));
   r = python(py, kCheck, shell_quote(page.string()) +
                              " regen-map-ev_thesis=skipped regen-map-ev_realistic=skipped ev-trace=skipped"
+                             " ev-experiments-ev_thesis=skipped ev-experiments-ev_realistic=skipped"
                              " scooter_rex-traces=skipped scooter_rex-traces-zoom=skipped scooter_rex-fuel=skipped"
                              " scooter_rex-comparison-fuel=skipped"
                              " scooter_rex-fuzzy=skipped study=skipped");

@@ -37,14 +37,14 @@ const Fixture& fixture() {
 }
 const EvModel& model() { return fixture().build.model; }
 
-// The thesis car with a lower gear and stronger friction brakes, for US06:
-// 129 km/h is beyond the shipped gear's top speed (115 km/h, a bad input of
-// the CLI), and US06 brakes at up to 3.1 m/s^2 (SPEC A.3: friction_scale).
+// The thesis car with a lower gear and a harder brake pedal, for US06: 129
+// km/h is beyond the shipped gear's top speed (115 km/h, a bad input of the
+// CLI), and US06 brakes at up to 3.1 m/s^2, more than G_brk = 4000 N asks.
 const EvModel& us06_model() {
   static const EvModel m = [] {
     EvModel x = model();
     x.config.drivetrain.gear_ratio = 6.5;
-    x.config.brake.friction_scale = 2.2;
+    x.config.driver.brake_gain_N = 6000.0;
     return x;
   }();
   return m;
@@ -74,9 +74,8 @@ const SimResult& cycle_run(const std::string& name, Braking b) {
 TEST(EvSim, ConstantDecelerationStopMatchesClosedForms) {
   const VehicleParams& v = model().config.vehicle;
   const double m_eq = equivalent_mass_kg(v);
-  for (double v0_kmh : {30.0, 60.0}) {
+  for (double v0_kmh : {30.0, 60.0, 90.0}) {
     for (double T : {10.0, 15.0, 20.0}) {
-      if (v0_kmh == 60.0 && T == 10.0) continue;  // needs more than the brakes give at the end (see below)
       const double v0 = v0_kmh / kKmh;
       for (Braking b : {Braking::kActive, Braking::kPassive}) {
         SCOPED_TRACE(std::to_string(v0_kmh) + " km/h in " + std::to_string(T) + " s, " + braking_name(b));
@@ -87,28 +86,91 @@ TEST(EvSim, ConstantDecelerationStopMatchesClosedForms) {
         const double aero = 0.5 * v.air_density_kg_m3 * v.drag_coefficient * v.frontal_area_m2 * v0 * v0 * v0 * T / 4;
         const double roll = v.rolling_resistance * v.mass_kg * v.gravity_mps2 * v0 * T / 2;
         CF_EXPECT_CLOSE_REL(s.e_kin_start_J, 0.5 * m_eq * v0 * v0, 0.005);
-        // Regen first follows the ramp exactly (friction makes up what regen
-        // lacks): the closed forms to 0.5 %. Friction first over-brakes (the
-        // pedal curve lies up to 10 % above the linear demand G_brk * pedal)
-        // and the PI corrects, so the car runs a little below the ramp: its
-        // stop energies fall short of the closed forms by up to ~1 %.
-        const double tol = b == Braking::kActive ? 0.005 : 0.015;
-        CF_EXPECT_CLOSE_REL(s.e_aero_J, aero, tol);
-        CF_EXPECT_CLOSE_REL(s.e_roll_J, roll, tol);
-        if (b == Braking::kActive) EXPECT_LT(r.speed_error_max_mps * kKmh, 0.1);
-        else EXPECT_LT(r.speed_error_max_mps * kKmh, 0.2);
+        // Both strategies follow the ramp (the friction brake makes up what
+        // the motor does not give): the closed forms to 0.5 %.
+        CF_EXPECT_CLOSE_REL(s.e_aero_J, aero, 0.005);
+        CF_EXPECT_CLOSE_REL(s.e_roll_J, roll, 0.005);
+        EXPECT_LT(r.speed_error_max_mps * kKmh, 0.1);
         EXPECT_LT(r.ledger.wheel_balance().rel_error, 1e-9);
       }
     }
   }
 }
 
-TEST(EvSim, StopHarderThanTheBrakesCanGiveIsReportedAsTrackingError) {
-  // 90 km/h in 10 s = 2.5 m/s^2; the thesis car brakes at most ~1.6 m/s^2.
+// SPEC A.1: the thesis car has no rotating mass (its table 4-5 kinetic
+// energies are 1/2 1400 V^2), ev_realistic 4 x 9.525 kg: m_eq = m_v + m_rot.
+TEST(EvSim, KineticEnergyUsesTheConfiguredRotatingMassOnly) {
+  EXPECT_EQ(model().config.vehicle.rotating_mass_kg, 0.0);
+  EXPECT_EQ(equivalent_mass_kg(model().config.vehicle), 1400.0);
   const SimResult r = run(model(), constant_slope_stop(90 / kKmh, 10), Braking::kActive);
-  EXPECT_GT(r.speed_error_max_mps * kKmh, 20.0);
-  EXPECT_GT(r.ledger.e_kin_end_J, 0.0);  // still moving at t = 100 s
+  CF_EXPECT_CLOSE_REL(r.stops.at(0).e_kin_start_J, 0.5 * 1400.0 * 25.0 * 25.0, 1e-9);
+  const EvModel real = load_ev_config(test::calib_dir() / "ev_realistic.toml");
+  EXPECT_EQ(equivalent_mass_kg(real.config.vehicle), 1400.0 + 38.1);
+}
+
+TEST(EvSim, StopHarderThanTheBrakePedalAsksIsReportedAsTrackingError) {
+  // 90 km/h in 5 s = 5 m/s^2 = 7000 N; a full pedal asks G_brk = 4000 N.
+  const SimResult r = run(model(), constant_slope_stop(90 / kKmh, 5), Braking::kActive);
+  EXPECT_GT(r.speed_error_max_mps * kKmh, 10.0);
   EXPECT_LT(r.ledger.wheel_balance().rel_error, 1e-9);
+}
+
+// SPEC A.6 passive share, in closed form: a car with no road load, a motor of
+// constant efficiency and a regen limit that never binds, stopping at a
+// constant a from v0. The driver asks F_cmd = m a, the motor gives BPR_p F_cmd
+// at the wheel, the drivetrain passes eta_t of it to the shaft and the motor
+// eta_m of that to the inverter: E_reg = BPR_p eta_t eta_m 1/2 m v0^2.
+TEST(EvSim, PassiveShareStopRecoversTheClosedForm) {
+  EvModel m = model();
+  VehicleParams& v = m.config.vehicle;
+  v.rolling_resistance = 0.0;
+  v.air_density_kg_m3 = 0.0;
+  m.config.blending.sample_time_s = m.config.simulation.dt_s;  // no hold lag at the start of the stop
+  const double eta_m = 0.9;
+  const Lut2& g = m.motor.gen_efficiency;
+  m.motor.gen_efficiency = Lut2(g.x(), g.y(), std::vector<double>(g.x().size() * g.y().size(), eta_m));
+  RegenLimit wide = fixture().limit;
+  const Axis& x = wide.torque_Nm.x();
+  const Axis& y = wide.torque_Nm.y();
+  wide.torque_Nm = Lut2(x, y, std::vector<double>(x.size() * y.size(), 200.0));
+  const double share = m.config.blending.passive_regen_share;
+  ASSERT_EQ(share, 0.0575);
+  for (double v0_kmh : {30.0, 60.0, 90.0}) {
+    for (double T : {10.0, 20.0}) {
+      SCOPED_TRACE(std::to_string(v0_kmh) + " km/h in " + std::to_string(T) + " s");
+      const double v0 = v0_kmh / kKmh;
+      SimOptions o;
+      o.braking = Braking::kPassive;
+      const SimResult r = simulate_ev(m, wide, constant_slope_stop(v0, T), o);
+      const double expected = share * m.config.drivetrain.efficiency * eta_m * 0.5 * v.mass_kg * v0 * v0;
+      CF_EXPECT_CLOSE_REL(r.stops.at(0).e_reg_J, expected, 0.01);
+      // The rest of the braking is friction, and the car follows the ramp.
+      CF_EXPECT_CLOSE_REL(r.stops.at(0).e_brake_friction_J, (1 - share) * 0.5 * v.mass_kg * v0 * v0, 0.01);
+      EXPECT_LT(r.speed_error_max_mps * kKmh, 0.1);
+    }
+  }
+}
+
+// SPEC A.6 "curve": the friction force comes from the pedal curve and the
+// motor fills the demand above it. With the thesis's curve (above the linear
+// demand everywhere) it recovers nothing; with a curve at half that force it
+// recovers the gap, and the friction force is the curve's.
+TEST(EvSim, PassiveCurveModelRecoversOnlyAboveTheCurve) {
+  EvModel m = model();
+  m.config.blending.passive_model = "curve";
+  m.config.driver.brake_gain_N = 2011.7;  // the first spec's G_brk: the curve lies above the line
+  const SimResult none = run(m, load_cycle("ece15"), Braking::kPassive);
+  EXPECT_EQ(none.ledger.e_reg_J, 0.0);
+  m.config.driver.brake_gain_N = 4000.0;
+  m.config.brake.friction_scale = 0.5;  // full pedal 1005.85 N of friction, 4000 N asked
+  const SimResult some = run(m, load_cycle("ece15"), Braking::kPassive, std::nullopt, true);
+  EXPECT_GT(some.ledger.e_reg_J, 0.0);
+  EXPECT_LT(some.ledger.wheel_balance().rel_error, 1e-9);
+  EXPECT_LT(some.speed_error_max_mps * kKmh, 0.5);
+  // Friction stays on the scaled curve: never above its full-pedal force.
+  for (double f : some.trace.friction_force_N) EXPECT_LE(f, 0.5 * 2011.7 + 1e-9);
+  const SimResult active = run(m, load_cycle("ece15"), Braking::kActive);
+  EXPECT_GT(active.ledger.e_reg_J, some.ledger.e_reg_J);
 }
 
 class EvBalance : public ::testing::TestWithParam<std::tuple<std::string, Braking>> {};
@@ -128,12 +190,12 @@ TEST_P(EvBalance, ClosesOnShippedCycle) {
   EXPECT_GT(r.ledger.e_i2r_loss_J, 0.0);
   // Cycles start and end at rest: the traction work went into road and brakes.
   EXPECT_EQ(r.ledger.e_kin_start_J, 0.0);
-  if (b == Braking::kPassive) EXPECT_EQ(r.ledger.e_reg_J, 0.0);  // the curve is above the demand
-  else EXPECT_GT(r.ledger.e_reg_J, 0.0);
+  EXPECT_GT(r.ledger.e_reg_J, 0.0);
+  if (b == Braking::kPassive) EXPECT_LT(r.ledger.e_reg_J, cycle_run(name, Braking::kActive).ledger.e_reg_J);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue3, EvBalance,
-                         ::testing::Combine(::testing::Values("ftp75", "udds", "ece15", "hwfet", "us06"),
+                         ::testing::Combine(::testing::Values("ftp75", "udds", "ece15", "ece_r40", "hwfet", "us06"),
                                             ::testing::Values(Braking::kPassive, Braking::kActive)),
                          [](const auto& info) {
                            return std::get<0>(info.param) + "_" + braking_name(std::get<1>(info.param));
@@ -223,22 +285,94 @@ TEST(EvSim, ActiveRecoversAtLeastPassiveInEveryExperimentRow) {
   for (std::size_t i = 0; i < e.stops.size(); i += 2) {
     const EvStopExperiment& p = e.stops[i];
     const EvStopExperiment& a = e.stops[i + 1];
+    SCOPED_TRACE(std::to_string(a.v0_kmh) + " km/h in " + std::to_string(a.stop_s) + " s");
     ASSERT_EQ(p.braking, Braking::kPassive);
     ASSERT_EQ(a.braking, Braking::kActive);
-    EXPECT_GE(a.e_reg_J, p.e_reg_J) << a.v0_kmh << " km/h in " << a.stop_s << " s";
-    EXPECT_GT(a.e_reg_J, 0.0);
+    EXPECT_GT(p.e_reg_stop_J, 0.0);
+    EXPECT_GT(a.e_reg_stop_J, p.e_reg_stop_J);
     // What regen recovers over a stop cannot exceed what was recoverable.
     EXPECT_LT(a.e_reg_stop_J, a.e_recoverable_J);
+    // The ratio is on both rows and is the stop energies' ratio.
+    ASSERT_TRUE(p.e_reg_ratio && a.e_reg_ratio);
+    EXPECT_EQ(*p.e_reg_ratio, *a.e_reg_ratio);
+    EXPECT_EQ(*a.e_reg_ratio, a.e_reg_stop_J / p.e_reg_stop_J);
   }
-  ASSERT_EQ(e.cycles.size(), 2u);
-  for (const auto& c : e.cycles) EXPECT_GE(c.active.ledger.e_reg_J, c.passive.ledger.e_reg_J) << c.cycle;
-  // UDDS passive: all braking at the wheels is friction (the pedal curve
-  // lies above the linear demand), and it is the same car on the same cycle
-  // as a direct run.
-  EXPECT_EQ(e.udds.e_brake_regen_wheel_J, 0.0);
+  ASSERT_EQ(e.cycles.size(), 3u);
+  EXPECT_EQ(e.cycles[2].cycle, "ece_r40");
+  for (const auto& c : e.cycles) {
+    EXPECT_GT(c.passive.ledger.e_reg_J, 0.0) << c.cycle;
+    ASSERT_TRUE(c.e_reg_ratio()) << c.cycle;
+    EXPECT_GT(*c.e_reg_ratio(), 1.0) << c.cycle;
+  }
+  // ECE-40 is six ECE-15s: six times the energies, to the SOC's small drift.
+  CF_EXPECT_CLOSE_REL(e.cycles[2].active.ledger.e_dis_J, 6 * e.cycles[1].active.ledger.e_dis_J, 0.01);
+  // UDDS passive: the same car on the same cycle as a direct run; the
+  // braking energy at the wheels is friction plus the passive share's regen.
   const SimResult& u = cycle_run("udds", Braking::kPassive);
-  EXPECT_EQ(e.udds.e_brake_total_wheel_J, u.ledger.e_brake_friction_J);
+  EXPECT_EQ(e.udds.e_brake_friction_J, u.ledger.e_brake_friction_J);
+  EXPECT_EQ(e.udds.e_brake_regen_wheel_J, u.ledger.e_brake_regen_wheel_J);
+  EXPECT_GT(e.udds.e_brake_regen_wheel_J, 0.0);
   EXPECT_EQ(e.udds.stops, 17u);
+}
+
+// SPEC A.11 item 1 on both shipped configs: every stop followed within
+// 0.5 km/h by both strategies, with G_brk = 4000 N.
+TEST(EvSim, EveryStopOfTheMatrixIsFollowedOnBothConfigs) {
+  for (const char* name : {"ev_thesis.toml", "ev_realistic.toml"}) {
+    SCOPED_TRACE(name);
+    RegenBuildOptions o;
+    o.method = "grid";
+    const RegenBuild b = build_regen(test::calib_dir() / name, o);
+    const EvExperiments e = run_ev_experiments(b.model, regen_limit_from_tables(b.tables, "test"));
+    ASSERT_EQ(e.stops.size(), 18u);
+    for (const auto& s : e.stops) {
+      EXPECT_LE(s.speed_error_max_kmh, 0.5) << s.v0_kmh << " km/h in " << s.stop_s << " s " << braking_name(s.braking);
+      EXPECT_TRUE(s.followed());
+    }
+  }
+}
+
+// SPEC A.11 item 4: the generating-torque curve alone is the motor's curve;
+// where the table's charge-current limit binds (90 km/h in 10 s) the curve
+// recovers more only by charging above the limit, and the table never does.
+TEST(EvSim, GeneratingCurveAloneRecoversMoreOnlyByBreakingTheCurrentLimit) {
+  const RegenLimit curve = regen_limit_generating_curve(model().motor);
+  for (double rpm : {0.0, 250.0, 1000.0, 4321.0, 8500.0}) {
+    const double w = rpm * config::kRpmToRadPerS;
+    CF_EXPECT_CLOSE(curve.at(0.3, w), model().motor.gen_torque_max_Nm.clamped(w), 1e-9);
+    EXPECT_EQ(curve.at(0.3, w), curve.at(0.9, w));
+  }
+  const EvExperiments e = run_ev_experiments(model(), fixture().limit);
+  ASSERT_EQ(e.table_value.size(), 5u);
+  EXPECT_EQ(e.table_value[1].run, "us06_capped_115kmh");
+  bool some_binds = false;
+  for (const auto& tv : e.table_value) {
+    SCOPED_TRACE(tv.run);
+    const BatteryExtremes& t = tv.table.battery;
+    const BatteryExtremes& c = tv.curve.battery;
+    EXPECT_EQ(t.over_charge_current_s, 0.0);
+    EXPECT_EQ(t.over_voltage_s, 0.0);
+    EXPECT_LE(t.charge_current_max_A, e.charge_current_limit_A * (1 + kBatteryLimitTolerance));
+    EXPECT_GE(tv.curve.ledger.e_reg_J, tv.table.ledger.e_reg_J * (1 - 1e-9));
+    if (c.over_charge_current_s > 0) {
+      some_binds = true;
+      EXPECT_GT(c.charge_current_max_A, e.charge_current_limit_A);
+      EXPECT_GT(tv.curve.ledger.e_reg_J, tv.table.ledger.e_reg_J);
+    } else {
+      // Where the curve breaks no limit the two runs recover the same (the
+      // grid table sits up to one 0.5 N*m torque step below the curve).
+      CF_EXPECT_CLOSE_REL(tv.curve.ledger.e_reg_J, tv.table.ledger.e_reg_J, 1e-3);
+    }
+  }
+  EXPECT_TRUE(some_binds);
+  EXPECT_GT(e.table_value[2].curve.battery.over_charge_current_s, 0.0);  // 90 km/h in 10 s
+}
+
+TEST(EvSim, ExperimentsAreDeterministic) {
+  const EvExperiments a = run_ev_experiments(model(), fixture().limit);
+  const EvExperiments b = run_ev_experiments(model(), fixture().limit);
+  EXPECT_EQ(ev_experiments_json(a).dump(), ev_experiments_json(b).dump());
+  EXPECT_EQ(ev_experiments_text(a), ev_experiments_text(b));
 }
 
 TEST(EvSim, CycleFasterThanTheMotorIsAUserError) {

@@ -15,7 +15,7 @@ namespace {
 VehicleParams thesis_car() {
   VehicleParams v;
   v.mass_kg = 1400;
-  v.wheel_mass_kg = 9.525;
+  v.rotating_mass_kg = 38.1;  // 4 wheels of 9.525 kg, given as m_rot
   v.frontal_area_m2 = 3;
   v.drag_coefficient = 0.4;
   v.wheel_radius_m = 0.27;

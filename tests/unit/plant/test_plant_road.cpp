@@ -57,7 +57,7 @@ TEST(PlantRoad, KinematicsInvert) {
   EXPECT_DOUBLE_EQ(w, 20.0 * 7.5 / 0.3);
   EXPECT_DOUBLE_EQ(plant_vehicle_speed_mps(w, 7.5, 0.3), 20.0);
   EXPECT_DOUBLE_EQ(plant_drive_force_per_torque(7.5, 0.95, 0.3), 7.5 * 0.95 / 0.3);
-  EXPECT_EQ(plant_equivalent_mass_kg(1500.0, 12.5), 1550.0);
+  EXPECT_EQ(plant_equivalent_mass_kg(1500.0, 50.0), 1550.0);  // m_v + m_rot (SPEC A.2)
 }
 
 TEST(PlantDriver, ProportionalClampAntiWindupAndStandingReset) {

@@ -110,7 +110,10 @@ TEST(PlantTables, EvBoundsAreTheConfigSchemas) {
   auto load = [](const std::vector<config::Override>& o) { (void)load_ev_config(test::calib_dir() / "ev_thesis.toml", o); };
   expect_bounds_are_the_schemas(load, plant_ev_table,
                                 {{PLANT_EV_vehicle_mass_kg, "vehicle.mass_kg", 1.0},
-                                 {PLANT_EV_wheel_mass_kg, "vehicle.wheel_mass_kg", 1.0},
+                                 {PLANT_EV_rotating_mass_kg, "vehicle.rotating_mass_kg", 1.0},
+                                 {PLANT_EV_brake_capacity_N, "brake.capacity_N", 1.0},
+                                 {PLANT_EV_brake_pedal_gain_N, "driver.brake_gain_N", 1.0},
+                                 {PLANT_EV_blend_passive_regen_share, "blending.passive_regen_share", 1.0},
                                  {PLANT_EV_frontal_area_m2, "vehicle.frontal_area_m2", 1.0},
                                  {PLANT_EV_drag_coefficient, "vehicle.drag_coefficient", 1.0},
                                  {PLANT_EV_wheel_radius_m, "vehicle.wheel_radius_m", 1.0},

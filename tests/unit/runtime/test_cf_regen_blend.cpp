@@ -1,5 +1,6 @@
 // The C99 brake blending of the runtime (SPEC A.6): the split of each
-// strategy, the zero-order hold, the rate limit, the clamps, return codes.
+// strategy (passive in both of its models: the fixed brake power ratio and
+// the pedal -> friction curve), the zero-order hold, the rate limit, the clamps, return codes.
 #include "cf_regen_blend.h"
 
 #include <gtest/gtest.h>
@@ -13,9 +14,11 @@ namespace cf {
 namespace {
 
 // Table A.6.1 mean row, force per torque of the thesis car: 7.5 / (0.27 * 0.97).
-cf_blend_params params(cf_braking_t strategy) {
+cf_blend_params params(cf_braking_t strategy, cf_passive_model_t model = CF_PASSIVE_SHARE) {
   cf_blend_params p{};
   p.strategy = strategy;
+  p.passive_model = model;
+  p.passive_regen_share = 0.0575;
   p.curve_n = 5;
   const double pedal[] = {0.0, 0.25, 0.5, 0.75, 1.0};
   const double force[] = {0.0, 540.17, 1104.2, 1544.0, 2011.7};
@@ -23,7 +26,7 @@ cf_blend_params params(cf_braking_t strategy) {
     p.curve_pedal[i] = pedal[i];
     p.curve_force_N[i] = force[i];
   }
-  p.friction_capacity_N = 2011.7;
+  p.friction_capacity_N = 10000.0;  // brake.capacity_N (SPEC A.3)
   p.sample_time_s = 0.2;
   p.torque_rate_limit_Nm = 100.0;
   p.force_per_torque = cf_regen_force_per_torque(7.5, 0.27, 0.97);
@@ -74,11 +77,49 @@ TEST(CfRegenBlend, ActiveIsRegenFirstWithFrictionMakingUpTheRest) {
   CF_EXPECT_CLOSE(o.friction_force_N, 1000.0 - 10.0 * k, 1e-9);
 }
 
-TEST(CfRegenBlend, PassiveIsFrictionFirst) {
+TEST(CfRegenBlend, PassiveShareAsksTheMotorForAFixedShareFrictionGivesTheRest) {
+  // SPEC A.6 (thesis eq 3.3/3.4): F_reg,cmd = BPR_p F_cmd, F_mech = F_cmd - F_reg.
   const cf_blend_params p = params(CF_BRAKING_PASSIVE);
+  const double k = p.force_per_torque;
+  cf_blend_state s;
+  for (double cmd : {100.0, 1000.0, 3000.0, 4000.0}) {
+    cf_blend_reset(&s);
+    const cf_blend_output o = step(p, s, cmd / 4000.0, cmd, 255.0);
+    CF_EXPECT_CLOSE(o.regen_force_N, 0.0575 * cmd, 1e-9) << cmd;
+    CF_EXPECT_CLOSE(o.regen_torque_Nm, 0.0575 * cmd / k, 1e-12) << cmd;
+    CF_EXPECT_CLOSE(o.friction_force_N, cmd - o.regen_force_N, 1e-9) << cmd;
+  }
+  // The table limits the motor: friction makes up the shortfall.
+  cf_blend_reset(&s);
+  const cf_blend_output o = step(p, s, 1.0, 4000.0, 2.0);
+  EXPECT_EQ(o.regen_torque_Nm, 2.0);
+  CF_EXPECT_CLOSE(o.friction_force_N, 4000.0 - 2.0 * k, 1e-9);
+  // ... up to the friction brake's capacity; the pedal curve plays no part.
+  cf_blend_params q = params(CF_BRAKING_PASSIVE);
+  q.friction_capacity_N = 1500.0;
+  cf_blend_reset(&s);
+  EXPECT_EQ(step(q, s, 1.0, 4000.0, 2.0).friction_force_N, 1500.0);
+  // Share 0: all friction; share 1: the active split.
+  q = params(CF_BRAKING_PASSIVE);
+  q.passive_regen_share = 0.0;
+  cf_blend_reset(&s);
+  EXPECT_EQ(step(q, s, 0.5, 2000.0, 255.0).regen_torque_Nm, 0.0);
+  q.passive_regen_share = 1.0;
+  cf_blend_reset(&s);
+  cf_blend_state sa;
+  cf_blend_reset(&sa);
+  const cf_blend_output one = step(q, s, 0.5, 2000.0, 255.0);
+  const cf_blend_output act = step(params(CF_BRAKING_ACTIVE), sa, 0.5, 2000.0, 255.0);
+  EXPECT_EQ(one.regen_torque_Nm, act.regen_torque_Nm);
+  EXPECT_EQ(one.friction_force_N, act.friction_force_N);
+}
+
+TEST(CfRegenBlend, PassiveCurveIsFrictionFirst) {
+  const cf_blend_params p = params(CF_BRAKING_PASSIVE, CF_PASSIVE_CURVE);
   cf_blend_state s;
   cf_blend_reset(&s);
-  // The mean row lies above the linear demand 2011.7 * pedal: no regen at all.
+  // The mean row lies above the linear demand through its full-pedal point,
+  // 2011.7 * pedal: no regen at all (why the share model is the default).
   for (double pedal : {0.1, 0.25, 0.4, 0.5, 0.8, 1.0}) {
     cf_blend_reset(&s);
     const cf_blend_output o = step(p, s, pedal, 2011.7 * pedal, 255.0);
@@ -90,6 +131,22 @@ TEST(CfRegenBlend, PassiveIsFrictionFirst) {
   const cf_blend_output o = step(p, s, 0.5, 1604.2, 255.0);
   EXPECT_EQ(o.friction_force_N, 1104.2);
   CF_EXPECT_CLOSE(o.regen_force_N, 500.0, 1e-9);
+}
+
+TEST(CfRegenBlend, PassiveCurveRecoversWhereTheDemandLiesAboveTheCurve) {
+  // A demand of 4000 N per full pedal (driver.brake_gain_N) over the same
+  // curve: the motor gets 4000 pedal - f_mech(pedal) at every pedal position.
+  const cf_blend_params p = params(CF_BRAKING_PASSIVE, CF_PASSIVE_CURVE);
+  cf_blend_state s;
+  for (double pedal : {0.1, 0.25, 0.6, 1.0}) {
+    cf_blend_reset(&s);
+    const double cmd = 4000.0 * pedal;
+    const cf_blend_output o = step(p, s, pedal, cmd, 255.0);
+    const double f = cf_blend_friction_force(&p, pedal);
+    EXPECT_GT(cmd - f, 0.0) << pedal;
+    CF_EXPECT_CLOSE(o.regen_force_N, cmd - f, 1e-9) << pedal;
+    EXPECT_EQ(o.friction_force_N, f) << pedal;
+  }
 }
 
 TEST(CfRegenBlend, CommandIsHeldForTheSampleTimeAndRateLimited) {
@@ -155,6 +212,14 @@ TEST(CfRegenBlend, BadParametersAndInputsAreRejected) {
   EXPECT_EQ(cf_blend_check_params(&bad), CF_BLEND_EBADPARAM);
   bad = p;
   bad.curve_n = CF_BLEND_CURVE_MAX + 1;
+  EXPECT_EQ(cf_blend_check_params(&bad), CF_BLEND_EBADPARAM);
+  for (double share : {-0.01, 1.01, std::numeric_limits<double>::quiet_NaN()}) {
+    bad = p;
+    bad.passive_regen_share = share;
+    EXPECT_EQ(cf_blend_check_params(&bad), CF_BLEND_EBADPARAM) << share;
+  }
+  bad = p;
+  bad.passive_model = static_cast<cf_passive_model_t>(2);
   EXPECT_EQ(cf_blend_check_params(&bad), CF_BLEND_EBADPARAM);
 
   cf_blend_state s;
