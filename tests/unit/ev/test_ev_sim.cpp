@@ -65,7 +65,10 @@ const SimResult& cycle_run(const std::string& name, Braking b) {
   auto key = std::make_pair(name, b);
   auto it = cache.find(key);
   if (it == cache.end()) {
-    const EvModel& m = name == "us06" ? us06_model() : model();
+    // Cycles faster than the shipped gear's 115 km/h run on the lower gear.
+    const bool fast = name == "us06" || name == "nedc" || name == "eudc" || name == "wltc3" || name == "wltc3a" ||
+                      name == "wmtc";
+    const EvModel& m = fast ? us06_model() : model();
     it = cache.emplace(key, run(m, load_cycle(name), b, std::nullopt, name == "ftp75")).first;
   }
   return it->second;
@@ -195,7 +198,8 @@ TEST_P(EvBalance, ClosesOnShippedCycle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue3, EvBalance,
-                         ::testing::Combine(::testing::Values("ftp75", "udds", "ece15", "ece_r40", "hwfet", "us06"),
+                         ::testing::Combine(::testing::Values("ftp75", "udds", "ece15", "ece_r40", "hwfet", "us06", "nedc",
+                                                              "eudc", "wltc3", "wltc3a", "wmtc"),
                                             ::testing::Values(Braking::kPassive, Braking::kActive)),
                          [](const auto& info) {
                            return std::get<0>(info.param) + "_" + braking_name(std::get<1>(info.param));
