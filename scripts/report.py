@@ -29,7 +29,7 @@ from pathlib import Path
 REQUIRED = ("numpy", "matplotlib", "h5py")
 DEBIAN_PACKAGES = "python3-numpy python3-matplotlib python3-h5py"
 EV_CONFIGS = ("ev_thesis", "ev_realistic")      # always listed; a missing one is a visible skip
-SCOOTER_CONFIGS = ("scooter_rex",)
+SCOOTER_CONFIGS = ("scooter_paper", "scooter_rex")  # SPEC B.5: the paper's plant, the realistic one
 TRACE_CONFIG, TRACE_CYCLE, TRACE_BRAKING = "ev_thesis", "ftp75", "active"
 
 

@@ -10,7 +10,7 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
 # The full main job once, in Release, with the real scooter fuzzy tune (the
-# ASan golden test reuses the committed tuned system, tables/scooter_rex_fuzzy.fll,
+# ASan golden test reuses the committed tuned systems, tables/scooter_*_fuzzy.fll,
 # since a tune under the sanitizers takes far too long): every committed text
 # file of tables/ must come out byte for byte.
 cmake --preset release >/dev/null

@@ -182,7 +182,7 @@ void run_experiments_cmd(const RunOptions& o) {
     std::cout << scooter_experiments_json(e).dump(2) << '\n';
     return;
   }
-  std::cout << scooter_experiments_text(e);
+  std::cout << scooter_plant_text(m) << scooter_experiments_text(e);
 }
 
 void add_run_options(CLI::App* c, RunOptions& o, bool cycle_required) {

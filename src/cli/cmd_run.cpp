@@ -28,14 +28,31 @@ namespace cf::cli {
 namespace {
 struct RunOptions {
   std::string out = "tables";
-  std::string tuned_fuzzy;  // reuse this tuned scooter fuzzy system (.fll/.h5) instead of tuning
+  // Reuse these tuned scooter fuzzy systems (.fll/.h5) instead of tuning:
+  // one per scooter config, each named <config stem>_fuzzy.<ext>.
+  std::vector<std::string> tuned_fuzzy;
   unsigned seed = 1;        // the scooter tuner's seed (fixed: the committed tables)
   bool progress = false;    // periodic progress lines on stderr when it is not a terminal
 };
 
 // The shipped configs the main job runs, relative to the calib folder.
 const char* const kShippedEvConfigs[] = {"ev_thesis.toml", "ev_realistic.toml"};
-const char* const kShippedScooterConfigs[] = {"scooter_rex.toml"};
+// SPEC B.5: the paper's plant and the realistic one, side by side.
+const char* const kShippedScooterConfigs[] = {"scooter_paper.toml", "scooter_rex.toml"};
+
+// The --tuned-fuzzy file of scooter config `name` (empty: none given, tune),
+// by its stem <name>_fuzzy. Throws UserError when files were given but none
+// is this config's (reusing some and tuning others would mix a minutes-long
+// tune into a run that asked to skip it).
+std::filesystem::path tuned_file_of(const std::vector<std::string>& files, const std::string& name) {
+  if (files.empty()) return {};
+  for (const auto& f : files)
+    if (std::filesystem::path(f).stem().string() == name + "_fuzzy") return f;
+  std::string given;
+  for (const auto& f : files) given += (given.empty() ? "" : ", ") + f;
+  throw UserError("--tuned-fuzzy", given + ": none is " + name + "'s (a file named " + name +
+                                       "_fuzzy.fll or .h5, e.g. tables/" + name + "_fuzzy.fll); give one per scooter config");
+}
 
 // The last step: scripts/report.py writes <out>/report.html (figures and summary
 // tables, one offline page). Optional: without a python3 that has matplotlib,
@@ -104,6 +121,9 @@ void write_report(const std::string& out) {
 
 void run_main_job(const RunOptions& o) {
   check_output_dir(o.out);  // before minutes of work: a bad --out fails at once
+  std::vector<std::filesystem::path> tuned;  // likewise a --tuned-fuzzy list that misses a config
+  for (const char* name : kShippedScooterConfigs)
+    tuned.push_back(tuned_file_of(o.tuned_fuzzy, std::filesystem::path(name).stem().string()));
   // Compute everything first, then write: a failing config writes nothing.
   // Progress (stderr) covers the compute steps: each EV regen build, each
   // scooter build (with its tune), each EV experiment matrix, the exports;
@@ -121,9 +141,10 @@ void run_main_job(const RunOptions& o) {
       builds.push_back(build_regen(calib_dir() / name, {"smooth", jobs, false}));
       progress.tick();
     }
-    for (const char* name : kShippedScooterConfigs) {
-      progress.status(std::string(o.tuned_fuzzy.empty() ? "tuning and comparing " : "comparing ") + name);
-      scooters.push_back(build_scooter(calib_dir() / name, {o.tuned_fuzzy, o.seed, jobs, ProgressMode::kOff}));
+    for (std::size_t i = 0; i < kScooter; ++i) {
+      const char* name = kShippedScooterConfigs[i];
+      progress.status(std::string(tuned[i].empty() ? "tuning and comparing " : "comparing ") + name);
+      scooters.push_back(build_scooter(calib_dir() / name, {tuned[i], o.seed, jobs, ProgressMode::kOff}));
       progress.tick();
     }
     // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
@@ -189,8 +210,9 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "The main job: every table and report for the shipped configs");
   cmd->add_option("--out", opts->out, "Output folder (default tables/)");
   cmd->add_option("--tuned-fuzzy", opts->tuned_fuzzy,
-                  "Reuse this tuned scooter fuzzy system (.fll or .h5, e.g. tables/scooter_rex_fuzzy.fll) instead of "
-                  "tuning it (the sanitizer test does; the Release run in scripts/test.sh tunes)");
+                  "Reuse these tuned scooter fuzzy systems (.fll or .h5), one per scooter config, each named "
+                  "<config>_fuzzy (e.g. tables/scooter_paper_fuzzy.fll tables/scooter_rex_fuzzy.fll), instead of "
+                  "tuning them (the sanitizer test does; the Release run in scripts/test.sh tunes)");
   cmd->add_option("--seed", opts->seed, "Seed of the scooter fuzzy tuner (default 1)");
   cmd->add_flag("--progress", opts->progress,
                 "Progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");

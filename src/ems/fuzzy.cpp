@@ -11,10 +11,22 @@ const std::array<const char*, kFuzzyOutputs> kFuzzyOutputNames = {"NLS", "NVS", 
                                                                    "PBG", "PLM", "PMD", "PSM", "PVS", "PLS"};
 
 int FuzzySystem::default_rule(int s, int p) {
-  // Values are multiples of 0.5, exact in binary; std::round rounds half away from zero.
-  const double r = std::round((p - 3) + 1.5 * (s - 3));
-  const double c = r < -6 ? -6 : (r > 6 ? 6 : r);
-  return static_cast<int>(c) + 6;
+  // SPEC B.5, the revised default rule base (both shipped configs): offsets
+  // from ZE (offset k -> P_ba = k kW with the default singletons), rows SOC
+  // set ON .. SE, columns P_m set 0 .. 5 kW. Reconstructed from what the
+  // paper's text says its rules do: the battery is charged below 50 % SOC and
+  // discharges above 80 %; at low demand the generator's surplus charges it;
+  // at high demand both sources supply; the battery current stays small.
+  static const int kOffset[kFuzzySocSets][kFuzzyPmSets] = {
+      {-4, -4, -4, -3, -3, -3},  // ON (0 %)
+      {-3, -3, -3, -2, -2, -2},  // TW (16.7 %)
+      {-2, -2, -2, -1, -1, -1},  // TH (33.3 %)
+      {-1, -1, -1, 0, 0, 0},     // FO (50 %)
+      {0, 0, 0, 1, 1, 1},        // FI (66.7 %)
+      {0, 1, 1, 2, 2, 2},        // SI (83.3 %)
+      {1, 2, 3, 4, 5, 5},        // SE (100 %)
+  };
+  return kOffset[s][p] + 6;
 }
 
 FuzzySystem FuzzySystem::paper_default() {

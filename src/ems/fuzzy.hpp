@@ -47,9 +47,10 @@ struct FuzzySystem {
   std::array<int, kFuzzyRules> rules{};  // rules[s * 6 + p] in 0 .. 12
 
   // SPEC B.5: SOC peaks 0, 16.7, ..., 100 %; P_m peaks 0, 1, ..., 5 kW;
-  // singletons -6 .. +6 kW; rule (s, p) -> clamp(round(p - 3 + 1.5 (s - 3)), -6, 6) + 6.
+  // singletons -6 .. +6 kW; rule (s, p) -> the SPEC B.5 rule table (default_rule).
   static FuzzySystem paper_default();
-  // The SPEC B.5 default rule consequent of (s, p).
+  // The SPEC B.5 default rule consequent of (s, p) (0 <= s < 7, 0 <= p < 6):
+  // the output index 6 + the table's offset from ZE.
   static int default_rule(int s, int p);
 
   // Every reason this is not a valid system (peaks or singletons not finite

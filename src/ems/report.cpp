@@ -1,5 +1,6 @@
 #include "ems/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -151,6 +152,8 @@ EmsDemandProfile make_ems_profile(const ScooterModel& m, const EmsRunSpec& spec)
 ScooterExperiments run_scooter_experiments(const ScooterModel& m, bool with_traces) {
   const ExperimentParams& x = m.config.experiments;
   ScooterExperiments e;
+  e.soc_low = m.config.ems.soc_low;
+  e.soc_high = m.config.ems.soc_high;
   e.electric_spec = {x.electric_cycle, x.electric_repeat, x.electric_grade_pct, x.electric_soc0, m.config.ems.dt_s};
   e.hybrid_spec = {x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0, m.config.ems.dt_s};
   const EmsDemandProfile pe = make_ems_profile(m, e.electric_spec);
@@ -166,11 +169,24 @@ ScooterExperiments run_scooter_experiments(const ScooterModel& m, bool with_trac
 
 nlohmann::ordered_json scooter_experiments_json(const ScooterExperiments& e) {
   nlohmann::ordered_json j;
+  j["soc_window_pct"] = {100 * e.soc_low, 100 * e.soc_high};
   j["experiment_1_electric"] = ems_run_json(e.electric);
   nlohmann::ordered_json h = nlohmann::ordered_json::array();
-  for (const auto& r : e.hybrid) h.push_back(ems_run_json(r));
+  for (const auto& r : e.hybrid) {
+    nlohmann::ordered_json rj = ems_run_json(r);
+    rj["leaves_soc_window"] = r.time_outside_window_s > 0;
+    h.push_back(std::move(rj));
+  }
   j["experiment_2_hybrid"] = h;
   return j;
+}
+
+std::string soc_window_text(const EmsResult& r, double soc_low, double soc_high) {
+  const bool leaves = r.time_outside_window_s > 0;
+  std::string s = std::string(leaves ? "leaves" : "stays inside") + " the SOC window " + num(100 * soc_low) + " .. " +
+                  num(100 * soc_high) + " % (SOC " + fx(100 * r.soc_min, 2) + " .. " + fx(100 * r.soc_max, 2) + " %";
+  if (leaves) s += ", " + fx(r.time_outside_window_s / 3600, 2) + " h outside";
+  return s + ")";
 }
 
 std::string scooter_experiments_text(const ScooterExperiments& e) {
@@ -180,15 +196,21 @@ std::string scooter_experiments_text(const ScooterExperiments& e) {
     << num(100 * a.soc_start) << " %: " << fx(a.distance_m / 1000, 2) << " km in " << fx(a.duration_s / 3600, 2)
     << " h\n";
   o << ems_runs_table_text({a});
-  o << "  traction energy " << fx(a.energy.motor_drive_J / 3.6e6, 3) << " kWh, regenerated "
-    << fx(a.energy.motor_regen_J / 3.6e6, 3) << " kWh, battery peak " << fx(a.battery_power_max_W / 1000, 2)
-    << " kW\n";
+  o << "  pure electric: SOC end " << fx(100 * a.soc_end, 2) << " %, peak battery power "
+    << fx(a.battery_power_max_W / 1000, 2) << " kW, peak current " << fx(a.battery_current_max_A, 1)
+    << " A; traction energy " << fx(a.energy.motor_drive_J / 3.6e6, 3) << " kWh, regenerated "
+    << fx(a.energy.motor_regen_J / 3.6e6, 3) << " kWh\n";
   if (!e.hybrid.empty()) {
     const auto& h = e.hybrid.front();
     o << "experiment 2: " << h.repeat << " x " << h.cycle << ", grade " << num(h.grade_pct) << " %, SOC0 "
       << num(100 * h.soc_start) << " %: " << fx(h.distance_m / 1000, 2) << " km in " << fx(h.duration_s / 3600, 2)
       << " h\n";
     o << ems_runs_table_text(e.hybrid);
+    std::size_t w = 0;
+    for (const auto& r : e.hybrid) w = std::max(w, r.strategy.size());
+    for (const auto& r : e.hybrid)
+      o << "  " << r.strategy << ":" << std::string(w - r.strategy.size() + 1, ' ')
+        << soc_window_text(r, e.soc_low, e.soc_high) << "\n";
   }
   return o.str();
 }
@@ -261,8 +283,21 @@ TableSet scooter_table_set(const ScooterModel& m) {
   return s;
 }
 
+std::string scooter_plant_text(const ScooterModel& m) {
+  const Genset& g = m.genset;
+  std::string s = "plant " + m.name + ": motor " +
+                  (m.motor.ideal ? "ideal (lossless: P_m = P_wheel / " + fx(m.drivetrain.efficiency, 3) + ")"
+                                 : std::string("map (") + m.config.motor.map.filename().string() + ")") +
+                  ", regeneration " + (m.motor.regen ? "on" : "off") + ", generator efficiency " + num(g.efficiency) +
+                  ", start " + num(g.start_fuel_g) + " g, lag " + num(g.time_constant_s) + " s, rate limit " +
+                  (g.rate_limit_W_per_s > 0 ? num(g.rate_limit_W_per_s / 1000) + " kW/s" : std::string("none")) +
+                  ", thermostat " + fx(m.thermostat_power_W / 1000, 3) + " kW\n";
+  return s;
+}
+
 std::string scooter_summary(const ScooterModel& m, const ScooterExperiments& e) {
   std::ostringstream o;
+  o << scooter_plant_text(m);
   const auto& d = m.drivetrain;
   o << "scooter: m0 " << num(m.config.vehicle.mass_kg) << " kg, A " << num(road_load_A_N(m.config.vehicle), 4)
     << " N, B " << num(road_load_B_N_per_kmh2(m.config.vehicle), 4) << " N/(km/h)^2; drivetrain ratio "

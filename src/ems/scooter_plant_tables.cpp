@@ -34,6 +34,7 @@ TableSet scooter_plant_table_set(const ScooterModel& m) {
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_power_max_W), mo.power_max_W);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_speed_max_rad_s), mo.speed_max_rad_s);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_regen), mo.regen ? 1.0 : 0.0);
+  add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_ideal), mo.ideal ? 1.0 : 0.0);
   const Lut2& de = mo.map.drive_efficiency;
   const Lut2& ge = mo.map.gen_efficiency;
   if (de.x().values() != ge.x().values())

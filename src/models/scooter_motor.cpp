@@ -7,7 +7,10 @@ namespace cf {
 const config::Schema<ScooterMotorParams>& scooter_motor_schema() {
   static const config::Schema<ScooterMotorParams> s = [] {
     config::Schema<ScooterMotorParams> d;
-    d.path("map", &ScooterMotorParams::map, {.doc = "motor efficiency map component file"})
+    d.text("model", &ScooterMotorParams::model,
+           {.default_value = "map", .choices = {"ideal", "map"},
+            .doc = "traction drive: ideal (lossless motor, P_m = P_wheel / eta_transmission) or map (efficiency map)"})
+        .path("map", &ScooterMotorParams::map, {.doc = "motor efficiency map component file"})
         .real("torque_scale", &ScooterMotorParams::torque_scale,
               {.min = 0.0, .max = 100.0, .min_exclusive = true, .doc = "multiplies the map's torque axis"})
         .real("speed_scale", &ScooterMotorParams::speed_scale,
@@ -40,6 +43,7 @@ ScooterMotor make_scooter_motor(const MotorMapData& map, const ScooterMotorParam
   m.speed_max_rad_s = p.speed_max_rad_s;
   m.corner_speed_rad_s = p.power_max_W / p.torque_max_Nm;
   m.regen = p.regen;
+  m.ideal = p.model == "ideal";
   return m;
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "core/config.hpp"
 #include "models/motor.hpp"
@@ -16,6 +17,10 @@ namespace cf {
 
 // [motor] of a scooter config.
 struct ScooterMotorParams {
+  // SPEC B.5 traction drive: "map" (the efficiency map below) or "ideal"
+  // (lossless motor: P_m = P_wheel / (eta_g eta_b) within the envelope; the
+  // paper's plant, calib/scooter_paper.toml). The map is read either way.
+  std::string model = "map";
   std::filesystem::path map;     // efficiency map component file
   double torque_scale = 1;       // multiplies the map's torque axis
   double speed_scale = 1;        // multiplies the map's speed axis
@@ -33,6 +38,7 @@ struct ScooterMotor {
   double speed_max_rad_s = 0;
   double corner_speed_rad_s = 0;  // power_max / torque_max (2894 rpm with the paper's values)
   bool regen = true;
+  bool ideal = false;  // model = "ideal": efficiency 1 in both quadrants, the map unused
 };
 
 // Throws UserError (where = `where`) if the map's scaled speed axis does not
@@ -54,7 +60,8 @@ inline double envelope_torque_Nm(const ScooterMotor& m, double w_rad_s) {
 // Electrical power drawn (W, > 0) to give shaft torque tau (> 0) at speed w:
 // tau w / eta_drive(w, tau). Limits are not checked here.
 inline double drive_electrical_power_W(const ScooterMotor& m, double tau_Nm, double w_rad_s) {
-  return plant_scooter_drive_electrical_W(tau_Nm, w_rad_s, m.map.drive_efficiency.clamped(w_rad_s, tau_Nm));
+  return plant_scooter_drive_electrical_W(tau_Nm, w_rad_s,
+                                          m.ideal ? 1.0 : m.map.drive_efficiency.clamped(w_rad_s, tau_Nm));
 }
 
 }  // namespace cf

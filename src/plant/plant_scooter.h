@@ -82,10 +82,21 @@ static inline double plant_scooter_envelope_Nm(const plant_scooter_motor *m, dou
 }
 
 /* Electrical power (W, > 0) drawn to give shaft torque tau (N*m, > 0) at
- * speed w (rad/s) with motoring efficiency eta (looked up at (w, tau)). */
+ * speed w (rad/s) with motoring efficiency eta (looked up at (w, tau)).
+ *
+ * The two traction-drive models of SPEC B.5 differ only in that eta: "map"
+ * looks it up (and the generating efficiency while regenerating); "ideal"
+ * (the paper's plant) is a lossless motor, eta = 1 both ways, so that
+ * P_m = tau w = P_wheel / eta_transmission exactly (paper: P_wheel /
+ * (eta_g eta_b)) within the envelope. The callers pass
+ * plant_scooter_drive_eta(ideal, lookup) (below). */
 static inline double plant_scooter_drive_electrical_W(double tau_Nm, double w_rad_s, double eta) {
   return tau_Nm * w_rad_s / eta;
 }
+
+/* The efficiency a caller passes to the kernels: 1 for the ideal drive,
+ * else its map lookup `looked_up`. */
+static inline double plant_scooter_drive_eta(int ideal, double looked_up) { return ideal ? 1.0 : looked_up; }
 
 /* What one step asks of the DC bus and where the wheel power goes (W). */
 typedef struct {

@@ -30,6 +30,8 @@
   X(PLANT_REAL, motor_speed_max_rad_s, motor_speed_max_rad_s, "rad/s", 0.0, 1, PLANT_NO_MAX,                         \
     "motor top speed (envelope 0 above it)")                                                                         \
   X(PLANT_FLAG, motor_regen, motor_regen, "-", 0.0, 0, 1.0, "1: regenerate while braking, 0: mechanical brakes only") \
+  X(PLANT_FLAG, motor_ideal, motor_ideal, "-", 0.0, 0, 1.0,                                                     \
+    "1: ideal drive (lossless motor, the efficiency maps unused), 0: the efficiency maps")                            \
   X(PLANT_REAL, battery_r_ohm, battery_r_ohm, "ohm", 0.0, 1, PLANT_NO_MAX, "internal resistance R_b, charge and discharge") \
   X(PLANT_REAL, battery_capacity_As, battery_capacity_As, "A*s", 0.0, 1, PLANT_NO_MAX, "capacity 3600 Q_b (coulombs)") \
   X(PLANT_REAL, battery_charge_current_max_A, battery_charge_current_max_A, "A", 0.0, 1, 10000.0,                    \

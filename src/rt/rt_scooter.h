@@ -36,8 +36,9 @@ typedef struct {
   double mass_kg, road_load_A_N, road_load_B_N_per_kmh2, gravity_mps2;
   double gear_ratio, drivetrain_efficiency, wheel_radius_m;
   /* motor envelope: torque_max up to corner = power_max / torque_max, then
-   * power_max / w, 0 beyond speed_max; regen 1 / 0 */
-  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen;
+   * power_max / w, 0 beyond speed_max; regen 1 / 0; ideal 1 (lossless,
+   * the maps unused) / 0 (the maps) */
+  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen, motor_ideal;
   rt_map motor_drive_efficiency, motor_gen_efficiency; /* over (rad/s, N*m) */
   /* Rint battery: V_oc over SOC (one point: constant) */
   rt_curve battery_voc_V;

@@ -133,6 +133,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const plant_scooter_body body = {pl->mass_kg, pl->road_load_A_N, pl->road_load_B_N_per_kmh2, pl->gravity_mps2};
   const plant_scooter_drivetrain drive = {pl->gear_ratio, pl->drivetrain_efficiency, pl->wheel_radius_m};
   const plant_scooter_motor env = rt_motor(pl);
+  const int ideal = pl->motor_ideal == 1.0;
   const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
   const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
   size_t hw = 0, hd = 0, hg = 0, k, n; /* lookup hints: speed, drive and generating torque */
@@ -189,13 +190,16 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           envelope_failed = 1;
           continue;
         }
-        d = plant_scooter_traction(tau, w, rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd), wheel);
+        d = plant_scooter_traction(
+            tau, w, plant_scooter_drive_eta(ideal, rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd)), wheel);
       } else if (wheel < 0) {
         const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
         const int regen = pl->motor_regen == 1.0 && w > 0;
         const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
         d = plant_scooter_braking(wheel, tau_brake, w, regen, tau_gen,
-                                  regen ? rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg) : 0.0);
+                                  regen ? plant_scooter_drive_eta(
+                                              ideal, rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg))
+                                        : 0.0);
       }
       p->speed_mps[k] = V;
       p->wheel_W[k] = wheel;

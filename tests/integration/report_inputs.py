@@ -2,6 +2,7 @@
 committed tables/ hold text only; their *.h5 are written by calforge run):
 small HDF5 files in calforge's layouts, written with h5py into DIR.
 
+  for each scooter config (scooter_paper, scooter_rex):
   - <scooter>.h5: the SPEC B.5 default fuzzy system (peaks, singletons, rules,
     the 7 x 6 map), as calforge's scooter tables hold it;
   - <scooter>_fuzzy.h5: a tuned system (peaks and singletons moved), the
@@ -24,7 +25,10 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-SCOOTER = "scooter_rex"
+SCOOTERS = ("scooter_paper", "scooter_rex")  # SPEC B.5: the paper's plant and the realistic one
+# SPEC B.5 default rule table: offsets from ZE, rows SOC ON..SE, columns P_m 0..5 kW.
+RULE_OFFSETS = [[-4, -4, -4, -3, -3, -3], [-3, -3, -3, -2, -2, -2], [-2, -2, -2, -1, -1, -1], [-1, -1, -1, 0, 0, 0],
+                [0, 0, 0, 1, 1, 1], [0, 1, 1, 2, 2, 2], [1, 2, 3, 4, 5, 5]]
 
 
 def units(d, unit, desc):
@@ -36,7 +40,7 @@ def default_fuzzy(g):
     soc = np.linspace(0.0, 100.0, 7)
     pm = np.arange(6, dtype=float)
     sing = np.arange(-6.0, 7.0)
-    rules = np.array([[min(max(round(p - 3 + 1.5 * (s - 3)), -6), 6) + 6 for p in range(6)] for s in range(7)], float)
+    rules = np.array(RULE_OFFSETS, float) + 6
     units(g.create_dataset("fuzzy_soc_pct", data=soc), "%", "SOC set centres (ON .. SE)")
     units(g.create_dataset("fuzzy_motor_power_kW", data=pm), "kW", "motor electrical power set centres")
     units(g.create_dataset("fuzzy_singletons_kW", data=sing), "kW", "output singletons NLS .. PLS (battery power)")
@@ -45,8 +49,7 @@ def default_fuzzy(g):
     return soc, pm, sing, rules
 
 
-def main():
-    out = Path(sys.argv[1])
+def scooter(out: Path, SCOOTER: str):
     with h5py.File(out / f"{SCOOTER}.h5", "w") as f:
         soc, pm, sing, rules = default_fuzzy(f.create_group(SCOOTER))
     if "--no-tuned" not in sys.argv:
@@ -75,6 +78,12 @@ def main():
             units(g.create_dataset("genset_power_W", data=np.where(np.sin(t / 40.0 + k) > 0, 2000.0 + 300 * k, 0.0)),
                   "W", "generator electrical output")
             units(g.create_dataset("battery_current_A", data=30 * np.sin(t / 13.0 + k)), "A", "battery current")
+
+
+def main():
+    out = Path(sys.argv[1])
+    for name in SCOOTERS:
+        scooter(out, name)
     if "--no-study" not in sys.argv:
         m = np.repeat([1200.0, 1600.0, 2000.0], 4)
         i = np.tile([100.0, 150.0, 200.0, 250.0], 3)

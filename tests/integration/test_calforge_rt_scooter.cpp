@@ -98,7 +98,7 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
   for (const Run& run : {
            Run{"scooter_rex", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65"},  // SPEC B.4 experiment 2
            Run{"scooter_rex", "ece15", "--repeat 31 --soc0-pct 100"},  // from the SOC max
-           Run{"scooter_rex", "ece15", "--repeat 5 --grade-pct -2 --soc0-pct 20"},  // charge limit: regen cut
+           Run{"scooter_rex", "ece15", "--repeat 5 --grade-pct -2 --soc0-pct 5"},  // charge limit: regen cut
            Run{"scooter_rex", "ece15", "--repeat 3 --grade-pct 2 --dt 0.5"},
            Run{"scooter_curve", "ece15", "--repeat 300 --grade-pct 5"},
            Run{"scooter_curve", "ece15", "--repeat 20 --grade-pct 3 --soc0-pct 3"},  // genset output curtailed
@@ -127,7 +127,7 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
   }
   // The cases are what they say: regeneration cut by the charge limit, curtailed output, no regeneration.
   EXPECT_GT(nlohmann::json::parse(both(config("scooter_rex").string(), tables("scooter_rex"), "ece15",
-                                       "--repeat 5 --grade-pct -2 --soc0-pct 20").first.out)["regen_cut_energy_J"].get<double>(), 0);
+                                       "--repeat 5 --grade-pct -2 --soc0-pct 5").first.out)["regen_cut_energy_J"].get<double>(), 0);
   EXPECT_GT(nlohmann::json::parse(both(config("scooter_curve").string(), tables("scooter_curve"), "ece15",
                                        "--repeat 20 --grade-pct 3 --soc0-pct 3").first.out)["curtailed_steps"].get<int>(), 0);
   EXPECT_EQ(nlohmann::json::parse(both(config("scooter_noregen").string(), tables("scooter_noregen"), "ece15",

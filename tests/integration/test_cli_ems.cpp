@@ -180,11 +180,11 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"grade_too_steep", "", "", "--grade-pct 30",
             "--grade-pct: the motor cannot follow cycle ece15 at grade 30 %: at t = [0-9.]+ \\.\\. [0-9.]+ s .* needs "
             "[0-9.]+ N\\*m, its envelope gives 16\\.5 N\\*m"},
-        Bad{"rules_wrong_shape", "  [0, 1, 2, 3, 4, 5],     # TW", "  [0, 1, 2, 3, 4],     # TW", "",
+        Bad{"rules_wrong_shape", "  [3, 3, 3, 4, 4, 4],       # TW", "  [3, 3, 3, 4, 4],       # TW", "",
             "scooter_rex\\.toml:[0-9]+:3: fuzzy\\.rules\\[1\\]: must have 6 output indices \\(one per P_m set\\), has 5"},
-        Bad{"rules_too_few_rows", "  [8, 9, 10, 11, 12, 12], # SE  (100 %)\n", "", "",
+        Bad{"rules_too_few_rows", "  [7, 8, 9, 10, 11, 11],    # SE  (100 %)\n", "", "",
             "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.rules: must be an array of 7 rows \\(one per SOC set\\), has 6 rows"},
-        Bad{"rule_index_out_of_range", "[3, 4, 5, 6, 7, 8],", "[3, 4, 5, 13, 7, 8],", "",
+        Bad{"rule_index_out_of_range", "[5, 5, 5, 6, 6, 6],", "[5, 5, 5, 13, 6, 6],", "",
             "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.rules\\[3\\]\\[3\\] = 13: output index out of range 0 \\.\\. 12"},
         Bad{"centres_not_increasing", "pm_peaks_kW = [0.0, 1.0, 2.0, 3.0", "pm_peaks_kW = [0.0, 1.0, 2.0, 2.0", "",
             "scooter_rex\\.toml:[0-9]+:[0-9]+: fuzzy\\.pm_peaks_kW\\[3\\] = 2(\\.0)?: must be greater than the previous "

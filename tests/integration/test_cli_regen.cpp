@@ -63,7 +63,9 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   // The scooter's tuned fuzzy system is reused from its committed FLL (a tune
   // under the sanitizers is far too slow); scripts/test.sh runs the real tune
   // once in Release and compares all of tables/.
-  const std::string tuned = " --tuned-fuzzy " + shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
+  const std::string tuned = " --tuned-fuzzy " +
+                            shell_quote((test::source_dir() / "tables" / "scooter_paper_fuzzy.fll").string()) + " " +
+                            shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
   auto r1 = run_calforge("run --out " + shell_quote(a.path().string()) + tuned);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   // The second run asks for progress lines (stderr is a pipe here): they go
@@ -72,7 +74,7 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   ::unsetenv("CALFORGE_NO_REPORT");
   EXPECT_EQ(r1.err.find("run: "), std::string::npos) << "progress off a terminal without --progress:\n" << r1.err;
-  EXPECT_NE(r2.err.find("run: 6/6, "), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("run: 7/7, "), std::string::npos) << r2.err;
   EXPECT_NE(r2.err.find("study ev_mass_charge.toml: 12/12, "), std::string::npos) << r2.err;
   for (const char* f : {"ev_thesis.h", "ev_thesis_summary.txt", "scooter_rex.h", "scooter_rex_summary.txt",
                         "scooter_rex_experiments.json", "ev_thesis_experiments.json", "ev_thesis_experiments.txt",
@@ -87,6 +89,12 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         "scooter_rex_fuzzy.h", "scooter_rex_fuzzy.fll", "scooter_rex_fuzzy.fis",
                         "scooter_rex_fuzzy_default.fll", "scooter_rex_fuzzy_default.fis", "scooter_rex_comparison.txt",
                         "scooter_rex_comparison.json", "scooter_rex_fuzzy_plant.h",
+                        // the paper's plant (SPEC B.5), the same outputs
+                        "scooter_paper.h", "scooter_paper_summary.txt", "scooter_paper_experiments.json",
+                        "scooter_paper.dcm", "scooter_paper.a2l", "scooter_paper.cdfx", "scooter_paper_calib.h",
+                        "scooter_paper.csv", "scooter_paper_fuzzy.h", "scooter_paper_fuzzy.fll",
+                        "scooter_paper_fuzzy.fis", "scooter_paper_fuzzy_default.fll", "scooter_paper_fuzzy_default.fis",
+                        "scooter_paper_comparison.txt", "scooter_paper_comparison.json", "scooter_paper_fuzzy_plant.h",
                         // the shipped example studies (calib/studies/)
                         "ev_mass_charge.csv", "scooter_battery_grade.csv"}) {
     SCOPED_TRACE(f);

@@ -46,6 +46,8 @@ cf::test::RunResult python(const std::string& py, const fs::path& script, const 
 std::string figures(bool with_realistic) {
   return std::string("regen-map-ev_thesis=drawn regen-map-ev_realistic=") + (with_realistic ? "drawn" : "skipped") +
          " ev-trace=drawn ev-experiments-ev_thesis=drawn ev-experiments-ev_realistic=drawn"
+         " scooter_paper-traces=drawn scooter_paper-traces-zoom=drawn scooter_paper-fuel=drawn"
+         " scooter_paper-comparison-fuel=drawn scooter_paper-fuzzy=drawn"
          " scooter_rex-traces=drawn scooter_rex-traces-zoom=drawn scooter_rex-fuel=drawn"
          " scooter_rex-comparison-fuel=drawn"
          " scooter_rex-fuzzy=drawn study-study_small=drawn study-study_tableset=drawn";
@@ -112,6 +114,8 @@ TEST(Report, MissingInputsAreSkippedWithANoteNotACrash) {
   r = python(py, kCheck, shell_quote(page.string()) +
                              " regen-map-ev_thesis=skipped regen-map-ev_realistic=skipped ev-trace=skipped"
                              " ev-experiments-ev_thesis=skipped ev-experiments-ev_realistic=skipped"
+                             " scooter_paper-traces=skipped scooter_paper-traces-zoom=skipped scooter_paper-fuel=skipped"
+                             " scooter_paper-comparison-fuel=skipped scooter_paper-fuzzy=skipped"
                              " scooter_rex-traces=skipped scooter_rex-traces-zoom=skipped scooter_rex-fuel=skipped"
                              " scooter_rex-comparison-fuel=skipped"
                              " scooter_rex-fuzzy=skipped study=skipped");

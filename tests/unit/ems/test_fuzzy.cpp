@@ -14,15 +14,27 @@ namespace {
 
 TEST(Fuzzy, DefaultRuleTableOfSpecB5) {
   const FuzzySystem f = FuzzySystem::paper_default();
-  // Mid SOC (FO), P_m 3 kW: ZE -> the generator makes the 3 kW.
-  EXPECT_EQ(f.rules[3 * 6 + 3], 6);
-  // round half away from zero: s = 0, p = 3 -> round(-4.5) = -5 -> index 1.
-  EXPECT_EQ(FuzzySystem::default_rule(0, 3), 1);
-  EXPECT_EQ(FuzzySystem::default_rule(6, 0), 8);   // round(1.5) = 2
-  EXPECT_EQ(FuzzySystem::default_rule(6, 5), 12);  // 6.5 clamped to 6
-  EXPECT_EQ(FuzzySystem::default_rule(0, 0), 0);   // -7.5 clamped to -6
-  // At mid SOC the generator sits at 3 kW for every P_m peak: P_re = P_m - P_ba.
-  for (std::size_t p = 0; p < 6; ++p) CF_EXPECT_CLOSE(f.pm_peaks_kW[p] - f.consequent_kW(3, p), 3.0, 1e-15);
+  // The SPEC B.5 table, as offsets from ZE (rows ON .. SE, columns P_m 0 .. 5 kW).
+  const int table[7][6] = {{-4, -4, -4, -3, -3, -3}, {-3, -3, -3, -2, -2, -2}, {-2, -2, -2, -1, -1, -1},
+                           {-1, -1, -1, 0, 0, 0},    {0, 0, 0, 1, 1, 1},        {0, 1, 1, 2, 2, 2},
+                           {1, 2, 3, 4, 5, 5}};
+  for (int s = 0; s < 7; ++s)
+    for (int p = 0; p < 6; ++p) {
+      EXPECT_EQ(FuzzySystem::default_rule(s, p), table[s][p] + 6) << s << "," << p;
+      EXPECT_EQ(f.rules[static_cast<std::size_t>(s * 6 + p)], table[s][p] + 6);
+      // offset k from ZE is P_ba = k kW with the default singletons
+      CF_EXPECT_CLOSE(f.consequent_kW(static_cast<std::size_t>(s), static_cast<std::size_t>(p)), table[s][p], 0.0);
+    }
+  // What the table says the manager does: at 50 % (FO) the generator gives
+  // 1 kW more than a light demand and all of a 3-5 kW one; at 66.7 % (FI) the
+  // battery gives 1 kW of a heavy demand; the battery is charged at every
+  // demand below 50 % and never below 66.7 %.
+  for (std::size_t p = 0; p < 3; ++p) CF_EXPECT_CLOSE(f.pm_peaks_kW[p] - f.consequent_kW(3, p), f.pm_peaks_kW[p] + 1.0, 0.0);
+  for (std::size_t p = 3; p < 6; ++p) CF_EXPECT_CLOSE(f.pm_peaks_kW[p] - f.consequent_kW(3, p), f.pm_peaks_kW[p], 0.0);
+  for (std::size_t p = 0; p < 6; ++p) {
+    for (std::size_t s = 0; s < 3; ++s) EXPECT_LT(f.consequent_kW(s, p), 0.0);
+    for (std::size_t s = 4; s < 7; ++s) EXPECT_GE(f.consequent_kW(s, p), 0.0);
+  }
   EXPECT_TRUE(f.check("x").empty());
 }
 

@@ -73,7 +73,7 @@ TEST(FuzzyIo, FllReaderNamesEveryProblem) {
     ASSERT_NE(p, std::string::npos) << a;
     t.replace(p, a.size(), b);
   };
-  replace("  rule: if SOC is ON and Pm is P0 then Pba is NLS\n", "");
+  replace("  rule: if SOC is ON and Pm is P0 then Pba is NSM\n", "");  // SPEC B.5 table: -4 kW
   replace("term: TW Triangle 0 16.666666666666668 33.333333333333336", "term: TW Triangle 1 16.666666666666668 33.333333333333336");
   replace("term: PLS Constant 6", "term: PLS Constant six");
   try {
