@@ -28,23 +28,23 @@ TableSet scooter_plant_table_set(const ScooterModel& m) {
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_gear_ratio), d.ratio);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_drivetrain_efficiency), d.efficiency);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_wheel_radius_m), d.wheel_radius_m);
-  // Motor (SPEC B.1, B.5): envelope and the scaled efficiency maps.
+  // Motor (SPEC B.1, B.5): envelope and the scaled loss maps.
   const ScooterMotor& mo = m.motor;
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_torque_max_Nm), mo.torque_max_Nm);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_power_max_W), mo.power_max_W);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_speed_max_rad_s), mo.speed_max_rad_s);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_regen), mo.regen ? 1.0 : 0.0);
   add_plant_scalar(set, plant_scooter_table(PLANT_SCOOTER_motor_ideal), mo.ideal ? 1.0 : 0.0);
-  const Lut2& de = mo.map.drive_efficiency;
-  const Lut2& ge = mo.map.gen_efficiency;
+  const Lut2& de = mo.map.drive_loss_W;
+  const Lut2& ge = mo.map.gen_loss_W;
   if (de.x().values() != ge.x().values())
     throw std::logic_error("scooter_plant_table_set: drive and generating maps on different speed axes");
   const TableAxis w = plant_axis(plant_scooter_table(PLANT_SCOOTER_motor_speed_rad_s), de.x().values());
   const TableAxis td = plant_axis(plant_scooter_table(PLANT_SCOOTER_motor_drive_torque_Nm), de.y().values());
   const TableAxis tg = plant_axis(plant_scooter_table(PLANT_SCOOTER_motor_gen_torque_Nm), ge.y().values());
-  add_plant_table(set, plant_scooter_table(PLANT_SCOOTER_motor_drive_efficiency), {w, td},
+  add_plant_table(set, plant_scooter_table(PLANT_SCOOTER_motor_drive_loss_W), {w, td},
       de.values());
-  add_plant_table(set, plant_scooter_table(PLANT_SCOOTER_motor_gen_efficiency), {w, tg},
+  add_plant_table(set, plant_scooter_table(PLANT_SCOOTER_motor_gen_loss_W), {w, tg},
       ge.values());
   // Rint battery (paper eqs 11-12); a constant V_oc is a curve of one point.
   const ScooterBattery& b = m.battery;

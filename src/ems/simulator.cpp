@@ -206,14 +206,14 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
         p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
         ++p.envelope_capped_steps;
       }
-      dem = plant_scooter_traction(tau, w, plant_scooter_drive_eta(mo.ideal, mo.map.drive_efficiency.clamped(w, tau)),
+      dem = plant_scooter_traction(tau, w, plant_scooter_drive_loss(mo.ideal, mo.map.drive_loss_W.clamped(w, tau)),
                                    s.wheel_W - s.envelope_shortfall_W);
     } else if (s.wheel_W < 0) {
       const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
       const bool regen = mo.regen && w > 0;
       const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
       dem = plant_scooter_braking(s.wheel_W, tau_brake, w, regen, tau_gen,
-                                  regen ? plant_scooter_drive_eta(mo.ideal, mo.map.gen_efficiency.clamped(w, tau_gen))
+                                  regen ? plant_scooter_drive_loss(mo.ideal, mo.map.gen_loss_W.clamped(w, tau_gen))
                                         : 0.0);
     }
     s.motor_W = dem.motor_W;

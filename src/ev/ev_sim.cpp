@@ -191,8 +191,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   const double g_mtr = *std::max_element(tmax_values.begin(), tmax_values.end());  // G_mtr: peak torque
   const double drive_full_N = g_mtr * fpt_drive;
   const double g_brk = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
-  const auto& eta_values = model.motor.drive_efficiency.values();
-  const double eta_drive_min = *std::min_element(eta_values.begin(), eta_values.end());
+  const double drive_loss_max = model.motor.drive_loss_max_W;  // P_dis <= tau w + this
   // No discharge limit can bind below this inverter power: skip its lookups.
   const double p_limit_floor = discharge_power_floor_W(model.pack);
   const cf_blend_params bp = make_blend_params(cfg.brake, cfg.blending, veh, dtr, opt.braking,
@@ -276,7 +275,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     double tau_drive = 0.0;
     if (drv.accelerator > 0.0) {
       tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w, hints.torque_max));
-      if (tau_drive * w / eta_drive_min > p_limit_floor) {  // the battery might limit: check
+      if (tau_drive * w + drive_loss_max > p_limit_floor) {  // the battery might limit: check
         const double p_lim = discharge_power_limit_W(model.pack, soc);
         const double p = drive_electrical_power(model.motor, tau_drive, w, hints.drive_eff);
         if (p > p_lim) tau_drive *= p_lim / p;

@@ -233,7 +233,7 @@ std::string ev_experiments_text(const EvExperiments& e) {
   for (const auto& c : e.cycles) {
     for (const SimResult* r : {&c.passive, &c.active}) {
       const auto ratio = c.e_reg_ratio();
-      std::string rs = r == &c.passive ? "" : (ratio ? fixed(*ratio, 3) + " x" : "n/a (passive 0 J)");
+      std::string rs = r == &c.passive ? "" : (ratio ? fixed(*ratio, 3) + " x" : "n/a (passive <= 0 J)");
       o << cell(c.cycle, 7) << cell(braking_name(r->braking), 9) << cell(kj(r->ledger.e_reg_J), w)
         << cell(kj(r->ledger.e_dis_J), w) << cell(fixed(r->ledger.err_pct(), 2) + " %", 9) << cell(rs, 22)
         << cell(fixed(r->speed_error_rms_mps * kKmh, 3) + " km/h", 15) << "\n";

@@ -54,18 +54,18 @@ TableSet plant_table_set(const EvModel& m) {
   // Simulation defaults.
   add_plant_scalar(set, plant_ev_table(PLANT_EV_sim_dt_s), c.simulation.dt_s);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_sim_initial_soc_frac), c.simulation.initial_soc);
-  // Motor + inverter (SPEC A.4), the scaled model's tables.
+  // Motor + inverter (SPEC A.4, B.5), the scaled model's loss maps.
   const Motor& mo = m.motor;
   const TableAxis w = plant_axis(plant_ev_table(PLANT_EV_motor_speed_rad_s), mo.drive_torque_max_Nm.axis().values());
-  const TableAxis td = plant_axis(plant_ev_table(PLANT_EV_motor_drive_torque_Nm), mo.drive_efficiency.y().values());
+  const TableAxis td = plant_axis(plant_ev_table(PLANT_EV_motor_drive_torque_Nm), mo.drive_loss_W.y().values());
   const TableAxis tg = plant_axis(plant_ev_table(PLANT_EV_motor_gen_torque_Nm),
-                     mo.gen_efficiency.y().values());
+                     mo.gen_loss_W.y().values());
   add_plant_table(set, plant_ev_table(PLANT_EV_motor_drive_torque_max_Nm), {w},
       mo.drive_torque_max_Nm.values());
-  add_plant_table(set, plant_ev_table(PLANT_EV_motor_drive_efficiency), {w, td},
-      mo.drive_efficiency.values());
-  add_plant_table(set, plant_ev_table(PLANT_EV_motor_gen_efficiency), {w, tg},
-      mo.gen_efficiency.values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_motor_drive_loss_W), {w, td},
+      mo.drive_loss_W.values());
+  add_plant_table(set, plant_ev_table(PLANT_EV_motor_gen_loss_W), {w, tg},
+      mo.gen_loss_W.values());
   // Rint battery pack (SPEC A.5) at the configured temperature.
   const BatteryPack& b = m.pack;
   const TableAxis soc = plant_axis(plant_ev_table(PLANT_EV_battery_soc_frac),

@@ -3,8 +3,8 @@
 // here, the equations in the plant kernels (src/plant/plant_motor.h,
 // plant_battery.h, plant_rint.h), shared with calforge-rt.
 //
-// Motor, driving: P_dis = tau w / eta_drive(w, tau); generating: P_reg =
-// tau w eta_gen(w, tau). Battery: the inverter's DC power P_e flows through
+// Motor (loss maps, SPEC B.5), driving: P_dis = tau w + P_loss,drive(w, tau);
+// generating: P_reg = tau w - P_loss,gen(w, tau). Battery: the inverter's DC power P_e flows through
 // R_conn into the Rint pack, R_b = R_chg when charging (P_e < 0), R_dis
 // otherwise; demands beyond P_max are delivered at P_max and flagged.
 #pragma once
@@ -31,7 +31,7 @@ inline double drive_torque_max(const Motor& m, double w_rad_s) {
 // (N*m, >= 0) at speed w (rad/s); `hint` as for drive_torque_max.
 inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s, Lut2::Hint& hint) {
   if (!plant_motor_drives(tau_Nm, w_rad_s)) return 0.0;  // no lookup
-  return plant_motor_drive_power(tau_Nm, w_rad_s, m.drive_efficiency.clamped_near(w_rad_s, tau_Nm, hint));
+  return plant_motor_drive_power(tau_Nm, w_rad_s, m.drive_loss_W.clamped_near(w_rad_s, tau_Nm, hint));
 }
 inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad_s) {
   Lut2::Hint hint;

@@ -1,7 +1,8 @@
 // The scooter's traction motor (SPEC B.1, B.5): the paper's envelope
 // (torque_max up to the speed where it makes power_max, then constant power
 // up to speed_max; the same envelope limits generating torque) and the
-// efficiency map of a published motor scaled the ADVISOR way (models/motor.hpp):
+// efficiency map of a published motor, read as a loss map and scaled the
+// ADVISOR way (models/motor.hpp):
 // PM8 with its speed axis x1.6 (5000 -> 8000 rpm) and its torque axis
 // x16.5/18.36 (its peak -> 16.5 N*m).
 #pragma once
@@ -32,7 +33,7 @@ struct ScooterMotorParams {
 const config::Schema<ScooterMotorParams>& scooter_motor_schema();
 
 struct ScooterMotor {
-  Motor map;  // scaled efficiency maps (drive: mech/elec; gen: 2 - 1/eta, see motor.hpp)
+  Motor map;  // scaled loss maps (drive and gen; gen mirrors the drive losses for PM8, see motor.hpp)
   double torque_max_Nm = 0;
   double power_max_W = 0;
   double speed_max_rad_s = 0;
@@ -58,10 +59,11 @@ inline double envelope_torque_Nm(const ScooterMotor& m, double w_rad_s) {
 }
 
 // Electrical power drawn (W, > 0) to give shaft torque tau (> 0) at speed w:
-// tau w / eta_drive(w, tau). Limits are not checked here.
+// tau w + P_loss,drive(w, tau) (the loss map, models/motor.hpp). Limits are
+// not checked here.
 inline double drive_electrical_power_W(const ScooterMotor& m, double tau_Nm, double w_rad_s) {
   return plant_scooter_drive_electrical_W(tau_Nm, w_rad_s,
-                                          m.ideal ? 1.0 : m.map.drive_efficiency.clamped(w_rad_s, tau_Nm));
+                                          m.ideal ? 0.0 : m.map.drive_loss_W.clamped(w_rad_s, tau_Nm));
 }
 
 }  // namespace cf

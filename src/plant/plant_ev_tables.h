@@ -66,8 +66,8 @@
   Y(motor_drive_torque_Nm, "N*m", "motoring torque")                                                                  \
   Y(motor_gen_torque_Nm, "N*m", "generating torque (magnitude)")                                                      \
   Y(motor_drive_torque_max_Nm, "N*m", "motoring torque limit over speed")                                             \
-  Y(motor_drive_efficiency, "-", "motoring efficiency (mechanical out / electrical in)")                              \
-  Y(motor_gen_efficiency, "-", "generating efficiency (electrical out / mechanical in)")                              \
+  Y(motor_drive_loss_W, "W", "electrical loss while motoring (P_dis = tau w + loss)")                                 \
+  Y(motor_gen_loss_W, "W", "electrical loss while generating (P_reg = tau w - loss)")                                 \
   Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
   Y(battery_voc_V, "V", "pack open-circuit voltage")                                                                  \
   Y(battery_r_dis_ohm, "ohm", "pack resistance while discharging")                                                    \

@@ -7,9 +7,9 @@
  * the caller gives the mean speed V (m/s), the acceleration a (m/s^2) and the
  * road angle alpha (as sin and cos, > 0 uphill); the kernels give the wheel
  * force, the motor's operating point and the electrical power of the drive.
- * Efficiency-map lookups stay with the caller (each simulator has its own
- * hinted search over the same tables, bit for bit the same value), so a
- * demand step is: force -> torque and envelope -> lookup -> power split.
+ * Loss-map lookups stay with the caller (each simulator has its own hinted
+ * search over the same tables, bit for bit the same value), so a demand step
+ * is: force -> torque and envelope -> lookup -> power split (plant_motor.h).
  *
  * The transmission's torque conversion in traction and in braking follows the
  * drivetrain convention of runtime/cf_regen_blend.h (one efficiency, both
@@ -19,6 +19,8 @@
  */
 #ifndef PLANT_SCOOTER_H
 #define PLANT_SCOOTER_H
+
+#include "plant_motor.h"
 
 /* Body and road load: F = m a + A cos(alpha) + B V_kmh^2 + m g sin(alpha). */
 typedef struct {
@@ -82,21 +84,22 @@ static inline double plant_scooter_envelope_Nm(const plant_scooter_motor *m, dou
 }
 
 /* Electrical power (W, > 0) drawn to give shaft torque tau (N*m, > 0) at
- * speed w (rad/s) with motoring efficiency eta (looked up at (w, tau)).
+ * speed w (rad/s) with motoring loss loss_W (W, >= 0, looked up in the loss
+ * map at (w, tau)): plant_motor.h's P_dis = tau w + loss.
  *
- * The two traction-drive models of SPEC B.5 differ only in that eta: "map"
- * looks it up (and the generating efficiency while regenerating); "ideal"
- * (the paper's plant) is a lossless motor, eta = 1 both ways, so that
+ * The two traction-drive models of SPEC B.5 differ only in that loss: "map"
+ * looks it up (and the generating loss while regenerating); "ideal" (the
+ * paper's plant) is a lossless motor, loss 0 both ways, so that
  * P_m = tau w = P_wheel / eta_transmission exactly (paper: P_wheel /
  * (eta_g eta_b)) within the envelope. The callers pass
- * plant_scooter_drive_eta(ideal, lookup) (below). */
-static inline double plant_scooter_drive_electrical_W(double tau_Nm, double w_rad_s, double eta) {
-  return tau_Nm * w_rad_s / eta;
+ * plant_scooter_drive_loss(ideal, lookup) (below). */
+static inline double plant_scooter_drive_electrical_W(double tau_Nm, double w_rad_s, double loss_W) {
+  return plant_motor_drive_power(tau_Nm, w_rad_s, loss_W);
 }
 
-/* The efficiency a caller passes to the kernels: 1 for the ideal drive,
- * else its map lookup `looked_up`. */
-static inline double plant_scooter_drive_eta(int ideal, double looked_up) { return ideal ? 1.0 : looked_up; }
+/* The loss a caller passes to the kernels (W): 0 for the ideal drive, else
+ * its loss-map lookup `looked_up`. */
+static inline double plant_scooter_drive_loss(int ideal, double looked_up) { return ideal ? 0.0 : looked_up; }
 
 /* What one step asks of the DC bus and where the wheel power goes (W). */
 typedef struct {
@@ -107,15 +110,15 @@ typedef struct {
   double motor_drive_loss_W;  /* >= 0, when driving */
 } plant_scooter_demand;
 
-/* Traction: the motor gives tau (N*m) at w (rad/s) with motoring efficiency
- * eta; the wheel receives wheel_delivered_W (the wheel power, less what an
- * envelope cap could not give). */
-static inline plant_scooter_demand plant_scooter_traction(double tau_Nm, double w_rad_s, double eta,
+/* Traction: the motor gives tau (N*m) at w (rad/s) with motoring loss
+ * loss_W (W, >= 0); the wheel receives wheel_delivered_W (the wheel power,
+ * less what an envelope cap could not give). */
+static inline plant_scooter_demand plant_scooter_traction(double tau_Nm, double w_rad_s, double loss_W,
                                                           double wheel_delivered_W) {
   plant_scooter_demand s = {0.0, 0.0, 0.0, 0.0, 0.0};
   const double shaft = tau_Nm * w_rad_s;
   s.transmission_loss_W = shaft - wheel_delivered_W;
-  s.motor_W = plant_scooter_drive_electrical_W(tau_Nm, w_rad_s, eta);
+  s.motor_W = plant_scooter_drive_electrical_W(tau_Nm, w_rad_s, loss_W);
   s.motor_drive_loss_W = s.motor_W - shaft;
   return s;
 }
@@ -129,17 +132,21 @@ static inline double plant_scooter_regen_torque_Nm(const plant_scooter_motor *m,
 }
 
 /* Braking with wheel power wheel_W < 0 and shaft braking torque tau_brake
- * (N*m) at w (rad/s): regenerates tau_gen at generating efficiency eta when
- * `regen` (else eta is ignored). Where eta <= 0 (the mirrored map's
- * 2 - 1/eta says regeneration would cost power) only the brakes act. */
+ * (N*m) at w (rad/s): regenerates tau_gen with generating loss loss_W (W,
+ * >= 0, looked up at (w, tau_gen)) when `regen` (else loss_W is ignored):
+ * plant_motor.h's P_reg = tau w - loss. Where P_reg <= 0 (the loss is at
+ * least the shaft power: regeneration would cost power) only the brakes act. */
 static inline plant_scooter_demand plant_scooter_braking(double wheel_W, double tau_brake_Nm, double w_rad_s,
-                                                         int regen, double tau_gen_Nm, double eta) {
+                                                         int regen, double tau_gen_Nm, double loss_W) {
   plant_scooter_demand s = {0.0, 0.0, 0.0, 0.0, 0.0};
   s.shaft_brake_W = tau_brake_Nm * w_rad_s;
   s.transmission_loss_W = -wheel_W - s.shaft_brake_W;
-  if (regen && eta > 0) {
-    s.regen_mech_W = tau_gen_Nm * w_rad_s;
-    s.motor_W = -s.regen_mech_W * eta;
+  if (regen) {
+    const double p_reg = plant_motor_gen_power(tau_gen_Nm, w_rad_s, loss_W);
+    if (p_reg > 0) {
+      s.regen_mech_W = tau_gen_Nm * w_rad_s;
+      s.motor_W = -p_reg;
+    }
   }
   return s;
 }

@@ -60,8 +60,8 @@
   Y(motor_speed_rad_s, "rad/s", "motor speed")                                                                        \
   Y(motor_drive_torque_Nm, "N*m", "motoring torque")                                                                  \
   Y(motor_gen_torque_Nm, "N*m", "generating torque (magnitude)")                                                      \
-  Y(motor_drive_efficiency, "-", "motoring efficiency (mechanical out / electrical in)")                              \
-  Y(motor_gen_efficiency, "-", "generating efficiency (electrical out / mechanical in)")                              \
+  Y(motor_drive_loss_W, "W", "electrical loss while motoring (P_dis = tau w + loss)")                                 \
+  Y(motor_gen_loss_W, "W", "electrical loss while generating (P_reg = tau w - loss)")                                 \
   Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
   Y(battery_voc_V, "V", "open-circuit voltage (one point: constant)")                                                 \
   Y(genset_power_W, "W", "electrical output")                                                                         \

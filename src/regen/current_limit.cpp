@@ -32,9 +32,9 @@ CurrentLimit current_limit_torque(const Motor& m, const RegenBatteryState& b, do
   if (start_at_motor_limit(out, tmax, w)) return out;
   const double target = charge_power_at_current_limit(b);
   auto f = [&](double tau) { return gen_electrical_power(m, tau, w) - target; };
-  // Bracket: walk the efficiency map's torque breakpoints (P_e is smooth in
+  // Bracket: walk the loss map's torque breakpoints (P_e is linear in
   // between) up to tau_gen,max; stop at the first sign change.
-  const Axis& taxis = m.gen_efficiency.y();
+  const Axis& taxis = m.gen_loss_W.y();
   std::vector<double> ends;
   for (double t : taxis.values())
     if (t > 0.0 && t < tmax) ends.push_back(t);
@@ -73,7 +73,7 @@ CurrentLimit current_limit_torque_stepping(const Motor& m, const RegenBatterySta
   int n = 0;
   for (double guess = step_Nm; guess <= tmax; guess += step_Nm) {
     ++n;
-    const double eta = m.gen_efficiency.clamped(w, guess);
+    const double eta = gen_efficiency(m, w, guess);  // derived from the loss map
     const double tau_calc = target / (w * eta);
     if (std::fabs(tau_calc - guess) < tol_Nm) {
       // The power balance's torque at the converged guess (closer to the

@@ -1,9 +1,9 @@
 // The charge-current torque limit (SPEC A.10, thesis eqs 3.15-3.16 with the
 // dimensionally sound power balance): the generating torque at speed w whose
 // battery charge current is exactly I_b,max,
-//   tau * w * eta_gen(w, tau) = I_b,max * V_inv,
+//   tau * w - P_loss,gen(w, tau) = I_b,max * V_inv,
 //   V_inv = V_b + I_b,max * R_conn,  V_b = V_oc(SOC) + I_b,max * R_chg(SOC),
-// implicit in tau because eta depends on tau.
+// implicit in tau because the loss depends on tau.
 //
 // Solved as a bracketed root problem (Boost.Math TOMS 748): the bracket is
 // the first interval of the map's torque breakpoints (and tau_gen,max) where

@@ -2,6 +2,7 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -16,18 +17,17 @@
 namespace cf {
 
 PowerSlope gen_power_and_slope(const Motor& m, double tau, double w) {
-  const Axis& ty = m.gen_efficiency.y();
-  double b = 0.0;  // d eta / d tau in the torque cell holding tau
+  const Axis& ty = m.gen_loss_W.y();
+  double b = 0.0;  // d loss / d tau in the torque cell holding tau (W per N*m)
   if (ty.size() > 1 && tau >= ty.front() && tau < ty.back()) {
     const Axis::Cell c = ty.locate_clamped(tau);
     const double lo = ty[c.i], hi = ty[c.i + 1];
-    b = (m.gen_efficiency.clamped(w, hi) - m.gen_efficiency.clamped(w, lo)) / (hi - lo);
+    b = (m.gen_loss_W.clamped(w, hi) - m.gen_loss_W.clamped(w, lo)) / (hi - lo);
   }
-  const double eta = m.gen_efficiency.clamped(w, tau);
   PowerSlope s;
-  s.p_W = plant_motor_gen_power(tau, w, eta);
-  s.dp_dtau = w * (eta + b * tau);  // d(tau eta)/d tau = eta + tau b
-  s.d2p_dtau2 = 2.0 * w * b;
+  s.p_W = plant_motor_gen_power(tau, w, m.gen_loss_W.clamped(w, tau));
+  s.dp_dtau = w - b;  // d(tau w - loss)/d tau
+  s.d2p_dtau2 = 0.0;  // the loss is linear in tau inside a cell
   return s;
 }
 
@@ -149,7 +149,12 @@ RefinedCell refine_cell(const RegenProblem& pb, const RegenSweep& grid, std::siz
       }
     }
   }
-  if (p.violations != 0 || p.objective_W < grid.optimum[c].objective_W) {
+  // A tie within round-off (the grid already sits on the optimum, e.g. on
+  // the motor's torque limit where P_e is linear in torque): keep the grid's
+  // point; it is no fall-back.
+  const double g = grid.optimum[c].objective_W;
+  if (p.violations == 0 && p.objective_W < g && g - p.objective_W <= 1e-9 * std::max(1.0, std::fabs(g))) return out;
+  if (p.violations != 0 || p.objective_W < g) {
     out.fell_back = true;
     out.note = "solver result " + num(p.objective_W, 9) + " W is not better than the grid's " +
                num(grid.optimum[c].objective_W, 9) + " W";

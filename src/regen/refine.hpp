@@ -5,7 +5,7 @@
 // constraints (charge current <= I_max, terminal voltage <= V_max; no regen
 // above SOC_max,regen) instead of the -1e9 penalty, and NLopt's SLSQP
 // maximises P_reg (thesis eq 2.17) from the grid optimum. Gradients: the
-// battery side and dP_e/dtau analytic (the efficiency map is piecewise
+// battery side and dP_e/dtau analytic (the loss map is piecewise
 // linear in torque at a fixed speed). The result is verified with the exact
 // admissibility test; a tiny constraint overshoot is pulled back by bisection
 // towards the (feasible) grid point, and a cell whose result would be worse
@@ -47,10 +47,10 @@ RefinedTable refine_regen_table(const RegenProblem& problem, const RegenSweep& g
                                 ProgressMode progress = ProgressMode::kOff);
 
 // P_e and its first two derivatives in tau at (tau, w), analytic: at fixed w
-// the bilinear efficiency map is linear in tau within a torque cell,
-// eta = a + b tau, so P_e = tau w (a + b tau), P_e' = w (a + 2 b tau),
-// P_e'' = 2 w b (one-sided, from the cell above, at a breakpoint; b = 0
-// where the lookup clamps).
+// the bilinear loss map is linear in tau within a torque cell,
+// loss = a + b tau, so P_e = tau w - (a + b tau), P_e' = w - b, P_e'' = 0
+// (one-sided, from the cell above, at a breakpoint; b = 0 where the lookup
+// clamps).
 struct PowerSlope {
   double p_W = 0;
   double dp_dtau = 0;     // W / (N*m)

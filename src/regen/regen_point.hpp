@@ -3,7 +3,7 @@
 //   alpha = 0 if admissible, -1e9 otherwise.
 //
 // Power path: the motor braking with torque tau at speed w delivers
-// P_e = tau * w * eta_gen(w, tau) to the inverter's DC side; the charge
+// P_e = tau * w - P_loss,gen(w, tau) (the loss map) to the inverter's DC side; the charge
 // current I (> 0 charging, as a magnitude here) flows through the
 // connection resistance R_conn into the Rint battery:
 //   V_inv = V_oc + I (R_chg + R_conn),  P_e = V_inv * I

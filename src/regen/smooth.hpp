@@ -12,7 +12,7 @@
 // what a driver feels and what the blending's rate limit has to absorb.
 // Jacobian: one entry per power constraint, two per step constraint;
 // Hessian: exact and sparse (diagonal + neighbour pairs), since the
-// efficiency map is piecewise linear in torque at a fixed speed. Ipopt's output is captured
+// loss map is piecewise linear in torque at a fixed speed. Ipopt's output is captured
 // (returned in `log`), printed only when asked. Afterwards every cell is
 // checked with the exact admissibility test; a cell Ipopt left a hair outside
 // is pulled back (bisection towards 0, which is always admissible) and counted.

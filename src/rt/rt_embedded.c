@@ -64,34 +64,34 @@ static void rt_widen(double *d, const float *f, size_t n) {
  * p->field = the header's plant_<id>, widened. */
 #define RT_WIDEN_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) p->field = rt_widen1(RT_P(id));
 
-/* Both plants' headers hold the motor maps (speed axis shared by the drive
- * and generating maps) and V_oc over SOC under the same names. */
+/* Both plants' headers hold the motor loss maps (speed axis shared by the
+ * drive and generating maps) and V_oc over SOC under the same names. */
 #define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
 #define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
 #define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
 #define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
 
 static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
-static double rt_eta_d[RT_NW * RT_NTD], rt_eta_g[RT_NW * RT_NTG], rt_voc[RT_NSOC];
+static double rt_loss_d[RT_NW * RT_NTD], rt_loss_g[RT_NW * RT_NTG], rt_voc[RT_NSOC];
 
 /* Widens the common tables and points the plant's maps and curve at them. */
 static void rt_motor_maps_and_voc(rt_map *drive, rt_map *gen, rt_curve *voc) {
   rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
   rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
   rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
-  rt_widen(rt_eta_d, RT_P(motor_drive_efficiency), RT_NW * RT_NTD);
-  rt_widen(rt_eta_g, RT_P(motor_gen_efficiency), RT_NW * RT_NTG);
+  rt_widen(rt_loss_d, RT_P(motor_drive_loss_W), RT_NW * RT_NTD);
+  rt_widen(rt_loss_g, RT_P(motor_gen_loss_W), RT_NW * RT_NTG);
   rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
   rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
   drive->x.x = rt_w;
   drive->x.n = RT_NW;
   drive->y.x = rt_td;
   drive->y.n = RT_NTD;
-  drive->z = rt_eta_d;
+  drive->z = rt_loss_d;
   gen->x = drive->x;
   gen->y.x = rt_tg;
   gen->y.n = RT_NTG;
-  gen->z = rt_eta_g;
+  gen->z = rt_loss_g;
   voc->x.x = rt_bsoc;
   voc->x.n = RT_NSOC;
   voc->v = rt_voc;
@@ -130,11 +130,11 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
     p->brake_pedal[i] = rt_widen1(RT_P(brake_pedal_frac)[i]);
     p->brake_force_N[i] = rt_widen1(RT_P(brake_force_N)[i]);
   }
-  rt_motor_maps_and_voc(&p->motor_drive_efficiency, &p->motor_gen_efficiency, &p->battery_voc_V);
+  rt_motor_maps_and_voc(&p->motor_drive_loss_W, &p->motor_gen_loss_W, &p->battery_voc_V);
   rt_widen(rt_tmax, RT_P(motor_drive_torque_max_Nm), RT_NW);
   rt_widen(rt_rdis, RT_P(battery_r_dis_ohm), RT_NSOC);
   rt_widen(rt_rchg, RT_P(battery_r_chg_ohm), RT_NSOC);
-  p->motor_drive_torque_max_Nm.x = p->motor_drive_efficiency.x;
+  p->motor_drive_torque_max_Nm.x = p->motor_drive_loss_W.x;
   p->motor_drive_torque_max_Nm.v = rt_tmax;
   p->battery_r_dis_ohm.x = p->battery_voc_V.x;
   p->battery_r_dis_ohm.v = rt_rdis;
@@ -180,7 +180,7 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
     return -1;
   }
   PLANT_SCOOTER_SCALARS(RT_WIDEN_SCALAR)
-  rt_motor_maps_and_voc(&p->motor_drive_efficiency, &p->motor_gen_efficiency, &p->battery_voc_V);
+  rt_motor_maps_and_voc(&p->motor_drive_loss_W, &p->motor_gen_loss_W, &p->battery_voc_V);
   rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);
   rt_widen(rt_fuel, RT_P(genset_fuel_rate_g_per_s), RT_NGP);
   p->genset_fuel_rate_g_per_s.x.x = rt_gp;

@@ -242,8 +242,8 @@ int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
   rt_axis td, tg;
   return rt_axis_read(c, RT_NU(motor_speed_rad_s), w) || rt_axis_read(c, RT_NU(motor_drive_torque_Nm), &td) ||
                  rt_axis_read(c, RT_NU(motor_gen_torque_Nm), &tg) ||
-                 rt_map_read(c, RT_NU(motor_drive_efficiency), w, &td, drive) ||
-                 rt_map_read(c, RT_NU(motor_gen_efficiency), w, &tg, gen)
+                 rt_map_read(c, RT_NU(motor_drive_loss_W), w, &td, drive) ||
+                 rt_map_read(c, RT_NU(motor_gen_loss_W), w, &tg, gen)
              ? -1
              : 0;
 }
@@ -309,7 +309,7 @@ static int rt_load_ev(rt_ctx *c) {
       p->brake_force_N[i] = brake.v[i];
     }
   }
-  if (rt_motor_maps_read(c, &w, &p->motor_drive_efficiency, &p->motor_gen_efficiency) ||
+  if (rt_motor_maps_read(c, &w, &p->motor_drive_loss_W, &p->motor_gen_loss_W) ||
       rt_curve_read(c, RT_NU(motor_drive_torque_max_Nm), &w, &p->motor_drive_torque_max_Nm) ||
       rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
       rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||

@@ -36,7 +36,7 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsi
 int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out);
 int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out);
 
-/* The motor's efficiency maps, as both plants store them: the shared speed
+/* The motor's loss maps, as both plants store them: the shared speed
  * axis plant_motor_speed_rad_s (out in w), the drive and generating maps on
  * their own torque axes. */
 int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen);

@@ -46,7 +46,7 @@ int rt_load_scooter(rt_ctx *c) {
   rt_scalar(c, plant_scooter_table(PLANT_SCOOTER_##id)->name, unit, &p->field) ||
   if (PLANT_SCOOTER_SCALARS(RT_SCOOTER_SCALAR) 0) return -1;
 #undef RT_SCOOTER_SCALAR
-  if (rt_motor_maps_read(c, &w, &p->motor_drive_efficiency, &p->motor_gen_efficiency) ||
+  if (rt_motor_maps_read(c, &w, &p->motor_drive_loss_W, &p->motor_gen_loss_W) ||
       rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
       rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||
       rt_axis_read(c, RT_NU(genset_power_W), &gp) ||

@@ -56,7 +56,7 @@ typedef struct {
   double dt_s, initial_soc;
   /* motor + inverter: speed in rad/s, torque magnitudes in N*m */
   rt_curve motor_drive_torque_max_Nm;
-  rt_map motor_drive_efficiency, motor_gen_efficiency;
+  rt_map motor_drive_loss_W, motor_gen_loss_W; /* loss maps, W >= 0: P_dis = tau w + loss, P_reg = tau w - loss */
   /* Rint pack over SOC (fraction): all three share one axis */
   rt_curve battery_voc_V, battery_r_dis_ohm, battery_r_chg_ohm;
   double battery_capacity_Ah, battery_coulombic_eff, battery_voltage_min_V;

@@ -56,6 +56,15 @@ static int rt_positive_values(const double *v, size_t n) {
     if (!(v[i] > 0.0)) return 0;
   return 1;
 }
+/* Both motor loss maps hold losses >= 0 (models/motor.hpp builds them so). */
+static int rt_motor_losses_ok(const rt_map *drive, const rt_map *gen) {
+  size_t i;
+  for (i = 0; i < drive->x.n * drive->y.n; ++i)
+    if (!(drive->z[i] >= 0.0)) return 0;
+  for (i = 0; i < gen->x.n * gen->y.n; ++i)
+    if (!(gen->z[i] >= 0.0)) return 0;
+  return 1;
+}
 
 /* Every scalar of the list against its bounds: the first problem into buf. */
 #define RT_EV_BOUND(kind, field, id, unit, lo, lo_open, hi, desc) \
@@ -65,11 +74,10 @@ static int rt_positive_values(const double *v, size_t n) {
 
 const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
   PLANT_EV_SCALARS(RT_EV_BOUND)
-  if (!rt_curve_ok(&p->motor_drive_torque_max_Nm) || !rt_map_ok(&p->motor_drive_efficiency) ||
-      !rt_map_ok(&p->motor_gen_efficiency))
+  if (!rt_curve_ok(&p->motor_drive_torque_max_Nm) || !rt_map_ok(&p->motor_drive_loss_W) ||
+      !rt_map_ok(&p->motor_gen_loss_W))
     return "motor tables must have increasing finite axes and finite values";
-  if (!rt_positive_values(p->motor_drive_efficiency.z, p->motor_drive_efficiency.x.n * p->motor_drive_efficiency.y.n))
-    return "motoring efficiencies must be > 0";
+  if (!rt_motor_losses_ok(&p->motor_drive_loss_W, &p->motor_gen_loss_W)) return "motor losses must be >= 0";
   if (!rt_curve_ok(&p->battery_voc_V) || !rt_curve_ok(&p->battery_r_dis_ohm) || !rt_curve_ok(&p->battery_r_chg_ohm))
     return "battery tables must have increasing finite axes and finite values";
   if (!rt_positive_values(p->battery_voc_V.v, p->battery_voc_V.x.n) ||
@@ -77,8 +85,8 @@ const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
       !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
     return "battery voltage and resistances must be > 0";
   /* The simulator's lookups take the next breakpoint as +1: 2 points an axis. */
-  if (p->motor_drive_torque_max_Nm.x.n < 2 || p->motor_drive_efficiency.y.n < 2 || p->motor_gen_efficiency.x.n < 2 ||
-      p->motor_gen_efficiency.y.n < 2 || p->motor_drive_efficiency.x.n < 2 || p->battery_voc_V.x.n < 2)
+  if (p->motor_drive_torque_max_Nm.x.n < 2 || p->motor_drive_loss_W.y.n < 2 || p->motor_gen_loss_W.x.n < 2 ||
+      p->motor_gen_loss_W.y.n < 2 || p->motor_drive_loss_W.x.n < 2 || p->battery_voc_V.x.n < 2)
     return "motor and battery tables need at least 2 breakpoints on every axis";
   if (!rt_same_axis(&p->battery_r_dis_ohm.x, &p->battery_voc_V.x) ||
       !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
@@ -88,10 +96,9 @@ const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
 
 const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_t len) {
   PLANT_SCOOTER_SCALARS(RT_SCOOTER_BOUND)
-  if (!rt_map_ok(&p->motor_drive_efficiency) || !rt_map_ok(&p->motor_gen_efficiency))
+  if (!rt_map_ok(&p->motor_drive_loss_W) || !rt_map_ok(&p->motor_gen_loss_W))
     return "motor maps must have increasing finite axes and finite values";
-  if (!rt_positive_values(p->motor_drive_efficiency.z, p->motor_drive_efficiency.x.n * p->motor_drive_efficiency.y.n))
-    return "motoring efficiencies must be > 0";
+  if (!rt_motor_losses_ok(&p->motor_drive_loss_W, &p->motor_gen_loss_W)) return "motor losses must be >= 0";
   if (!rt_curve_ok(&p->battery_voc_V) || !rt_positive_values(p->battery_voc_V.v, p->battery_voc_V.x.n))
     return "battery open-circuit voltage must be a curve of finite values > 0 on an increasing axis";
   if (!(p->battery_soc_min < p->battery_soc_max)) return "battery SOC range must satisfy 0 <= min < max <= 1";

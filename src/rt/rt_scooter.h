@@ -7,8 +7,8 @@
  *   demand profile (once per run, independent of the strategy): the cycle
  *   repeated, at a constant grade, resampled at dt; per step the mean speed,
  *   the wheel power (paper eqs 5-9), the motor's electrical power (drive:
- *   tau w / eta; braking: regeneration under the envelope at the generating
- *   efficiency);
+ *   tau w + loss; braking: regeneration under the envelope, tau w - loss,
+ *   from the loss maps);
  *   run: fuzzy map P_ba(SOC %, P_m kW) -> generator command P_m - P_ba ->
  *   first-order lag + rate limit + start cost -> bus balance against the
  *   battery's power limits -> Rint current -> SOC.
@@ -39,7 +39,7 @@ typedef struct {
    * power_max / w, 0 beyond speed_max; regen 1 / 0; ideal 1 (lossless,
    * the maps unused) / 0 (the maps) */
   double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen, motor_ideal;
-  rt_map motor_drive_efficiency, motor_gen_efficiency; /* over (rad/s, N*m) */
+  rt_map motor_drive_loss_W, motor_gen_loss_W; /* loss maps (W >= 0) over (rad/s, N*m) */
   /* Rint battery: V_oc over SOC (one point: constant) */
   rt_curve battery_voc_V;
   double battery_r_ohm, battery_capacity_As, battery_charge_current_max_A, battery_discharge_current_max_A;

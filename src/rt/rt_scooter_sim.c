@@ -191,14 +191,14 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           continue;
         }
         d = plant_scooter_traction(
-            tau, w, plant_scooter_drive_eta(ideal, rt_map_at_hint(&pl->motor_drive_efficiency, w, tau, &hw, &hd)), wheel);
+            tau, w, plant_scooter_drive_loss(ideal, rt_map_at_hint(&pl->motor_drive_loss_W, w, tau, &hw, &hd)), wheel);
       } else if (wheel < 0) {
         const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
         const int regen = pl->motor_regen == 1.0 && w > 0;
         const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
         d = plant_scooter_braking(wheel, tau_brake, w, regen, tau_gen,
-                                  regen ? plant_scooter_drive_eta(
-                                              ideal, rt_map_at_hint(&pl->motor_gen_efficiency, w, tau_gen, &hw, &hg))
+                                  regen ? plant_scooter_drive_loss(
+                                              ideal, rt_map_at_hint(&pl->motor_gen_loss_W, w, tau_gen, &hw, &hg))
                                         : 0.0);
       }
       p->speed_mps[k] = V;

@@ -38,10 +38,10 @@ typedef struct {
 /* models/powertrain.hpp's motor powers: no lookup when not driving. */
 static double rt_drive_power(const rt_plant *p, double tau, double w, rt_hints *h) {
   if (!plant_motor_drives(tau, w)) return 0.0;
-  return plant_motor_drive_power(tau, w, rt_map_at_hint2(&p->motor_drive_efficiency, w, tau, &h->drive_w, &h->drive_t));
+  return plant_motor_drive_power(tau, w, rt_map_at_hint2(&p->motor_drive_loss_W, w, tau, &h->drive_w, &h->drive_t));
 }
 static double rt_gen_power(const rt_plant *p, double tau, double w, rt_hints *h) {
-  return plant_motor_gen_power(tau, w, rt_map_at_hint2(&p->motor_gen_efficiency, w, tau, &h->gen_w, &h->gen_t));
+  return plant_motor_gen_power(tau, w, rt_map_at_hint2(&p->motor_gen_loss_W, w, tau, &h->gen_w, &h->gen_t));
 }
 static double rt_power_limit(const rt_plant *p, double voc, double r) {
   return plant_rint_discharge_power_limit(voc, r, p->battery_connection_resistance_ohm, p->battery_voltage_min_V,
@@ -183,7 +183,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   rt_hints hints;
   plant_road_coeffs road_k;
   plant_ev_sums sums; /* accumulated here (no aliasing with *m), the ledger formed at the end */
-  double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, eta_drive_min,
+  double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, drive_loss_max,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, kw_to_rpm, e_kin_start;
   size_t n, k, i, n_stops, stop_i, stop_k;
 
@@ -213,9 +213,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   drive_full_N = g_mtr * fpt_drive;
   g_brk = p->brake_pedal_gain_N;
   {
-    const rt_map *e = &p->motor_drive_efficiency;
-    eta_drive_min = e->z[0];
-    for (i = 1; i < e->x.n * e->y.n; ++i) eta_drive_min = rt_min(eta_drive_min, e->z[i]);
+    const rt_map *e = &p->motor_drive_loss_W; /* its largest node: P_dis <= tau w + this */
+    drive_loss_max = e->z[0];
+    for (i = 1; i < e->x.n * e->y.n; ++i) drive_loss_max = rt_max(drive_loss_max, e->z[i]);
   }
   p_limit_floor = rt_discharge_power_floor(p);
   kw_to_rpm = 1.0 / RT_RPM_TO_RAD_PER_S;
@@ -288,7 +288,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     w = plant_motor_speed_rad_s(v, p->gear_ratio, p->wheel_radius_m);
     if (drv.accelerator > 0.0) {
       tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
-      if (tau_drive * w / eta_drive_min > p_limit_floor) {
+      if (tau_drive * w + drive_loss_max > p_limit_floor) {
         const double p_lim = rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
         if (pw > p_lim) tau_drive *= p_lim / pw;

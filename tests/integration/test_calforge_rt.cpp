@@ -207,11 +207,11 @@ TEST_F(CalforgeRtBadTables, NaNInATableOrTheRegenMap) {
   const fs::path g = copy("nan_plant");
   {
     H5Edit e(g);
-    auto v = e.read("plant_motor_gen_efficiency");
+    auto v = e.read("plant_motor_gen_loss_W");
     v[3] = std::numeric_limits<double>::infinity();
-    e.write("plant_motor_gen_efficiency", v);
+    e.write("plant_motor_gen_loss_W", v);
   }
-  expect_rejected(g, "plant_motor_gen_efficiency holds inf at index 3");
+  expect_rejected(g, "plant_motor_gen_loss_W holds inf at index 3");
   const fs::path h = copy("negative");
   {
     H5Edit e(h);

@@ -88,8 +88,10 @@ TEST(CliEv, TextReportAndTrace) {
                         shell_quote(grid_tables("ev_thesis.toml").string()) + " --trace " + shell_quote(trace.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("passive braking, dt 0.0500 s (3900 steps)"), std::string::npos) << r.out;
-  // Passive braking recovers its fixed share (SPEC A.6), a few kJ on ECE-15.
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("E_reg [1-9][0-9]*\\.[0-9] kJ, ERR 0\\.[0-9]+ %"))) << r.out;
+  // Passive braking asks the motor for its fixed share (SPEC A.6): a few
+  // N*m on ECE-15, where the loss map's no-load loss may exceed the shaft
+  // power, so E_reg may be negative; it is printed with its sign.
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("E_reg -?[0-9]+\\.[0-9] kJ, ERR -?[0-9]+\\.[0-9]+ %"))) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("speed error: RMS [0-9.]+ km/h, max [0-9.]+ km/h"))) << r.out;
   const TableSet t = read_h5_single(trace);
   EXPECT_EQ(t.name, "ev_trace");
@@ -126,12 +128,15 @@ TEST(CliEv, ExperimentsJsonAndText) {
       EXPECT_TRUE(row.contains(k)) << k;
   for (std::size_t i = 0; i < 18; i += 2) {
     EXPECT_GE(j["stops"][i + 1]["e_reg_J"].get<double>(), j["stops"][i]["e_reg_J"].get<double>());
-    EXPECT_GT(j["stops"][i + 1]["e_reg_active_over_passive"].get<double>(), 1.0);
-    EXPECT_EQ(j["stops"][i + 1]["e_reg_active_over_passive"], j["stops"][i]["e_reg_active_over_passive"]);
+    const auto& ratio = j["stops"][i + 1]["e_reg_active_over_passive"];
+    EXPECT_EQ(ratio.is_null(), !(j["stops"][i]["e_reg_stop_J"].get<double>() > 0.0));
+    if (!ratio.is_null()) EXPECT_GT(ratio.get<double>(), 1.0);
+    EXPECT_EQ(ratio, j["stops"][i]["e_reg_active_over_passive"]);
     EXPECT_TRUE(j["stops"][i]["followed"].get<bool>());
   }
   EXPECT_EQ(j["cycles"][4]["cycle"], "ece_r40");
-  for (const auto& row : j["cycles"]) EXPECT_GT(row["e_reg_active_over_passive"].get<double>(), 1.0);
+  for (const auto& row : j["cycles"])
+    if (!row["e_reg_active_over_passive"].is_null()) EXPECT_GT(row["e_reg_active_over_passive"].get<double>(), 1.0);
   ASSERT_EQ(j["table_value"].size(), 10u);  // ftp75, us06 capped, 3 stops x table, curve
   for (const auto& row : j["table_value"])
     for (const char* k : {"run", "limit", "e_reg_J", "charge_current_max_A", "terminal_voltage_max_V",

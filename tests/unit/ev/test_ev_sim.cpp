@@ -130,8 +130,13 @@ TEST(EvSim, PassiveShareStopRecoversTheClosedForm) {
   v.air_density_kg_m3 = 0.0;
   m.config.blending.sample_time_s = m.config.simulation.dt_s;  // no hold lag at the start of the stop
   const double eta_m = 0.9;
-  const Lut2& g = m.motor.gen_efficiency;
-  m.motor.gen_efficiency = Lut2(g.x(), g.y(), std::vector<double>(g.x().size() * g.y().size(), eta_m));
+  // A constant efficiency as a loss map: loss = (1 - eta) tau w at every
+  // node, which bilinear interpolation reproduces exactly (tau w is bilinear).
+  const Lut2& g = m.motor.gen_loss_W;
+  std::vector<double> loss;
+  for (double w : g.x().values())
+    for (double tau : g.y().values()) loss.push_back((1 - eta_m) * tau * w);
+  m.motor.gen_loss_W = Lut2(g.x(), g.y(), loss);
   RegenLimit wide = fixture().limit;
   const Axis& x = wide.torque_Nm.x();
   const Axis& y = wide.torque_Nm.y();
@@ -193,8 +198,11 @@ TEST_P(EvBalance, ClosesOnShippedCycle) {
   EXPECT_GT(r.ledger.e_i2r_loss_J, 0.0);
   // Cycles start and end at rest: the traction work went into road and brakes.
   EXPECT_EQ(r.ledger.e_kin_start_J, 0.0);
-  EXPECT_GT(r.ledger.e_reg_J, 0.0);
-  if (b == Braking::kPassive) EXPECT_LT(r.ledger.e_reg_J, cycle_run(name, Braking::kActive).ledger.e_reg_J);
+  // Active recovers; passive asks the motor for a few N*m, where the PM49
+  // loss map's no-load loss can exceed the shaft power (SPEC B.5): its E_reg
+  // may be negative, and is always below the active run's.
+  if (b == Braking::kActive) EXPECT_GT(r.ledger.e_reg_J, 0.0);
+  else EXPECT_LT(r.ledger.e_reg_J, cycle_run(name, Braking::kActive).ledger.e_reg_J);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue3, EvBalance,
@@ -292,21 +300,25 @@ TEST(EvSim, ActiveRecoversAtLeastPassiveInEveryExperimentRow) {
     SCOPED_TRACE(std::to_string(a.v0_kmh) + " km/h in " + std::to_string(a.stop_s) + " s");
     ASSERT_EQ(p.braking, Braking::kPassive);
     ASSERT_EQ(a.braking, Braking::kActive);
-    EXPECT_GT(p.e_reg_stop_J, 0.0);
+    EXPECT_GT(a.e_reg_stop_J, 0.0);
     EXPECT_GT(a.e_reg_stop_J, p.e_reg_stop_J);
     // What regen recovers over a stop cannot exceed what was recoverable.
     EXPECT_LT(a.e_reg_stop_J, a.e_recoverable_J);
-    // The ratio is on both rows and is the stop energies' ratio.
-    ASSERT_TRUE(p.e_reg_ratio && a.e_reg_ratio);
-    EXPECT_EQ(*p.e_reg_ratio, *a.e_reg_ratio);
-    EXPECT_EQ(*a.e_reg_ratio, a.e_reg_stop_J / p.e_reg_stop_J);
+    // The ratio is on both rows when the passive run recovers, and is the
+    // stop energies' ratio; a passive run that recovers nothing or less has none.
+    EXPECT_EQ(p.e_reg_ratio.has_value(), p.e_reg_stop_J > 0.0);
+    EXPECT_EQ(a.e_reg_ratio.has_value(), p.e_reg_stop_J > 0.0);
+    if (a.e_reg_ratio) {
+      EXPECT_EQ(*p.e_reg_ratio, *a.e_reg_ratio);
+      EXPECT_EQ(*a.e_reg_ratio, a.e_reg_stop_J / p.e_reg_stop_J);
+    }
   }
   ASSERT_EQ(e.cycles.size(), 3u);
   EXPECT_EQ(e.cycles[2].cycle, "ece_r40");
   for (const auto& c : e.cycles) {
-    EXPECT_GT(c.passive.ledger.e_reg_J, 0.0) << c.cycle;
-    ASSERT_TRUE(c.e_reg_ratio()) << c.cycle;
-    EXPECT_GT(*c.e_reg_ratio(), 1.0) << c.cycle;
+    EXPECT_GT(c.active.ledger.e_reg_J, c.passive.ledger.e_reg_J) << c.cycle;
+    EXPECT_EQ(c.e_reg_ratio().has_value(), c.passive.ledger.e_reg_J > 0.0) << c.cycle;
+    if (c.e_reg_ratio()) EXPECT_GT(*c.e_reg_ratio(), 1.0) << c.cycle;
   }
   // ECE-40 is six ECE-15s: six times the energies, to the SOC's small drift.
   CF_EXPECT_CLOSE_REL(e.cycles[2].active.ledger.e_dis_J, 6 * e.cycles[1].active.ledger.e_dis_J, 0.01);

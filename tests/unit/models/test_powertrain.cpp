@@ -18,10 +18,11 @@ const EvModel& model() {
   return m;
 }
 
-TEST(Powertrain, DrivingPowerIsTorqueTimesSpeedOverEfficiency) {
+TEST(Powertrain, DrivingPowerIsTorqueTimesSpeedPlusTheLoss) {
   const Motor& m = model().motor;
   const double w = 300.0, tau = 100.0;
-  CF_EXPECT_CLOSE_REL(drive_electrical_power(m, tau, w), tau * w / m.drive_efficiency.clamped(w, tau), 1e-15);
+  CF_EXPECT_CLOSE_REL(drive_electrical_power(m, tau, w), tau * w + m.drive_loss_W.clamped(w, tau), 1e-15);
+  CF_EXPECT_CLOSE_REL(drive_electrical_power(m, tau, w), tau * w / drive_efficiency(m, w, tau), 1e-12);
   EXPECT_EQ(drive_electrical_power(m, 0.0, w), 0.0);
   EXPECT_EQ(drive_electrical_power(m, tau, 0.0), 0.0);
   EXPECT_EQ(drive_torque_max(m, 0.0), 274.4 * 1.5);

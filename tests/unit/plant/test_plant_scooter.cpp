@@ -37,17 +37,19 @@ TEST(PlantScooter, TractionAndBrakingSplitsCloseTheWheelPower) {
   const plant_scooter_drivetrain d{9.1667, 0.855, 0.1976};
   const double F = 150.0, w = plant_scooter_motor_speed_rad_s(&d, 8.0);
   const double tau = plant_scooter_drive_torque_Nm(&d, F);
-  const plant_scooter_demand t = plant_scooter_traction(tau, w, 0.8, F * 8.0);
+  // The kernels take the loss (W) looked up in the loss map (SPEC B.5); a
+  // loss of tau w (1/0.8 - 1) is an efficiency of 0.8.
+  const plant_scooter_demand t = plant_scooter_traction(tau, w, tau * w * (1 / 0.8 - 1), F * 8.0);
   EXPECT_NEAR(t.transmission_loss_W + F * 8.0, tau * w, 1e-9);          // shaft = wheel + loss
   EXPECT_NEAR(t.motor_W, tau * w / 0.8, 1e-9);
   EXPECT_NEAR(t.motor_W - t.motor_drive_loss_W, tau * w, 1e-9);
   EXPECT_NEAR(t.transmission_loss_W, tau * w * (1 - 0.855), 1e-9);      // one efficiency
   const double tb = plant_scooter_brake_torque_Nm(&d, -F);
-  const plant_scooter_demand b = plant_scooter_braking(-F * 8.0, tb, w, 1, 5.0, 0.7);
+  const plant_scooter_demand b = plant_scooter_braking(-F * 8.0, tb, w, 1, 5.0, 5.0 * w * 0.3);  // eta_gen 0.7
   EXPECT_NEAR(b.shaft_brake_W + b.transmission_loss_W, F * 8.0, 1e-9);
   EXPECT_NEAR(b.shaft_brake_W, F * 8.0 * 0.855, 1e-9);
   EXPECT_NEAR(b.motor_W, -5.0 * w * 0.7, 1e-12);
-  const plant_scooter_demand n = plant_scooter_braking(-F * 8.0, tb, w, 1, 5.0, -0.1);  // map says regen costs
+  const plant_scooter_demand n = plant_scooter_braking(-F * 8.0, tb, w, 1, 5.0, 5.0 * w * 1.1);  // loss > shaft: regen costs
   EXPECT_EQ(n.motor_W, 0.0);
   EXPECT_EQ(n.regen_mech_W, 0.0);
 }

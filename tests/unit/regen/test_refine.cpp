@@ -59,16 +59,16 @@ TEST(Refine, SitsOnTheBindingLimit) {
 
 TEST(Refine, PowerSlopeMatchesTheBilinearMap) {
   const Thesis& t = thesis();
-  // Inside a map cell P_e = tau w (a + b tau) exactly (bilinear eta, fixed w),
-  // so the slope is w (a + 2 b tau); check against a wide secant.
+  // Inside a map cell the loss is linear in tau at fixed w (bilinear loss
+  // map), so P_e = tau w - (a + b tau) exactly and the slope is w - b.
   const double w = 3000 * config::kRpmToRadPerS;
   const double t0 = 150.0, t1 = 160.0;  // inside one cell of the 1.5-scaled axis (147..176.4)
-  const double e0 = t.model.motor.gen_efficiency.clamped(w, t0), e1 = t.model.motor.gen_efficiency.clamped(w, t1);
-  const double b = (e1 - e0) / (t1 - t0), a = e0 - b * t0;
+  const double l0 = t.model.motor.gen_loss_W.clamped(w, t0), l1 = t.model.motor.gen_loss_W.clamped(w, t1);
+  const double b = (l1 - l0) / (t1 - t0), a = l0 - b * t0;
   for (double tau : {151.0, 155.5, 159.0}) {
     PowerSlope s = gen_power_and_slope(t.model.motor, tau, w);
-    CF_EXPECT_CLOSE_REL(s.p_W, tau * w * (a + b * tau), 1e-12);
-    CF_EXPECT_CLOSE_REL(s.dp_dtau, w * (a + 2 * b * tau), 1e-7);
+    CF_EXPECT_CLOSE_REL(s.p_W, tau * w - (a + b * tau), 1e-12);
+    CF_EXPECT_CLOSE_REL(s.dp_dtau, w - b, 1e-7);
   }
 }
 
