@@ -6,7 +6,7 @@
  *   table set:       ev_realistic_plant
  *   config:          ev_realistic.toml
  *   inputs SHA-256:  62e837c1700c5a399ce238987ba3675c028b527497a0560f97a976d2abe62a90
- *   content SHA-256: 2d4f8a3d260e3eb4a4e2f1a19735c350f34bda085c5b2ef27603225d2d035608
+ *   content SHA-256: bda5944bb92308be74ec8ad1959ce84da96bce9c09f43131f954af02a228f770
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -222,138 +222,138 @@ static inline float ev_realistic_plant_plant_motor_drive_torque_max_Nm_lookup(fl
     return cf_lut1(ev_realistic_plant_plant_motor_speed_rad_s, EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N, ev_realistic_plant_plant_motor_drive_torque_max_Nm, plant_motor_speed_rad_s);
 }
 
-/* plant_motor_drive_efficiency [-]: motoring efficiency (mechanical out / electrical in)
+/* plant_motor_drive_loss_W [W]: electrical loss while motoring (P_dis = tau w + loss)
  * axes: plant_motor_speed_rad_s [rad/s] (rows, i) x plant_motor_drive_torque_Nm [N*m] (columns, j)
  * layout: row-major, plant_motor_drive_torque_Nm fastest: v[i*EV_REALISTIC_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N + j] is the value at (plant_motor_speed_rad_s[i], plant_motor_drive_torque_Nm[j])
  * plant: yes
  */
-static const float ev_realistic_plant_plant_motor_drive_efficiency[EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * EV_REALISTIC_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N] CF_GEN_UNUSED = {
+static const float ev_realistic_plant_plant_motor_drive_loss_W[EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * EV_REALISTIC_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N] CF_GEN_UNUSED = {
     /* i = 0: plant_motor_speed_rad_s = 0 */
-    0.630699992f, 0.877600014f, 0.847100019f, 0.7949f, 0.781000018f, 0.765600026f, 0.750899971f, 0.739000022f,
-    0.71329999f, 0.638800025f, 0.597500026f,
+    0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+    0.0f, 0.0f, 0.0f,
     /* i = 1: plant_motor_speed_rad_s = 52.3598785 */
-    0.630699992f, 0.877600014f, 0.847100019f, 0.7949f, 0.781000018f, 0.765600026f, 0.750899971f, 0.739000022f,
-    0.71329999f, 0.638800025f, 0.597500026f,
+    0.0f, 214.699356f, 555.710693f, 1588.76294f, 2158.28613f, 2827.82739f, 3574.66724f, 4349.42676f,
+    5568.57324f, 10445.0381f, 14517.8389f,
     /* i = 2: plant_motor_speed_rad_s = 104.719757 */
-    0.802299976f, 0.859799981f, 0.869599998f, 0.873399973f, 0.866400003f, 0.854499996f, 0.847299993f, 0.840300024f,
-    0.832599998f, 0.808099985f, 0.773500025f,
+    80.7077179f, 502.026367f, 923.345032f, 1785.07495f, 2373.74438f, 3145.41626f, 3883.96948f, 4680.97656f,
+    5571.05566f, 8773.38281f, 12621.5264f,
     /* i = 3: plant_motor_speed_rad_s = 157.079636 */
-    0.802399993f, 0.874499977f, 0.885299981f, 0.89230001f, 0.893700004f, 0.883599997f, 0.880800009f, 0.879800022f,
-    0.873300016f, 0.85650003f, 0.824699998f,
+    128.845917f, 662.752136f, 1196.65833f, 2229.62598f, 2746.49438f, 3650.19214f, 4374.86035f, 5047.51611f,
+    6030.07715f, 9284.80957f, 13742.9883f,
     /* i = 4: plant_motor_speed_rad_s = 209.439514 */
-    0.810500026f, 0.905399978f, 0.903100014f, 0.903299987f, 0.904200017f, 0.903800011f, 0.901300013f, 0.898599982f,
-    0.89380002f, 0.879499972f, 0.872500002f,
+    0.0f, 643.36377f, 1321.36829f, 2636.698f, 3261.94751f, 3932.42041f, 4720.10596f, 5558.62646f,
+    6584.64893f, 10123.6797f, 12597.3369f,
     /* i = 5: plant_motor_speed_rad_s = 261.799377 */
-    0.835200012f, 0.88410002f, 0.918299973f, 0.915099978f, 0.915600002f, 0.914300025f, 0.912800014f, 0.9102f,
-    0.912299991f, 0.906700015f, 0.906700015f,
+    648.464294f, 1009.01587f, 1369.5675f, 2856.37402f, 3547.50171f, 4328.71826f, 5147.0083f, 6074.98828f,
+    6659.17432f, 9504.19238f, 11088.2246f,
     /* i = 6: plant_motor_speed_rad_s = 314.159271 */
-    0.848999977f, 0.906099975f, 0.913800001f, 0.923600018f, 0.922900021f, 0.923500001f, 0.921599984f, 0.921199977f,
-    0.935199976f, 0.936100006f, 0.936100006f,
+    171.78714f, 957.164673f, 1742.54224f, 3056.09351f, 3858.04199f, 4590.63721f, 5500.07812f, 6320.61719f,
+    5759.8374f, 7565.83838f, 8826.81152f,
     /* i = 7: plant_motor_speed_rad_s = 366.519135 */
-    0.84920001f, 0.903699994f, 0.927900016f, 0.935899973f, 0.943099976f, 0.944199979f, 0.946799994f, 0.952400029f,
-    0.954200029f, 0.954200029f, 0.954200029f,
+    621.962036f, 1148.27527f, 1674.58838f, 2952.11011f, 3250.63745f, 3820.89795f, 4238.33643f, 4308.45508f,
+    4654.92383f, 6206.56494f, 7240.99268f,
     /* i = 8: plant_motor_speed_rad_s = 418.879028 */
-    0.862399995f, 0.931400001f, 0.945599973f, 0.956900001f, 0.956700027f, 0.960200012f, 0.960699975f, 0.958800018f,
-    0.958800018f, 0.958800018f, 0.958800018f,
+    397.109772f, 907.034546f, 1416.95923f, 2218.74121f, 2786.87866f, 3062.729f, 3526.45825f, 4233.45654f,
+    4762.63867f, 6350.18506f, 7408.54932f,
     /* i = 9: plant_motor_speed_rad_s = 471.238892 */
-    0.856999993f, 0.907800019f, 0.937300026f, 0.959999979f, 0.961300015f, 0.96390003f, 0.962300003f, 0.962300003f,
-    0.962300003f, 0.962300003f, 0.962300003f,
+    960.664368f, 1407.11377f, 1853.56311f, 2309.07056f, 2788.75586f, 3113.25684f, 3799.42065f, 4342.19482f,
+    4884.96924f, 6513.29248f, 7598.84131f,
     /* i = 10: plant_motor_speed_rad_s = 523.598755 */
-    0.8222f, 0.89230001f, 0.930000007f, 0.952899992f, 0.960500002f, 0.960500002f, 0.960500002f, 0.960500002f,
-    0.960500002f, 0.960500002f, 0.960500002f,
+    1398.69641f, 1858.02161f, 2317.34692f, 3043.54346f, 3165.30591f, 3798.36694f, 4431.42822f, 5064.48926f,
+    5697.55078f, 7596.73389f, 8862.85645f,
     /* i = 11: plant_motor_speed_rad_s = 575.958679 */
-    0.81370002f, 0.877499998f, 0.928900003f, 0.954699993f, 0.958299994f, 0.958299994f, 0.958299994f, 0.958299994f,
-    0.958299994f, 0.958299994f, 0.958299994f,
+    2135.5791f, 2363.89185f, 2592.20459f, 3213.88184f, 3684.2002f, 4421.04004f, 5157.88037f, 5894.72021f,
+    6631.56006f, 8842.08008f, 10315.7607f,
     /* i = 12: plant_motor_speed_rad_s = 628.318542 */
-    0.806900024f, 0.866900027f, 0.924700022f, 0.951799989f, 0.953999996f, 0.953999996f, 0.953999996f, 0.953999996f,
-    0.953999996f, 0.953999996f, 0.953999996f,
+    2663.88306f, 2836.19604f, 3008.50903f, 3741.86865f, 4453.55322f, 5344.26416f, 6234.97461f, 7125.68555f,
+    8016.396f, 10688.5283f, 12469.9492f,
     /* i = 13: plant_motor_speed_rad_s = 680.678406 */
-    0.798300028f, 0.860000014f, 0.92049998f, 0.950600028f, 0.95480001f, 0.95480001f, 0.95480001f, 0.95480001f,
-    0.95480001f, 0.95480001f, 0.95480001f,
+    3058.80957f, 3257.75854f, 3456.70752f, 4159.85742f, 4736.80322f, 5684.16357f, 6631.52441f, 7578.88477f,
+    8526.24609f, 11368.3271f, 13263.0488f,
     /* i = 14: plant_motor_speed_rad_s = 733.038269 */
-    0.789900005f, 0.850000024f, 0.911300004f, 0.944999993f, 0.947000027f, 0.947000027f, 0.947000027f, 0.947000027f,
-    0.947000027f, 0.947000027f, 0.947000027f,
+    3411.01929f, 3803.17505f, 4195.33105f, 5017.23975f, 6030.72998f, 7236.87598f, 8443.02148f, 9649.16797f,
+    10855.3135f, 14473.752f, 16886.043f,
     /* i = 15: plant_motor_speed_rad_s = 785.398193 */
-    0.774100006f, 0.842599988f, 0.907500029f, 0.942099988f, 0.942099988f, 0.942099988f, 0.942099988f, 0.942099988f,
-    0.942099988f, 0.942099988f, 0.942099988f,
+    3919.61865f, 4313.40723f, 4707.19629f, 5676.47559f, 7095.59424f, 8514.71289f, 9933.83203f, 11352.9512f,
+    12772.0693f, 17029.4258f, 19867.6641f,
     /* i = 16: plant_motor_speed_rad_s = 837.758057 */
-    0.760800004f, 0.82889998f, 0.903100014f, 0.934899986f, 0.934899986f, 0.934899986f, 0.934899986f, 0.934899986f,
-    0.934899986f, 0.934899986f, 0.934899986f,
+    4882.72021f, 5084.09668f, 5285.47314f, 6860.27881f, 8575.34863f, 10290.418f, 12005.4873f, 13720.5576f,
+    15435.627f, 20580.8359f, 24010.9746f,
     /* i = 17: plant_motor_speed_rad_s = 890.11792 */
-    0.7597f, 0.8222f, 0.899600029f, 0.931699991f, 0.931699991f, 0.931699991f, 0.931699991f, 0.931699991f,
-    0.931699991f, 0.931699991f, 0.931699991f,
+    5476.95166f, 5659.12354f, 5841.29492f, 7673.60547f, 9592.00684f, 11510.4082f, 13428.8096f, 15347.2109f,
+    17265.6133f, 23020.8164f, 26857.6191f,
 };
 /* Bilinear interpolation over (plant_motor_speed_rad_s, plant_motor_drive_torque_Nm), clamped at the edges. */
-static inline float ev_realistic_plant_plant_motor_drive_efficiency_lookup(float plant_motor_speed_rad_s, float plant_motor_drive_torque_Nm) {
+static inline float ev_realistic_plant_plant_motor_drive_loss_W_lookup(float plant_motor_speed_rad_s, float plant_motor_drive_torque_Nm) {
     return cf_lut2(ev_realistic_plant_plant_motor_speed_rad_s, EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N, ev_realistic_plant_plant_motor_drive_torque_Nm, EV_REALISTIC_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N,
-                   ev_realistic_plant_plant_motor_drive_efficiency, plant_motor_speed_rad_s, plant_motor_drive_torque_Nm);
+                   ev_realistic_plant_plant_motor_drive_loss_W, plant_motor_speed_rad_s, plant_motor_drive_torque_Nm);
 }
 
-/* plant_motor_gen_efficiency [-]: generating efficiency (electrical out / mechanical in)
+/* plant_motor_gen_loss_W [W]: electrical loss while generating (P_reg = tau w - loss)
  * axes: plant_motor_speed_rad_s [rad/s] (rows, i) x plant_motor_gen_torque_Nm [N*m] (columns, j)
  * layout: row-major, plant_motor_gen_torque_Nm fastest: v[i*EV_REALISTIC_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N + j] is the value at (plant_motor_speed_rad_s[i], plant_motor_gen_torque_Nm[j])
  * plant: yes
  */
-static const float ev_realistic_plant_plant_motor_gen_efficiency[EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * EV_REALISTIC_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N] CF_GEN_UNUSED = {
+static const float ev_realistic_plant_plant_motor_gen_loss_W[EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * EV_REALISTIC_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N] CF_GEN_UNUSED = {
     /* i = 0: plant_motor_speed_rad_s = 0 */
-    0.630699992f, 0.630699992f, 0.683000028f, 0.664900005f, 0.648800015f, 0.647099972f, 0.621599972f, 0.59740001f,
-    0.560899973f, 0.541700006f,
+    0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+    0.0f, 0.0f,
     /* i = 1: plant_motor_speed_rad_s = 52.3598785 */
-    0.630699992f, 0.630699992f, 0.683000028f, 0.664900005f, 0.648800015f, 0.647099972f, 0.621599972f, 0.59740001f,
-    0.560899973f, 0.541700006f,
+    161.019196f, 568.493164f, 975.967163f, 1547.53906f, 2162.52148f, 2716.23682f, 3495.00928f, 4338.28174f,
+    5407.53564f, 6349.48242f,
     /* i = 2: plant_motor_speed_rad_s = 104.719757 */
-    0.802299976f, 0.802299976f, 0.853100002f, 0.846199989f, 0.827300012f, 0.806200027f, 0.783699989f, 0.751999974f,
-    0.717700005f, 0.699999988f,
+    312.802094f, 608.671021f, 904.539917f, 1420.54028f, 2126.80786f, 2983.31934f, 3995.61572f, 5344.72852f,
+    6953.07324f, 8312.6543f,
     /* i = 3: plant_motor_speed_rad_s = 157.079636 */
-    0.802399993f, 0.802399993f, 0.871999979f, 0.872699976f, 0.87559998f, 0.869099975f, 0.847599983f, 0.827300012f,
-    0.80250001f, 0.790799975f,
+    642.845276f, 912.544678f, 1182.24414f, 1763.66809f, 2297.98706f, 3022.57349f, 4222.82812f, 5582.87109f,
+    7296.66309f, 8695.03613f,
     /* i = 4: plant_motor_speed_rad_s = 209.439514 */
-    0.810500026f, 0.810500026f, 0.89139998f, 0.903900027f, 0.90200001f, 0.893400013f, 0.883599997f, 0.867399991f,
-    0.842700005f, 0.833599985f,
+    996.286987f, 1166.85034f, 1337.4137f, 1775.2135f, 2413.74854f, 3281.95898f, 4300.41309f, 5715.41162f,
+    7748.625f, 9221.50391f,
     /* i = 5: plant_motor_speed_rad_s = 261.799377 */
-    0.835200012f, 0.835200012f, 0.89200002f, 0.91079998f, 0.910700023f, 0.907100022f, 0.903599977f, 0.888899982f,
-    0.87620002f, 0.863799989f,
+    874.368042f, 1268.44946f, 1662.53088f, 2059.69092f, 2749.3335f, 3575.21094f, 4451.88818f, 5985.88086f,
+    7623.01172f, 9434.8623f,
     /* i = 6: plant_motor_speed_rad_s = 314.159271 */
-    0.848999977f, 0.848999977f, 0.906799972f, 0.922200024f, 0.919499993f, 0.925999999f, 0.914099991f, 0.910399973f,
-    0.908299983f, 0.908299983f,
+    1067.71423f, 1394.67859f, 1721.64307f, 2155.74829f, 2974.08301f, 3417.42456f, 4760.37988f, 5792.99609f,
+    6775.73682f, 7622.7041f,
     /* i = 7: plant_motor_speed_rad_s = 366.519135 */
-    0.84920001f, 0.84920001f, 0.917900026f, 0.922100008f, 0.930999994f, 0.930599988f, 0.9278f, 0.9278f,
-    0.9278f, 0.9278f,
+    1480.57605f, 1624.96997f, 1769.36389f, 2518.27246f, 2974.08301f, 3739.15503f, 4668.01709f, 5446.02002f,
+    6224.02295f, 7002.02588f,
     /* i = 8: plant_motor_speed_rad_s = 418.879028 */
-    0.862399995f, 0.862399995f, 0.911899984f, 0.934499979f, 0.937399983f, 0.934899986f, 0.934899986f, 0.934899986f,
-    0.934899986f, 0.934899986f,
+    1219.18933f, 1694.54993f, 2169.91064f, 2419.90601f, 3083.68677f, 4008.54663f, 4810.25586f, 5611.96533f,
+    6413.67432f, 7215.38379f,
     /* i = 9: plant_motor_speed_rad_s = 471.238892 */
-    0.856999993f, 0.856999993f, 0.917999983f, 0.939700007f, 0.942399979f, 0.943700016f, 0.943700016f, 0.943700016f,
-    0.943700016f, 0.943700016f,
+    1690.23962f, 1981.18262f, 2272.12549f, 2506.26514f, 3192.05908f, 3900.02026f, 4680.02441f, 5460.02832f,
+    6240.03223f, 7020.03662f,
     /* i = 10: plant_motor_speed_rad_s = 523.598755 */
-    0.8222f, 0.8222f, 0.915099978f, 0.942900002f, 0.942600012f, 0.950299978f, 0.950299978f, 0.950299978f,
-    0.950299978f, 0.950299978f,
+    2860.1687f, 2737.01831f, 2613.86792f, 2636.95874f, 3534.41748f, 3825.36035f, 4590.43213f, 5355.50439f,
+    6120.57666f, 6885.64844f,
     /* i = 11: plant_motor_speed_rad_s = 575.958679 */
-    0.81370002f, 0.81370002f, 0.904900014f, 0.930599988f, 0.94749999f, 0.94749999f, 0.94749999f, 0.94749999f,
-    0.94749999f, 0.94749999f,
+    3088.61279f, 3154.65234f, 3220.69165f, 3525.48901f, 3555.96875f, 4444.96094f, 5333.95312f, 6222.94531f,
+    7111.9375f, 8000.92969f,
     /* i = 12: plant_motor_speed_rad_s = 628.318542 */
-    0.806900024f, 0.806900024f, 0.899800003f, 0.932699978f, 0.940699995f, 0.940699995f, 0.940699995f, 0.940699995f,
-    0.940699995f, 0.940699995f,
+    3432.20264f, 3567.05225f, 3701.9021f, 3729.61084f, 4381.69238f, 5477.11523f, 6572.53857f, 7667.96143f,
+    8763.38477f, 9858.80762f,
     /* i = 13: plant_motor_speed_rad_s = 680.678406 */
-    0.798300028f, 0.798300028f, 0.89380002f, 0.929499984f, 0.938399971f, 0.938399971f, 0.938399971f, 0.938399971f,
-    0.938399971f, 0.938399971f,
+    3822.28149f, 4036.40942f, 4250.53711f, 4232.52637f, 4930.94336f, 6163.6792f, 7396.41504f, 8629.15039f,
+    9861.88672f, 11094.6221f,
     /* i = 14: plant_motor_speed_rad_s = 733.038269 */
-    0.789900005f, 0.789900005f, 0.891600013f, 0.930499971f, 0.930499971f, 0.930499971f, 0.930499971f, 0.930499971f,
-    0.930499971f, 0.930499971f,
+    4383.53955f, 4527.93359f, 4672.32715f, 4493.45117f, 5991.26855f, 7489.08545f, 8986.90234f, 10484.7197f,
+    11982.5371f, 13480.3545f,
     /* i = 15: plant_motor_speed_rad_s = 785.398193 */
-    0.774100006f, 0.774100006f, 0.888999999f, 0.921199977f, 0.921199977f, 0.921199977f, 0.921199977f, 0.921199977f,
-    0.921199977f, 0.921199977f,
+    5306.24414f, 5216.19043f, 5126.13672f, 5458.64307f, 7278.19043f, 9097.73828f, 10917.2861f, 12736.833f,
+    14556.3809f, 16375.9287f,
     /* i = 16: plant_motor_speed_rad_s = 837.758057 */
-    0.760800004f, 0.760800004f, 0.881399989f, 0.912699997f, 0.912699997f, 0.912699997f, 0.912699997f, 0.912699997f,
-    0.912699997f, 0.912699997f,
+    5940.77686f, 5891.5166f, 5842.25635f, 6450.61963f, 8600.82617f, 10751.0332f, 12901.2393f, 15051.4463f,
+    17201.6523f, 19351.8594f,
     /* i = 17: plant_motor_speed_rad_s = 890.11792 */
-    0.7597f, 0.7597f, 0.878000021f, 0.904699981f, 0.904699981f, 0.904699981f, 0.904699981f, 0.904699981f,
-    0.904699981f, 0.904699981f,
+    6191.6958f, 6288.52295f, 6385.3501f, 7481.85059f, 9975.80078f, 12469.751f, 14963.7012f, 17457.6504f,
+    19951.6016f, 22445.5508f,
 };
 /* Bilinear interpolation over (plant_motor_speed_rad_s, plant_motor_gen_torque_Nm), clamped at the edges. */
-static inline float ev_realistic_plant_plant_motor_gen_efficiency_lookup(float plant_motor_speed_rad_s, float plant_motor_gen_torque_Nm) {
+static inline float ev_realistic_plant_plant_motor_gen_loss_W_lookup(float plant_motor_speed_rad_s, float plant_motor_gen_torque_Nm) {
     return cf_lut2(ev_realistic_plant_plant_motor_speed_rad_s, EV_REALISTIC_PLANT_PLANT_MOTOR_SPEED_RAD_S_N, ev_realistic_plant_plant_motor_gen_torque_Nm, EV_REALISTIC_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N,
-                   ev_realistic_plant_plant_motor_gen_efficiency, plant_motor_speed_rad_s, plant_motor_gen_torque_Nm);
+                   ev_realistic_plant_plant_motor_gen_loss_W, plant_motor_speed_rad_s, plant_motor_gen_torque_Nm);
 }
 
 /* plant_battery_voc_V [V]: pack open-circuit voltage

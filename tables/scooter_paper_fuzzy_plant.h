@@ -6,7 +6,7 @@
  *   table set:       scooter_paper_fuzzy_plant
  *   config:          scooter_paper.toml
  *   inputs SHA-256:  e13c84af15af3f3e9a79f4b1fc63c3ef0ced5fad432469fbcbb7414a07df42c9
- *   content SHA-256: 14aeafb910c2767a704962a50dec09f86b0fa2bfb96dbd5a9aa23ba34ce73984
+ *   content SHA-256: 286bf6ed1d556633de616e9e403aec198cb7a93e3dd5f8dbaf004488587960ee
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -151,96 +151,96 @@ static const float scooter_paper_fuzzy_plant_plant_motor_regen CF_GEN_UNUSED = 0
  */
 static const float scooter_paper_fuzzy_plant_plant_motor_ideal CF_GEN_UNUSED = 1.0f;
 
-/* plant_motor_drive_efficiency [-]: motoring efficiency (mechanical out / electrical in)
+/* plant_motor_drive_loss_W [W]: electrical loss while motoring (P_dis = tau w + loss)
  * axes: plant_motor_speed_rad_s [rad/s] (rows, i) x plant_motor_drive_torque_Nm [N*m] (columns, j)
  * layout: row-major, plant_motor_drive_torque_Nm fastest: v[i*SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N + j] is the value at (plant_motor_speed_rad_s[i], plant_motor_drive_torque_Nm[j])
  * plant: yes
  */
-static const float scooter_paper_fuzzy_plant_plant_motor_drive_efficiency[SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N] CF_GEN_UNUSED = {
+static const float scooter_paper_fuzzy_plant_plant_motor_drive_loss_W[SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N] CF_GEN_UNUSED = {
     /* i = 0: plant_motor_speed_rad_s = 0 */
-    0.100000001f, 0.100000001f, 0.100000001f, 0.100000001f, 0.100000001f, 0.100000001f, 0.100000001f, 0.100000001f,
-    0.100000001f, 0.100000001f,
+    0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+    0.0f, 0.0f,
     /* i = 1: plant_motor_speed_rad_s = 83.7758026 */
-    0.100000001f, 0.200000003f, 0.300000012f, 0.379999995f, 0.360000014f, 0.419999987f, 0.519999981f, 0.409999996f,
-    0.280000001f, 0.180000007f,
+    567.043091f, 680.451538f, 793.859985f, 832.657715f, 1209.69153f, 1174.58899f, 942.163391f, 1713.57642f,
+    3499.46484f, 6974.62646f,
     /* i = 2: plant_motor_speed_rad_s = 167.551605 */
-    0.100000001f, 0.340000004f, 0.600000024f, 0.709999979f, 0.689999998f, 0.699999988f, 0.709999979f, 0.629999995f,
-    0.569999993f, 0.460000008f,
+    867.242371f, 660.438293f, 453.634277f, 416.896301f, 611.420166f, 729.055237f, 833.79248f, 1398.70618f,
+    2053.29224f, 3594.55835f,
     /* i = 3: plant_motor_speed_rad_s = 251.327408 */
-    0.100000001f, 0.479999989f, 0.75999999f, 0.850000024f, 0.819999993f, 0.800000012f, 0.790000021f, 0.74000001f,
-    0.709999979f, 0.629999995f,
+    783.414795f, 552.866882f, 322.319092f, 270.17926f, 448.102203f, 637.92334f, 813.957642f, 1255.15747f,
+    1667.58533f, 2697.50366f,
     /* i = 4: plant_motor_speed_rad_s = 335.10321 */
-    0.100000001f, 0.610000014f, 0.855000019f, 0.86500001f, 0.855000019f, 0.850000024f, 0.834999979f, 0.819999993f,
-    0.800000012f, 0.74000001f,
+    639.289307f, 435.042786f, 230.796387f, 318.592865f, 461.592804f, 600.398438f, 806.762695f, 1045.57202f,
+    1360.90295f, 2151.69751f,
     /* i = 5: plant_motor_speed_rad_s = 418.879028 */
-    0.100000001f, 0.720000029f, 0.860000014f, 0.875f, 0.870000005f, 0.86500001f, 0.855000019f, 0.850000024f,
-    0.834999979f, 0.810000002f,
+    384.622253f, 330.775055f, 276.927887f, 364.527557f, 508.383301f, 663.735291f, 865.486389f, 1050.69739f,
+    1344.60474f, 1795.6355f,
     /* i = 6: plant_motor_speed_rad_s = 502.654816 */
-    0.100000001f, 0.800000012f, 0.870000005f, 0.88499999f, 0.889999986f, 0.88499999f, 0.875f, 0.870000005f,
-    0.855000019f, 0.839999974f,
+    205.308701f, 255.169327f, 305.029938f, 397.891113f, 504.604462f, 663.151917f, 874.866028f, 1067.6051f,
+    1384.77844f, 1749.73206f,
     /* i = 7: plant_motor_speed_rad_s = 586.430603 */
-    0.100000001f, 0.850000024f, 0.879999995f, 0.899999976f, 0.904999971f, 0.899999976f, 0.889999986f, 0.879999995f,
-    0.870000005f, 0.860000014f,
+    95.517952f, 210.13945f, 324.760895f, 396.930023f, 500.000275f, 661.55011f, 883.057678f, 1136.66357f,
+    1423.47327f, 1744.64563f,
     /* i = 8: plant_motor_speed_rad_s = 670.206421 */
-    0.100000001f, 0.850000024f, 0.88499999f, 0.910000026f, 0.920000017f, 0.915000021f, 0.910000026f, 0.899999976f,
-    0.88499999f, 0.879999995f,
+    126.637741f, 240.159378f, 353.680969f, 403.784393f, 473.357544f, 632.113464f, 807.568665f, 1058.48035f,
+    1414.724f, 1670.19873f,
     /* i = 9: plant_motor_speed_rad_s = 753.982239 */
-    0.100000001f, 0.860000014f, 0.899999976f, 0.920000017f, 0.925000012f, 0.925000012f, 0.920000017f, 0.910000026f,
-    0.899999976f, 0.894999981f,
+    158.244583f, 249.235168f, 340.225708f, 399.395416f, 496.545685f, 620.68219f, 798.79071f, 1059.93433f,
+    1360.90295f, 1616.54712f,
     /* i = 10: plant_motor_speed_rad_s = 837.758057 */
-    0.100000001f, 0.875f, 0.904999971f, 0.920000017f, 0.930000007f, 0.930000007f, 0.930000007f, 0.925000012f,
-    0.920000017f, 0.910000026f,
+    128.893768f, 243.018417f, 357.143005f, 443.772675f, 512.167786f, 640.209778f, 768.251526f, 965.505737f,
+    1183.39392f, 1514.19116f,
 };
 /* Bilinear interpolation over (plant_motor_speed_rad_s, plant_motor_drive_torque_Nm), clamped at the edges. */
-static inline float scooter_paper_fuzzy_plant_plant_motor_drive_efficiency_lookup(float plant_motor_speed_rad_s, float plant_motor_drive_torque_Nm) {
+static inline float scooter_paper_fuzzy_plant_plant_motor_drive_loss_W_lookup(float plant_motor_speed_rad_s, float plant_motor_drive_torque_Nm) {
     return cf_lut2(scooter_paper_fuzzy_plant_plant_motor_speed_rad_s, SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N, scooter_paper_fuzzy_plant_plant_motor_drive_torque_Nm, SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_DRIVE_TORQUE_NM_N,
-                   scooter_paper_fuzzy_plant_plant_motor_drive_efficiency, plant_motor_speed_rad_s, plant_motor_drive_torque_Nm);
+                   scooter_paper_fuzzy_plant_plant_motor_drive_loss_W, plant_motor_speed_rad_s, plant_motor_drive_torque_Nm);
 }
 
-/* plant_motor_gen_efficiency [-]: generating efficiency (electrical out / mechanical in)
+/* plant_motor_gen_loss_W [W]: electrical loss while generating (P_reg = tau w - loss)
  * axes: plant_motor_speed_rad_s [rad/s] (rows, i) x plant_motor_gen_torque_Nm [N*m] (columns, j)
  * layout: row-major, plant_motor_gen_torque_Nm fastest: v[i*SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N + j] is the value at (plant_motor_speed_rad_s[i], plant_motor_gen_torque_Nm[j])
  * plant: yes
  */
-static const float scooter_paper_fuzzy_plant_plant_motor_gen_efficiency[SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N] CF_GEN_UNUSED = {
+static const float scooter_paper_fuzzy_plant_plant_motor_gen_loss_W[SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N * SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N] CF_GEN_UNUSED = {
     /* i = 0: plant_motor_speed_rad_s = 0 */
-    -8.0f, -8.0f, -8.0f, -8.0f, -8.0f, -8.0f, -8.0f, -8.0f,
-    -8.0f, -8.0f,
+    0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f,
+    0.0f, 0.0f,
     /* i = 1: plant_motor_speed_rad_s = 83.7758026 */
-    -8.0f, -3.0f, -1.33333337f, -0.631578922f, -0.777777791f, -0.380952388f, 0.0769230798f, -0.439024389f,
-    -1.57142854f, -3.55555558f,
+    567.043091f, 680.451538f, 793.859985f, 832.657715f, 1209.69153f, 1174.58899f, 942.163391f, 1713.57642f,
+    3499.46484f, 6974.62646f,
     /* i = 2: plant_motor_speed_rad_s = 167.551605 */
-    -8.0f, -0.941176474f, 0.333333343f, 0.591549277f, 0.550724626f, 0.571428597f, 0.591549277f, 0.412698418f,
-    0.245614037f, -0.173913047f,
+    867.242371f, 660.438293f, 453.634277f, 416.896301f, 611.420166f, 729.055237f, 833.79248f, 1398.70618f,
+    2053.29224f, 3594.55835f,
     /* i = 3: plant_motor_speed_rad_s = 251.327408 */
-    -8.0f, -0.0833333358f, 0.684210539f, 0.823529422f, 0.780487776f, 0.75f, 0.734177232f, 0.64864862f,
-    0.591549277f, 0.412698418f,
+    783.414795f, 552.866882f, 322.319092f, 270.17926f, 448.102203f, 637.92334f, 813.957642f, 1255.15747f,
+    1667.58533f, 2697.50366f,
     /* i = 4: plant_motor_speed_rad_s = 335.10321 */
-    -8.0f, 0.360655725f, 0.830409348f, 0.843930662f, 0.830409348f, 0.823529422f, 0.802395225f, 0.780487776f,
-    0.75f, 0.64864862f,
+    639.289307f, 435.042786f, 230.796387f, 318.592865f, 461.592804f, 600.398438f, 806.762695f, 1045.57202f,
+    1360.90295f, 2151.69751f,
     /* i = 5: plant_motor_speed_rad_s = 418.879028 */
-    -8.0f, 0.611111104f, 0.837209284f, 0.857142866f, 0.850574732f, 0.843930662f, 0.830409348f, 0.823529422f,
-    0.802395225f, 0.765432119f,
+    384.622253f, 330.775055f, 276.927887f, 364.527557f, 508.383301f, 663.735291f, 865.486389f, 1050.69739f,
+    1344.60474f, 1795.6355f,
     /* i = 6: plant_motor_speed_rad_s = 502.654816 */
-    -8.0f, 0.75f, 0.850574732f, 0.87005651f, 0.876404524f, 0.87005651f, 0.857142866f, 0.850574732f,
-    0.830409348f, 0.809523821f,
+    205.308701f, 255.169327f, 305.029938f, 397.891113f, 504.604462f, 663.151917f, 874.866028f, 1067.6051f,
+    1384.77844f, 1749.73206f,
     /* i = 7: plant_motor_speed_rad_s = 586.430603 */
-    -8.0f, 0.823529422f, 0.863636374f, 0.888888896f, 0.895027637f, 0.888888896f, 0.876404524f, 0.863636374f,
-    0.850574732f, 0.837209284f,
+    95.517952f, 210.13945f, 324.760895f, 396.930023f, 500.000275f, 661.55011f, 883.057678f, 1136.66357f,
+    1423.47327f, 1744.64563f,
     /* i = 8: plant_motor_speed_rad_s = 670.206421 */
-    -8.0f, 0.823529422f, 0.87005651f, 0.901098907f, 0.913043499f, 0.907103837f, 0.901098907f, 0.888888896f,
-    0.87005651f, 0.863636374f,
+    126.637741f, 240.159378f, 353.680969f, 403.784393f, 473.357544f, 632.113464f, 807.568665f, 1058.48035f,
+    1414.724f, 1670.19873f,
     /* i = 9: plant_motor_speed_rad_s = 753.982239 */
-    -8.0f, 0.837209284f, 0.888888896f, 0.913043499f, 0.918918908f, 0.918918908f, 0.913043499f, 0.901098907f,
-    0.888888896f, 0.882681549f,
+    158.244583f, 249.235168f, 340.225708f, 399.395416f, 496.545685f, 620.68219f, 798.79071f, 1059.93433f,
+    1360.90295f, 1616.54712f,
     /* i = 10: plant_motor_speed_rad_s = 837.758057 */
-    -8.0f, 0.857142866f, 0.895027637f, 0.913043499f, 0.924731195f, 0.924731195f, 0.924731195f, 0.918918908f,
-    0.913043499f, 0.901098907f,
+    128.893768f, 243.018417f, 357.143005f, 443.772675f, 512.167786f, 640.209778f, 768.251526f, 965.505737f,
+    1183.39392f, 1514.19116f,
 };
 /* Bilinear interpolation over (plant_motor_speed_rad_s, plant_motor_gen_torque_Nm), clamped at the edges. */
-static inline float scooter_paper_fuzzy_plant_plant_motor_gen_efficiency_lookup(float plant_motor_speed_rad_s, float plant_motor_gen_torque_Nm) {
+static inline float scooter_paper_fuzzy_plant_plant_motor_gen_loss_W_lookup(float plant_motor_speed_rad_s, float plant_motor_gen_torque_Nm) {
     return cf_lut2(scooter_paper_fuzzy_plant_plant_motor_speed_rad_s, SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_SPEED_RAD_S_N, scooter_paper_fuzzy_plant_plant_motor_gen_torque_Nm, SCOOTER_PAPER_FUZZY_PLANT_PLANT_MOTOR_GEN_TORQUE_NM_N,
-                   scooter_paper_fuzzy_plant_plant_motor_gen_efficiency, plant_motor_speed_rad_s, plant_motor_gen_torque_Nm);
+                   scooter_paper_fuzzy_plant_plant_motor_gen_loss_W, plant_motor_speed_rad_s, plant_motor_gen_torque_Nm);
 }
 
 /* plant_battery_voc_V [V]: open-circuit voltage (one point: constant)

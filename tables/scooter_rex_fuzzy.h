@@ -6,7 +6,7 @@
  *   table set:       scooter_rex_fuzzy
  *   config:          scooter_rex.toml
  *   inputs SHA-256:  68b064b150665bd33cbf0150393933644b17827ebcfa96b2c5a7ff317a0a0c56
- *   content SHA-256: 91b7d3cb4a8c48783ce207a6beea504140c7c50671c644e01110700440b4f558
+ *   content SHA-256: 3c65fa4448698bf7b343d25526836e2818c9b9c826160cd81675b47ba8ce6254
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -47,13 +47,13 @@ static const float scooter_rex_fuzzy_fuzzy_pm_set[SCOOTER_REX_FUZZY_FUZZY_PM_SET
 /* fuzzy_soc_pct [%]: SOC set peaks (ON .. SE) */
 #define SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N 7
 static const float scooter_rex_fuzzy_fuzzy_soc_pct[SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N] CF_GEN_UNUSED = {
-    16.1866436f, 28.0529404f, 43.1327896f, 46.770565f, 50.0094032f, 60.4340363f, 83.1245117f,
+    14.9785414f, 18.2106571f, 18.4484406f, 32.7033463f, 36.629528f, 55.1489563f, 76.3921432f,
 };
 
 /* fuzzy_motor_power_kW [kW]: motor electrical power set peaks */
 #define SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N 6
 static const float scooter_rex_fuzzy_fuzzy_motor_power_kW[SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
-    -3.09173465f, -0.142765358f, 0.283983409f, 3.50407934f, 4.40392971f, 5.35652304f,
+    -3.53494549f, -1.53357172f, 1.09337318f, 2.47337866f, 3.76721668f, 5.04361057f,
 };
 
 /* ---- tables ---- */
@@ -64,7 +64,7 @@ static const float scooter_rex_fuzzy_fuzzy_motor_power_kW[SCOOTER_REX_FUZZY_FUZZ
  * ecu: yes
  */
 static const float scooter_rex_fuzzy_fuzzy_soc_peaks_pct[SCOOTER_REX_FUZZY_FUZZY_SOC_SET_N] CF_GEN_UNUSED = {
-    16.1866436f, 28.0529404f, 43.1327896f, 46.770565f, 50.0094032f, 60.4340363f, 83.1245117f,
+    14.9785414f, 18.2106571f, 18.4484406f, 32.7033463f, 36.629528f, 55.1489563f, 76.3921432f,
 };
 /* Linear interpolation over fuzzy_soc_set, clamped at the ends. */
 static inline float scooter_rex_fuzzy_fuzzy_soc_peaks_pct_lookup(float fuzzy_soc_set) {
@@ -77,7 +77,7 @@ static inline float scooter_rex_fuzzy_fuzzy_soc_peaks_pct_lookup(float fuzzy_soc
  * ecu: yes
  */
 static const float scooter_rex_fuzzy_fuzzy_pm_peaks_kW[SCOOTER_REX_FUZZY_FUZZY_PM_SET_N] CF_GEN_UNUSED = {
-    -3.09173465f, -0.142765358f, 0.283983409f, 3.50407934f, 4.40392971f, 5.35652304f,
+    -3.53494549f, -1.53357172f, 1.09337318f, 2.47337866f, 3.76721668f, 5.04361057f,
 };
 /* Linear interpolation over fuzzy_pm_set, clamped at the ends. */
 static inline float scooter_rex_fuzzy_fuzzy_pm_peaks_kW_lookup(float fuzzy_pm_set) {
@@ -91,20 +91,20 @@ static inline float scooter_rex_fuzzy_fuzzy_pm_peaks_kW_lookup(float fuzzy_pm_se
  * interpolation: bilinear, clamped at the edges (identical to the rule form)
  */
 static const float scooter_rex_fuzzy_fuzzy_battery_power_kW[SCOOTER_REX_FUZZY_FUZZY_SOC_PCT_N * SCOOTER_REX_FUZZY_FUZZY_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
-    /* i = 0: fuzzy_soc_pct = 16.1866436 */
-    -5.72612858f, -5.72612858f, -5.72612858f, -4.78078794f, -4.78078794f, -4.78078794f,
-    /* i = 1: fuzzy_soc_pct = 28.0529404 */
-    -4.78078794f, -4.78078794f, -4.78078794f, -3.73305583f, -3.73305583f, -3.73305583f,
-    /* i = 2: fuzzy_soc_pct = 43.1327896 */
-    -3.73305583f, -3.73305583f, -3.73305583f, -3.260571f, -3.260571f, -3.260571f,
-    /* i = 3: fuzzy_soc_pct = 46.770565 */
-    -3.260571f, -3.260571f, -3.260571f, -2.34201527f, -2.34201527f, -2.34201527f,
-    /* i = 4: fuzzy_soc_pct = 50.0094032 */
-    -2.34201527f, -2.34201527f, -2.34201527f, -1.57437253f, -1.57437253f, -1.57437253f,
-    /* i = 5: fuzzy_soc_pct = 60.4340363 */
-    -2.34201527f, -1.57437253f, -1.57437253f, 0.81171155f, 0.81171155f, 0.81171155f,
-    /* i = 6: fuzzy_soc_pct = 83.1245117 */
-    -1.57437253f, 0.81171155f, 2.37217951f, 2.68538666f, 4.21146345f, 4.97131491f,
+    /* i = 0: fuzzy_soc_pct = 14.9785414 */
+    -5.70005751f, -5.70005751f, -5.70005751f, -5.36266136f, -5.36266136f, -5.36266136f,
+    /* i = 1: fuzzy_soc_pct = 18.2106571 */
+    -5.36266136f, -5.36266136f, -5.36266136f, -4.6693573f, -4.6693573f, -4.6693573f,
+    /* i = 2: fuzzy_soc_pct = 18.4484406 */
+    -4.6693573f, -4.6693573f, -4.6693573f, -4.09280109f, -4.09280109f, -4.09280109f,
+    /* i = 3: fuzzy_soc_pct = 32.7033463 */
+    -4.09280109f, -4.09280109f, -4.09280109f, -3.71088934f, -3.71088934f, -3.71088934f,
+    /* i = 4: fuzzy_soc_pct = 36.629528 */
+    -3.71088934f, -3.71088934f, -3.71088934f, -2.1019609f, -2.1019609f, -2.1019609f,
+    /* i = 5: fuzzy_soc_pct = 55.1489563 */
+    -3.71088934f, -2.1019609f, -2.1019609f, -0.307083547f, -0.307083547f, -0.307083547f,
+    /* i = 6: fuzzy_soc_pct = 76.3921432 */
+    -2.1019609f, -0.307083547f, 0.573625326f, 2.70220113f, 3.1988852f, 3.1988852f,
 };
 /* Bilinear interpolation over (fuzzy_soc_pct, fuzzy_motor_power_kW), clamped at the edges. */
 static inline float scooter_rex_fuzzy_fuzzy_battery_power_kW_lookup(float fuzzy_soc_pct, float fuzzy_motor_power_kW) {
