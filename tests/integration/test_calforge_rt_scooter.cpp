@@ -63,8 +63,14 @@ class CalforgeRtScooter : public ::testing::Test {
     edit(curve, "# fuel_curve_g_per_s", "fuel_curve_g_per_s");
     std::string noregen = base;
     edit(noregen, "regen = true", "regen = false");
+    // The paper's plant (SPEC B.5): the ideal drive travels in the plant tables.
+    std::string paper = cf::test::read_text(calib / "scooter_paper.toml");
+    edit(paper, "starts = 4\nglobal_evaluations = 3000\nlocal_evaluations = 1500\nrule_sweeps = 1",
+         "starts = 1\nglobal_evaluations = 5\nlocal_evaluations = 5\nrule_sweeps = 0");
+    edit(paper, "[[tune.training]]\ncycle = \"ece15\"\nrepeat = 300", "[[tune.training]]\ncycle = \"ece15\"\nrepeat = 2");
     for (const auto& [name, text] : {std::pair<std::string, std::string>{"scooter_rex", base},
-                                     {"scooter_curve", curve}, {"scooter_noregen", noregen}}) {
+                                     {"scooter_curve", curve}, {"scooter_noregen", noregen},
+                                     {"scooter_paper", paper}}) {
       cf::test::write_text(calib / (name + ".toml"), text);
       const auto r = run_calforge("ems tune --jobs 1 --config " + shell_quote((calib / (name + ".toml")).string()) +
                                   " --out " + shell_quote(dir_->path().string()));
@@ -103,6 +109,8 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
            Run{"scooter_curve", "ece15", "--repeat 300 --grade-pct 5"},
            Run{"scooter_curve", "ece15", "--repeat 20 --grade-pct 3 --soc0-pct 3"},  // genset output curtailed
            Run{"scooter_noregen", "ece15", "--repeat 10"},
+           Run{"scooter_paper", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65"},  // the paper's plant
+           Run{"scooter_paper", "ece15", "--repeat 31 --soc0-pct 100"},
        }) {
     SCOPED_TRACE(std::string(run.config) + " " + run.cycle + " " + run.args);
     const auto [rt_run, cpp_run] = both(config(run.config).string(), tables(run.config), run.cycle, run.args);
