@@ -71,6 +71,33 @@ const config::Schema<FuzzyParams>& fuzzy_schema() {
   return s;
 }
 
+const config::Schema<FuzzyStateParams>& fuzzy_state_schema() {
+  static const config::Schema<FuzzyStateParams> s = [] {
+    const FuzzyStateSystem def = FuzzyStateSystem::hand_default();
+    auto vec = [](const auto& a) { return std::vector<double>(a.begin(), a.end()); };
+    config::Schema<FuzzyStateParams> d;
+    d.reals("soc_peaks_pct", &FuzzyStateParams::soc_peaks_pct,
+            {.default_value = vec(def.soc_peaks_pct), .strictly_increasing = true, .doc = "7 SOC set centres, %"})
+        .reals("pm_peaks_kW", &FuzzyStateParams::pm_peaks_kW,
+               {.default_value = vec(def.pm_peaks_kW), .strictly_increasing = true, .doc = "6 motor-power set centres, kW"})
+        .reals("singletons_kW", &FuzzyStateParams::singletons_kW,
+               {.default_value = vec(def.singletons_kW), .strictly_increasing = true,
+                .doc = "13 output singletons (battery power), kW"})
+        .real("p_start_kW", &FuzzyStateParams::p_start_kW,
+              {.default_value = def.p_start_kW, .min = -100.0, .max = 100.0,
+               .doc = "start when the off-table asks for P_re >= this, kW"})
+        .real("p_stop_kW", &FuzzyStateParams::p_stop_kW,
+              {.default_value = def.p_stop_kW, .min = -100.0, .max = 100.0,
+               .doc = "stop when the on-table asks for P_re < this, kW"})
+        .real("min_on_time_s", &FuzzyStateParams::min_on_time_s,
+              {.default_value = def.min_on_time_s, .min = 0.0, .max = 1e6, .doc = "minimum on-time once started, s"})
+        .ignore("rules_off")  // 7 rows of 6 integers: read by read_rules below
+        .ignore("rules_on");
+    return d;
+  }();
+  return s;
+}
+
 const config::Schema<ExperimentParams>& experiments_schema() {
   static const config::Schema<ExperimentParams> s = [] {
     config::Schema<ExperimentParams> d;
@@ -206,23 +233,25 @@ void read_tune_runs(const toml::table& root, config::Context& ctx, const char* k
   }
 }
 
-// [fuzzy] rules: 7 rows (SOC sets ON..SE) of 6 integers (P_m sets), each an
-// output index 0 .. 12. Absent: the SPEC B.5 default.
-void read_rules(const toml::table& root, config::Context& ctx, std::array<int, kFuzzyRules>& out) {
-  const FuzzySystem def = FuzzySystem::paper_default();
-  out = def.rules;
-  const toml::node* n = root.at_path("fuzzy.rules").node();
+// A rule table (`key`: fuzzy.rules, fuzzy_state.rules_off / rules_on): 7 rows
+// (SOC sets ON..SE) of 6 integers (P_m sets), each an output index 0 .. 12.
+// Absent: `def` (for [fuzzy] the SPEC B.5 default).
+void read_rules(const toml::table& root, config::Context& ctx, std::array<int, kFuzzyRules>& out,
+                const std::string& key = "fuzzy.rules",
+                const std::array<int, kFuzzyRules>& def = FuzzySystem::paper_default().rules) {
+  out = def;
+  const toml::node* n = root.at_path(key).node();
   if (n == nullptr) return;
   const toml::array* rows = n->as_array();
   if (rows == nullptr || rows->size() != kFuzzySocSets) {
-    ctx.error(n->source(), "fuzzy.rules: must be an array of 7 rows (one per SOC set), has " +
+    ctx.error(n->source(), key + ": must be an array of 7 rows (one per SOC set), has " +
                                (rows ? std::to_string(rows->size()) + " rows" : config::render(*n)));
     return;
   }
   for (std::size_t s = 0; s < kFuzzySocSets; ++s) {
     const toml::node& rn = *rows->get(s);
     const toml::array* r = rn.as_array();
-    const std::string rk = "fuzzy.rules[" + std::to_string(s) + "]";
+    const std::string rk = key + "[" + std::to_string(s) + "]";
     if (r == nullptr || r->size() != kFuzzyPmSets) {
       ctx.error(rn.source(), rk + ": must have 6 output indices (one per P_m set), has " +
                                  (r ? std::to_string(r->size()) : config::render(rn)));
@@ -245,12 +274,14 @@ void read_rules(const toml::table& root, config::Context& ctx, std::array<int, k
   }
 }
 
-// Exact sizes of the fuzzy lists (the Schema checks order, not count).
-void check_fuzzy_sizes(const toml::table& root, const FuzzyParams& f, config::Context& ctx) {
+// Exact sizes of the fuzzy lists of `section` ("fuzzy", "fuzzy_state"; the
+// Schema checks order, not count).
+template <class Params>
+void check_fuzzy_sizes(const toml::table& root, const Params& f, config::Context& ctx, const std::string& section = "fuzzy") {
   auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t want) {
     if (v.size() == want || v.empty()) return;  // empty: the list itself was rejected (already reported)
-    const toml::node* n = root.at_path(std::string("fuzzy.") + key).node();
-    const std::string msg = std::string("fuzzy.") + key + ": has " + std::to_string(v.size()) + " values, must have " +
+    const toml::node* n = root.at_path(section + "." + key).node();
+    const std::string msg = section + "." + key + ": has " + std::to_string(v.size()) + " values, must have " +
                             std::to_string(want);
     if (n) ctx.error(n->source(), msg);
     else ctx.problems.add(location(ctx.file), msg);
@@ -276,6 +307,7 @@ const config::Schema<ScooterConfig>& scooter_config_schema() {
         .table("thermostat", &ScooterConfig::thermostat, thermostat_schema(), false)
         .table("follower", &ScooterConfig::follower, follower_schema(), false)
         .table("fuzzy", &ScooterConfig::fuzzy, fuzzy_schema(), false)
+        .table("fuzzy_state", &ScooterConfig::fuzzy_state, fuzzy_state_schema(), false)
         .table("experiments", &ScooterConfig::experiments, experiments_schema(), false)
         .table("dp", &ScooterConfig::dp, dp_schema(), false)
         .table("ecms", &ScooterConfig::ecms, ecms_schema(), false)
@@ -301,6 +333,12 @@ ScooterModel load_scooter_config(const std::filesystem::path& file, const std::v
   scooter_config_schema().read(&root, "", root.source(), m.config, ctx);
   read_rules(root, ctx, m.config.fuzzy.rules);
   check_fuzzy_sizes(root, m.config.fuzzy, ctx);
+  {
+    const FuzzyStateSystem def = FuzzyStateSystem::hand_default();
+    read_rules(root, ctx, m.config.fuzzy_state.rules_off, "fuzzy_state.rules_off", def.rules_off);
+    read_rules(root, ctx, m.config.fuzzy_state.rules_on, "fuzzy_state.rules_on", def.rules_on);
+    check_fuzzy_sizes(root, m.config.fuzzy_state, ctx, "fuzzy_state");
+  }
   read_tune_runs(root, ctx, "training", m.config.tune.training, {{"ece15", 300, 5.0, 0.65}});
   read_tune_runs(root, ctx, "validation", m.config.tune.validation,
                  {{"ece15", 300, 0.0, 0.65}, {"ece15", 150, 2.0, 0.60}});
@@ -338,6 +376,19 @@ ScooterModel load_scooter_config(const std::filesystem::path& file, const std::v
   std::copy(c.fuzzy.singletons_kW.begin(), c.fuzzy.singletons_kW.end(), m.fuzzy.singletons_kW.begin());
   m.fuzzy.rules = c.fuzzy.rules;
   if (auto problems = m.fuzzy.check(where); !problems.empty()) throw UserError(problems);
+  {
+    const FuzzyStateParams& q = c.fuzzy_state;
+    FuzzyStateSystem& z = m.fuzzy_state;
+    std::copy(q.soc_peaks_pct.begin(), q.soc_peaks_pct.end(), z.soc_peaks_pct.begin());
+    std::copy(q.pm_peaks_kW.begin(), q.pm_peaks_kW.end(), z.pm_peaks_kW.begin());
+    std::copy(q.singletons_kW.begin(), q.singletons_kW.end(), z.singletons_kW.begin());
+    z.rules_off = q.rules_off;
+    z.rules_on = q.rules_on;
+    z.p_start_kW = q.p_start_kW;
+    z.p_stop_kW = q.p_stop_kW;
+    z.min_on_time_s = q.min_on_time_s;
+    if (auto problems = z.check(where); !problems.empty()) throw UserError(problems);
+  }
   if (c.thermostat.power_W) {
     const double p = *c.thermostat.power_W;
     if (p < m.genset.power_min_W || p > m.genset.power_max_W * (1 + 1e-12))

@@ -14,6 +14,7 @@
 #include "core/progress.hpp"
 #include "core/table_set.hpp"
 #include "ems/fuzzy.hpp"
+#include "ems/fuzzy_state.hpp"
 #include "models/genset.hpp"
 #include "models/scooter_battery.hpp"
 #include "models/scooter_motor.hpp"
@@ -37,6 +38,12 @@ struct FollowerParams {
 struct FuzzyParams {
   std::vector<double> soc_peaks_pct, pm_peaks_kW, singletons_kW;  // in file units (%, kW)
   std::array<int, kFuzzyRules> rules{};  // read by a custom reader ([fuzzy] rules = 7 rows of 6)
+};
+// [fuzzy_state]: the stateful manager (ems/fuzzy_state.hpp, SPEC C.2).
+struct FuzzyStateParams {
+  std::vector<double> soc_peaks_pct, pm_peaks_kW, singletons_kW;  // shared by both tables, file units (%, kW)
+  std::array<int, kFuzzyRules> rules_off{}, rules_on{};  // custom reader: 7 rows of 6 each
+  double p_start_kW = 0, p_stop_kW = 0, min_on_time_s = 0;
 };
 // [experiments]: SPEC B.4.
 struct ExperimentParams {
@@ -108,6 +115,7 @@ struct ScooterConfig {
   ThermostatParams thermostat;
   FollowerParams follower;
   FuzzyParams fuzzy;
+  FuzzyStateParams fuzzy_state;
   ExperimentParams experiments;
   DpParams dp;
   EcmsParams ecms;
@@ -124,6 +132,7 @@ struct ScooterModel {
   ScooterBattery battery;
   Genset genset;
   FuzzySystem fuzzy;
+  FuzzyStateSystem fuzzy_state;  // `--strategy fuzzy_state`: the config's [fuzzy_state]
   // The tuned system (`--strategy tuned`), when one was loaded (ems/tuned_io.hpp).
   std::optional<FuzzySystem> tuned_fuzzy;
   double thermostat_power_W = 0;

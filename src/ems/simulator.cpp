@@ -130,6 +130,7 @@ CF_RUN_EMS(ElectricStrategy)
 CF_RUN_EMS(ThermostatStrategy)
 CF_RUN_EMS(FollowerStrategy)
 CF_RUN_EMS(FuzzyStrategy)
+CF_RUN_EMS(FuzzyStateStrategy)
 CF_RUN_EMS(StrategyRef)
 #undef CF_RUN_EMS
 
@@ -263,6 +264,11 @@ EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, Stra
         throw UserError("--strategy", "tuned: no tuned fuzzy system is loaded (give --tables FILE, or run `calforge ems tune`)");
       FuzzyStrategy s{FuzzyMap(kind == StrategyKind::tuned ? *m.tuned_fuzzy : m.fuzzy), m.genset.power_min_W,
                       m.genset.power_max_W};
+      r = simulate_ems_with(m, prof, s, soc0, trace);
+      break;
+    }
+    case StrategyKind::fuzzy_state: {
+      FuzzyStateStrategy s(m.fuzzy_state, prof.dt_s);
       r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }

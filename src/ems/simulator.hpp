@@ -21,6 +21,7 @@
 
 #include "core/cycle.hpp"
 #include "ems/scooter_config.hpp"
+#include "ems/fuzzy_state.hpp"
 #include "ems/strategies.hpp"
 #include "plant_scooter_bus.h"
 
@@ -129,7 +130,8 @@ EmsResult run_ems(const ScooterModel& m, const EmsDemandProfile& prof, S& strate
 template <class S>
 inline constexpr bool kCompiledStrategy =
     std::is_same_v<S, ElectricStrategy> || std::is_same_v<S, ThermostatStrategy> ||
-    std::is_same_v<S, FollowerStrategy> || std::is_same_v<S, FuzzyStrategy>;
+    std::is_same_v<S, FollowerStrategy> || std::is_same_v<S, FuzzyStrategy> ||
+    std::is_same_v<S, FuzzyStateStrategy>;
 }  // namespace detail
 
 // A strategy object as in ems/strategies.hpp (reset before calling).

@@ -60,14 +60,14 @@ TEST(CliEms, CompareListsEveryStrategyWithTheGapToDp) {
                         shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 7u);
-  const char* names[] = {"electric", "thermostat", "follower", "fuzzy", "tuned", "ecms", "dp"};
-  for (std::size_t i = 0; i < 7; ++i) {
+  ASSERT_EQ(j.size(), 8u);
+  const char* names[] = {"electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state", "ecms", "dp"};
+  for (std::size_t i = 0; i < 8; ++i) {
     EXPECT_EQ(j[i]["strategy"], names[i]);
     ASSERT_TRUE(j[i].contains("gap_to_dp_pct"));
     if (i > 0) EXPECT_GE(j[i]["gap_to_dp_pct"].get<double>(), 0.0) << names[i];  // DP is the lower bound
   }
-  EXPECT_EQ(j[6]["gap_to_dp_pct"].get<double>(), 0.0);
+  EXPECT_EQ(j[7]["gap_to_dp_pct"].get<double>(), 0.0);
   auto t = run_calforge("ems compare --config " + config() + " --repeat 5");
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("gap_dp_%"), std::string::npos) << t.out;

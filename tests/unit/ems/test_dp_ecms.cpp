@@ -64,7 +64,7 @@ TEST(Dp, LowerBoundOfEveryStrategyOnAShortCycle) {
   // The replay is close to the recursion's value (float cost-to-go, interpolation).
   CF_EXPECT_CLOSE_REL(d.run.fuel_g, d.optimal_fuel_g, 0.02);
   for (StrategyKind k : {StrategyKind::electric, StrategyKind::thermostat, StrategyKind::follower, StrategyKind::fuzzy,
-                         StrategyKind::ecms}) {
+                         StrategyKind::fuzzy_state, StrategyKind::ecms}) {
     const EmsResult r = simulate_ems(model(), short_run(), k, 0.65);
     EXPECT_LE(d.run.fuel_soc_corrected_g, r.fuel_soc_corrected_g) << strategy_name(k);
   }

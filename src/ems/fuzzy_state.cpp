@@ -1,0 +1,85 @@
+#include "ems/fuzzy_state.hpp"
+
+#include <cmath>
+
+#include "core/format.hpp"
+
+namespace cf {
+
+FuzzyStateSystem FuzzyStateSystem::hand_default() {
+  // calib/scooter_rex.toml [fuzzy_state] explains every number. Singletons
+  // at half kilowatts so that a row asks for a constant P_re = P_m - P_ba
+  // near the optimal line's best point (2.66 kW on scooter_rex).
+  FuzzyStateSystem f;
+  f.soc_peaks_pct = {0.0, 40.0, 50.0, 52.0, 78.0, 80.0, 100.0};
+  f.pm_peaks_kW = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
+  f.singletons_kW = {-6.0, -5.0, -4.0, -3.0, -2.5, -1.5, -0.5, 0.5, 1.5, 2.5, 3.5, 4.5, 6.0};
+  const std::array<int, kFuzzyPmSets> run25 = {4, 5, 6, 7, 8, 9};   // P_re = 2.5 kW
+  const std::array<int, kFuzzyPmSets> run15 = {5, 6, 7, 8, 9, 10};  // P_re = 1.5 kW
+  const std::array<int, kFuzzyPmSets> rest = {7, 8, 9, 10, 11, 12}; // P_re = -0.5 kW (-1 at 5 kW): off
+  const std::array<const std::array<int, kFuzzyPmSets>*, kFuzzySocSets> off = {&run25, &run25, &run25, &rest,
+                                                                              &rest,  &rest,  &rest};
+  const std::array<const std::array<int, kFuzzyPmSets>*, kFuzzySocSets> on = {&run25, &run25, &run25, &run25,
+                                                                             &run15, &rest,  &rest};
+  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
+    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) {
+      f.rules_off[s * kFuzzyPmSets + p] = (*off[s])[p];
+      f.rules_on[s * kFuzzyPmSets + p] = (*on[s])[p];
+    }
+  f.p_start_kW = 1.0;
+  f.p_stop_kW = 1.0;
+  f.min_on_time_s = 120.0;
+  return f;
+}
+
+FuzzySystem FuzzyStateSystem::engine(bool running) const {
+  FuzzySystem e;
+  e.soc_peaks_pct = soc_peaks_pct;
+  e.pm_peaks_kW = pm_peaks_kW;
+  e.singletons_kW = singletons_kW;
+  e.rules = running ? rules_on : rules_off;
+  return e;
+}
+
+std::vector<Problem> FuzzyStateSystem::check(const std::string& where) const {
+  std::vector<Problem> out = engine(false).check(where);
+  for (std::size_t j = 0; j < kFuzzyRules; ++j)  // the shared lists were checked with the off engine
+    if (rules_on[j] < 0 || rules_on[j] >= static_cast<int>(kFuzzyOutputs))
+      out.push_back({where, "fuzzy_state.rules_on[" + std::to_string(j / kFuzzyPmSets) + "][" +
+                                std::to_string(j % kFuzzyPmSets) + "] = " + std::to_string(rules_on[j]) +
+                                ": must be an output index in 0 .. 12"});
+  auto finite = [&](const char* key, double v) {
+    if (!std::isfinite(v)) out.push_back({where, std::string("fuzzy_state.") + key + " = " + num(v) + ": must be finite"});
+  };
+  finite("p_start_kW", p_start_kW);
+  finite("p_stop_kW", p_stop_kW);
+  if (!(std::isfinite(min_on_time_s) && min_on_time_s >= 0))
+    out.push_back({where, "fuzzy_state.min_on_time_s = " + num(min_on_time_s) + ": must be finite and >= 0"});
+  return out;
+}
+
+FuzzyStateDecision fuzzy_state_step_rules(const FuzzyStateSystem& f, bool on, double on_time_s, double soc_pct,
+                                          double pm_kW, double dt_s) {
+  const double p_re = pm_kW - f.engine(on).evaluate_rules(soc_pct, pm_kW);
+  if (!on && !(p_re >= f.p_start_kW)) return {false, 0.0, 0.0};                          // stays off
+  if (on && p_re < f.p_stop_kW && on_time_s >= f.min_on_time_s) return {false, 0.0, 0.0};  // stops
+  return {true, (on ? on_time_s : 0.0) + dt_s, p_re};                                       // starts or runs
+}
+
+cf_fuzzy_state fuzzy_state_runtime(const FuzzyStateSystem& f) {
+  if (auto problems = f.check("fuzzy_state system"); !problems.empty()) throw UserError(problems);
+  std::array<double, kFuzzyRules> off{}, on{};
+  const FuzzySystem e0 = f.engine(false), e1 = f.engine(true);
+  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
+    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) {
+      off[s * kFuzzyPmSets + p] = e0.consequent_kW(s, p);
+      on[s * kFuzzyPmSets + p] = e1.consequent_kW(s, p);
+    }
+  cf_fuzzy_state rt{};
+  const int rc = cf_fuzzy_state_bind(&rt, f.soc_peaks_pct.data(), f.pm_peaks_kW.data(), off.data(), on.data(),
+                                     f.p_start_kW, f.p_stop_kW, f.min_on_time_s);
+  if (rc != CF_OK) throw UserError("fuzzy_state system", std::string("cf_fuzzy_state_bind: ") + cf_strerror(rc));
+  return rt;
+}
+
+}  // namespace cf

@@ -1,0 +1,55 @@
+/* calforge runtime: the stateful fuzzy energy manager; see cf_fuzzy_state.h. */
+#include "cf_fuzzy_state.h"
+
+#include <math.h>
+#include <stddef.h>
+
+int cf_fuzzy_state_bind(cf_fuzzy_state *s, const double *soc_peaks_pct, const double *pm_peaks_kW,
+                        const double *off_map_kW, const double *on_map_kW, double p_start_kW, double p_stop_kW,
+                        double min_on_time_s) {
+  cf_fuzzy_state t;
+  int rc;
+  if ((s == NULL) || (on_map_kW == NULL)) return CF_ERR_NULL;
+  rc = cf_fuzzy_map_bind(&t.off, soc_peaks_pct, pm_peaks_kW, off_map_kW);
+  if (rc != CF_OK) return rc;
+  rc = cf_fuzzy_map_bind(&t.on, soc_peaks_pct, pm_peaks_kW, on_map_kW);
+  if (rc != CF_OK) return rc;
+  if (!isfinite(p_start_kW) || !isfinite(p_stop_kW) || !isfinite(min_on_time_s) || (min_on_time_s < 0.0)) {
+    return CF_ERR_BADPARAM;
+  }
+  t.p_start_kW = p_start_kW;
+  t.p_stop_kW = p_stop_kW;
+  t.min_on_time_s = min_on_time_s;
+  *s = t;
+  return CF_OK;
+}
+
+void cf_fuzzy_state_reset(cf_fuzzy_state_mem *g, int on) {
+  if (g == NULL) return;
+  g->on = on != 0 ? 1 : 0;
+  g->on_time_s = 0.0;
+}
+
+int cf_fuzzy_state_step(const cf_fuzzy_state *s, cf_fuzzy_state_mem *g, double soc_pct, double pm_kW, double dt_s,
+                        double *p_re_kW) {
+  double p_re;
+  if ((s == NULL) || (g == NULL) || (p_re_kW == NULL)) return CF_ERR_NULL;
+  *p_re_kW = 0.0;
+  if (!isfinite(soc_pct) || !isfinite(pm_kW) || !isfinite(dt_s) || !(dt_s > 0.0)) return CF_ERR_BADINPUT;
+  if (g->on == 0) {
+    p_re = pm_kW - cf_fuzzy_map_eval(&s->off, soc_pct, pm_kW);
+    if (!(p_re >= s->p_start_kW)) return CF_OK; /* stays off */
+    g->on = 1;
+    g->on_time_s = 0.0;
+  } else {
+    p_re = pm_kW - cf_fuzzy_map_eval(&s->on, soc_pct, pm_kW);
+    if ((p_re < s->p_stop_kW) && (g->on_time_s >= s->min_on_time_s)) {
+      g->on = 0;
+      g->on_time_s = 0.0;
+      return CF_OK; /* stops */
+    }
+  }
+  g->on_time_s += dt_s;
+  *p_re_kW = p_re;
+  return CF_OK;
+}
