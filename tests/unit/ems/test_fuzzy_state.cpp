@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 
+#include "cf_table.h"
 #include "ems/report.hpp"
 #include "ems/scooter_config.hpp"
 #include "support/test_support.hpp"
@@ -162,6 +163,42 @@ TEST(FuzzyState, ConfigReadsBothTablesAndNamesABadEntry) {
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("fuzzy_state.rules_on[4]"), std::string::npos) << e.what();
   }
+}
+
+// The calibration in the scooter's TableSet (and so in its HDF5 file, C
+// header, DCM, A2L, CDFX and CSV): the two maps on the system's own set
+// centres are the engines' consequents exactly, the thresholds are there,
+// and the runtime's float 2-D lookup of an exported map agrees with the
+// double cf_fuzzy_state map to float precision.
+TEST(FuzzyState, TheScooterTableSetCarriesBothMapsAndTheThresholds) {
+  const ScooterModel m = load_scooter_config(test::calib_dir() / "scooter_rex.toml");
+  const TableSet t = scooter_table_set(m);
+  const FuzzyStateSystem& z = m.fuzzy_state;
+  const cf_fuzzy_state rt = fuzzy_state_runtime(z);
+  for (const bool running : {false, true}) {
+    SCOPED_TRACE(running ? "on" : "off");
+    const Table& map = t.table(std::string("fuzzy_state_") + (running ? "on" : "off") + "_battery_power_kW");
+    ASSERT_EQ(map.axes.size(), 2u);
+    EXPECT_EQ(map.axes[0].breakpoints, std::vector<double>(z.soc_peaks_pct.begin(), z.soc_peaks_pct.end()));
+    EXPECT_EQ(map.axes[1].breakpoints, std::vector<double>(z.pm_peaks_kW.begin(), z.pm_peaks_kW.end()));
+    const FuzzySystem e = z.engine(running);
+    for (std::size_t i = 0; i < kFuzzySocSets; ++i)
+      for (std::size_t j = 0; j < kFuzzyPmSets; ++j) EXPECT_EQ(map.values[i * kFuzzyPmSets + j], e.consequent_kW(i, j));
+    std::vector<float> x(map.axes[0].breakpoints.begin(), map.axes[0].breakpoints.end());
+    std::vector<float> y(map.axes[1].breakpoints.begin(), map.axes[1].breakpoints.end());
+    std::vector<float> v(map.values.begin(), map.values.end());
+    cf_table2 tab;
+    ASSERT_EQ(cf_table2_bind(&tab, x.data(), x.size(), y.data(), y.size(), v.data(), v.size()), CF_OK);
+    const cf_fuzzy_map& fm = running ? rt.on : rt.off;
+    for (double soc : {-3.0, 10.0, 45.0, 51.0, 65.0, 79.0, 99.0, 104.0})
+      for (double pm : {-1.0, 0.3, 2.5, 4.9, 6.5})
+        EXPECT_NEAR(cf_table2_lookup(&tab, static_cast<float>(soc), static_cast<float>(pm)),
+                    cf_fuzzy_map_eval(&fm, soc, pm), 2e-5 * 6.0)
+            << soc << " " << pm;
+  }
+  EXPECT_EQ(t.table("fuzzy_state_p_start_kW").values.at(0), z.p_start_kW);
+  EXPECT_EQ(t.table("fuzzy_state_p_stop_kW").values.at(0), z.p_stop_kW);
+  EXPECT_EQ(t.table("fuzzy_state_min_on_time_s").values.at(0), z.min_on_time_s);
 }
 
 // The shipped hand-built system on the paper's run (300 x ECE-15 at 5 %,
