@@ -6,7 +6,7 @@
  *   table set:       scooter_rex
  *   config:          scooter_rex.toml
  *   inputs SHA-256:  15b9b62d0c1ed55f4149531a32a0c0da89ec410f7fe7b1f7203aed4132489547
- *   content SHA-256: 39dac16b41c8bf45a6831dabe8b1219cca9fa70c5444e4db2a2e8bff152ab46a
+ *   content SHA-256: d3611f04e7baf79ae3c8f745617ed8879c53b77af46f95808f21ee1c1b5a5a6f
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -54,6 +54,12 @@ extern "C" {
 
 /* fuzzy_motor_power_kW [kW]: motor electrical power set centres */
 #define SCOOTER_REX_FUZZY_MOTOR_POWER_KW_N 6
+
+/* fuzzy_state_soc_pct [%]: stateful manager: SOC set centres (ON .. SE) */
+#define SCOOTER_REX_FUZZY_STATE_SOC_PCT_N 7
+
+/* fuzzy_state_motor_power_kW [kW]: stateful manager: motor electrical power set centres */
+#define SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N 6
 
 /* ---- tables (calibration records) ---- */
 
@@ -105,6 +111,62 @@ static inline float scooter_rex_fuzzy_battery_power_kW_lookup(float fuzzy_soc_pc
     return cf_lut2(scooter_rex_fuzzy_battery_power_kW.y, SCOOTER_REX_FUZZY_SOC_PCT_N, scooter_rex_fuzzy_battery_power_kW.x, SCOOTER_REX_FUZZY_MOTOR_POWER_KW_N,
                    scooter_rex_fuzzy_battery_power_kW.v, fuzzy_soc_pct, fuzzy_motor_power_kW);
 }
+
+/* fuzzy_state_off_battery_power_kW [kW]: stateful manager, generator off: battery power P_ba(SOC, P_m), the 42 rules' exact bilinear map
+ * axes: fuzzy_state_soc_pct [%] (rows, i) x fuzzy_state_motor_power_kW [kW] (columns, j)
+ * layout: row-major, fuzzy_state_motor_power_kW fastest: v[i*SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N + j] is the value at (fuzzy_state_soc_pct[i], fuzzy_state_motor_power_kW[j])
+ * ecu: yes
+ * interpolation: bilinear, clamped at the edges (identical to the rule form)
+ * sign_convention: > 0 battery discharges; the generator request is P_re = P_m - P_ba
+ */
+struct scooter_rex_fuzzy_state_off_battery_power_kW_rec {
+    float x[SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N]; /* X: fuzzy_state_motor_power_kW [kW] */
+    float y[SCOOTER_REX_FUZZY_STATE_SOC_PCT_N]; /* Y: fuzzy_state_soc_pct [%] */
+    float v[SCOOTER_REX_FUZZY_STATE_SOC_PCT_N * SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N]; /* v[i*SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N + j] at (y[i], x[j]): X fastest */
+};
+extern const volatile struct scooter_rex_fuzzy_state_off_battery_power_kW_rec scooter_rex_fuzzy_state_off_battery_power_kW;
+/* Bilinear interpolation over (fuzzy_state_soc_pct, fuzzy_state_motor_power_kW), clamped at the edges. */
+static inline float scooter_rex_fuzzy_state_off_battery_power_kW_lookup(float fuzzy_state_soc_pct, float fuzzy_state_motor_power_kW) {
+    return cf_lut2(scooter_rex_fuzzy_state_off_battery_power_kW.y, SCOOTER_REX_FUZZY_STATE_SOC_PCT_N, scooter_rex_fuzzy_state_off_battery_power_kW.x, SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N,
+                   scooter_rex_fuzzy_state_off_battery_power_kW.v, fuzzy_state_soc_pct, fuzzy_state_motor_power_kW);
+}
+
+/* fuzzy_state_on_battery_power_kW [kW]: stateful manager, generator on: battery power P_ba(SOC, P_m), the 42 rules' exact bilinear map
+ * axes: fuzzy_state_soc_pct [%] (rows, i) x fuzzy_state_motor_power_kW [kW] (columns, j)
+ * layout: row-major, fuzzy_state_motor_power_kW fastest: v[i*SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N + j] is the value at (fuzzy_state_soc_pct[i], fuzzy_state_motor_power_kW[j])
+ * ecu: yes
+ * interpolation: bilinear, clamped at the edges (identical to the rule form)
+ * sign_convention: > 0 battery discharges; the generator request is P_re = P_m - P_ba
+ */
+struct scooter_rex_fuzzy_state_on_battery_power_kW_rec {
+    float x[SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N]; /* X: fuzzy_state_motor_power_kW [kW] */
+    float y[SCOOTER_REX_FUZZY_STATE_SOC_PCT_N]; /* Y: fuzzy_state_soc_pct [%] */
+    float v[SCOOTER_REX_FUZZY_STATE_SOC_PCT_N * SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N]; /* v[i*SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N + j] at (y[i], x[j]): X fastest */
+};
+extern const volatile struct scooter_rex_fuzzy_state_on_battery_power_kW_rec scooter_rex_fuzzy_state_on_battery_power_kW;
+/* Bilinear interpolation over (fuzzy_state_soc_pct, fuzzy_state_motor_power_kW), clamped at the edges. */
+static inline float scooter_rex_fuzzy_state_on_battery_power_kW_lookup(float fuzzy_state_soc_pct, float fuzzy_state_motor_power_kW) {
+    return cf_lut2(scooter_rex_fuzzy_state_on_battery_power_kW.y, SCOOTER_REX_FUZZY_STATE_SOC_PCT_N, scooter_rex_fuzzy_state_on_battery_power_kW.x, SCOOTER_REX_FUZZY_STATE_MOTOR_POWER_KW_N,
+                   scooter_rex_fuzzy_state_on_battery_power_kW.v, fuzzy_state_soc_pct, fuzzy_state_motor_power_kW);
+}
+
+/* fuzzy_state_p_start_kW [kW]: stateful manager: start when the off-map asks for P_re >= this
+ * scalar
+ * ecu: yes
+ */
+extern const volatile float scooter_rex_fuzzy_state_p_start_kW;
+
+/* fuzzy_state_p_stop_kW [kW]: stateful manager: stop when the on-map asks for P_re < this
+ * scalar
+ * ecu: yes
+ */
+extern const volatile float scooter_rex_fuzzy_state_p_stop_kW;
+
+/* fuzzy_state_min_on_time_s [s]: stateful manager: minimum generator on-time once started
+ * scalar
+ * ecu: yes
+ */
+extern const volatile float scooter_rex_fuzzy_state_min_on_time_s;
 
 /* genset_power_min_kW [kW]: generator minimum electrical output when on
  * scalar
@@ -222,6 +284,57 @@ CF_CALIB_SECTION const volatile struct scooter_rex_fuzzy_battery_power_kW_rec sc
         1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 5.0f,
     }
 };
+CF_CALIB_SECTION const volatile struct scooter_rex_fuzzy_state_off_battery_power_kW_rec scooter_rex_fuzzy_state_off_battery_power_kW = {
+    {
+        0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f,
+    },
+    {
+        0.0f, 40.0f, 50.0f, 52.0f, 78.0f, 80.0f, 100.0f,
+    },
+    {
+        /* i = 0: fuzzy_state_soc_pct = 0 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 1: fuzzy_state_soc_pct = 40 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 2: fuzzy_state_soc_pct = 50 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 3: fuzzy_state_soc_pct = 52 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+        /* i = 4: fuzzy_state_soc_pct = 78 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+        /* i = 5: fuzzy_state_soc_pct = 80 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+        /* i = 6: fuzzy_state_soc_pct = 100 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    }
+};
+CF_CALIB_SECTION const volatile struct scooter_rex_fuzzy_state_on_battery_power_kW_rec scooter_rex_fuzzy_state_on_battery_power_kW = {
+    {
+        0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f,
+    },
+    {
+        0.0f, 40.0f, 50.0f, 52.0f, 78.0f, 80.0f, 100.0f,
+    },
+    {
+        /* i = 0: fuzzy_state_soc_pct = 0 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 1: fuzzy_state_soc_pct = 40 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 2: fuzzy_state_soc_pct = 50 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 3: fuzzy_state_soc_pct = 52 */
+        -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+        /* i = 4: fuzzy_state_soc_pct = 78 */
+        -1.5f, -0.5f, 0.5f, 1.5f, 2.5f, 3.5f,
+        /* i = 5: fuzzy_state_soc_pct = 80 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+        /* i = 6: fuzzy_state_soc_pct = 100 */
+        0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    }
+};
+CF_CALIB_SECTION const volatile float scooter_rex_fuzzy_state_p_start_kW = 1.0f;
+CF_CALIB_SECTION const volatile float scooter_rex_fuzzy_state_p_stop_kW = 1.0f;
+CF_CALIB_SECTION const volatile float scooter_rex_fuzzy_state_min_on_time_s = 120.0f;
 CF_CALIB_SECTION const volatile float scooter_rex_genset_power_min_kW = 1.0f;
 CF_CALIB_SECTION const volatile float scooter_rex_genset_power_max_kW = 5.53594875f;
 CF_CALIB_SECTION const volatile float scooter_rex_thermostat_power_kW = 2.66330457f;
