@@ -31,7 +31,14 @@ void feet(const double* c, std::size_t n, std::size_t i, double& a, double& b, d
 }
 }  // namespace
 
-std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name) {
+namespace {
+
+// The FLL text of the memoryless system `f` or, with `on`, of the stateful
+// one (SPEC C.2): a third input G, the generator's state (off = 0, on = 1,
+// triangles that are exactly 1 / 0 at those values), and 84 rules: f's
+// table while off, on's while running (one set of membership functions).
+// `extra`: a sentence added to the engine's description.
+std::string fll_text(const FuzzySystem& f, const FuzzySystem* on, const std::string& name, const std::string& extra) {
   std::ostringstream o;
   auto input = [&](const char* var, const char* desc, const double* c, std::size_t n, const char* const* names) {
     o << "InputVariable: " << var << "\n"
@@ -47,9 +54,19 @@ std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name) {
     }
   };
   o << "Engine: " << name << "\n"
-    << "  description: calforge scooter energy manager, P_ba(SOC, P_m); generator P_re = P_m - P_ba\n";
+    << "  description: calforge scooter energy manager, P_ba(SOC, P_m" << (on ? ", G" : "")
+    << "); generator P_re = P_m - P_ba" << extra << "\n";
   input("SOC", "state of charge, %", f.soc_peaks_pct.data(), kFuzzySocSets, kFuzzySocSetNames.data());
   input("Pm", "traction drive electrical power, kW", f.pm_peaks_kW.data(), kFuzzyPmSets, kPmNames);
+  if (on) {
+    o << "InputVariable: G\n"
+      << "  description: generator state, 0 off, 1 running\n"
+      << "  enabled: true\n"
+      << "  range: 0 1\n"
+      << "  lock-range: true\n"
+      << "  term: off Triangle -1 0 1\n"
+      << "  term: on Triangle 0 1 2\n";
+  }
   o << "OutputVariable: Pba\n"
     << "  description: battery power, kW (> 0 discharge)\n"
     << "  enabled: true\n"
@@ -67,17 +84,25 @@ std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name) {
     << "  disjunction: none\n"
     << "  implication: none\n"
     << "  activation: General\n";
-  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
-    for (std::size_t p = 0; p < kFuzzyPmSets; ++p)
-      o << "  rule: if SOC is " << kFuzzySocSetNames[s] << " and Pm is " << kPmNames[p] << " then Pba is "
-        << kFuzzyOutputNames[static_cast<std::size_t>(f.rules[s * kFuzzyPmSets + p])] << "\n";
+  for (const FuzzySystem* e : {&f, on}) {
+    if (e == nullptr) continue;
+    for (std::size_t s = 0; s < kFuzzySocSets; ++s)
+      for (std::size_t p = 0; p < kFuzzyPmSets; ++p) {
+        o << "  rule: if SOC is " << kFuzzySocSetNames[s] << " and Pm is " << kPmNames[p];
+        if (on) o << " and G is " << (e == on ? "on" : "off");
+        o << " then Pba is " << kFuzzyOutputNames[static_cast<std::size_t>(e->rules[s * kFuzzyPmSets + p])] << "\n";
+      }
+  }
   return o.str();
 }
 
-std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name) {
+// The FIS text, likewise (G: trimf [-1 0 1] off, [0 1 2] on).
+std::string fis_text(const FuzzySystem& f, const FuzzySystem* on, const std::string& name) {
   std::ostringstream o;
-  o << "[System]\nName='" << name << "'\nType='sugeno'\nVersion=2.0\nNumInputs=2\nNumOutputs=1\nNumRules="
-    << kFuzzyRules << "\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n";
+  const std::size_t rules = on ? 2 * kFuzzyRules : kFuzzyRules;
+  o << "[System]\nName='" << name << "'\nType='sugeno'\nVersion=2.0\nNumInputs=" << (on ? 3 : 2)
+    << "\nNumOutputs=1\nNumRules=" << rules
+    << "\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n";
   auto input = [&](int k, const char* var, const double* c, std::size_t n, const char* const* names) {
     o << "\n[Input" << k << "]\nName='" << var << "'\nRange=[" << exact_number(c[0]) << " " << exact_number(c[n - 1])
       << "]\nNumMFs=" << n << "\n";
@@ -90,15 +115,41 @@ std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name) {
   };
   input(1, "SOC", f.soc_peaks_pct.data(), kFuzzySocSets, kFuzzySocSetNames.data());
   input(2, "Pm", f.pm_peaks_kW.data(), kFuzzyPmSets, kPmNames);
+  if (on) o << "\n[Input3]\nName='G'\nRange=[0 1]\nNumMFs=2\nMF1='off':'trimf',[-1 0 1]\nMF2='on':'trimf',[0 1 2]\n";
   o << "\n[Output1]\nName='Pba'\nRange=[" << exact_number(f.singletons_kW.front()) << " "
     << exact_number(f.singletons_kW.back()) << "]\nNumMFs=" << kFuzzyOutputs << "\n";
   for (std::size_t j = 0; j < kFuzzyOutputs; ++j)
     o << "MF" << j + 1 << "='" << kFuzzyOutputNames[j] << "':'constant',[" << exact_number(f.singletons_kW[j]) << "]\n";
   o << "\n[Rules]\n";
-  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
-    for (std::size_t p = 0; p < kFuzzyPmSets; ++p)
-      o << s + 1 << " " << p + 1 << ", " << f.rules[s * kFuzzyPmSets + p] + 1 << " (1) : 1\n";
+  for (const FuzzySystem* e : {&f, on}) {
+    if (e == nullptr) continue;
+    for (std::size_t s = 0; s < kFuzzySocSets; ++s)
+      for (std::size_t p = 0; p < kFuzzyPmSets; ++p) {
+        o << s + 1 << " " << p + 1;
+        if (on) o << " " << (e == on ? 2 : 1);
+        o << ", " << e->rules[s * kFuzzyPmSets + p] + 1 << " (1) : 1\n";
+      }
+  }
   return o.str();
+}
+
+}  // namespace
+
+std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name) { return fll_text(f, nullptr, name, ""); }
+
+std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name) { return fis_text(f, nullptr, name); }
+
+std::string fuzzy_state_to_fll(const FuzzyStateSystem& z, const std::string& name) {
+  const FuzzySystem off = z.engine(false), on = z.engine(true);
+  return fll_text(off, &on, name,
+                  "; state machine (not in the rules): start when off and P_re >= " + exact_number(z.p_start_kW) +
+                      " kW, stop when on and P_re < " + exact_number(z.p_stop_kW) + " kW after at least " +
+                      exact_number(z.min_on_time_s) + " s on");
+}
+
+std::string fuzzy_state_to_fis(const FuzzyStateSystem& z, const std::string& name) {
+  const FuzzySystem off = z.engine(false), on = z.engine(true);
+  return fis_text(off, &on, name);
 }
 
 namespace {

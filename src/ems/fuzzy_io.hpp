@@ -24,6 +24,7 @@
 
 #include "core/table_set.hpp"
 #include "ems/fuzzy.hpp"
+#include "ems/fuzzy_state.hpp"
 
 namespace cf {
 
@@ -32,6 +33,13 @@ std::string exact_number(double v);
 
 std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name);
 std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name);
+// The stateful manager (SPEC C.2) as ONE engine with a third input G, the
+// generator's state (0 off, 1 running; triangles exactly 1 / 0 there) and
+// 84 rules (the off table with G is off, the on table with G is on); the
+// start / stop thresholds and the minimum on-time are a state machine, not
+// rules: the FLL's description states them.
+std::string fuzzy_state_to_fll(const FuzzyStateSystem& z, const std::string& name);
+std::string fuzzy_state_to_fis(const FuzzyStateSystem& z, const std::string& name);
 
 // Throws UserError (one Problem per issue, at "where:line") for anything that
 // is not calforge's FLL structure or not a valid system.

@@ -98,6 +98,9 @@ std::vector<fs::path> write_scooter_outputs(const fs::path& dir, const ScooterBu
   text(dir / (tn + ".fis"), fuzzy_to_fis(*b.model.tuned_fuzzy, tn));
   text(dir / (tn + "_default.fll"), fuzzy_to_fll(b.model.fuzzy, tn + "_default"));
   text(dir / (tn + "_default.fis"), fuzzy_to_fis(b.model.fuzzy, tn + "_default"));
+  // The stateful manager (SPEC C.2): one engine with the generator state G.
+  text(dir / (name + "_fuzzy_state.fll"), fuzzy_state_to_fll(b.model.fuzzy_state, name + "_fuzzy_state"));
+  text(dir / (name + "_fuzzy_state.fis"), fuzzy_state_to_fis(b.model.fuzzy_state, name + "_fuzzy_state"));
   text(dir / (name + "_comparison.txt"), b.comparison_text);
   text(dir / (name + "_comparison.json"), b.comparison_json);
   return out;

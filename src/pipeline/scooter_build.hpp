@@ -48,7 +48,8 @@ ScooterBuild build_scooter(const std::filesystem::path& config, const ScooterBui
 // Writes <name>.h5, <name>.h (ECU tables), <name>_summary.txt,
 // <name>_experiments.json and <name>_traces.h5, and the tuned system
 // <name>_fuzzy.h5 (with the plant) / .h / .fll / .fis, the plant's header <name>_fuzzy_plant.h, the default one's <name>_fuzzy_default.fll
-// / .fis, and <name>_comparison.txt / .json into `dir` (each atomically).
+// / .fis, the stateful manager's <name>_fuzzy_state.fll / .fis (SPEC C.2), and
+// <name>_comparison.txt / .json into `dir` (each atomically).
 std::vector<std::filesystem::path> write_scooter_outputs(const std::filesystem::path& dir, const ScooterBuild& b);
 
 // Rounds every floating-point number of `j` to `digits` significant digits

@@ -95,6 +95,9 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         "scooter_paper.csv", "scooter_paper_fuzzy.h", "scooter_paper_fuzzy.fll",
                         "scooter_paper_fuzzy.fis", "scooter_paper_fuzzy_default.fll", "scooter_paper_fuzzy_default.fis",
                         "scooter_paper_comparison.txt", "scooter_paper_comparison.json", "scooter_paper_fuzzy_plant.h",
+                        // the stateful manager as one fuzzy engine (SPEC C.2)
+                        "scooter_paper_fuzzy_state.fll", "scooter_paper_fuzzy_state.fis",
+                        "scooter_rex_fuzzy_state.fll", "scooter_rex_fuzzy_state.fis",
                         // the shipped example studies (calib/studies/)
                         "ev_mass_charge.csv", "scooter_battery_grade.csv"}) {
     SCOPED_TRACE(f);

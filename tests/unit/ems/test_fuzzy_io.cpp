@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -164,6 +165,63 @@ TEST(FuzzyIo, FuzzyliteOracleOnA41x31Grid) {
     EXPECT_EQ(k, pts.size());
     EXPECT_LE(worst, 1e-6);
   }
+}
+
+// The stateful manager's FLL (one engine, third input G): fuzzylite
+// evaluates it at G = 0 and G = 1 on the 41 x 31 grid and must give the
+// off-map and the on-map of cf_fuzzy_state to 1e-6; the text has 84 rules
+// and states the state machine's thresholds; the FIS has 3 inputs.
+TEST(FuzzyIo, FuzzyStateFllIsOneEngineWithTheGeneratorStateAndMatchesFuzzylite) {
+  const FuzzyStateSystem z = FuzzyStateSystem::hand_default();
+  const std::string fll = fuzzy_state_to_fll(z, "s");
+  std::size_t rules = 0;
+  for (std::size_t p = fll.find("rule: "); p != std::string::npos; p = fll.find("rule: ", p + 1)) ++rules;
+  EXPECT_EQ(rules, 84u);
+  EXPECT_NE(fll.find("  rule: if SOC is ON and Pm is P0 and G is off then Pba is NLM\n"), std::string::npos) << fll;
+  EXPECT_NE(fll.find("  rule: if SOC is SI and Pm is P5 and G is on then Pba is PLS\n"), std::string::npos) << fll;
+  EXPECT_NE(fll.find("start when off and P_re >= 1 kW, stop when on and P_re < 1 kW after at least 120 s on"),
+            std::string::npos);
+  const std::string fis = fuzzy_state_to_fis(z, "s");
+  EXPECT_NE(fis.find("NumInputs=3\nNumOutputs=1\nNumRules=84\n"), std::string::npos) << fis;
+  EXPECT_NE(fis.find("[Input3]\nName='G'"), std::string::npos);
+  if (std::system("command -v fuzzylite > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "fuzzylite is not installed (Debian package fuzzylite): oracle skipped";
+  test::TempDir dir;
+  const auto file = dir.path() / "s.fll", in = dir.path() / "in.fld", out = dir.path() / "out.fld";
+  std::ofstream(file) << fll;
+  std::vector<std::array<double, 3>> pts;
+  {
+    std::ofstream o(in);
+    o.precision(17);
+    o << "SOC Pm G\n";
+    for (int g = 0; g <= 1; ++g)
+      for (int i = 0; i <= 40; ++i)
+        for (int j = 0; j <= 30; ++j) {
+          const double soc = -5 + 110.0 * i / 40, pm = -1 + 7.0 * j / 30;
+          pts.push_back({soc, pm, static_cast<double>(g)});
+          o << soc << " " << pm << " " << g << "\n";
+        }
+  }
+  const std::string cmd = "fuzzylite -i " + test::shell_quote(file.string()) + " -of fld -d " +
+                          test::shell_quote(in.string()) + " -o " + test::shell_quote(out.string()) +
+                          " -decimals 12 > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const cf_fuzzy_state rt = fuzzy_state_runtime(z);
+  std::ifstream r(out);
+  std::string line;
+  std::getline(r, line);  // header
+  std::size_t k = 0;
+  double worst = 0;
+  while (std::getline(r, line) && k < pts.size()) {
+    std::istringstream is(line);
+    double a, b, g, y;
+    if (!(is >> a >> b >> g >> y)) continue;
+    const cf_fuzzy_map& m = pts[k][2] == 0.0 ? rt.off : rt.on;
+    worst = std::max(worst, std::fabs(y - cf_fuzzy_map_eval(&m, pts[k][0], pts[k][1])));
+    ++k;
+  }
+  EXPECT_EQ(k, pts.size());
+  EXPECT_LE(worst, 1e-6);
 }
 
 }  // namespace
