@@ -134,8 +134,9 @@ void run_tune(const TuneCmdOptions& o) {
   const TuneResult r = tune_fuzzy(m, t);
   m.tuned_fuzzy = r.tuned;
   const std::string name = m.name + "_fuzzy";
-  const TableSet set = fuzzy_table_set(r.tuned, name, "Tuned fuzzy energy manager of " + m.name +
-                                                          " (calforge ems tune, SPEC C.2)", m.provenance);
+  TableSet set = fuzzy_table_set(r.tuned, name, "Tuned fuzzy energy manager of " + m.name +
+                                                    " (calforge ems tune, SPEC C.2)", m.provenance);
+  add_fuzzy_state_tables(set, m.fuzzy_state);  // calforge-rt's --manager fuzzy_state
   // Validation runs: reported, never used by the tuner.
   std::string val;
   for (const auto& v : m.config.tune.validation) {

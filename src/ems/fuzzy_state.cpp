@@ -66,6 +66,51 @@ FuzzyStateDecision fuzzy_state_step_rules(const FuzzyStateSystem& f, bool on, do
   return {true, (on ? on_time_s : 0.0) + dt_s, p_re};                                       // starts or runs
 }
 
+void add_fuzzy_state_tables(TableSet& s, const FuzzyStateSystem& z) {
+  std::vector<double> si, oi, pi;
+  for (std::size_t i = 0; i < kFuzzySocSets; ++i) si.push_back(static_cast<double>(i));
+  for (std::size_t i = 0; i < kFuzzyPmSets; ++i) pi.push_back(static_cast<double>(i));
+  for (std::size_t i = 0; i < kFuzzyOutputs; ++i) oi.push_back(static_cast<double>(i));
+  const TableAxis s_idx{"fuzzy_soc_set", "-", "SOC set index (0 ON .. 6 SE)", si};
+  const TableAxis p_idx{"fuzzy_pm_set", "-", "motor-power set index (0 .. 5)", pi};
+  const TableAxis o_idx{"fuzzy_output_set", "-", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", oi};
+  auto scalar = [&](const char* n, const char* unit, const char* desc, double v) {
+    mark_ecu(s.add_scalar(n, unit, desc, v));
+  };
+  // The stateful manager (SPEC C.2, ems/fuzzy_state.hpp): its two exact
+  // bilinear maps on its own set centres (what cf_fuzzy_state binds), its
+  // rule tables and singletons, and the state machine's three scalars.
+  const TableAxis zs_ax{"fuzzy_state_soc_pct", "%", "stateful manager: SOC set centres (ON .. SE)",
+                        std::vector<double>(z.soc_peaks_pct.begin(), z.soc_peaks_pct.end())};
+  const TableAxis zp_ax{"fuzzy_state_motor_power_kW", "kW", "stateful manager: motor electrical power set centres",
+                        std::vector<double>(z.pm_peaks_kW.begin(), z.pm_peaks_kW.end())};
+  for (const bool running : {false, true}) {
+    const FuzzySystem e = z.engine(running);
+    std::vector<double> v, r;
+    for (std::size_t i = 0; i < kFuzzySocSets; ++i)
+      for (std::size_t j = 0; j < kFuzzyPmSets; ++j) v.push_back(e.consequent_kW(i, j));
+    for (int k : e.rules) r.push_back(static_cast<double>(k));
+    const std::string state = running ? "on" : "off";
+    Table& t = s.add("fuzzy_state_" + state + "_battery_power_kW", "kW",
+                     "stateful manager, generator " + state + ": battery power P_ba(SOC, P_m), the 42 rules' exact "
+                     "bilinear map",
+                     {zs_ax, zp_ax}, std::move(v));
+    mark_ecu(t);
+    t.attributes["sign_convention"] = "> 0 battery discharges; the generator request is P_re = P_m - P_ba";
+    t.attributes["interpolation"] = "bilinear, clamped at the edges (identical to the rule form)";
+    s.add("fuzzy_state_" + state + "_rule_consequent", "-",
+          "stateful manager, generator " + state + ": output singleton index of rule (SOC set, P_m set)",
+          {s_idx, p_idx}, std::move(r));
+  }
+  s.add("fuzzy_state_singletons_kW", "kW", "stateful manager: output singletons NLS .. PLS (battery power)", {o_idx},
+        {z.singletons_kW.begin(), z.singletons_kW.end()});
+  scalar("fuzzy_state_p_start_kW", "kW", "stateful manager: start when the off-map asks for P_re >= this",
+         z.p_start_kW);
+  scalar("fuzzy_state_p_stop_kW", "kW", "stateful manager: stop when the on-map asks for P_re < this", z.p_stop_kW);
+  scalar("fuzzy_state_min_on_time_s", "s", "stateful manager: minimum generator on-time once started",
+         z.min_on_time_s);
+}
+
 cf_fuzzy_state fuzzy_state_runtime(const FuzzyStateSystem& f) {
   if (auto problems = f.check("fuzzy_state system"); !problems.empty()) throw UserError(problems);
   std::array<double, kFuzzyRules> off{}, on{};

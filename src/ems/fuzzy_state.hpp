@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "cf_fuzzy_state.h"
+#include "core/table_set.hpp"
 #include "ems/fuzzy.hpp"
 #include "ems/strategies.hpp"
 
@@ -67,6 +68,15 @@ struct FuzzyStateDecision {
 };
 FuzzyStateDecision fuzzy_state_step_rules(const FuzzyStateSystem& f, bool on, double on_time_s, double soc_pct,
                                           double pm_kW, double dt_s);
+
+// Adds the calibration to a TableSet (the scooter's and the tuned system's,
+// so the HDF5 file calforge-rt reads, the C header, DCM, A2L, CDFX and CSV
+// carry it): fuzzy_state_{off,on}_battery_power_kW, each the exact bilinear
+// map of its 42 rules on fuzzy_state_soc_pct x fuzzy_state_motor_power_kW
+// (ECU tables), fuzzy_state_{off,on}_rule_consequent,
+// fuzzy_state_singletons_kW, and the ECU scalars fuzzy_state_p_start_kW,
+// fuzzy_state_p_stop_kW, fuzzy_state_min_on_time_s.
+void add_fuzzy_state_tables(TableSet& s, const FuzzyStateSystem& z);
 
 // The runtime's calibration struct bound from f (throws UserError if
 // !f.check("").empty() or the runtime refuses it).

@@ -273,40 +273,8 @@ TableSet scooter_table_set(const ScooterModel& m) {
     if (ecu) mark_ecu(t);
   };
 
-  // The stateful manager (SPEC C.2, ems/fuzzy_state.hpp): its two exact
-  // bilinear maps on its own set centres (what cf_fuzzy_state binds), its
-  // rule tables and singletons, and the state machine's three scalars.
-  const FuzzyStateSystem& z = m.fuzzy_state;
-  const TableAxis zs_ax{"fuzzy_state_soc_pct", "%", "stateful manager: SOC set centres (ON .. SE)",
-                        std::vector<double>(z.soc_peaks_pct.begin(), z.soc_peaks_pct.end())};
-  const TableAxis zp_ax{"fuzzy_state_motor_power_kW", "kW", "stateful manager: motor electrical power set centres",
-                        std::vector<double>(z.pm_peaks_kW.begin(), z.pm_peaks_kW.end())};
-  for (const bool running : {false, true}) {
-    const FuzzySystem e = z.engine(running);
-    std::vector<double> v, r;
-    for (std::size_t i = 0; i < kFuzzySocSets; ++i)
-      for (std::size_t j = 0; j < kFuzzyPmSets; ++j) v.push_back(e.consequent_kW(i, j));
-    for (int k : e.rules) r.push_back(static_cast<double>(k));
-    const std::string state = running ? "on" : "off";
-    Table& t = s.add("fuzzy_state_" + state + "_battery_power_kW", "kW",
-                     "stateful manager, generator " + state + ": battery power P_ba(SOC, P_m), the 42 rules' exact "
-                     "bilinear map",
-                     {zs_ax, zp_ax}, std::move(v));
-    mark_ecu(t);
-    t.attributes["sign_convention"] = "> 0 battery discharges; the generator request is P_re = P_m - P_ba";
-    t.attributes["interpolation"] = "bilinear, clamped at the edges (identical to the rule form)";
-    s.add("fuzzy_state_" + state + "_rule_consequent", "-",
-          "stateful manager, generator " + state + ": output singleton index of rule (SOC set, P_m set)",
-          {s_idx, p_idx}, std::move(r));
-  }
-  s.add("fuzzy_state_singletons_kW", "kW", "stateful manager: output singletons NLS .. PLS (battery power)", {o_idx},
-        {z.singletons_kW.begin(), z.singletons_kW.end()});
-  scalar("fuzzy_state_p_start_kW", "kW", "stateful manager: start when the off-map asks for P_re >= this",
-         z.p_start_kW, true);
-  scalar("fuzzy_state_p_stop_kW", "kW", "stateful manager: stop when the on-map asks for P_re < this", z.p_stop_kW,
-         true);
-  scalar("fuzzy_state_min_on_time_s", "s", "stateful manager: minimum generator on-time once started",
-         z.min_on_time_s, true);
+  add_fuzzy_state_tables(s, m.fuzzy_state);
+
   scalar("genset_power_min_kW", "kW", "generator minimum electrical output when on", m.genset.power_min_W / 1000, true);
   scalar("genset_power_max_kW", "kW", "generator effective maximum electrical output", m.genset.power_max_W / 1000, true);
   scalar("genset_best_shaft_power_kW", "kW", "least-BSFC point of the line, shaft power", L.best_power_shaft_W / 1000,

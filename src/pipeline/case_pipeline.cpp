@@ -110,9 +110,11 @@ CaseResult run_ems_tune(const CaseInputs& in, const std::vector<config::Override
                        tuned.objective_default});
   r.metrics.push_back({"tune_objective_tuned", "-", "tuner objective of the tuned system", tuned.objective_tuned});
   r.metrics.push_back({"tune_evaluations", "-", "objective evaluations the tuner spent", static_cast<double>(tuned.evaluations)});
-  if (in.pipeline.keep_tables)
+  if (in.pipeline.keep_tables) {
     r.tables = fuzzy_table_set(tuned.tuned, m.name + "_fuzzy", "Tuned fuzzy energy manager of " + m.name + ", " + label,
                                m.provenance);
+    add_fuzzy_state_tables(*r.tables, m.fuzzy_state);
+  }
   return r;
 }
 

@@ -37,6 +37,7 @@ ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& op
   b.tuned_tables = fuzzy_table_set(*b.model.tuned_fuzzy, b.model.name + "_fuzzy",
                                    "Tuned fuzzy energy manager of " + b.model.name + " (calforge ems tune, SPEC C.2)",
                                    b.model.provenance);
+  add_fuzzy_state_tables(b.tuned_tables, b.model.fuzzy_state);  // calforge-rt's --manager fuzzy_state
   b.plant = scooter_plant_table_set(b.model);
   const TuneParams& tp = b.model.config.tune;
   nlohmann::ordered_json cj;

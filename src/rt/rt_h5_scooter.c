@@ -34,13 +34,47 @@ static int rt_load_fuzzy(rt_ctx *c) {
   return 0;
 }
 
+/* The stateful manager (SPEC C.2), when the set has it: both maps on its own
+ * set centres and the three state-machine scalars, bound through
+ * cf_fuzzy_state_bind. Absent: has_state 0 (a file of an older calforge, or
+ * a set written without it). */
+static int rt_load_fuzzy_state(rt_ctx *c) {
+  char msg[512];
+  rt_axis soc, pm;
+  rt_map off, on;
+  double p_start, p_stop, min_on;
+  int rc;
+  c->out->scooter.has_state = 0;
+  if (H5Lexists(c->group, "fuzzy_state_off_battery_power_kW", H5P_DEFAULT) <= 0) return 0;
+  if (rt_axis_read(c, "fuzzy_state_soc_pct", "%", &soc) || rt_axis_read(c, "fuzzy_state_motor_power_kW", "kW", &pm))
+    return -1;
+  if (soc.n != CF_FUZZY_SOC_SETS || pm.n != CF_FUZZY_PM_SETS) {
+    snprintf(msg, sizeof msg, "axes %s/fuzzy_state_soc_pct and fuzzy_state_motor_power_kW have %lu and %lu peaks: "
+             "the runtime's stateful manager has %d SOC sets and %d motor-power sets", c->set, (unsigned long)soc.n,
+             (unsigned long)pm.n, CF_FUZZY_SOC_SETS, CF_FUZZY_PM_SETS);
+    return rt_fail(c, msg);
+  }
+  if (rt_map_read(c, "fuzzy_state_off_battery_power_kW", "kW", &soc, &pm, &off) ||
+      rt_map_read(c, "fuzzy_state_on_battery_power_kW", "kW", &soc, &pm, &on) ||
+      rt_scalar(c, "fuzzy_state_p_start_kW", "kW", &p_start) || rt_scalar(c, "fuzzy_state_p_stop_kW", "kW", &p_stop) ||
+      rt_scalar(c, "fuzzy_state_min_on_time_s", "s", &min_on))
+    return -1;
+  rc = cf_fuzzy_state_bind(&c->out->scooter.fuzzy_state, soc.x, pm.x, off.z, on.z, p_start, p_stop, min_on);
+  if (rc != CF_OK) {
+    snprintf(msg, sizeof msg, "stateful manager of %s rejected by the runtime: %s", c->set, cf_strerror(rc));
+    return rt_fail(c, msg);
+  }
+  c->out->scooter.has_state = 1;
+  return 0;
+}
+
 int rt_load_scooter(rt_ctx *c) {
   rt_scooter_plant *p = &c->out->scooter.plant;
   char msg[512];
   rt_axis w, bsoc, gp;
   char why[256];
   const char *problem;
-  if (rt_load_fuzzy(c)) return -1;
+  if (rt_load_fuzzy(c) || rt_load_fuzzy_state(c)) return -1;
   /* every scalar of the list (plant_scooter_tables.h); their bounds: rt_plant.c */
 #define RT_SCOOTER_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) \
   rt_scalar(c, plant_scooter_table(PLANT_SCOOTER_##id)->name, unit, &p->field) ||

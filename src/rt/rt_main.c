@@ -27,11 +27,11 @@ static int rt_usage(FILE *out) {
   if (rt_load_reads_files())
     fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--dt S] [--json] [--allow-unhashed]\n"
                  "  EV table file:      [--braking active|passive]\n"
-                 "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
+                 "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S] [--manager fuzzy|fuzzy_state]\n");
   else
     fprintf(out, "usage: calforge-rt --cycle FILE.csv [--dt S] [--json]   (tables compiled in)\n"
                  "  an EV's set:       [--braking active|passive]\n"
-                 "  a scooter's set:   [--repeat N] [--grade-pct G] [--soc0-pct S]\n");
+                 "  a scooter's set:   [--repeat N] [--grade-pct G] [--soc0-pct S] [--manager fuzzy|fuzzy_state]\n");
   return out == stdout ? 0 : 1;
 }
 
@@ -87,7 +87,7 @@ static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *
 
 /* Scooter mode: the cycle repeated on a grade, through the fuzzy manager. */
 static int rt_run_scooter(const rt_loaded *model, const rt_cycle *cycle, int repeat, double grade_pct,
-                          double soc0_pct, int have_soc0, double dt, int json) {
+                          double soc0_pct, int have_soc0, double dt, rt_manager mgr, int json) {
   const rt_scooter_model *m = &model->scooter;
   const rt_scooter_plant *p = &m->plant;
   char err[1024];
@@ -100,20 +100,26 @@ static int rt_run_scooter(const rt_loaded *model, const rt_cycle *cycle, int rep
              100 * p->battery_soc_min, 100 * p->battery_soc_max);
     return rt_die(err);
   }
+  if (mgr == RT_MANAGER_FUZZY_STATE && !m->has_state) {
+    snprintf(err, sizeof err, "--manager fuzzy_state: %s has no stateful manager (fuzzy_state_* tables)", m->name);
+    return rt_die(err);
+  }
   if (rt_scooter_profile_build(m, cycle, repeat, grade_pct, dt, &prof, err, sizeof err) != 0) return rt_die(err);
-  rc = rt_scooter_simulate(m, &prof, soc0, &res);
+  rc = rt_scooter_simulate(m, &prof, soc0, mgr, &res);
   rt_scooter_profile_free(&prof);
   if (rc != CF_OK) {
     snprintf(err, sizeof err, "the simulation stopped: %s", cf_strerror(rc));
     return rt_die(err);
   }
-  if (json) rt_scooter_write_json(stdout, cycle->name, repeat, grade_pct, &res);
+  if (json)
+    rt_scooter_write_json(stdout, mgr == RT_MANAGER_FUZZY_STATE ? "fuzzy_state" : "tuned", cycle->name, repeat,
+                          grade_pct, &res);
   else rt_scooter_write_text(stdout, m->name, cycle->name, repeat, grade_pct, &res);
   return 0;
 }
 
 int main(int argc, char **argv) {
-  const char *tables = NULL, *cycle_path = NULL, *braking_s = NULL;
+  const char *tables = NULL, *cycle_path = NULL, *braking_s = NULL, *manager_s = NULL;
   const char *scooter_opt = NULL; /* the first scooter-only option given */
   double dt = 0.0, grade_pct = 0.0, soc0_pct = 0.0, repeat_d = 1.0;
   int json = 0, have_soc0 = 0, i, rc;
@@ -134,7 +140,7 @@ int main(int argc, char **argv) {
       load_opt.allow_unhashed = 1;
     } else if ((strcmp(a, "--tables") == 0 || strcmp(a, "--cycle") == 0 || strcmp(a, "--braking") == 0 ||
                 strcmp(a, "--dt") == 0 || strcmp(a, "--repeat") == 0 || strcmp(a, "--grade-pct") == 0 ||
-                strcmp(a, "--soc0-pct") == 0) && i + 1 < argc) {
+                strcmp(a, "--soc0-pct") == 0 || strcmp(a, "--manager") == 0) && i + 1 < argc) {
       const char *v = argv[++i];
       if (strcmp(a, "--tables") == 0) tables = v;
       else if (strcmp(a, "--cycle") == 0) cycle_path = v;
@@ -143,7 +149,9 @@ int main(int argc, char **argv) {
         if (rt_number(a, v, 1e-4, 1.0, "s", &dt, err, sizeof err)) return rt_die(err);
       } else {
         if (scooter_opt == NULL) scooter_opt = a;
-        if (strcmp(a, "--repeat") == 0) {
+        if (strcmp(a, "--manager") == 0) {
+          manager_s = v;
+        } else if (strcmp(a, "--repeat") == 0) {
           if (rt_number(a, v, 1, 100000, "", &repeat_d, err, sizeof err)) return rt_die(err);
           if (repeat_d != floor(repeat_d)) {
             snprintf(err, sizeof err, "--repeat = %s: must be a whole number of cycles", v);
@@ -165,6 +173,10 @@ int main(int argc, char **argv) {
   else if (strcmp(braking_s, "passive") == 0) braking = CF_BRAKING_PASSIVE;
   else {
     snprintf(err, sizeof err, "--braking = %s: must be active or passive", braking_s);
+    return rt_die(err);
+  }
+  if (manager_s != NULL && strcmp(manager_s, "fuzzy") != 0 && strcmp(manager_s, "fuzzy_state") != 0) {
+    snprintf(err, sizeof err, "--manager = %s: must be fuzzy or fuzzy_state", manager_s);
     return rt_die(err);
   }
   if (rt_load_reads_files() && tables == NULL) return rt_die("--tables FILE.h5 is required (see --help)");
@@ -198,7 +210,10 @@ int main(int argc, char **argv) {
     return rt_die(err);
   }
   rc = model.kind == RT_KIND_SCOOTER
-           ? rt_run_scooter(&model, &cycle, (int)repeat_d, grade_pct, soc0_pct, have_soc0, dt, json)
+           ? rt_run_scooter(&model, &cycle, (int)repeat_d, grade_pct, soc0_pct, have_soc0, dt,
+                            manager_s != NULL && strcmp(manager_s, "fuzzy_state") == 0 ? RT_MANAGER_FUZZY_STATE
+                                                                                         : RT_MANAGER_FUZZY,
+                            json)
            : rt_run_ev(&model, &cycle, cycle_path, braking, dt, json);
   rt_cycle_free(&cycle);
   rt_loaded_free(&model);

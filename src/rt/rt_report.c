@@ -82,8 +82,11 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
             RT_TRACKING_RMS_LIMIT_KMH);
 }
 
-void rt_scooter_write_json(FILE *out, const char *cycle, int repeat, double grade_pct, const rt_scooter_result *r) {
-  fprintf(out, "{\n  \"strategy\": \"tuned\",\n  \"cycle\": ");
+void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, int repeat, double grade_pct,
+                           const rt_scooter_result *r) {
+  fprintf(out, "{\n  \"strategy\": ");
+  rt_json_string(out, strategy);
+  fprintf(out, ",\n  \"cycle\": ");
   rt_json_string(out, cycle);
   fprintf(out, ",\n");
   rt_int(out, "repeat", (unsigned long)repeat);

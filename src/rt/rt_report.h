@@ -23,7 +23,9 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
 /* Scooter mode: `repeat` copies of `cycle` on a grade of grade_pct %; the
  * strategy is named "tuned" (the file's tuned fuzzy system, as
  * `calforge ems simulate --strategy tuned --tables FILE`). */
-void rt_scooter_write_json(FILE *out, const char *cycle, int repeat, double grade_pct, const rt_scooter_result *r);
+/* `strategy`: the manager's name as calforge ems simulate prints it ("tuned", "fuzzy_state"). */
+void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, int repeat, double grade_pct,
+                           const rt_scooter_result *r);
 void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, int repeat, double grade_pct,
                            const rt_scooter_result *r);
 

@@ -23,6 +23,7 @@
 #include <stddef.h>
 
 #include "cf_fuzzy_map.h"
+#include "cf_fuzzy_state.h"
 #include "rt_cycle.h"
 #include "rt_model.h"
 
@@ -56,8 +57,17 @@ typedef struct {
 typedef struct {
   char name[64];     /* table set name ("scooter_rex_fuzzy") */
   cf_fuzzy_map fuzzy; /* P_ba (kW) over (SOC %, P_m kW), bound */
+  /* The stateful manager (SPEC C.2, cf_fuzzy_state.h), when the file has it
+   * (has_state 1): its two maps on its own set centres and the state
+   * machine's thresholds, bound. */
+  int has_state;
+  cf_fuzzy_state fuzzy_state;
   rt_scooter_plant plant;
 } rt_scooter_model;
+
+/* Which energy manager a run uses: the file's (tuned) fuzzy map, or the
+ * stateful manager (ems/fuzzy_state.hpp FuzzyStateStrategy). */
+typedef enum { RT_MANAGER_FUZZY = 0, RT_MANAGER_FUZZY_STATE = 1 } rt_manager;
 
 /* NULL if the plant is usable, else one line naming the first problem (in
  * buf, or a static sentence): the scalars against their bounds in the table
@@ -96,9 +106,11 @@ typedef struct {
   double genset_electrical_J, genset_curtailed_J, genset_shaft_J, unmet_J;
 } rt_scooter_result;
 
-/* Runs the fuzzy manager over the profile from SOC soc0 (fraction, inside
- * the battery's range). No allocation. CF_OK, or CF_ERR_BADPARAM (soc0). */
-int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *p, double soc0, rt_scooter_result *r);
+/* Runs the energy manager `mgr` over the profile from SOC soc0 (fraction,
+ * inside the battery's range). No allocation. CF_OK, or CF_ERR_BADPARAM
+ * (soc0, or the stateful manager asked of a model without it). */
+int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *p, double soc0, rt_manager mgr,
+                        rt_scooter_result *r);
 
 /* Chemical energy (J) released going from soc_a down to soc_b: 3600 Q x the
  * integral of V_oc over SOC, exact for the piecewise-linear curve

@@ -237,7 +237,7 @@ double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc
  * out of line (PLANT_NOINLINE, plant_scooter_bus.h says why) so that the run
  * is reached through a pointer, not kept as a local of the loop. */
 static PLANT_NOINLINE void rt_scooter_steps(const rt_scooter_model *m, const rt_scooter_profile *prof,
-                                            plant_scooter_run *run) {
+                                            rt_manager mgr, plant_scooter_run *run) {
   const rt_scooter_plant *b = &m->plant;
   const double pmin = b->genset_power_min_W, pmax = b->genset_power_max_W;
   size_t k, h_voc = 0, h_fuel = 0;
@@ -245,12 +245,25 @@ static PLANT_NOINLINE void rt_scooter_steps(const rt_scooter_model *m, const rt_
   const double *const shaft_brake = prof->shaft_brake_W, *const trans_loss = prof->transmission_loss_W;
   const double *const drive_loss = prof->motor_drive_loss_W;
   const size_t n = prof->n; /* the profile's arrays held in registers: the run writes only its own state */
+  cf_fuzzy_state_mem mem;
+  cf_fuzzy_state_reset(&mem, 0); /* every run starts with the generator off */
   for (k = 0; k < n; ++k) {
     const double motor_W = motor[k];
-    /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
-    const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run->soc, 0.001 * motor_W);
-    const plant_genset_state cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
-    const plant_genset_state gen = plant_scooter_run_genset(run, cmd.on, cmd.power_W);
+    plant_genset_state cmd, gen;
+    if (mgr == RT_MANAGER_FUZZY_STATE) {
+      /* The ECU's stateful manager (ems/fuzzy_state.hpp FuzzyStateStrategy):
+       * on/off from its state machine, the request unclamped (the
+       * generator's step clamps it into its range). */
+      double p_re_kW = 0.0;
+      (void)cf_fuzzy_state_step(&m->fuzzy_state, &mem, 100.0 * run->soc, 0.001 * motor_W, prof->dt_s, &p_re_kW);
+      cmd.on = mem.on;
+      cmd.power_W = 1000.0 * p_re_kW;
+    } else {
+      /* The ECU's fuzzy manager (ems/strategies.hpp FuzzyStrategy). */
+      const double p_ba_W = 1000.0 * cf_fuzzy_map_eval(&m->fuzzy, 100.0 * run->soc, 0.001 * motor_W);
+      cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
+    }
+    gen = plant_scooter_run_genset(run, cmd.on, cmd.power_W);
     const double voc = rt_curve_at_hint(&b->battery_voc_V, run->soc, &h_voc);
     const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
     plant_scooter_demand d;
@@ -263,7 +276,8 @@ static PLANT_NOINLINE void rt_scooter_steps(const rt_scooter_model *m, const rt_
   }
 }
 
-int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *prof, double soc0, rt_scooter_result *r) {
+int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *prof, double soc0, rt_manager mgr,
+                        rt_scooter_result *r) {
   const rt_scooter_plant *b = &m->plant;
   const double pmin = b->genset_power_min_W, pmax = b->genset_power_max_W;
   const plant_genset g = {pmin, pmax, b->genset_rate_limit_W_per_s, b->genset_time_constant_s, b->genset_start_fuel_g,
@@ -275,8 +289,9 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
   const plant_scooter_ledger *l = &run.ledger;
   memset(r, 0, sizeof *r);
   if (!(soc0 >= b->battery_soc_min && soc0 <= b->battery_soc_max)) return CF_ERR_BADPARAM;
+  if (mgr == RT_MANAGER_FUZZY_STATE && !m->has_state) return CF_ERR_BADPARAM;
   plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
-  rt_scooter_steps(m, prof, &run);
+  rt_scooter_steps(m, prof, mgr, &run);
   s = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
   r->dt_s = prof->dt_s;
   r->duration_s = prof->dt_s * (double)prof->n;

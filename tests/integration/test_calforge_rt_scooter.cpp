@@ -88,11 +88,16 @@ class CalforgeRtScooter : public ::testing::Test {
 TempDir* CalforgeRtScooter::dir_ = nullptr;
 
 // Both simulators on one run: the cycle file of `cycle`, `args` the rest.
+// `state`: the stateful manager (calforge-rt --manager fuzzy_state against
+// ems simulate --strategy fuzzy_state) instead of the tuned map.
 std::pair<cf::test::RunResult, cf::test::RunResult> both(const std::string& cfg, const fs::path& tables,
-                                                         const std::string& cycle, const std::string& args) {
+                                                         const std::string& cycle, const std::string& args,
+                                                         bool state = false) {
   const std::string common =
       " --tables " + shell_quote(tables.string()) + " --cycle " + shell_quote(cycle_file(cycle)) + " " + args + " --json";
-  return {run_rt(common), run_calforge("ems simulate --strategy tuned --config " + shell_quote(cfg) + common)};
+  return {run_rt(common + (state ? " --manager fuzzy_state" : "")),
+          run_calforge(std::string("ems simulate --strategy ") + (state ? "fuzzy_state" : "tuned") + " --config " +
+                       shell_quote(cfg) + common)};
 }
 
 TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
@@ -100,6 +105,7 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
     const char* config;
     const char* cycle;
     const char* args;
+    bool state = false;  // the stateful manager fuzzy_state (SPEC C.2)
   };
   for (const Run& run : {
            Run{"scooter_rex", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65"},  // SPEC B.4 experiment 2
@@ -111,9 +117,14 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
            Run{"scooter_noregen", "ece15", "--repeat 10"},
            Run{"scooter_paper", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65"},  // the paper's plant
            Run{"scooter_paper", "ece15", "--repeat 31 --soc0-pct 100"},
+           Run{"scooter_rex", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65", true},
+           Run{"scooter_rex", "ece15", "--repeat 31 --soc0-pct 100", true},
+           Run{"scooter_curve", "ece15", "--repeat 20 --grade-pct 3 --soc0-pct 45", true},
+           Run{"scooter_paper", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65", true},
        }) {
-    SCOPED_TRACE(std::string(run.config) + " " + run.cycle + " " + run.args);
-    const auto [rt_run, cpp_run] = both(config(run.config).string(), tables(run.config), run.cycle, run.args);
+    SCOPED_TRACE(std::string(run.config) + " " + run.cycle + " " + run.args + (run.state ? " fuzzy_state" : ""));
+    const auto [rt_run, cpp_run] =
+        both(config(run.config).string(), tables(run.config), run.cycle, run.args, run.state);
     ASSERT_EQ(rt_run.exit_code, 0) << rt_run.err;
     ASSERT_EQ(cpp_run.exit_code, 0) << cpp_run.err;
     const auto rt = nlohmann::ordered_json::parse(rt_run.out);
@@ -213,6 +224,12 @@ TEST(CalforgeRtScooterEmbedded, AgreesWithTheCppSimulatorOnTheShippedSystem) {
   const auto b = run_rt("--braking active --cycle " + shell_quote(cycle_file("ece15")), CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
   EXPECT_EQ(b.exit_code, 1);
   EXPECT_NE(b.err.find("--braking: only for an EV table file"), std::string::npos) << b.err;
+  // The compiled-in set binds the tuned map only: the stateful manager is refused, one line.
+  const auto st = run_rt("--manager fuzzy_state --cycle " + shell_quote(cycle_file("ece15")),
+                         CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
+  EXPECT_EQ(st.exit_code, 1);
+  EXPECT_NE(st.err.find("has no stateful manager (fuzzy_state_* tables)"), std::string::npos) << st.err;
+  EXPECT_EQ(st.err.find('\n'), st.err.size() - 1) << st.err;
 }
 #endif
 
@@ -239,6 +256,11 @@ TEST_F(CalforgeRtScooterBadTables, MissingDatasetOrNoPlant) {
   const fs::path h = copy("nomap");
   H5Edit(h).remove("fuzzy_battery_power_kW");
   expect_rejected(h, "missing dataset scooter_rex_fuzzy/fuzzy_battery_power_kW", kEce);
+  // The stateful manager is optional in a file, but once its map is there
+  // the rest of it must be: a missing threshold is refused.
+  const fs::path k = copy("nostop");
+  H5Edit(k).remove("fuzzy_state_p_stop_kW");
+  expect_rejected(k, "missing dataset scooter_rex_fuzzy/fuzzy_state_p_stop_kW", kEce);
 }
 
 TEST_F(CalforgeRtScooterBadTables, NaNOrDisorderInTheFuzzyMap) {
@@ -289,6 +311,7 @@ TEST_F(CalforgeRtScooterBadTables, BadOptionsAndCycles) {
            Case{"--cycle " + ece + " --grade-pct nan", "--grade-pct = nan: must be a number in -100 .. 100 %"},
            Case{"--cycle " + ece + " --dt 2", "--dt = 2: must be a number in 0.0001 .. 1 s"},
            Case{"--cycle " + shell_quote(cycle_file("udds")), "km/h is beyond the scooter's top speed 65"},
+           Case{"--cycle " + ece + " --manager thermostat", "--manager = thermostat: must be fuzzy or fuzzy_state"},
        }) {
     SCOPED_TRACE(c.args);
     const auto r = run_rt("--tables " + shell_quote(t.string()) + " " + c.args);

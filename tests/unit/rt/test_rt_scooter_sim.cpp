@@ -131,7 +131,7 @@ TEST(RtScooterSim, RunIsTheCppsThroughTheSameFuzzyMap) {
       char err[512];
       ASSERT_EQ(rt_scooter_profile_build(&l.rt.scooter, &rc, 20, 3.0, 0.5, &p, err, sizeof err), 0) << err;
       rt_scooter_result r;
-      ASSERT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, soc0, &r), CF_OK);
+      ASSERT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, soc0, RT_MANAGER_FUZZY, &r), CF_OK);
       rt_scooter_profile_free(&p);
       EXPECT_EQ(r.fuel_g, e.fuel_g);
       EXPECT_EQ(r.fuel_soc_corrected_g, e.fuel_soc_corrected_g);
@@ -147,7 +147,7 @@ TEST(RtScooterSim, RunIsTheCppsThroughTheSameFuzzyMap) {
     }
     rt_scooter_result bad;
     rt_scooter_profile p{};
-    EXPECT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, 1.5, &bad), CF_ERR_BADPARAM);  // SOC0 outside the battery
+    EXPECT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, 1.5, RT_MANAGER_FUZZY, &bad), CF_ERR_BADPARAM);  // SOC0 outside the battery
   }
 }
 
