@@ -6,7 +6,7 @@
  *   table set:       scooter_paper_fuzzy
  *   config:          scooter_paper.toml
  *   inputs SHA-256:  e13c84af15af3f3e9a79f4b1fc63c3ef0ced5fad432469fbcbb7414a07df42c9
- *   content SHA-256: 089be0ab0685395418ca49e3ab956c9864a30dfb5a273ec728edd31d29771b97
+ *   content SHA-256: cec2739e249b96017ddc857d288b368fb142d179ea67628acba799fdba8e677d
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -54,6 +54,18 @@ static const float scooter_paper_fuzzy_fuzzy_soc_pct[SCOOTER_PAPER_FUZZY_FUZZY_S
 #define SCOOTER_PAPER_FUZZY_FUZZY_MOTOR_POWER_KW_N 6
 static const float scooter_paper_fuzzy_fuzzy_motor_power_kW[SCOOTER_PAPER_FUZZY_FUZZY_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
     -1.94713092f, 0.0771581084f, 2.11129856f, 4.15905619f, 5.47413635f, 5.75026846f,
+};
+
+/* fuzzy_state_soc_pct [%]: stateful manager: SOC set centres (ON .. SE) */
+#define SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N 7
+static const float scooter_paper_fuzzy_fuzzy_state_soc_pct[SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N] CF_GEN_UNUSED = {
+    0.0f, 40.0f, 50.0f, 52.0f, 78.0f, 80.0f, 100.0f,
+};
+
+/* fuzzy_state_motor_power_kW [kW]: stateful manager: motor electrical power set centres */
+#define SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N 6
+static const float scooter_paper_fuzzy_fuzzy_state_motor_power_kW[SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
+    0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f,
 };
 
 /* ---- tables ---- */
@@ -111,6 +123,82 @@ static inline float scooter_paper_fuzzy_fuzzy_battery_power_kW_lookup(float fuzz
     return cf_lut2(scooter_paper_fuzzy_fuzzy_soc_pct, SCOOTER_PAPER_FUZZY_FUZZY_SOC_PCT_N, scooter_paper_fuzzy_fuzzy_motor_power_kW, SCOOTER_PAPER_FUZZY_FUZZY_MOTOR_POWER_KW_N,
                    scooter_paper_fuzzy_fuzzy_battery_power_kW, fuzzy_soc_pct, fuzzy_motor_power_kW);
 }
+
+/* fuzzy_state_off_battery_power_kW [kW]: stateful manager, generator off: battery power P_ba(SOC, P_m), the 42 rules' exact bilinear map
+ * axes: fuzzy_state_soc_pct [%] (rows, i) x fuzzy_state_motor_power_kW [kW] (columns, j)
+ * layout: row-major, fuzzy_state_motor_power_kW fastest: v[i*SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N + j] is the value at (fuzzy_state_soc_pct[i], fuzzy_state_motor_power_kW[j])
+ * ecu: yes
+ * interpolation: bilinear, clamped at the edges (identical to the rule form)
+ * sign_convention: > 0 battery discharges; the generator request is P_re = P_m - P_ba
+ */
+static const float scooter_paper_fuzzy_fuzzy_state_off_battery_power_kW[SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N * SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
+    /* i = 0: fuzzy_state_soc_pct = 0 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 1: fuzzy_state_soc_pct = 40 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 2: fuzzy_state_soc_pct = 50 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 3: fuzzy_state_soc_pct = 52 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    /* i = 4: fuzzy_state_soc_pct = 78 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    /* i = 5: fuzzy_state_soc_pct = 80 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    /* i = 6: fuzzy_state_soc_pct = 100 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+};
+/* Bilinear interpolation over (fuzzy_state_soc_pct, fuzzy_state_motor_power_kW), clamped at the edges. */
+static inline float scooter_paper_fuzzy_fuzzy_state_off_battery_power_kW_lookup(float fuzzy_state_soc_pct, float fuzzy_state_motor_power_kW) {
+    return cf_lut2(scooter_paper_fuzzy_fuzzy_state_soc_pct, SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N, scooter_paper_fuzzy_fuzzy_state_motor_power_kW, SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N,
+                   scooter_paper_fuzzy_fuzzy_state_off_battery_power_kW, fuzzy_state_soc_pct, fuzzy_state_motor_power_kW);
+}
+
+/* fuzzy_state_on_battery_power_kW [kW]: stateful manager, generator on: battery power P_ba(SOC, P_m), the 42 rules' exact bilinear map
+ * axes: fuzzy_state_soc_pct [%] (rows, i) x fuzzy_state_motor_power_kW [kW] (columns, j)
+ * layout: row-major, fuzzy_state_motor_power_kW fastest: v[i*SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N + j] is the value at (fuzzy_state_soc_pct[i], fuzzy_state_motor_power_kW[j])
+ * ecu: yes
+ * interpolation: bilinear, clamped at the edges (identical to the rule form)
+ * sign_convention: > 0 battery discharges; the generator request is P_re = P_m - P_ba
+ */
+static const float scooter_paper_fuzzy_fuzzy_state_on_battery_power_kW[SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N * SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N] CF_GEN_UNUSED = {
+    /* i = 0: fuzzy_state_soc_pct = 0 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 1: fuzzy_state_soc_pct = 40 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 2: fuzzy_state_soc_pct = 50 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 3: fuzzy_state_soc_pct = 52 */
+    -2.5f, -1.5f, -0.5f, 0.5f, 1.5f, 2.5f,
+    /* i = 4: fuzzy_state_soc_pct = 78 */
+    -1.5f, -0.5f, 0.5f, 1.5f, 2.5f, 3.5f,
+    /* i = 5: fuzzy_state_soc_pct = 80 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+    /* i = 6: fuzzy_state_soc_pct = 100 */
+    0.5f, 1.5f, 2.5f, 3.5f, 4.5f, 6.0f,
+};
+/* Bilinear interpolation over (fuzzy_state_soc_pct, fuzzy_state_motor_power_kW), clamped at the edges. */
+static inline float scooter_paper_fuzzy_fuzzy_state_on_battery_power_kW_lookup(float fuzzy_state_soc_pct, float fuzzy_state_motor_power_kW) {
+    return cf_lut2(scooter_paper_fuzzy_fuzzy_state_soc_pct, SCOOTER_PAPER_FUZZY_FUZZY_STATE_SOC_PCT_N, scooter_paper_fuzzy_fuzzy_state_motor_power_kW, SCOOTER_PAPER_FUZZY_FUZZY_STATE_MOTOR_POWER_KW_N,
+                   scooter_paper_fuzzy_fuzzy_state_on_battery_power_kW, fuzzy_state_soc_pct, fuzzy_state_motor_power_kW);
+}
+
+/* fuzzy_state_p_start_kW [kW]: stateful manager: start when the off-map asks for P_re >= this
+ * scalar
+ * ecu: yes
+ */
+static const float scooter_paper_fuzzy_fuzzy_state_p_start_kW CF_GEN_UNUSED = 1.0f;
+
+/* fuzzy_state_p_stop_kW [kW]: stateful manager: stop when the on-map asks for P_re < this
+ * scalar
+ * ecu: yes
+ */
+static const float scooter_paper_fuzzy_fuzzy_state_p_stop_kW CF_GEN_UNUSED = 1.0f;
+
+/* fuzzy_state_min_on_time_s [s]: stateful manager: minimum generator on-time once started
+ * scalar
+ * ecu: yes
+ */
+static const float scooter_paper_fuzzy_fuzzy_state_min_on_time_s CF_GEN_UNUSED = 120.0f;
 
 #ifdef __cplusplus
 }  /* extern "C" */
