@@ -95,9 +95,7 @@ double FuzzySystem::evaluate_rules(double soc_pct, double pm_kW) const {
 FuzzyMap::FuzzyMap(const FuzzySystem& f) {
   auto problems = f.check("fuzzy system");
   if (!problems.empty()) throw UserError(problems);
-  std::array<double, kFuzzyRules> z{};
-  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
-    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) z[s * kFuzzyPmSets + p] = f.consequent_kW(s, p);
+  const std::array<double, kFuzzyRules> z = f.map_kW();
   const int rc = cf_fuzzy_map_bind(&map_, f.soc_peaks_pct.data(), f.pm_peaks_kW.data(), z.data());
   if (rc != CF_OK) throw UserError("fuzzy system", std::string("cf_fuzzy_map_bind: ") + cf_strerror(rc));
 }

@@ -65,6 +65,13 @@ struct FuzzySystem {
   double consequent_kW(std::size_t s, std::size_t p) const {
     return singletons_kW[static_cast<std::size_t>(rules[s * kFuzzyPmSets + p])];
   }
+  // All 42 consequents, [s * 6 + p] (kW): the exact bilinear map's values
+  // on the set peaks (cf_fuzzy_map.h's layout).
+  std::array<double, kFuzzyRules> map_kW() const {
+    std::array<double, kFuzzyRules> z{};
+    for (std::size_t j = 0; j < kFuzzyRules; ++j) z[j] = singletons_kW[static_cast<std::size_t>(rules[j])];
+    return z;
+  }
 };
 
 // Membership of x in triangular set i of a strong partition with `peaks`

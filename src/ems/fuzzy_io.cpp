@@ -294,20 +294,30 @@ FuzzySystem read_fll_file(const std::filesystem::path& file) {
   return fuzzy_from_fll(ss.str(), file.generic_string());
 }
 
+const FuzzyIndexAxes& fuzzy_index_axes() {
+  static const FuzzyIndexAxes a = [] {
+    auto idx_axis = [](const char* n, const char* desc, std::size_t count) {
+      std::vector<double> v;
+      for (std::size_t i = 0; i < count; ++i) v.push_back(static_cast<double>(i));
+      return TableAxis{n, "-", desc, v};
+    };
+    return FuzzyIndexAxes{idx_axis("fuzzy_soc_set", "SOC set index (0 ON .. 6 SE)", kFuzzySocSets),
+                          idx_axis("fuzzy_pm_set", "motor-power set index (0 .. 5)", kFuzzyPmSets),
+                          idx_axis("fuzzy_output_set", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)",
+                                   kFuzzyOutputs)};
+  }();
+  return a;
+}
+
 TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const std::string& description,
                          const Provenance& provenance) {
   TableSet s;
   s.name = name;
   s.description = description;
   s.provenance = provenance;
-  auto idx_axis = [](const char* n, const char* desc, std::size_t count) {
-    std::vector<double> v;
-    for (std::size_t i = 0; i < count; ++i) v.push_back(static_cast<double>(i));
-    return TableAxis{n, "-", desc, v};
-  };
-  const TableAxis s_idx = idx_axis("fuzzy_soc_set", "SOC set index (0 ON .. 6 SE)", kFuzzySocSets);
-  const TableAxis p_idx = idx_axis("fuzzy_pm_set", "motor-power set index (0 .. 5)", kFuzzyPmSets);
-  const TableAxis o_idx = idx_axis("fuzzy_output_set", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", kFuzzyOutputs);
+  const TableAxis& s_idx = fuzzy_index_axes().soc;
+  const TableAxis& p_idx = fuzzy_index_axes().pm;
+  const TableAxis& o_idx = fuzzy_index_axes().output;
   auto add = [&](const char* n, const char* unit, const char* desc, std::vector<TableAxis> axes, std::vector<double> v,
                  bool ecu) {
     Table& t = s.add(n, unit, desc, std::move(axes), std::move(v));
@@ -317,10 +327,8 @@ TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const st
   add("fuzzy_pm_peaks_kW", "kW", "motor-power set peaks", {p_idx}, {f.pm_peaks_kW.begin(), f.pm_peaks_kW.end()}, true);
   add("fuzzy_singletons_kW", "kW", "output singletons NLS .. PLS (battery power)", {o_idx},
       {f.singletons_kW.begin(), f.singletons_kW.end()}, false);
-  std::vector<double> rules, map;
-  for (int r : f.rules) rules.push_back(static_cast<double>(r));
-  for (std::size_t i = 0; i < kFuzzySocSets; ++i)
-    for (std::size_t j = 0; j < kFuzzyPmSets; ++j) map.push_back(f.consequent_kW(i, j));
+  const std::array<double, kFuzzyRules> z = f.map_kW();
+  std::vector<double> rules(f.rules.begin(), f.rules.end()), map(z.begin(), z.end());
   add("fuzzy_rule_consequent", "-", "rule table: output singleton index of rule (SOC set, P_m set)", {s_idx, p_idx},
       rules, false);
   const TableAxis soc_ax{"fuzzy_soc_pct", "%", "SOC set peaks (ON .. SE)",

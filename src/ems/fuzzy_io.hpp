@@ -31,6 +31,14 @@ namespace cf {
 // Shortest "%.{15,16,17}g" text that strtod reads back to exactly v.
 std::string exact_number(double v);
 
+// The index axes of the fuzzy tables every TableSet writes (rule tables,
+// peaks, singletons): fuzzy_soc_set 0 .. 6, fuzzy_pm_set 0 .. 5,
+// fuzzy_output_set 0 .. 12.
+struct FuzzyIndexAxes {
+  TableAxis soc, pm, output;
+};
+const FuzzyIndexAxes& fuzzy_index_axes();
+
 std::string fuzzy_to_fll(const FuzzySystem& f, const std::string& name);
 std::string fuzzy_to_fis(const FuzzySystem& f, const std::string& name);
 // The stateful manager (SPEC C.2) as ONE engine with a third input G, the

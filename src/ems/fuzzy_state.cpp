@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/format.hpp"
+#include "ems/fuzzy_io.hpp"
 
 namespace cf {
 
@@ -60,20 +61,17 @@ std::vector<Problem> FuzzyStateSystem::check(const std::string& where) const {
 
 FuzzyStateDecision fuzzy_state_step_rules(const FuzzyStateSystem& f, bool on, double on_time_s, double soc_pct,
                                           double pm_kW, double dt_s) {
-  const double p_re = pm_kW - f.engine(on).evaluate_rules(soc_pct, pm_kW);
-  if (!on && !(p_re >= f.p_start_kW)) return {false, 0.0, 0.0};                          // stays off
-  if (on && p_re < f.p_stop_kW && on_time_s >= f.min_on_time_s) return {false, 0.0, 0.0};  // stops
-  return {true, (on ? on_time_s : 0.0) + dt_s, p_re};                                       // starts or runs
+  // The rules of the present state's table, then the runtime's state machine.
+  cf_fuzzy_state_mem g{on ? 1 : 0, on_time_s};
+  const double p_re = cf_fuzzy_state_advance(f.p_start_kW, f.p_stop_kW, f.min_on_time_s, &g,
+                                             pm_kW - f.engine(on).evaluate_rules(soc_pct, pm_kW), dt_s);
+  return {g.on != 0, g.on_time_s, p_re};
 }
 
 void add_fuzzy_state_tables(TableSet& s, const FuzzyStateSystem& z) {
-  std::vector<double> si, oi, pi;
-  for (std::size_t i = 0; i < kFuzzySocSets; ++i) si.push_back(static_cast<double>(i));
-  for (std::size_t i = 0; i < kFuzzyPmSets; ++i) pi.push_back(static_cast<double>(i));
-  for (std::size_t i = 0; i < kFuzzyOutputs; ++i) oi.push_back(static_cast<double>(i));
-  const TableAxis s_idx{"fuzzy_soc_set", "-", "SOC set index (0 ON .. 6 SE)", si};
-  const TableAxis p_idx{"fuzzy_pm_set", "-", "motor-power set index (0 .. 5)", pi};
-  const TableAxis o_idx{"fuzzy_output_set", "-", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", oi};
+  const TableAxis& s_idx = fuzzy_index_axes().soc;
+  const TableAxis& p_idx = fuzzy_index_axes().pm;
+  const TableAxis& o_idx = fuzzy_index_axes().output;
   auto scalar = [&](const char* n, const char* unit, const char* desc, double v) {
     mark_ecu(s.add_scalar(n, unit, desc, v));
   };
@@ -86,10 +84,8 @@ void add_fuzzy_state_tables(TableSet& s, const FuzzyStateSystem& z) {
                         std::vector<double>(z.pm_peaks_kW.begin(), z.pm_peaks_kW.end())};
   for (const bool running : {false, true}) {
     const FuzzySystem e = z.engine(running);
-    std::vector<double> v, r;
-    for (std::size_t i = 0; i < kFuzzySocSets; ++i)
-      for (std::size_t j = 0; j < kFuzzyPmSets; ++j) v.push_back(e.consequent_kW(i, j));
-    for (int k : e.rules) r.push_back(static_cast<double>(k));
+    const std::array<double, kFuzzyRules> map = e.map_kW();
+    std::vector<double> v(map.begin(), map.end()), r(e.rules.begin(), e.rules.end());
     const std::string state = running ? "on" : "off";
     Table& t = s.add("fuzzy_state_" + state + "_battery_power_kW", "kW",
                      "stateful manager, generator " + state + ": battery power P_ba(SOC, P_m), the 42 rules' exact "
@@ -113,13 +109,7 @@ void add_fuzzy_state_tables(TableSet& s, const FuzzyStateSystem& z) {
 
 cf_fuzzy_state fuzzy_state_runtime(const FuzzyStateSystem& f) {
   if (auto problems = f.check("fuzzy_state system"); !problems.empty()) throw UserError(problems);
-  std::array<double, kFuzzyRules> off{}, on{};
-  const FuzzySystem e0 = f.engine(false), e1 = f.engine(true);
-  for (std::size_t s = 0; s < kFuzzySocSets; ++s)
-    for (std::size_t p = 0; p < kFuzzyPmSets; ++p) {
-      off[s * kFuzzyPmSets + p] = e0.consequent_kW(s, p);
-      on[s * kFuzzyPmSets + p] = e1.consequent_kW(s, p);
-    }
+  const std::array<double, kFuzzyRules> off = f.engine(false).map_kW(), on = f.engine(true).map_kW();
   cf_fuzzy_state rt{};
   const int rc = cf_fuzzy_state_bind(&rt, f.soc_peaks_pct.data(), f.pm_peaks_kW.data(), off.data(), on.data(),
                                      f.p_start_kW, f.p_stop_kW, f.min_on_time_s);

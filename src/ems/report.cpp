@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "ems/fuzzy_io.hpp"
 
 namespace cf {
 
@@ -244,9 +245,8 @@ TableSet scooter_table_set(const ScooterModel& m) {
                          std::vector<double>(f.soc_peaks_pct.begin(), f.soc_peaks_pct.end())};
   const TableAxis pm_ax{"fuzzy_motor_power_kW", "kW", "motor electrical power set centres",
                         std::vector<double>(f.pm_peaks_kW.begin(), f.pm_peaks_kW.end())};
-  std::vector<double> consequents;
-  for (std::size_t i = 0; i < kFuzzySocSets; ++i)
-    for (std::size_t j = 0; j < kFuzzyPmSets; ++j) consequents.push_back(f.consequent_kW(i, j));
+  const std::array<double, kFuzzyRules> z = f.map_kW();
+  std::vector<double> consequents(z.begin(), z.end());
   Table& map = s.add("fuzzy_battery_power_kW", "kW",
                      "battery power P_ba(SOC, P_m): the 42-rule fuzzy system as its exact bilinear map",
                      {soc_ax, pm_ax}, std::move(consequents));
@@ -254,13 +254,9 @@ TableSet scooter_table_set(const ScooterModel& m) {
   map.attributes["sign_convention"] = "> 0 battery discharges; generator P_re = P_m - P_ba, off below its minimum";
   map.attributes["interpolation"] = "bilinear, clamped at the edges (identical to the rule form)";
 
-  std::vector<double> si, oi, pi;
-  for (std::size_t i = 0; i < kFuzzySocSets; ++i) si.push_back(static_cast<double>(i));
-  for (std::size_t i = 0; i < kFuzzyPmSets; ++i) pi.push_back(static_cast<double>(i));
-  for (std::size_t i = 0; i < kFuzzyOutputs; ++i) oi.push_back(static_cast<double>(i));
-  const TableAxis s_idx{"fuzzy_soc_set", "-", "SOC set index (0 ON .. 6 SE)", si};
-  const TableAxis p_idx{"fuzzy_pm_set", "-", "motor-power set index (0 .. 5)", pi};
-  const TableAxis o_idx{"fuzzy_output_set", "-", "output singleton index (0 NLS .. 6 ZE .. 12 PLS)", oi};
+  const TableAxis& s_idx = fuzzy_index_axes().soc;
+  const TableAxis& p_idx = fuzzy_index_axes().pm;
+  const TableAxis& o_idx = fuzzy_index_axes().output;
   std::vector<double> rules;
   for (int r : f.rules) rules.push_back(static_cast<double>(r));
   s.add("fuzzy_rule_consequent", "-", "rule table: output singleton index of rule (SOC set, P_m set)", {s_idx, p_idx},

@@ -30,26 +30,34 @@ void cf_fuzzy_state_reset(cf_fuzzy_state_mem *g, int on) {
   g->on_time_s = 0.0;
 }
 
+double cf_fuzzy_state_advance(double p_start_kW, double p_stop_kW, double min_on_time_s, cf_fuzzy_state_mem *g,
+                              double p_re_kW, double dt_s) {
+  double out = p_re_kW;
+  if (g->on == 0) {
+    if (p_re_kW >= p_start_kW) { /* starts */
+      g->on = 1;
+      g->on_time_s = dt_s;
+    } else { /* stays off */
+      out = 0.0;
+    }
+  } else if ((p_re_kW < p_stop_kW) && (g->on_time_s >= min_on_time_s)) { /* stops */
+    g->on = 0;
+    g->on_time_s = 0.0;
+    out = 0.0;
+  } else { /* runs */
+    g->on_time_s += dt_s;
+  }
+  return out;
+}
+
 int cf_fuzzy_state_step(const cf_fuzzy_state *s, cf_fuzzy_state_mem *g, double soc_pct, double pm_kW, double dt_s,
                         double *p_re_kW) {
-  double p_re;
+  const cf_fuzzy_map *map;
   if ((s == NULL) || (g == NULL) || (p_re_kW == NULL)) return CF_ERR_NULL;
   *p_re_kW = 0.0;
   if (!isfinite(soc_pct) || !isfinite(pm_kW) || !isfinite(dt_s) || !(dt_s > 0.0)) return CF_ERR_BADINPUT;
-  if (g->on == 0) {
-    p_re = pm_kW - cf_fuzzy_map_eval(&s->off, soc_pct, pm_kW);
-    if (!(p_re >= s->p_start_kW)) return CF_OK; /* stays off */
-    g->on = 1;
-    g->on_time_s = 0.0;
-  } else {
-    p_re = pm_kW - cf_fuzzy_map_eval(&s->on, soc_pct, pm_kW);
-    if ((p_re < s->p_stop_kW) && (g->on_time_s >= s->min_on_time_s)) {
-      g->on = 0;
-      g->on_time_s = 0.0;
-      return CF_OK; /* stops */
-    }
-  }
-  g->on_time_s += dt_s;
-  *p_re_kW = p_re;
+  map = (g->on == 0) ? &s->off : &s->on;
+  *p_re_kW = cf_fuzzy_state_advance(s->p_start_kW, s->p_stop_kW, s->min_on_time_s, g,
+                                    pm_kW - cf_fuzzy_map_eval(map, soc_pct, pm_kW), dt_s);
   return CF_OK;
 }

@@ -62,6 +62,17 @@ int cf_fuzzy_state_bind(cf_fuzzy_state *s, const double *soc_peaks_pct, const do
                         const double *off_map_kW, const double *on_map_kW, double p_start_kW, double p_stop_kW,
                         double min_on_time_s);
 
+/* The state machine alone, what cf_fuzzy_state_step does after its map
+ * lookup: p_re_kW is the request the map of the present state (g->on) asks
+ * for. Off: start when p_re_kW >= p_start_kW. On: stop when p_re_kW <
+ * p_stop_kW once g->on_time_s >= min_on_time_s. Advances *g (the on-time
+ * counts the step just decided) and returns the request (kW, 0 when the
+ * decision is off). No checks: *g valid, the numbers finite, dt_s > 0.
+ * calforge's rule-form reference (ems/fuzzy_state.hpp) calls it too, so the
+ * state machine is written once. */
+double cf_fuzzy_state_advance(double p_start_kW, double p_stop_kW, double min_on_time_s, cf_fuzzy_state_mem *g,
+                              double p_re_kW, double dt_s);
+
 /* The state at the start of a run: on (1) or off (0), on for no time yet. */
 void cf_fuzzy_state_reset(cf_fuzzy_state_mem *g, int on);
 
