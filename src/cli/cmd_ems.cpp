@@ -4,6 +4,8 @@
 // (atomically, after everything is computed).
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -29,7 +31,8 @@ namespace cf::cli {
 namespace {
 
 struct RunOptions {
-  std::string config, strategy, cycle, trace, tables;
+  std::string config, strategy, cycle, trace;
+  std::vector<std::string> tables;  // tuned systems: .fll (memoryless or stateful) or .h5 (both)
   std::optional<int> repeat;
   std::optional<double> grade_pct, soc0_pct, dt_s;
   std::optional<double> max_memory_GB;  // bound of the run's memory estimate (core/memory_budget)
@@ -37,23 +40,45 @@ struct RunOptions {
   bool progress = false;  // DP progress lines on stderr when it is not a terminal
 };
 
-// The shipped tuned system: tables/<config stem>_fuzzy.fll beside the calib folder.
-std::filesystem::path shipped_tuned(const ScooterModel& m) {
-  return calib_dir().parent_path() / "tables" / (m.name + "_fuzzy.fll");
-}
+// Which tuned systems a command needs (a missing one is then an error; the
+// others are loaded when there).
+struct TunedNeed {
+  bool memoryless = false, stateful = false;
+};
 
-// Loads the tuned system into m: from --tables, or the shipped one. `required`:
-// a missing shipped file is an error (strategy tuned) rather than skipped (compare).
-void load_tuned(ScooterModel& m, const std::string& tables, bool required) {
-  if (!tables.empty()) {
-    m.tuned_fuzzy = read_fuzzy_tables(tables);
-    return;
+// Loads the tuned systems into m: from the --tables files (an .fll holds the
+// memoryless system or, with its input G, the stateful one; an .h5 of
+// `calforge ems tune` / `calforge run` holds both), else the shipped
+// tables/<config>_fuzzy.fll and tables/<config>_fuzzy_state.fll beside the
+// calib folder when they exist.
+void load_tuned(ScooterModel& m, const std::vector<std::string>& tables, TunedNeed need) {
+  for (const auto& t : tables) {
+    const std::filesystem::path p(t);
+    if (p.extension() == ".h5") {
+      m.tuned_fuzzy = read_fuzzy_tables(p);
+      m.tuned_fuzzy_state = read_fuzzy_state_tables(p);
+    } else {
+      std::ifstream in(p);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (in && fll_is_stateful(ss.str())) m.tuned_fuzzy_state = read_fuzzy_state_tables(p);
+      else m.tuned_fuzzy = read_fuzzy_tables(p);
+    }
   }
-  const auto p = shipped_tuned(m);
-  if (std::filesystem::exists(p)) m.tuned_fuzzy = read_fuzzy_tables(p);
-  else if (required)
-    throw UserError("--tables", "no tuned system given and the shipped " + p.generic_string() +
-                                    " does not exist (run `calforge ems tune` or `calforge run`)");
+  const std::filesystem::path dir = calib_dir().parent_path() / "tables";
+  const std::filesystem::path pm = dir / (m.name + "_fuzzy.fll"), ps = dir / (m.name + "_fuzzy_state.fll");
+  if (tables.empty()) {
+    if (std::filesystem::exists(pm)) m.tuned_fuzzy = read_fuzzy_tables(pm);
+    if (std::filesystem::exists(ps)) m.tuned_fuzzy_state = read_fuzzy_state_tables(ps);
+  }
+  auto missing = [&](const std::filesystem::path& shipped, const char* what) {
+    throw UserError("--tables", std::string("no tuned ") + what + " given" +
+                                    (tables.empty() ? " and the shipped " + shipped.generic_string() + " does not exist"
+                                                    : " among the --tables files") +
+                                    " (run `calforge ems tune` or `calforge run`)");
+  };
+  if (need.memoryless && !m.tuned_fuzzy) missing(pm, "fuzzy system");
+  if (need.stateful && !m.tuned_fuzzy_state) missing(ps, "stateful fuzzy system");
 }
 
 EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec& defaults) {
@@ -80,7 +105,8 @@ void run_simulate(const RunOptions& o) {
   const StrategyKind kind = parse_strategy(o.strategy);
   ScooterModel m = load_scooter_config(o.config);
   m.dp_progress = progress_mode(o.progress);
-  if (kind == StrategyKind::tuned) load_tuned(m, o.tables, true);
+  if (kind == StrategyKind::tuned || kind == StrategyKind::tuned_state)
+    load_tuned(m, o.tables, {kind == StrategyKind::tuned, kind == StrategyKind::tuned_state});
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{o.cycle, 1, 0.0, m.config.ems.soc0, m.config.ems.dt_s});
   check_run_memory(m, o, s, !o.trace.empty(), kind == StrategyKind::dp);
   const EmsDemandProfile prof = make_ems_profile(m, s);
@@ -101,7 +127,7 @@ void run_simulate(const RunOptions& o) {
 void run_compare(const RunOptions& o) {
   ScooterModel m = load_scooter_config(o.config);
   m.dp_progress = progress_mode(o.progress);
-  load_tuned(m, o.tables, !o.tables.empty());
+  load_tuned(m, o.tables, {});
   const ExperimentParams& x = m.config.experiments;
   const EmsRunSpec s = spec_of(m, o, EmsRunSpec{x.hybrid_cycle, x.hybrid_repeat, x.hybrid_grade_pct, x.hybrid_soc0,
                                           m.config.ems.dt_s});
@@ -131,43 +157,58 @@ void run_tune(const TuneCmdOptions& o) {
   t.seed = o.seed ? *o.seed : static_cast<unsigned>(m.config.tune.seed);
   t.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   t.progress = progress_mode(o.progress);
+  // Both tuned systems of SPEC C.2: the memoryless `tuned` and the stateful `tuned_state`.
   const TuneResult r = tune_fuzzy(m, t);
+  const TuneStateResult rs = tune_fuzzy_state(m, t);
   m.tuned_fuzzy = r.tuned;
-  const std::string name = m.name + "_fuzzy";
-  TableSet set = fuzzy_table_set(r.tuned, name, "Tuned fuzzy energy manager of " + m.name +
-                                                    " (calforge ems tune, SPEC C.2)", m.provenance);
-  add_fuzzy_state_tables(set, m.fuzzy_state);  // calforge-rt's --manager fuzzy_state
+  m.tuned_fuzzy_state = rs.tuned;
+  const std::string name = m.name + "_fuzzy", zname = m.name + "_fuzzy_state";
+  TableSet set = fuzzy_table_set(r.tuned, name, "Tuned fuzzy energy managers of " + m.name +
+                                                    ", memoryless and stateful (calforge ems tune, SPEC C.2)",
+                                 m.provenance);
+  add_fuzzy_state_tables(set, rs.tuned);  // calforge-rt's --manager fuzzy_state
   // Validation runs: reported, never used by the tuner.
   std::string val;
   for (const auto& v : m.config.tune.validation) {
     const EmsDemandProfile p = make_tune_run_profile(m, v);
-    const EmsResult d = simulate_ems(m, p, StrategyKind::fuzzy, v.soc0);
-    const EmsResult tu = simulate_ems(m, p, StrategyKind::tuned, v.soc0);
-    val += "  validation " + tune_run_label(v) + ": SOC-corrected fuel default " + num(d.fuel_soc_corrected_g, 6) +
-           " g, tuned " + num(tu.fuel_soc_corrected_g, 6) + " g\n";
+    auto fuel = [&](StrategyKind k) { return num(simulate_ems(m, p, k, v.soc0).fuel_soc_corrected_g, 6); };
+    val += "  validation " + tune_run_label(v) + ": SOC-corrected fuel default " + fuel(StrategyKind::fuzzy) +
+           " g, tuned " + fuel(StrategyKind::tuned) + " g; stateful default " + fuel(StrategyKind::fuzzy_state) +
+           " g, tuned_state " + fuel(StrategyKind::tuned_state) + " g\n";
   }
   // With the plant, so that calforge-rt runs the tuned file as it is.
   const OutputFiles f = write_table_outputs(o.out, set, "", scooter_plant_table_set(m));
   const std::filesystem::path fll = std::filesystem::path(o.out) / (name + ".fll");
+  const std::filesystem::path zfll = std::filesystem::path(o.out) / (zname + ".fll");
   write_file_atomic(fll, fuzzy_to_fll(r.tuned, name));
-  std::cout << r.report() << val << "wrote " << f.h5.generic_string() << ", " << f.header.generic_string() << ", " << f.plant_header.generic_string() << ", "
-            << fll.generic_string() << "\n";
+  write_file_atomic(zfll, fuzzy_state_to_fll(rs.tuned, zname));
+  std::cout << r.report() << rs.report() << val << "wrote " << f.h5.generic_string() << ", "
+            << f.header.generic_string() << ", " << f.plant_header.generic_string() << ", " << fll.generic_string()
+            << ", " << zfll.generic_string() << "\n";
 }
 
 struct ExportCmdOptions {
-  std::string config, format, system = "tuned", tables, out;
+  std::string config, format, system = "tuned", out;
+  std::vector<std::string> tables;
 };
 
 void run_export_fuzzy(const ExportCmdOptions& o) {
   ScooterModel m = load_scooter_config(o.config);
-  FuzzySystem f = m.fuzzy;
-  std::string name = m.name + "_fuzzy_default";
-  if (o.system == "tuned") {
-    load_tuned(m, o.tables, true);
-    f = *m.tuned_fuzzy;
-    name = m.name + "_fuzzy";
+  const bool fll = o.format == "fll";
+  std::string text;
+  if (o.system == "default") {
+    text = fll ? fuzzy_to_fll(m.fuzzy, m.name + "_fuzzy_default") : fuzzy_to_fis(m.fuzzy, m.name + "_fuzzy_default");
+  } else if (o.system == "tuned") {
+    load_tuned(m, o.tables, {true, false});
+    text = fll ? fuzzy_to_fll(*m.tuned_fuzzy, m.name + "_fuzzy") : fuzzy_to_fis(*m.tuned_fuzzy, m.name + "_fuzzy");
+  } else if (o.system == "fuzzy_state") {
+    const std::string n = m.name + "_fuzzy_state_default";
+    text = fll ? fuzzy_state_to_fll(m.fuzzy_state, n) : fuzzy_state_to_fis(m.fuzzy_state, n);
+  } else {  // tuned_state
+    load_tuned(m, o.tables, {false, true});
+    const std::string n = m.name + "_fuzzy_state";
+    text = fll ? fuzzy_state_to_fll(*m.tuned_fuzzy_state, n) : fuzzy_state_to_fis(*m.tuned_fuzzy_state, n);
   }
-  const std::string text = o.format == "fll" ? fuzzy_to_fll(f, name) : fuzzy_to_fis(f, name);
   if (o.out.empty()) {
     std::cout << text;
     return;
@@ -214,20 +255,25 @@ void add_ems_command(CLI::App& app) {
   sim->add_option("--strategy", so->strategy, "Strategy: " + names)->required()->check(CLI::IsMember(strategy_names()));
   add_run_options(sim, *so, true);
   sim->add_option("--trace", so->trace, "Write the time series to this HDF5 file");
-  sim->add_option("--tables", so->tables, "Tuned system for --strategy tuned (.fll or .h5; default tables/<config>_fuzzy.fll)");
+  sim->add_option("--tables", so->tables,
+                  "Tuned systems for --strategy tuned / tuned_state (.fll, memoryless or stateful, or the .h5 of "
+                  "`ems tune` holding both; default tables/<config>_fuzzy.fll and _fuzzy_state.fll)");
   sim->callback([so] { run_simulate(*so); });
 
   auto co = std::make_shared<RunOptions>();
   CLI::App* cmp = ems->add_subcommand("compare", "Every strategy on the same run (default: experiment 2's run)");
   cmp->add_option("--config", co->config, "Scooter config (TOML)")->required();
   add_run_options(cmp, *co, false);
-  cmp->add_option("--tables", co->tables, "Tuned system (.fll or .h5; default: the shipped one if present)");
+  cmp->add_option("--tables", co->tables,
+                  "Tuned systems (.fll or .h5, as for simulate; default: the shipped ones if present)");
   cmp->callback([co] { run_compare(*co); });
 
   auto to = std::make_shared<TuneCmdOptions>();
-  CLI::App* tu = ems->add_subcommand("tune", "Tune the fuzzy system's peaks and singletons (SPEC C.2)");
+  CLI::App* tu = ems->add_subcommand(
+      "tune", "Tune the fuzzy systems, memoryless and stateful: peaks, singletons, rules, thresholds (SPEC C.2)");
   tu->add_option("--config", to->config, "Scooter config (TOML)")->required();
-  tu->add_option("--out", to->out, "Output folder for <config>_fuzzy.h5 / .h / .fll (default .)");
+  tu->add_option("--out", to->out,
+                 "Output folder for <config>_fuzzy.h5 / .h / .fll and <config>_fuzzy_state.fll (default .)");
   tu->add_option("--seed", to->seed, "Seed of the starts (default: the config's tune.seed)");
   tu->add_option("--jobs", to->jobs, "Threads (default: all cores; the result does not depend on it)");
   tu->add_flag("--progress", to->progress,
@@ -238,9 +284,11 @@ void add_ems_command(CLI::App& app) {
   CLI::App* xp = ems->add_subcommand("export", "The fuzzy system as FLL (fuzzylite) or FIS (MATLAB)");
   xp->add_option("--config", xo->config, "Scooter config (TOML)")->required();
   xp->add_option("--format", xo->format, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
-  xp->add_option("--system", xo->system, "default (the config's) or tuned (default)")
-      ->check(CLI::IsMember({"default", "tuned"}));
-  xp->add_option("--tables", xo->tables, "Tuned system (.fll or .h5; default tables/<config>_fuzzy.fll)");
+  xp->add_option("--system", xo->system,
+                 "default (the config's [fuzzy]), tuned (default), fuzzy_state (the config's [fuzzy_state]) or "
+                 "tuned_state")
+      ->check(CLI::IsMember({"default", "tuned", "fuzzy_state", "tuned_state"}));
+  xp->add_option("--tables", xo->tables, "Tuned systems (.fll or .h5, as for simulate; default the shipped ones)");
   xp->add_option("--out", xo->out, "Output file (default: stdout)");
   xp->callback([xo] { run_export_fuzzy(*xo); });
 

@@ -29,7 +29,8 @@ namespace {
 struct RunOptions {
   std::string out = "tables";
   // Reuse these tuned scooter fuzzy systems (.fll/.h5) instead of tuning:
-  // one per scooter config, each named <config stem>_fuzzy.<ext>.
+  // per scooter config <config stem>_fuzzy.<ext> and _fuzzy_state.<ext> (or
+  // the .h5 alone, which holds both).
   std::vector<std::string> tuned_fuzzy;
   unsigned seed = 1;        // the scooter tuner's seed (fixed: the committed tables)
   bool progress = false;    // periodic progress lines on stderr when it is not a terminal
@@ -40,18 +41,30 @@ const char* const kShippedEvConfigs[] = {"ev_thesis.toml", "ev_realistic.toml"};
 // SPEC B.5: the paper's plant and the realistic one, side by side.
 const char* const kShippedScooterConfigs[] = {"scooter_paper.toml", "scooter_rex.toml"};
 
-// The --tuned-fuzzy file of scooter config `name` (empty: none given, tune),
-// by its stem <name>_fuzzy. Throws UserError when files were given but none
-// is this config's (reusing some and tuning others would mix a minutes-long
-// tune into a run that asked to skip it).
-std::filesystem::path tuned_file_of(const std::vector<std::string>& files, const std::string& name) {
+// The --tuned-fuzzy files of scooter config `name` (both empty: none given,
+// tune): the memoryless system by its stem <name>_fuzzy (.fll or .h5), the
+// stateful one by <name>_fuzzy_state (.fll or .h5) or, when that is not
+// given, from <name>_fuzzy.h5 (the tuned system's file carries both). Throws
+// UserError when files were given but not both of this config's (reusing
+// some and tuning others would mix a minute-long tune into a run that asked
+// to skip it).
+std::pair<std::filesystem::path, std::filesystem::path> tuned_files_of(const std::vector<std::string>& files,
+                                                                       const std::string& name) {
   if (files.empty()) return {};
-  for (const auto& f : files)
-    if (std::filesystem::path(f).stem().string() == name + "_fuzzy") return f;
+  std::filesystem::path memoryless, stateful;
+  for (const auto& f : files) {
+    const std::string stem = std::filesystem::path(f).stem().string();
+    if (stem == name + "_fuzzy") memoryless = f;
+    if (stem == name + "_fuzzy_state") stateful = f;
+  }
+  if (stateful.empty() && memoryless.extension() == ".h5") stateful = memoryless;
+  if (!memoryless.empty() && !stateful.empty()) return {memoryless, stateful};
   std::string given;
   for (const auto& f : files) given += (given.empty() ? "" : ", ") + f;
-  throw UserError("--tuned-fuzzy", given + ": none is " + name + "'s (a file named " + name +
-                                       "_fuzzy.fll or .h5, e.g. tables/" + name + "_fuzzy.fll); give one per scooter config");
+  throw UserError("--tuned-fuzzy", given + ": " + name + "'s " + (memoryless.empty() ? "tuned system" : "tuned stateful system") +
+                                       " is not among them (give " + name + "_fuzzy.fll and " + name +
+                                       "_fuzzy_state.fll, or " + name + "_fuzzy.h5, e.g. from tables/, for every "
+                                       "scooter config)");
 }
 
 // The last step: scripts/report.py writes <out>/report.html (figures and summary
@@ -121,9 +134,9 @@ void write_report(const std::string& out) {
 
 void run_main_job(const RunOptions& o) {
   check_output_dir(o.out);  // before minutes of work: a bad --out fails at once
-  std::vector<std::filesystem::path> tuned;  // likewise a --tuned-fuzzy list that misses a config
+  std::vector<std::pair<std::filesystem::path, std::filesystem::path>> tuned;  // likewise a --tuned-fuzzy list that misses a config
   for (const char* name : kShippedScooterConfigs)
-    tuned.push_back(tuned_file_of(o.tuned_fuzzy, std::filesystem::path(name).stem().string()));
+    tuned.push_back(tuned_files_of(o.tuned_fuzzy, std::filesystem::path(name).stem().string()));
   // Compute everything first, then write: a failing config writes nothing.
   // Progress (stderr) covers the compute steps: each EV regen build, each
   // scooter build (with its tune), each EV experiment matrix, the exports;
@@ -143,8 +156,9 @@ void run_main_job(const RunOptions& o) {
     }
     for (std::size_t i = 0; i < kScooter; ++i) {
       const char* name = kShippedScooterConfigs[i];
-      progress.status(std::string(tuned[i].empty() ? "tuning and comparing " : "comparing ") + name);
-      scooters.push_back(build_scooter(calib_dir() / name, {tuned[i], o.seed, jobs, ProgressMode::kOff}));
+      progress.status(std::string(tuned[i].first.empty() ? "tuning and comparing " : "comparing ") + name);
+      scooters.push_back(
+          build_scooter(calib_dir() / name, {tuned[i].first, tuned[i].second, o.seed, jobs, ProgressMode::kOff}));
       progress.tick();
     }
     // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
@@ -174,7 +188,9 @@ void run_main_job(const RunOptions& o) {
   }
   for (const auto& b : scooters) {
     std::cout << "== " << b.model.name << " (" << b.model.provenance.config_name << ")\n" << b.summary
-              << "fuzzy system " << b.tune_source << "\n" << (b.tune ? b.tune->report() : std::string()) << b.comparison_text
+              << "fuzzy system " << b.tune_source << "\n" << (b.tune ? b.tune->report() : std::string())
+              << "stateful fuzzy system " << b.tune_state_source << "\n"
+              << (b.tune_state ? b.tune_state->report() : std::string()) << b.comparison_text
               << "wrote";
     for (const auto& f : write_scooter_outputs(o.out, b)) std::cout << " " << f.generic_string();
     std::cout << "\n";
@@ -210,9 +226,10 @@ void add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "The main job: every table and report for the shipped configs");
   cmd->add_option("--out", opts->out, "Output folder (default tables/)");
   cmd->add_option("--tuned-fuzzy", opts->tuned_fuzzy,
-                  "Reuse these tuned scooter fuzzy systems (.fll or .h5), one per scooter config, each named "
-                  "<config>_fuzzy (e.g. tables/scooter_paper_fuzzy.fll tables/scooter_rex_fuzzy.fll), instead of "
-                  "tuning them (the sanitizer test does; the Release run in scripts/test.sh tunes)");
+                  "Reuse these tuned scooter fuzzy systems instead of tuning them, for every scooter config "
+                  "<config>_fuzzy.fll and <config>_fuzzy_state.fll (the memoryless and the stateful one), or "
+                  "<config>_fuzzy.h5 which holds both (the sanitizer test does; the Release run in "
+                  "scripts/test.sh tunes)");
   cmd->add_option("--seed", opts->seed, "Seed of the scooter fuzzy tuner (default 1)");
   cmd->add_flag("--progress", opts->progress,
                 "Progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");

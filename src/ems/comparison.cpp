@@ -22,6 +22,7 @@ EmsComparison compare_strategies(const ScooterModel& m, const EmsDemandProfile& 
   for (const auto& name : strategy_names()) {
     const StrategyKind k = parse_strategy(name);
     if (k == StrategyKind::tuned && !m.tuned_fuzzy) continue;
+    if (k == StrategyKind::tuned_state && !m.tuned_fuzzy_state) continue;
     c.runs.push_back(simulate_ems(m, prof, k, soc0));
   }
   return c;

@@ -14,7 +14,7 @@ namespace cf {
 
 struct EmsComparison {
   std::string label;  // "300 x ece15, grade 5 %, SOC0 65 %"
-  std::vector<EmsResult> runs;  // electric .. dp (tuned only when the model has a tuned system); dp last
+  std::vector<EmsResult> runs;  // electric .. dp (tuned / tuned_state only when the model has them); dp last
   // The run's steps beyond the motor's envelope (a capped profile; the same for every strategy).
   int envelope_capped_steps = 0;
   double envelope_shortfall_J = 0, envelope_torque_excess_max = 0, envelope_worst_time_s = 0;
@@ -22,7 +22,7 @@ struct EmsComparison {
   double gap_to_dp_pct(const EmsResult& r) const;
 };
 
-// electric, thermostat, follower, fuzzy, [tuned], ecms, dp.
+// electric, thermostat, follower, fuzzy, [tuned], fuzzy_state, [tuned_state], ecms, dp.
 EmsComparison compare_strategies(const ScooterModel& m, const EmsDemandProfile& prof, double soc0,
                                  const std::string& label);
 

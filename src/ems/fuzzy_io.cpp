@@ -173,10 +173,32 @@ int index_of(const std::array<const char*, N>& names, const std::string& s) {
 }
 }  // namespace
 
-FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
+namespace {
+
+// What an FLL of calforge's structure holds: the memoryless system (`f`), or
+// with `stateful` the stateful one (f: the off table, on: the on table, and
+// the state machine's numbers from the engine's description).
+struct FllParsed {
+  FuzzySystem f, on;
+  double p_start_kW = NAN, p_stop_kW = NAN, min_on_time_s = NAN;
+};
+
+// The number after `key` in `text` up to `unit` (e.g. " kW"), or NaN.
+double number_after(const std::string& text, const std::string& key, const std::string& unit) {
+  const std::size_t i = text.find(key);
+  if (i == std::string::npos) return NAN;
+  const std::size_t from = i + key.size(), to = text.find(unit, from);
+  double v = NAN;
+  if (to == std::string::npos || !parse_real(text.substr(from, to - from), v)) return NAN;
+  return v;
+}
+
+FllParsed parse_fll(const std::string& text, const std::string& where, bool stateful) {
   Problems pr;
-  FuzzySystem f;
+  FllParsed out;
+  FuzzySystem& f = out.f;
   f.rules.fill(-1);
+  out.on.rules.fill(-1);
   std::array<const char*, kFuzzyPmSets> pm_names{};
   for (std::size_t i = 0; i < kFuzzyPmSets; ++i) pm_names[i] = kPmNames[i];
   std::array<double, kFuzzySocSets * 3> soc_tri{};
@@ -197,12 +219,21 @@ FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
       section = w[0];
       continue;
     }
-    if (w[0] == "InputVariable:" || w[0] == "OutputVariable:") {
-      section = w.size() > 1 ? w[0] + w[1] : w[0];
-      if (section != "InputVariable:SOC" && section != "InputVariable:Pm" && section != "OutputVariable:Pba")
-        pr.add(at(), "\"" + line + "\": calforge's FLL has inputs SOC, Pm and output Pba only");
+    if (section == "Engine:" && w[0] == "description:" && stateful) {
+      out.p_start_kW = number_after(line, "start when off and P_re >= ", " kW");
+      out.p_stop_kW = number_after(line, "stop when on and P_re < ", " kW");
+      out.min_on_time_s = number_after(line, "after at least ", " s on");
       continue;
     }
+    if (w[0] == "InputVariable:" || w[0] == "OutputVariable:") {
+      section = w.size() > 1 ? w[0] + w[1] : w[0];
+      if (section != "InputVariable:SOC" && section != "InputVariable:Pm" && section != "OutputVariable:Pba" &&
+          !(stateful && section == "InputVariable:G"))
+        pr.add(at(), "\"" + line + "\": calforge's FLL has inputs SOC, Pm" + (stateful ? ", G" : "") +
+                         " and output Pba only");
+      continue;
+    }
+    if (section == "InputVariable:G") continue;  // its two terms are fixed by the structure
     if (w[0] == "term:") {
       if (w.size() < 4) {
         pr.add(at(), "\"" + line + "\": a term needs a name, a type and its parameters");
@@ -236,20 +267,24 @@ FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
       continue;
     }
     if (w[0] == "rule:") {
-      // rule: if SOC is X and Pm is Y then Pba is Z
-      int s = -1, p = -1, z = -1;
-      if (w.size() == 13 && w[1] == "if" && w[2] == "SOC" && w[3] == "is" && w[5] == "and" && w[6] == "Pm" &&
-          w[7] == "is" && w[9] == "then" && w[10] == "Pba" && w[11] == "is") {
+      // rule: if SOC is X and Pm is Y [and G is off|on] then Pba is Z
+      int s = -1, p = -1, z = -1, g = 0;
+      const std::size_t k = stateful ? 4 : 0;  // the words "and G is <state>"
+      if (w.size() == 13 + k && w[1] == "if" && w[2] == "SOC" && w[3] == "is" && w[5] == "and" && w[6] == "Pm" &&
+          w[7] == "is" && w[9 + k] == "then" && w[10 + k] == "Pba" && w[11 + k] == "is" &&
+          (!stateful || (w[9] == "and" && w[10] == "G" && w[11] == "is"))) {
         s = index_of(kFuzzySocSetNames, w[4]);
         p = index_of(pm_names, w[8]);
-        z = index_of(kFuzzyOutputNames, w[12]);
+        z = index_of(kFuzzyOutputNames, w[12 + k]);
+        if (stateful) g = w[12] == "off" ? 0 : (w[12] == "on" ? 1 : -1);
       }
-      if (s < 0 || p < 0 || z < 0) {
-        pr.add(at(), "\"" + line + "\": expected rule: if SOC is <ON..SE> and Pm is <P0..P5> then Pba is <NLS..PLS>");
+      if (s < 0 || p < 0 || z < 0 || g < 0) {
+        pr.add(at(), "\"" + line + "\": expected rule: if SOC is <ON..SE> and Pm is <P0..P5>" +
+                         (stateful ? " and G is <off|on>" : "") + " then Pba is <NLS..PLS>");
         continue;
       }
-      int& r = f.rules[static_cast<std::size_t>(s) * kFuzzyPmSets + static_cast<std::size_t>(p)];
-      if (r >= 0) pr.add(at(), "rule for (" + w[4] + ", " + w[8] + "): given twice");
+      int& r = (g == 1 ? out.on : f).rules[static_cast<std::size_t>(s) * kFuzzyPmSets + static_cast<std::size_t>(p)];
+      if (r >= 0) pr.add(at(), "rule for (" + w[4] + ", " + w[8] + (stateful ? ", " + w[12] : "") + "): given twice");
       r = z;
       continue;
     }
@@ -261,10 +296,16 @@ FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
     if (!pm_seen[i]) pr.add(where, std::string("Pm term ") + kPmNames[i] + ": missing");
   for (std::size_t j = 0; j < kFuzzyOutputs; ++j)
     if (!out_seen[j]) pr.add(where, std::string("Pba term ") + kFuzzyOutputNames[j] + ": missing");
-  for (std::size_t k = 0; k < kFuzzyRules; ++k)
-    if (f.rules[k] < 0)
-      pr.add(where, std::string("rule for (") + kFuzzySocSetNames[k / kFuzzyPmSets] + ", " + kPmNames[k % kFuzzyPmSets] +
-                        "): missing");
+  for (const FuzzySystem* e : {&f, &out.on}) {
+    if (e == &out.on && !stateful) break;
+    for (std::size_t k = 0; k < kFuzzyRules; ++k)
+      if (e->rules[k] < 0)
+        pr.add(where, std::string("rule for (") + kFuzzySocSetNames[k / kFuzzyPmSets] + ", " + kPmNames[k % kFuzzyPmSets] +
+                          (stateful ? (e == &f ? ", off" : ", on") : "") + "): missing");
+  }
+  if (stateful && !(std::isfinite(out.p_start_kW) && std::isfinite(out.p_stop_kW) && std::isfinite(out.min_on_time_s)))
+    pr.add(where, "the engine's description does not state the state machine (\"start when off and P_re >= X kW, "
+                  "stop when on and P_re < Y kW after at least Z s on\")");
   pr.throw_if_any();
   for (std::size_t i = 0; i < kFuzzySocSets; ++i) f.soc_peaks_pct[i] = soc_tri[3 * i + 1];
   for (std::size_t i = 0; i < kFuzzyPmSets; ++i) f.pm_peaks_kW[i] = pm_tri[3 * i + 1];
@@ -283,15 +324,45 @@ FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
   check_partition(pm_tri.data(), f.pm_peaks_kW.data(), kFuzzyPmSets, "Pm");
   for (const auto& p : f.check(where)) pr.add(p);
   pr.throw_if_any();
-  return f;
+  out.on.soc_peaks_pct = f.soc_peaks_pct;
+  out.on.pm_peaks_kW = f.pm_peaks_kW;
+  out.on.singletons_kW = f.singletons_kW;
+  return out;
 }
 
-FuzzySystem read_fll_file(const std::filesystem::path& file) {
+std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw UserError(file.generic_string(), "cannot read the file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return fuzzy_from_fll(ss.str(), file.generic_string());
+  return ss.str();
+}
+
+}  // namespace
+
+FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where) {
+  return parse_fll(text, where, false).f;
+}
+
+FuzzyStateSystem fuzzy_state_from_fll(const std::string& text, const std::string& where) {
+  const FllParsed p = parse_fll(text, where, true);
+  FuzzyStateSystem z;
+  z.soc_peaks_pct = p.f.soc_peaks_pct;
+  z.pm_peaks_kW = p.f.pm_peaks_kW;
+  z.singletons_kW = p.f.singletons_kW;
+  z.rules_off = p.f.rules;
+  z.rules_on = p.on.rules;
+  z.p_start_kW = p.p_start_kW;
+  z.p_stop_kW = p.p_stop_kW;
+  z.min_on_time_s = p.min_on_time_s;
+  if (auto pr = z.check(where); !pr.empty()) throw UserError(pr);
+  return z;
+}
+
+bool fll_is_stateful(const std::string& text) { return text.find("\nInputVariable: G\n") != std::string::npos; }
+
+FuzzySystem read_fll_file(const std::filesystem::path& file) {
+  return fuzzy_from_fll(file_text(file), file.generic_string());
 }
 
 const FuzzyIndexAxes& fuzzy_index_axes() {
@@ -376,6 +447,38 @@ FuzzySystem read_fuzzy_tables(const std::filesystem::path& file) {
   }
   if (auto p = f.check(where); !p.empty()) throw UserError(p);
   return f;
+}
+
+FuzzyStateSystem read_fuzzy_state_tables(const std::filesystem::path& file) {
+  const std::string where = file.generic_string();
+  if (file.extension() == ".fll") return fuzzy_state_from_fll(file_text(file), where);
+  const TableSet s = read_h5_single(file);
+  auto get = [&](const std::string& n, std::size_t size) -> const Table& {
+    const Table* t = s.find(n);
+    if (t == nullptr || t->values.size() != size)
+      throw UserError(where, "table " + n + ": missing or not of " + std::to_string(size) +
+                                 " values (not a table set with the stateful manager's tables)");
+    return *t;
+  };
+  FuzzyStateSystem z;
+  const Table& off = get("fuzzy_state_off_battery_power_kW", kFuzzyRules);
+  if (off.axes.size() != 2 || off.axes[0].breakpoints.size() != kFuzzySocSets || off.axes[1].breakpoints.size() != kFuzzyPmSets)
+    throw UserError(where, "table fuzzy_state_off_battery_power_kW: not a 7 x 6 map on the set centres");
+  std::copy(off.axes[0].breakpoints.begin(), off.axes[0].breakpoints.end(), z.soc_peaks_pct.begin());
+  std::copy(off.axes[1].breakpoints.begin(), off.axes[1].breakpoints.end(), z.pm_peaks_kW.begin());
+  const auto& y = get("fuzzy_state_singletons_kW", kFuzzyOutputs).values;
+  std::copy(y.begin(), y.end(), z.singletons_kW.begin());
+  for (const bool running : {false, true}) {
+    const auto& r = get(std::string("fuzzy_state_") + (running ? "on" : "off") + "_rule_consequent", kFuzzyRules).values;
+    auto& dst = running ? z.rules_on : z.rules_off;
+    for (std::size_t k = 0; k < kFuzzyRules; ++k)
+      dst[k] = (r[k] >= 0 && r[k] <= 12 && r[k] == std::floor(r[k])) ? static_cast<int>(r[k]) : -1;
+  }
+  z.p_start_kW = get("fuzzy_state_p_start_kW", 1).values[0];
+  z.p_stop_kW = get("fuzzy_state_p_stop_kW", 1).values[0];
+  z.min_on_time_s = get("fuzzy_state_min_on_time_s", 1).values[0];
+  if (auto p = z.check(where); !p.empty()) throw UserError(p);
+  return z;
 }
 
 }  // namespace cf

@@ -53,10 +53,18 @@ std::string fuzzy_state_to_fis(const FuzzyStateSystem& z, const std::string& nam
 // is not calforge's FLL structure or not a valid system.
 FuzzySystem fuzzy_from_fll(const std::string& text, const std::string& where);
 FuzzySystem read_fll_file(const std::filesystem::path& file);
+// The stateful manager's FLL (fuzzy_state_to_fll's structure, the state
+// machine's numbers read from the engine's description) back; likewise
+// strict. fll_is_stateful: the text has the input G.
+FuzzyStateSystem fuzzy_state_from_fll(const std::string& text, const std::string& where);
+bool fll_is_stateful(const std::string& text);
 
 TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const std::string& description,
                          const Provenance& provenance);
 // An .fll file (by extension) or an .h5 holding a fuzzy_table_set.
 FuzzySystem read_fuzzy_tables(const std::filesystem::path& file);
+// A stateful .fll, or an .h5 holding add_fuzzy_state_tables' tables (the
+// tuned system's file carries the tuned stateful manager).
+FuzzyStateSystem read_fuzzy_state_tables(const std::filesystem::path& file);
 
 }  // namespace cf

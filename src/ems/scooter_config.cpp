@@ -162,6 +162,20 @@ const config::Schema<TuneRunParams>& tune_run_schema() {
   return s;
 }
 
+const config::Schema<TuneStateWeightParams>& tune_state_schema() {
+  static const config::Schema<TuneStateWeightParams> s = [] {
+    config::Schema<TuneStateWeightParams> d;
+    d.optional_real("weight_soc_variance", &TuneStateWeightParams::weight_soc_variance, {.min = 0.0, .max = 1e6})
+        .optional_real("weight_window", &TuneStateWeightParams::weight_window, {.min = 0.0, .max = 1e6})
+        .optional_real("weight_soc_end", &TuneStateWeightParams::weight_soc_end, {.min = 0.0, .max = 1e6})
+        .optional_real("soc_end_tolerance_pct", &TuneStateWeightParams::soc_end_tolerance,
+                       {.scale = config::kPctToFraction, .min = 0.0, .max = 100.0, .min_exclusive = true})
+        .optional_real("weight_current", &TuneStateWeightParams::weight_current, {.min = 0.0, .max = 1e6});
+    return d;
+  }();
+  return s;
+}
+
 const config::Schema<TuneParams>& tune_schema() {
   static const config::Schema<TuneParams> s = [] {
     config::Schema<TuneParams> d;
@@ -188,8 +202,12 @@ const config::Schema<TuneParams>& tune_schema() {
         .real("pm_peak_max_kW", &TuneParams::pm_peak_max_W,
               {.scale = config::kKwToW, .default_value = 6.0, .min = 0.0, .max = 100.0, .min_exclusive = true,
                .doc = "highest P_m set peak the tuner may use, kW"})
+        .real("min_on_time_max_s", &TuneParams::min_on_time_max_s,
+              {.default_value = 600.0, .min = 0.0, .max = 1e6, .min_exclusive = true,
+               .doc = "longest minimum on-time the stateful tuner may give the generator, s"})
         .real("time_cap_s", &TuneParams::time_cap_s, {.default_value = 300.0, .min = 0.0, .max = 1e7, .min_exclusive = true})
         .integer("seed", &TuneParams::seed, {.default_value = 1, .min = 0, .max = 2147483647})
+        .table("state", &TuneParams::state, tune_state_schema(), false)
         .ignore("training")
         .ignore("validation");
     return d;

@@ -78,6 +78,14 @@ struct TuneRunParams {
   double soc0 = 0.65;  // fraction (file: soc0_pct)
   bool cap_envelope = false;  // file: cap_motor_envelope: steps beyond the motor's envelope capped and flagged
 };
+// The objective's weights (ems/tuner.hpp), resolved for one system.
+struct TuneWeights {
+  double soc_variance = 0.1, window = 10.0, soc_end = 1.0, soc_end_tolerance = 0.01, current = 10.0;
+};
+// [tune.state]: the stateful tuner's own weights; an absent key takes [tune]'s.
+struct TuneStateWeightParams {
+  std::optional<double> weight_soc_variance, weight_window, weight_soc_end, soc_end_tolerance, weight_current;
+};
 // [tune]: the fuzzy tuner (ems/tuner.hpp, SPEC C.2).
 struct TuneParams {
   std::vector<TuneRunParams> training, validation;
@@ -99,6 +107,19 @@ struct TuneParams {
   int rule_sweeps = 1;           // per start: sweeps of the discrete pass over the 42 rule consequents (0: none)
   double pm_peak_min_W = -4000;  // the P_m peaks' range in the tuner (file: pm_peak_min_kW / pm_peak_max_kW)
   double pm_peak_max_W = 6000;
+  TuneStateWeightParams state;  // [tune.state]
+  // The weights of the memoryless (stateful = false) or the stateful tuner.
+  TuneWeights weights(bool stateful) const {
+    TuneWeights w{weight_soc_variance, weight_window, weight_soc_end, soc_end_tolerance, weight_current};
+    if (!stateful) return w;
+    w.soc_variance = state.weight_soc_variance.value_or(w.soc_variance);
+    w.window = state.weight_window.value_or(w.window);
+    w.soc_end = state.weight_soc_end.value_or(w.soc_end);
+    w.soc_end_tolerance = state.soc_end_tolerance.value_or(w.soc_end_tolerance);
+    w.current = state.weight_current.value_or(w.current);
+    return w;
+  }
+  double min_on_time_max_s = 600;  // tuned_state: the minimum on-time's range is [0, this], s
   double time_cap_s = 300;       // per start and stage: a safety cap (reported when it, not the budget, ends a stage)
   int seed = 1;
 };
@@ -135,6 +156,8 @@ struct ScooterModel {
   FuzzyStateSystem fuzzy_state;  // `--strategy fuzzy_state`: the config's [fuzzy_state]
   // The tuned system (`--strategy tuned`), when one was loaded (ems/tuned_io.hpp).
   std::optional<FuzzySystem> tuned_fuzzy;
+  // The tuned stateful system (`--strategy tuned_state`), likewise.
+  std::optional<FuzzyStateSystem> tuned_fuzzy_state;
   double thermostat_power_W = 0;
   Provenance provenance;
   // Run-time option, not from the config: progress of the DP solve on stderr

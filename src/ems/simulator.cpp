@@ -267,8 +267,12 @@ EmsResult simulate_ems(const ScooterModel& m, const EmsDemandProfile& prof, Stra
       r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }
-    case StrategyKind::fuzzy_state: {
-      FuzzyStateStrategy s(m.fuzzy_state, prof.dt_s);
+    case StrategyKind::fuzzy_state:
+    case StrategyKind::tuned_state: {
+      if (kind == StrategyKind::tuned_state && !m.tuned_fuzzy_state)
+        throw UserError("--strategy", "tuned_state: no tuned stateful system is loaded (give --tables FILE, or run "
+                                      "`calforge ems tune`)");
+      FuzzyStateStrategy s(kind == StrategyKind::tuned_state ? *m.tuned_fuzzy_state : m.fuzzy_state, prof.dt_s);
       r = simulate_ems_with(m, prof, s, soc0, trace);
       break;
     }

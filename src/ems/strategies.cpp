@@ -5,7 +5,7 @@
 namespace cf {
 
 const std::vector<std::string>& strategy_names() {
-  static const std::vector<std::string> n = {"electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state", "ecms", "dp"};
+  static const std::vector<std::string> n = {"electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state", "tuned_state", "ecms", "dp"};
   return n;
 }
 

@@ -19,11 +19,12 @@ struct StrategyInput {
   GensetState genset;    // output over the previous step
 };
 
-// Every strategy: the causal ones, the tuned fuzzy system (needs
-// ScooterModel::tuned_fuzzy), and the two benchmarks of issue 6: ECMS
+// Every strategy: the causal ones, the tuned fuzzy systems (need
+// ScooterModel::tuned_fuzzy / tuned_fuzzy_state), and the two benchmarks of issue 6: ECMS
 // (ems/ecms.hpp) and the DP optimum (ems/dp.hpp, a non-causal lower bound).
-enum class StrategyKind { electric, thermostat, follower, fuzzy, tuned, fuzzy_state, ecms, dp };
-// "electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state" (ems/fuzzy_state.hpp), "ecms", "dp"
+enum class StrategyKind { electric, thermostat, follower, fuzzy, tuned, fuzzy_state, tuned_state, ecms, dp };
+// "electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state" (ems/fuzzy_state.hpp), "tuned_state"
+// (the tuned stateful system, ScooterModel::tuned_fuzzy_state), "ecms", "dp"
 const std::vector<std::string>& strategy_names();
 std::string strategy_name(StrategyKind k);
 StrategyKind parse_strategy(const std::string& name);  // throws UserError (where "--strategy")

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -72,6 +73,8 @@ TuneRanges tune_ranges(const ScooterModel& m) {
   r.pm_hi_kW = 0.001 * m.config.tune.pm_peak_max_W;
   r.y_lo_kW = r.pm_lo_kW - 0.001 * m.genset.power_max_W;
   r.y_hi_kW = r.pm_hi_kW;
+  r.p_re_hi_kW = 0.001 * m.genset.power_max_W;
+  r.on_time_hi_s = m.config.tune.min_on_time_max_s;
   return r;
 }
 
@@ -131,20 +134,28 @@ TuneObjective::TuneObjective(const ScooterModel& m, const std::vector<TuneRunPar
   }
 }
 
-TuneTerms TuneObjective::terms(const FuzzySystem& f, std::size_t k) const {
-  const ScooterModel& m = *m_;
-  const TuneParams& t = m.config.tune;
+TuneTerms TuneObjective::terms_of(const EmsResult& r, std::size_t k, bool stateful) const {
+  const TuneWeights w = m_->config.tune.weights(stateful);
   const TuneRun& run = runs_[k];
-  FuzzyStrategy s{FuzzyMap(f), m.genset.power_min_W, m.genset.power_max_W};
-  const EmsResult r = simulate_ems_with(m, run.profile, s, run.soc0);
   TuneTerms o;
   const double steps = static_cast<double>(run.profile.steps.size());
   o.fuel = r.fuel_soc_corrected_g / run.fuel_ref_g;
-  o.soc_variance = t.weight_soc_variance * 1e4 * r.soc_std * r.soc_std / run.soc_var_ref_pct2;
-  o.window = t.weight_window * r.time_outside_window_s / r.duration_s;
-  o.soc_end = t.weight_soc_end * std::max(0.0, std::fabs(r.soc_end - run.soc0) - t.soc_end_tolerance) / t.soc_end_tolerance;
-  o.current = t.weight_current * static_cast<double>(r.unmet_steps + r.curtailed_steps) / steps;
+  o.soc_variance = w.soc_variance * 1e4 * r.soc_std * r.soc_std / run.soc_var_ref_pct2;
+  o.window = w.window * r.time_outside_window_s / r.duration_s;
+  o.soc_end = w.soc_end * std::max(0.0, std::fabs(r.soc_end - run.soc0) - w.soc_end_tolerance) / w.soc_end_tolerance;
+  o.current = w.current * static_cast<double>(r.unmet_steps + r.curtailed_steps) / steps;
   return o;
+}
+
+TuneTerms TuneObjective::terms(const FuzzySystem& f, std::size_t k) const {
+  const ScooterModel& m = *m_;
+  FuzzyStrategy s{FuzzyMap(f), m.genset.power_min_W, m.genset.power_max_W};
+  return terms_of(simulate_ems_with(m, runs_[k].profile, s, runs_[k].soc0), k, false);
+}
+
+TuneTerms TuneObjective::terms(const FuzzyStateSystem& z, std::size_t k) const {
+  FuzzyStateStrategy s(z, runs_[k].profile.dt_s);
+  return terms_of(simulate_ems_with(*m_, runs_[k].profile, s, runs_[k].soc0), k, true);
 }
 
 double TuneObjective::operator()(const FuzzySystem& f) const {
@@ -153,11 +164,55 @@ double TuneObjective::operator()(const FuzzySystem& f) const {
   return sum;
 }
 
+double TuneObjective::operator()(const FuzzyStateSystem& z) const {
+  double sum = 0;
+  for (std::size_t k = 0; k < runs_.size(); ++k) sum += terms(z, k).total();
+  return sum;
+}
+
+std::vector<double> tune_state_params_of(const FuzzyStateSystem& z, const TuneRanges& r, const ScooterModel& m) {
+  std::vector<double> x = tune_params_of(z.engine(false), r);
+  auto share = [&](const char* key, double v, double hi) {
+    if (!(v >= 0 && v <= hi))
+      throw UserError("tune", m.name + ": fuzzy_state." + key + " = " + num(v) + " lies outside the stateful tuner's range 0 .. " +
+                                  num(hi) + " (the generator's largest power, kW; [tune] min_on_time_max_s, s)");
+    return v / hi;
+  };
+  x.push_back(share("p_start_kW", z.p_start_kW, r.p_re_hi_kW));
+  x.push_back(share("p_stop_kW", z.p_stop_kW, r.p_re_hi_kW));
+  x.push_back(share("min_on_time_s", z.min_on_time_s, r.on_time_hi_s));
+  return x;
+}
+
+FuzzyStateSystem tune_state_system_of(const std::vector<double>& x, const FuzzyStateSystem& rules_from,
+                                      const TuneRanges& r, const ScooterModel&) {
+  const FuzzySystem e = tune_system_of(x, rules_from.engine(false), r);
+  FuzzyStateSystem z = rules_from;
+  z.soc_peaks_pct = e.soc_peaks_pct;
+  z.pm_peaks_kW = e.pm_peaks_kW;
+  z.singletons_kW = e.singletons_kW;
+  z.p_start_kW = x[kTuneParams] * r.p_re_hi_kW;
+  z.p_stop_kW = x[kTuneParams + 1] * r.p_re_hi_kW;
+  z.min_on_time_s = x[kTuneParams + 2] * r.on_time_hi_s;
+  return z;
+}
+
+TuneBox tune_state_box() {
+  TuneBox b = tune_box();
+  b.lower.insert(b.lower.end(), 3, 0.0);
+  b.upper.insert(b.upper.end(), 3, 1.0);
+  return b;
+}
+
 namespace {
 
+// The objective of a point of the search space: the reals x (in the box) and
+// the consequents. Called from several threads at once: it must not share
+// mutable state.
+using SearchObjective = std::function<double(const std::vector<double>& x, const std::vector<int>& rules)>;
+
 struct Shared {
-  const TuneObjective* objective = nullptr;
-  TuneRanges ranges;
+  const SearchObjective* objective = nullptr;
   std::atomic<int> evaluations{0};
   std::mutex mu;
   double best = INFINITY;
@@ -181,7 +236,7 @@ void note_evaluation(Shared& shared, double f) {
 // the objective (a simulation that throws) ends the stage and is rethrown
 // here, the NLopt handle freed (core/nlopt_problem.hpp).
 double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x, int evals, double time_cap_s,
-                 Shared& shared, const FuzzySystem& rules, int& count, bool& time_cap) {
+                 Shared& shared, const std::vector<int>& rules, int& count, bool& time_cap) {
   NloptProblem problem(alg, static_cast<unsigned>(x.size()));
   nlopt_opt opt = problem.handle();
   nlopt_set_lower_bounds(opt, box.lower.data());
@@ -189,7 +244,7 @@ double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x
   int stage_count = 0;
   problem.set_min_objective([&](unsigned n, const double* p, double*) {  // derivative-free algorithms only
     const std::vector<double> v(p, p + n);
-    const double f = (*shared.objective)(tune_system_of(v, rules, shared.ranges));
+    const double f = (*shared.objective)(v, rules);
     ++stage_count;
     note_evaluation(shared, f);
     return f;
@@ -212,23 +267,22 @@ double run_stage(nlopt_algorithm alg, const TuneBox& box, std::vector<double>& x
   return f;
 }
 
-// The discrete pass: coordinate descent over the 42 consequents in a fixed
-// order, each tried at every other singleton index (ascending) and moved to
-// the best only when the objective falls strictly. f (in/out) is evaluated at
-// the reals x; returns the objective, counts evaluations and moves.
-double rule_pass(const TuneObjective& objective, const std::vector<double>& x, const TuneRanges& ranges, int sweeps,
-                 FuzzySystem& rules, double f_now, Shared& shared, int& count, int& changed) {
-  FuzzySystem f = tune_system_of(x, rules, ranges);
+// The discrete pass: coordinate descent over the consequents in a fixed
+// order, each tried at every other output index 0 .. choices-1 (ascending)
+// and moved to the best only when the objective falls strictly. f_now is the
+// objective at (x, rules); returns the objective, counts evaluations and moves.
+double rule_pass(const std::vector<double>& x, int choices, int sweeps, std::vector<int>& rules, double f_now,
+                 Shared& shared, int& count, int& changed) {
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     int moved = 0;
-    for (std::size_t r = 0; r < kFuzzyRules; ++r) {
-      const int keep = f.rules[r];
+    for (std::size_t r = 0; r < rules.size(); ++r) {
+      const int keep = rules[r];
       int best = keep;
       double best_f = f_now;
-      for (int c = 0; c < static_cast<int>(kO); ++c) {
+      for (int c = 0; c < choices; ++c) {
         if (c == keep) continue;
-        f.rules[r] = c;
-        const double v = objective(f);
+        rules[r] = c;
+        const double v = (*shared.objective)(x, rules);
         ++count;
         note_evaluation(shared, v);
         if (v < best_f) {
@@ -236,7 +290,7 @@ double rule_pass(const TuneObjective& objective, const std::vector<double>& x, c
           best = c;
         }
       }
-      f.rules[r] = best;
+      rules[r] = best;
       if (best != keep) {
         f_now = best_f;
         ++moved;
@@ -245,36 +299,34 @@ double rule_pass(const TuneObjective& objective, const std::vector<double>& x, c
     changed += moved;
     if (moved == 0) break;
   }
-  rules.rules = f.rules;
   return f_now;
 }
 
-}  // namespace
-
-TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
-  const TuneParams& t = m.config.tune;
+// The search of ems/tuner.hpp over any system: per seeded start a global
+// stage, a local one, the discrete pass (and a local stage again if it moved
+// any consequent); the best start wins, ties to the lower index.
+TuneStats search(const TuneParams& t, const TuneBox& box, const std::vector<double>& x_default,
+                 const std::vector<int>& rules_default, int choices, const SearchObjective& objective,
+                 const TuneOptions& o, const char* bar) {
   const nlopt_algorithm galg = algorithm_of(t.global_algorithm), lalg = algorithm_of(t.local_algorithm);
   const auto t0 = std::chrono::steady_clock::now();
-  const TuneObjective objective(m, t.training);
-  const TuneBox box = tune_box();
-  TuneResult res;
+  TuneStats res;
   res.seed = o.seed;
-  res.objective_default = objective(m.fuzzy);
+  res.objective_default = objective(x_default, rules_default);
   Shared shared;
   shared.objective = &objective;
-  shared.ranges = tune_ranges(m);
   // The nominal budget: every start's global and local stages and its rule
   // sweeps (a time cap ends stages early; a second local stage after a rule
   // change runs past it, the bar then stays full).
   const std::size_t budget =
       static_cast<std::size_t>(t.starts) *
-      static_cast<std::size_t>(t.global_evaluations + t.local_evaluations +
-                               t.rule_sweeps * static_cast<int>(kFuzzyRules * (kO - 1)));
+      (static_cast<std::size_t>(t.global_evaluations + t.local_evaluations) +
+       static_cast<std::size_t>(t.rule_sweeps) * rules_default.size() * static_cast<std::size_t>(choices - 1));
   std::optional<Progress> progress;
-  if (o.progress != ProgressMode::kOff) progress.emplace("tune", budget, o.progress);
+  if (o.progress != ProgressMode::kOff) progress.emplace(bar, budget, o.progress);
   shared.progress = progress ? &*progress : nullptr;
 
-  const std::vector<double> x_default = tune_params_of(m.fuzzy, shared.ranges);
+  const std::size_t n = x_default.size();
   res.starts.resize(static_cast<std::size_t>(t.starts));
   std::atomic<int> next{0};
   std::mutex err_mu;
@@ -290,11 +342,11 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
         std::vector<double> x = x_default;
         if (j > 0) {
           std::mt19937_64 rng(st.seed);
-          for (std::size_t i = 0; i < kTuneParams; ++i)
+          for (std::size_t i = 0; i < n; ++i)
             x[i] = box.lower[i] + (box.upper[i] - box.lower[i]) * std::generate_canonical<double, 53>(rng);
         }
-        FuzzySystem rules = m.fuzzy;  // this start's rule table (the discrete pass moves it)
-        st.objective_start = objective(tune_system_of(x, rules, shared.ranges));
+        std::vector<int> rules = rules_default;  // this start's consequents (the discrete pass moves them)
+        st.objective_start = objective(x, rules);
         nlopt_srand(st.seed);  // NLopt's generator is thread-local: this start's stream is its own
         double f = st.objective_start;
         if (t.global_evaluations > 0)
@@ -307,9 +359,8 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
         st.objective_local = f;
         if (t.rule_sweeps > 0) {
           // NLopt returns its best point; evaluate it again so the pass starts from the exact value.
-          f = objective(tune_system_of(x, rules, shared.ranges));
-          f = rule_pass(objective, x, shared.ranges, t.rule_sweeps, rules, f, shared, st.evaluations_rules,
-                        st.rules_changed);
+          f = objective(x, rules);
+          f = rule_pass(x, choices, t.rule_sweeps, rules, f, shared, st.evaluations_rules, st.rules_changed);
           if (st.rules_changed > 0 && t.local_evaluations > 0) {
             std::vector<double> x2 = x;
             const double f2 = run_stage(lalg, box, x2, t.local_evaluations, t.time_cap_s, shared, rules,
@@ -317,8 +368,9 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
             if (f2 < f) x = x2;
           }
         }
-        st.system = tune_system_of(x, rules, shared.ranges);
-        st.objective_final = objective(st.system);
+        st.objective_final = objective(x, rules);
+        st.x = std::move(x);
+        st.rules = std::move(rules);
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(err_mu);
         if (error.empty()) error = e.what();
@@ -333,12 +385,10 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   progress.reset();  // ends the bar before anything else is printed
   if (!error.empty()) throw UserError("tune", error);
 
-  // The best start; ties go to the lower index (deterministic).
   std::size_t best = 0;
   for (std::size_t j = 1; j < res.starts.size(); ++j)
     if (res.starts[j].objective_final < res.starts[best].objective_final) best = j;
   res.best_start = static_cast<int>(best);
-  res.tuned = res.starts[best].system;
   res.objective_tuned = res.starts[best].objective_final;
   for (const auto& st : res.starts) {
     res.evaluations += st.evaluations_global + st.evaluations_local + st.evaluations_rules;
@@ -348,9 +398,58 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   return res;
 }
 
-std::string TuneResult::report() const {
+}  // namespace
+
+TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const TuneObjective objective(m, m.config.tune.training);
+  const TuneRanges ranges = tune_ranges(m);
+  const std::vector<int> rules0(m.fuzzy.rules.begin(), m.fuzzy.rules.end());
+  auto system = [&](const std::vector<double>& x, const std::vector<int>& rules) {
+    FuzzySystem f = tune_system_of(x, m.fuzzy, ranges);
+    std::copy(rules.begin(), rules.end(), f.rules.begin());
+    return f;
+  };
+  const SearchObjective obj = [&](const std::vector<double>& x, const std::vector<int>& rules) {
+    return objective(system(x, rules));
+  };
+  TuneResult res;
+  static_cast<TuneStats&>(res) = search(m.config.tune, tune_box(), tune_params_of(m.fuzzy, ranges), rules0,
+                                        static_cast<int>(kO), obj, o, "tune");
+  const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
+  res.tuned = system(b.x, b.rules);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+TuneStateResult tune_fuzzy_state(const ScooterModel& m, const TuneOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const TuneObjective objective(m, m.config.tune.training);
+  const TuneRanges ranges = tune_ranges(m);
+  const FuzzyStateSystem& z0 = m.fuzzy_state;
+  std::vector<int> rules0(z0.rules_off.begin(), z0.rules_off.end());
+  rules0.insert(rules0.end(), z0.rules_on.begin(), z0.rules_on.end());
+  auto system = [&](const std::vector<double>& x, const std::vector<int>& rules) {
+    FuzzyStateSystem z = tune_state_system_of(x, z0, ranges, m);
+    std::copy(rules.begin(), rules.begin() + kFuzzyRules, z.rules_off.begin());
+    std::copy(rules.begin() + kFuzzyRules, rules.end(), z.rules_on.begin());
+    return z;
+  };
+  const SearchObjective obj = [&](const std::vector<double>& x, const std::vector<int>& rules) {
+    return objective(system(x, rules));
+  };
+  TuneStateResult res;
+  static_cast<TuneStats&>(res) = search(m.config.tune, tune_state_box(), tune_state_params_of(z0, ranges, m), rules0,
+                                        static_cast<int>(kO), obj, o, "tune_state");
+  const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
+  res.tuned = system(b.x, b.rules);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+std::string TuneStats::report(const std::string& what) const {
   std::ostringstream o;
-  o << "tune: objective " << num(objective_default, 8) << " (config's system) -> " << num(objective_tuned, 8)
+  o << what << ": objective " << num(objective_default, 8) << " (config's system) -> " << num(objective_tuned, 8)
     << " (start " << best_start << "), " << evaluations << " evaluations, seed " << seed << ", " << num(wall_s, 3)
     << " s wall\n";
   for (const auto& s : starts)

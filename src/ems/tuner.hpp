@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "core/progress.hpp"
+#include "ems/fuzzy_state.hpp"
 #include "ems/simulator.hpp"
 
 namespace cf {
@@ -59,6 +60,9 @@ inline constexpr double kTuneGapMin = 0.01;  // an inner gap weight's floor (the
 // The physical ranges of the three lists (file units: %, kW, kW).
 struct TuneRanges {
   double soc_lo_pct = 0, soc_hi_pct = 100, pm_lo_kW = -4, pm_hi_kW = 6, y_lo_kW = -10, y_hi_kW = 6;
+  // The stateful manager's thresholds: P_start, P_stop in [0, p_re_hi_kW] (the
+  // generator's largest power), the minimum on-time in [0, on_time_hi_s].
+  double p_re_hi_kW = 6, on_time_hi_s = 600;
 };
 TuneRanges tune_ranges(const ScooterModel& m);
 
@@ -93,9 +97,13 @@ class TuneObjective {
   TuneObjective(const ScooterModel& m, const std::vector<TuneRunParams>& runs);
   TuneTerms terms(const FuzzySystem& f, std::size_t run) const;
   double operator()(const FuzzySystem& f) const;  // sum of totals over the runs
+  // The stateful manager on the same runs, the same terms and references.
+  TuneTerms terms(const FuzzyStateSystem& z, std::size_t run) const;
+  double operator()(const FuzzyStateSystem& z) const;
   const std::vector<TuneRun>& runs() const { return runs_; }
 
  private:
+  TuneTerms terms_of(const EmsResult& r, std::size_t run, bool stateful) const;  // [tune] or [tune.state] weights
   const ScooterModel* m_;
   std::vector<TuneRun> runs_;
 };
@@ -103,6 +111,7 @@ class TuneObjective {
 EmsDemandProfile make_tune_run_profile(const ScooterModel& m, const TuneRunParams& r);
 std::string tune_run_label(const TuneRunParams& r);
 
+// One seeded start of the search (either system's).
 struct TuneStart {
   int index = 0;
   unsigned seed = 0;
@@ -111,11 +120,12 @@ struct TuneStart {
   int evaluations_global = 0, evaluations_local = 0;  // evaluations_local: both local runs
   int evaluations_rules = 0, rules_changed = 0;       // the discrete pass
   bool time_cap_global = false, time_cap_local = false;  // the cap, not the budget, ended the stage
-  FuzzySystem system;
+  std::vector<double> x;   // the start's final reals (the parameter vector)
+  std::vector<int> rules;  // and its consequents
 };
 
-struct TuneResult {
-  FuzzySystem tuned;
+// What a search did, whichever system it tuned.
+struct TuneStats {
   double objective_default = 0, objective_tuned = 0;
   int best_start = 0;
   int evaluations = 0;
@@ -123,7 +133,13 @@ struct TuneResult {
   double wall_s = 0;
   unsigned seed = 0;
   std::vector<TuneStart> starts;
-  std::string report() const;  // one paragraph + a line per start
+  // One paragraph + a line per start; `what`: "tune" or "tune_state".
+  std::string report(const std::string& what) const;
+};
+
+struct TuneResult : TuneStats {
+  FuzzySystem tuned;
+  std::string report() const { return TuneStats::report("tune"); }
 };
 
 struct TuneOptions {
@@ -134,5 +150,31 @@ struct TuneOptions {
 
 // Throws UserError for an unknown algorithm name.
 TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o);
+
+// ---- The stateful manager `tuned_state` (SPEC C.2, issue 20 item 2) ----
+// Parameter vector: the 29 gap weights of the shared lists (as above; the
+// stateful system's two engines share their membership functions and
+// singletons, ems/fuzzy_state.hpp), then 3 reals in [0, 1]:
+//   p_start_kW = x[29] * P_re,max, p_stop_kW = x[30] * P_re,max (kW; a
+//   request outside [0, P_re,max] behaves like its end), min_on_time_s =
+//   x[31] * [tune] min_on_time_max_s;
+// and 84 consequents for the discrete pass: rules_off (42) then rules_on.
+// The search is the one above (same budgets, algorithms, starts and seed;
+// start 0 from the config's [fuzzy_state]); the objective is the same sum
+// over the same training runs, normalised by the same references (the
+// config's memoryless default on each run), so `tuned` and `tuned_state`
+// are judged on one scale.
+inline constexpr std::size_t kTuneStateParams = kTuneParams + 3;  // 32
+
+std::vector<double> tune_state_params_of(const FuzzyStateSystem& z, const TuneRanges& r, const ScooterModel& m);
+FuzzyStateSystem tune_state_system_of(const std::vector<double>& x, const FuzzyStateSystem& rules_from,
+                                      const TuneRanges& r, const ScooterModel& m);  // rules copied
+TuneBox tune_state_box();
+
+struct TuneStateResult : TuneStats {
+  FuzzyStateSystem tuned;
+  std::string report() const { return TuneStats::report("tune_state"); }
+};
+TuneStateResult tune_fuzzy_state(const ScooterModel& m, const TuneOptions& o);
 
 }  // namespace cf

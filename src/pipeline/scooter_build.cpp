@@ -34,10 +34,19 @@ ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& op
     b.model.tuned_fuzzy = read_fuzzy_tables(opt.tuned_fuzzy);
     b.tune_source = "reused from " + opt.tuned_fuzzy.generic_string();
   }
+  if (opt.tuned_fuzzy_state.empty()) {
+    b.tune_state = tune_fuzzy_state(b.model, TuneOptions{opt.seed, opt.jobs, opt.progress});
+    b.model.tuned_fuzzy_state = b.tune_state->tuned;
+    b.tune_state_source = "tuned with seed " + std::to_string(opt.seed);
+  } else {
+    b.model.tuned_fuzzy_state = read_fuzzy_state_tables(opt.tuned_fuzzy_state);
+    b.tune_state_source = "reused from " + opt.tuned_fuzzy_state.generic_string();
+  }
   b.tuned_tables = fuzzy_table_set(*b.model.tuned_fuzzy, b.model.name + "_fuzzy",
-                                   "Tuned fuzzy energy manager of " + b.model.name + " (calforge ems tune, SPEC C.2)",
+                                   "Tuned fuzzy energy managers of " + b.model.name +
+                                       ", memoryless and stateful (calforge ems tune, SPEC C.2)",
                                    b.model.provenance);
-  add_fuzzy_state_tables(b.tuned_tables, b.model.fuzzy_state);  // calforge-rt's --manager fuzzy_state
+  add_fuzzy_state_tables(b.tuned_tables, *b.model.tuned_fuzzy_state);  // calforge-rt's --manager fuzzy_state
   b.plant = scooter_plant_table_set(b.model);
   const TuneParams& tp = b.model.config.tune;
   nlohmann::ordered_json cj;
@@ -57,7 +66,8 @@ ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& op
   }
   const TuneObjective obj(b.model, tp.training);
   ct += "tuning objective on the training runs: config's system " + num(obj(b.model.fuzzy), 8) + ", tuned " +
-        num(obj(*b.model.tuned_fuzzy), 8) + "\n";
+        num(obj(*b.model.tuned_fuzzy), 8) + "; stateful: config's " + num(obj(b.model.fuzzy_state), 8) + ", tuned " +
+        num(obj(*b.model.tuned_fuzzy_state), 8) + "\n";
   b.comparison_text = ct;
   cj["training"] = tj;
   cj["validation"] = vj;
@@ -100,8 +110,11 @@ std::vector<fs::path> write_scooter_outputs(const fs::path& dir, const ScooterBu
   text(dir / (tn + "_default.fll"), fuzzy_to_fll(b.model.fuzzy, tn + "_default"));
   text(dir / (tn + "_default.fis"), fuzzy_to_fis(b.model.fuzzy, tn + "_default"));
   // The stateful manager (SPEC C.2): one engine with the generator state G.
-  text(dir / (name + "_fuzzy_state.fll"), fuzzy_state_to_fll(b.model.fuzzy_state, name + "_fuzzy_state"));
-  text(dir / (name + "_fuzzy_state.fis"), fuzzy_state_to_fis(b.model.fuzzy_state, name + "_fuzzy_state"));
+  const std::string zn = name + "_fuzzy_state";
+  text(dir / (zn + ".fll"), fuzzy_state_to_fll(*b.model.tuned_fuzzy_state, zn));
+  text(dir / (zn + ".fis"), fuzzy_state_to_fis(*b.model.tuned_fuzzy_state, zn));
+  text(dir / (zn + "_default.fll"), fuzzy_state_to_fll(b.model.fuzzy_state, zn + "_default"));
+  text(dir / (zn + "_default.fis"), fuzzy_state_to_fis(b.model.fuzzy_state, zn + "_default"));
   text(dir / (name + "_comparison.txt"), b.comparison_text);
   text(dir / (name + "_comparison.json"), b.comparison_json);
   return out;

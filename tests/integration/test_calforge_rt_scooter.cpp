@@ -88,15 +88,16 @@ class CalforgeRtScooter : public ::testing::Test {
 TempDir* CalforgeRtScooter::dir_ = nullptr;
 
 // Both simulators on one run: the cycle file of `cycle`, `args` the rest.
-// `state`: the stateful manager (calforge-rt --manager fuzzy_state against
-// ems simulate --strategy fuzzy_state) instead of the tuned map.
+// `state`: the stateful manager (calforge-rt --manager fuzzy_state on the
+// tuned file's stateful tables, against ems simulate --strategy tuned_state
+// on the same file) instead of the tuned map.
 std::pair<cf::test::RunResult, cf::test::RunResult> both(const std::string& cfg, const fs::path& tables,
                                                          const std::string& cycle, const std::string& args,
                                                          bool state = false) {
   const std::string common =
       " --tables " + shell_quote(tables.string()) + " --cycle " + shell_quote(cycle_file(cycle)) + " " + args + " --json";
   return {run_rt(common + (state ? " --manager fuzzy_state" : "")),
-          run_calforge(std::string("ems simulate --strategy ") + (state ? "fuzzy_state" : "tuned") + " --config " +
+          run_calforge(std::string("ems simulate --strategy ") + (state ? "tuned_state" : "tuned") + " --config " +
                        shell_quote(cfg) + common)};
 }
 
@@ -105,7 +106,7 @@ TEST_F(CalforgeRtScooter, AgreesWithTheCppSimulatorOnEveryKey) {
     const char* config;
     const char* cycle;
     const char* args;
-    bool state = false;  // the stateful manager fuzzy_state (SPEC C.2)
+    bool state = false;  // the stateful manager, tuned_state (SPEC C.2)
   };
   for (const Run& run : {
            Run{"scooter_rex", "ece15", "--repeat 300 --grade-pct 5 --soc0-pct 65"},  // SPEC B.4 experiment 2

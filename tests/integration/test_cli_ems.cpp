@@ -57,17 +57,18 @@ TEST(CliEms, SimulateJsonHasEveryKeyAndNothingElse) {
 
 TEST(CliEms, CompareListsEveryStrategyWithTheGapToDp) {
   auto r = run_calforge("ems compare --config " + config() + " --cycle ece15 --repeat 5 --grade-pct 5 --json --tables " +
-                        shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string()));
+                        shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string()) + " --tables " +
+                        shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy_state.fll").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 8u);
-  const char* names[] = {"electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state", "ecms", "dp"};
-  for (std::size_t i = 0; i < 8; ++i) {
+  ASSERT_EQ(j.size(), 9u);
+  const char* names[] = {"electric", "thermostat", "follower", "fuzzy", "tuned", "fuzzy_state", "tuned_state", "ecms", "dp"};
+  for (std::size_t i = 0; i < 9; ++i) {
     EXPECT_EQ(j[i]["strategy"], names[i]);
     ASSERT_TRUE(j[i].contains("gap_to_dp_pct"));
     if (i > 0) EXPECT_GE(j[i]["gap_to_dp_pct"].get<double>(), 0.0) << names[i];  // DP is the lower bound
   }
-  EXPECT_EQ(j[7]["gap_to_dp_pct"].get<double>(), 0.0);
+  EXPECT_EQ(j[8]["gap_to_dp_pct"].get<double>(), 0.0);
   auto t = run_calforge("ems compare --config " + config() + " --repeat 5");
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("gap_dp_%"), std::string::npos) << t.out;
@@ -75,7 +76,7 @@ TEST(CliEms, CompareListsEveryStrategyWithTheGapToDp) {
 }
 
 TEST(CliEms, DpEcmsAndTunedSimulate) {
-  for (const char* s : {"tuned", "ecms", "dp"}) {
+  for (const char* s : {"tuned", "tuned_state", "ecms", "dp"}) {
     auto r = run_calforge("ems simulate --config " + config() + " --strategy " + s + " --cycle ece15 --repeat 4 --json");
     ASSERT_EQ(r.exit_code, 0) << s << r.err;
     const auto j = nlohmann::json::parse(r.out);

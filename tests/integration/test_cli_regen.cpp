@@ -63,9 +63,10 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
   // The scooter's tuned fuzzy system is reused from its committed FLL (a tune
   // under the sanitizers is far too slow); scripts/test.sh runs the real tune
   // once in Release and compares all of tables/.
-  const std::string tuned = " --tuned-fuzzy " +
-                            shell_quote((test::source_dir() / "tables" / "scooter_paper_fuzzy.fll").string()) + " " +
-                            shell_quote((test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string());
+  std::string tuned = " --tuned-fuzzy";
+  for (const char* f : {"scooter_paper_fuzzy.fll", "scooter_paper_fuzzy_state.fll", "scooter_rex_fuzzy.fll",
+                        "scooter_rex_fuzzy_state.fll"})
+    tuned += " " + shell_quote((test::source_dir() / "tables" / f).string());
   auto r1 = run_calforge("run --out " + shell_quote(a.path().string()) + tuned);
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   // The second run asks for progress lines (stderr is a pipe here): they go
@@ -98,6 +99,8 @@ TEST(CliRun, MainJobMatchesCommittedTablesByteForByte) {
                         // the stateful manager as one fuzzy engine (SPEC C.2)
                         "scooter_paper_fuzzy_state.fll", "scooter_paper_fuzzy_state.fis",
                         "scooter_rex_fuzzy_state.fll", "scooter_rex_fuzzy_state.fis",
+                        "scooter_paper_fuzzy_state_default.fll", "scooter_paper_fuzzy_state_default.fis",
+                        "scooter_rex_fuzzy_state_default.fll", "scooter_rex_fuzzy_state_default.fis",
                         // the shipped example studies (calib/studies/)
                         "ev_mass_charge.csv", "scooter_battery_grade.csv"}) {
     SCOPED_TRACE(f);

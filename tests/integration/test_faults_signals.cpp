@@ -40,7 +40,9 @@ struct ReportRun {
     test::write_text(scripts / "report.py", kStandIn);
     c = test::start_calforge({"run", "--out", out.path().string(), "--tuned-fuzzy",
                               (test::source_dir() / "tables" / "scooter_paper_fuzzy.fll").string(),
-                              (test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string()},
+                              (test::source_dir() / "tables" / "scooter_paper_fuzzy_state.fll").string(),
+                              (test::source_dir() / "tables" / "scooter_rex_fuzzy.fll").string(),
+                              (test::source_dir() / "tables" / "scooter_rex_fuzzy_state.fll").string()},
                              logs.path(),
                              {"CALFORGE_SCRIPTS_DIR=" + scripts.path().string(), "CALFORGE_PYTHON=python3"});
   }

@@ -97,6 +97,47 @@ TEST(FuzzyIo, FllReaderNamesEveryProblem) {
   }
 }
 
+// The stateful FLL reads back exactly (a tuned_state system of
+// `calforge run` is reused from it), the thresholds from the description;
+// the memoryless reader refuses it and the stateful reader names a missing
+// rule of either table and a description without the state machine.
+TEST(FuzzyIo, FuzzyStateFllRoundTripIsExactAndTheReaderIsStrict) {
+  FuzzyStateSystem z = FuzzyStateSystem::hand_default();
+  z.soc_peaks_pct[2] = 1.0 / 3.0 + 49;  // a number with 17 digits
+  z.p_start_kW = 2.0046715143861453;
+  z.p_stop_kW = 0.07630066592636157;
+  z.min_on_time_s = 69.79627712877452;
+  z.rules_on[17] = 3;
+  const std::string text = fuzzy_state_to_fll(z, "z");
+  EXPECT_TRUE(fll_is_stateful(text));
+  EXPECT_FALSE(fll_is_stateful(fuzzy_to_fll(FuzzySystem::paper_default(), "f")));
+  const FuzzyStateSystem y = fuzzy_state_from_fll(text, "z.fll");
+  EXPECT_EQ(y.soc_peaks_pct, z.soc_peaks_pct);
+  EXPECT_EQ(y.pm_peaks_kW, z.pm_peaks_kW);
+  EXPECT_EQ(y.singletons_kW, z.singletons_kW);
+  EXPECT_EQ(y.rules_off, z.rules_off);
+  EXPECT_EQ(y.rules_on, z.rules_on);
+  EXPECT_EQ(y.p_start_kW, z.p_start_kW);
+  EXPECT_EQ(y.p_stop_kW, z.p_stop_kW);
+  EXPECT_EQ(y.min_on_time_s, z.min_on_time_s);
+  EXPECT_EQ(fuzzy_state_to_fll(y, "z"), text);  // byte-identical re-export
+  EXPECT_THROW(fuzzy_from_fll(text, "z.fll"), UserError);
+  std::string bad = text;
+  const std::string rule = "  rule: if SOC is TW and Pm is P3 and G is on then Pba is PBG\n";
+  ASSERT_NE(bad.find(rule), std::string::npos) << text;
+  bad.erase(bad.find(rule), rule.size());
+  const std::string desc = "start when off and P_re >= ";
+  bad.replace(bad.find(desc), desc.size(), "start when P_re >= ");
+  try {
+    fuzzy_state_from_fll(bad, "bad.fll");
+    FAIL() << "expected UserError";
+  } catch (const UserError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rule for (TW, P3, on): missing"), std::string::npos) << m;
+    EXPECT_NE(m.find("does not state the state machine"), std::string::npos) << m;
+  }
+}
+
 TEST(FuzzyIo, FisStructure) {
   const std::string t = fuzzy_to_fis(FuzzySystem::paper_default(), "scooter");
   EXPECT_NE(t.find("Type='sugeno'\n"), std::string::npos);

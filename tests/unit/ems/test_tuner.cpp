@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "support/test_support.hpp"
@@ -140,6 +141,91 @@ TEST(Tuner, NegativePmPeaksLetTheMapHoldTheGeneratorThroughABrake) {
   }
   FuzzyStrategy def{FuzzyMap(FuzzySystem::paper_default()), m.genset.power_min_W, m.genset.power_max_W};
   EXPECT_FALSE(def(StrategyInput{0.5, -3000, {}}).on);  // F(50 %, 0) = -3 kW: P_re = 0 kW < 1 kW
+}
+
+// The stateful tuner (tuned_state, issue 20): its 32 reals map back to the
+// config's system exactly, every point of its box is a valid stateful system
+// with thresholds and on-time inside their ranges, and a short tune improves
+// the objective, moves consequents of both tables and is bit-reproducible
+// for any thread count.
+TEST(Tuner, StateParametersRoundTripAndTheBoxHoldsOnlyValidSystems) {
+  const ScooterModel m = small_model();
+  const TuneRanges r = tune_ranges(m);
+  CF_EXPECT_CLOSE(r.p_re_hi_kW, 0.001 * m.genset.power_max_W, 1e-15);
+  EXPECT_EQ(r.on_time_hi_s, m.config.tune.min_on_time_max_s);
+  const FuzzyStateSystem& z = m.fuzzy_state;
+  const std::vector<double> x = tune_state_params_of(z, r, m);
+  ASSERT_EQ(x.size(), kTuneStateParams);
+  const FuzzyStateSystem y = tune_state_system_of(x, z, r, m);
+  for (std::size_t i = 0; i < 7; ++i) CF_EXPECT_CLOSE(y.soc_peaks_pct[i], z.soc_peaks_pct[i], 1e-12);
+  for (std::size_t i = 0; i < 13; ++i) CF_EXPECT_CLOSE(y.singletons_kW[i], z.singletons_kW[i], 1e-12);
+  CF_EXPECT_CLOSE(y.p_start_kW, z.p_start_kW, 1e-12);
+  CF_EXPECT_CLOSE(y.p_stop_kW, z.p_stop_kW, 1e-12);
+  CF_EXPECT_CLOSE(y.min_on_time_s, z.min_on_time_s, 1e-12);
+  EXPECT_EQ(y.rules_off, z.rules_off);
+  EXPECT_EQ(y.rules_on, z.rules_on);
+  const TuneBox box = tune_state_box();
+  ASSERT_EQ(box.lower.size(), kTuneStateParams);
+  std::mt19937 rng(5);
+  for (int t = 0; t < 200; ++t) {
+    std::vector<double> v(kTuneStateParams);
+    for (std::size_t i = 0; i < kTuneStateParams; ++i)
+      v[i] = t < 50 ? (rng() % 2 ? box.upper[i] : box.lower[i])
+                    : std::uniform_real_distribution<double>(box.lower[i], box.upper[i])(rng);
+    const FuzzyStateSystem w = tune_state_system_of(v, z, r, m);
+    EXPECT_TRUE(w.check("x").empty());
+    EXPECT_GE(w.p_start_kW, 0.0);
+    EXPECT_LE(w.p_start_kW, r.p_re_hi_kW);
+    EXPECT_GE(w.min_on_time_s, 0.0);
+    EXPECT_LE(w.min_on_time_s, r.on_time_hi_s);
+  }
+  FuzzyStateSystem out = z;
+  out.min_on_time_s = 2 * r.on_time_hi_s;
+  try {
+    tune_state_params_of(out, r, m);
+    FAIL() << "expected UserError";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("min_on_time_s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Tuner, StateObjectiveUsesTheStateWeightsOnTheSameReferences) {
+  ScooterModel m = small_model();
+  m.config.tune.state.weight_soc_variance = 0.0;
+  m.config.tune.state.soc_end_tolerance = 0.2;
+  const TuneObjective obj(m, m.config.tune.training);
+  const TuneTerms t = obj.terms(m.fuzzy_state, 0);
+  EXPECT_EQ(t.soc_variance, 0.0);  // [tune.state] weight 0
+  // The same run and references as the memoryless system: its fuel over the memoryless default's.
+  FuzzyStateStrategy s(m.fuzzy_state, obj.runs()[0].profile.dt_s);
+  const EmsResult r = simulate_ems_with(m, obj.runs()[0].profile, s, obj.runs()[0].soc0);
+  CF_EXPECT_CLOSE(t.fuel, r.fuel_soc_corrected_g / obj.runs()[0].fuel_ref_g, 1e-15);
+  const double over = std::max(0.0, std::fabs(r.soc_end - 0.65) - 0.2) / 0.2;
+  CF_EXPECT_CLOSE(t.soc_end, m.config.tune.weight_soc_end * over, 1e-15);  // weight from [tune], tolerance from [tune.state]
+  CF_EXPECT_CLOSE(obj(m.fuzzy_state), t.total(), 1e-15);
+}
+
+TEST(Tuner, ShortStateTuneImprovesAndIsReproducibleForAnyThreadCount) {
+  const ScooterModel m = small_model();
+  const TuneStateResult a = tune_fuzzy_state(m, TuneOptions{7, 1});
+  EXPECT_LT(a.objective_tuned, a.objective_default);
+  EXPECT_TRUE(a.tuned.check("t").empty());
+  for (const auto& s : a.starts) {
+    EXPECT_EQ(s.evaluations_rules, 84 * 12);  // one sweep over both tables
+    EXPECT_LE(s.objective_final, s.objective_local);
+  }
+  const TuneObjective obj(m, m.config.tune.training);
+  EXPECT_EQ(obj(a.tuned), a.objective_tuned);  // the result is the system it reports
+  const TuneStateResult b = tune_fuzzy_state(m, TuneOptions{7, 2});
+  EXPECT_EQ(a.objective_tuned, b.objective_tuned);
+  EXPECT_EQ(a.tuned.soc_peaks_pct, b.tuned.soc_peaks_pct);
+  EXPECT_EQ(a.tuned.singletons_kW, b.tuned.singletons_kW);
+  EXPECT_EQ(a.tuned.rules_off, b.tuned.rules_off);
+  EXPECT_EQ(a.tuned.rules_on, b.tuned.rules_on);
+  EXPECT_EQ(a.tuned.p_start_kW, b.tuned.p_start_kW);
+  EXPECT_EQ(a.tuned.p_stop_kW, b.tuned.p_stop_kW);
+  EXPECT_EQ(a.tuned.min_on_time_s, b.tuned.min_on_time_s);
+  EXPECT_NE(a.report().find("tune_state: objective"), std::string::npos) << a.report();
 }
 
 TEST(Tuner, UnknownAlgorithmIsAnError) {
