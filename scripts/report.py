@@ -150,6 +150,8 @@ def build(args) -> str:
         figs.append(safe(scooter.make_fuel, f"{c}-fuel", f"{c}: fuel per strategy", exp, c))
         figs.append(safe(scooter.make_comparison_fuel, f"{c}-comparison-fuel", f"{c}: fuel per strategy on the tuning runs",
                          tables / f"{c}_comparison.json", c))
+        figs.append(safe(scooter.make_comparison_gap, f"{c}-comparison-gap",
+                         f"{c}: gap to the DP optimum per run and strategy", tables / f"{c}_comparison.json", c))
         figs.append(safe(fuzzy.make, f"{c}-fuzzy", f"{c}: fuzzy energy manager", tables / f"{c}.h5",
                          tables / f"{c}_fuzzy.h5", c))
         sections.append((f"Range-extender scooter {c}", figs))

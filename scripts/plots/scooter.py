@@ -192,3 +192,63 @@ def make_comparison_fuel(comparison: Path, name: str) -> Figure:
                + ("The dashed line over each group is that run's dynamic-programming optimum, the bound no causal "
                   "strategy can beat." if dp_drawn else "No DP row in this file, so no bound is drawn."))
     return Figure(fig_id=fig_id, title=title, caption=caption, svg=to_svg(fig, fig_id))
+
+
+def make_comparison_gap(comparison: Path, name: str) -> Figure:
+    """<name>_comparison.json: the gap to the DP optimum (%, SOC-corrected fuel)
+    of every causal strategy on every training and validation run, as a
+    heat map (runs x strategies) with the numbers written in the cells; the
+    best causal strategy of each run is framed. A strategy that did not
+    deliver all of its run's demand (battery only; a battery current limit
+    with the generator off) is not
+    comparable with the bound: their cells are hatched, the number marked
+    with * and never framed as the best."""
+    fig_id = f"{name}-comparison-gap"
+    title = f"{name}: gap to the DP optimum per run and strategy"
+    if not comparison.is_file():
+        return skipped(fig_id, title, f"{comparison.name} not found (calforge run writes it with the tuned system)")
+    d = json.loads(comparison.read_text())
+    runs = [(part, r) for part in ("training", "validation") for r in d.get(part, [])
+            if isinstance(r, dict) and r.get("strategies")]
+    if not runs:
+        return skipped(fig_id, title, f"{comparison.name} has no training or validation runs")
+    strategies = []
+    for _, r in runs:
+        strategies += [s["strategy"] for s in r["strategies"]
+                       if s["strategy"] != "dp" and s["strategy"] not in strategies]
+    gap = np.full((len(runs), len(strategies)), np.nan)
+    unmet = np.zeros((len(runs), len(strategies)), dtype=bool)
+    for i, (_, r) in enumerate(runs):
+        for s in r["strategies"]:
+            if s["strategy"] in strategies:
+                k = strategies.index(s["strategy"])
+                gap[i, k] = float(s.get("gap_to_dp_pct", np.nan))
+                unmet[i, k] = float(s.get("unmet_energy_J", 0.0) or 0.0) > 0
+    fig, ax = plt.subplots(figsize=(max(7.0, 0.9 * len(strategies) + 3.5), 0.55 * len(runs) + 1.8))
+    # Colour saturates at 20 %: the interesting differences are a few per cent.
+    im = ax.imshow(np.clip(gap, 0, 20), cmap="viridis_r", vmin=0, vmax=20, aspect="auto")
+    for i in range(len(runs)):
+        row = np.where(unmet[i], np.nan, gap[i])
+        best = int(np.nanargmin(row)) if np.isfinite(row).any() else -1
+        for k in range(len(strategies)):
+            if not np.isfinite(gap[i, k]):
+                continue
+            if unmet[i, k]:
+                ax.add_patch(plt.Rectangle((k - 0.5, i - 0.5), 1, 1, facecolor="white", edgecolor="grey",
+                                           hatch="///", lw=0))
+            ax.text(k, i, f"{gap[i, k]:+.1f}" + ("*" if unmet[i, k] else ""), ha="center", va="center", fontsize=7,
+                    color="white" if gap[i, k] > 10 and not unmet[i, k] else "black")
+        if best >= 0:
+            ax.add_patch(plt.Rectangle((best - 0.5, i - 0.5), 1, 1, fill=False, edgecolor="red", lw=1.6))
+    ax.set_xticks(np.arange(len(strategies)), strategies, fontsize=7.5, rotation=30, ha="right")
+    ax.set_yticks(np.arange(len(runs)), [f"{part}: {r.get('run', '')[:44]}" for part, r in runs], fontsize=7)
+    ax.grid(False)
+    fig.colorbar(im, ax=ax, label=label("gap to DP", "%"), shrink=0.9)
+    fig.tight_layout()
+    caption = (f"Gap to the dynamic-programming optimum, 100 (fuel - fuel_DP) / fuel_DP on SOC-corrected fuel, of every "
+               f"causal strategy on each of the tuner's runs ({comparison.name}; training runs are the tuner's "
+               "objective, validation runs it never saw). The red frame marks each run's best causal strategy; "
+               "hatched cells marked * did not deliver all of the run's demand (battery only, or a battery current "
+               "limit while the generator was off), so their fuel is not comparable with the bound. "
+               "Colours saturate at 20 %.")
+    return Figure(fig_id=fig_id, title=title, caption=caption, svg=to_svg(fig, fig_id))

@@ -305,14 +305,17 @@ double rule_pass(const std::vector<double>& x, int choices, int sweeps, std::vec
 // The search of ems/tuner.hpp over any system: per seeded start a global
 // stage, a local one, the discrete pass (and a local stage again if it moved
 // any consequent); the best start wins, ties to the lower index.
+// objective_default: the config's system's value, evaluated by the caller on
+// that exact system (x_default is its parameter vector, which maps back only
+// to within rounding).
 TuneStats search(const TuneParams& t, const TuneBox& box, const std::vector<double>& x_default,
                  const std::vector<int>& rules_default, int choices, const SearchObjective& objective,
-                 const TuneOptions& o, const char* bar) {
+                 double objective_default, const TuneOptions& o, const char* bar) {
   const nlopt_algorithm galg = algorithm_of(t.global_algorithm), lalg = algorithm_of(t.local_algorithm);
   const auto t0 = std::chrono::steady_clock::now();
   TuneStats res;
   res.seed = o.seed;
-  res.objective_default = objective(x_default, rules_default);
+  res.objective_default = objective_default;
   Shared shared;
   shared.objective = &objective;
   // The nominal budget: every start's global and local stages and its rule
@@ -415,7 +418,7 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
   };
   TuneResult res;
   static_cast<TuneStats&>(res) = search(m.config.tune, tune_box(), tune_params_of(m.fuzzy, ranges), rules0,
-                                        static_cast<int>(kO), obj, o, "tune");
+                                        static_cast<int>(kO), obj, objective(m.fuzzy), o, "tune");
   const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
   res.tuned = system(b.x, b.rules);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -440,7 +443,7 @@ TuneStateResult tune_fuzzy_state(const ScooterModel& m, const TuneOptions& o) {
   };
   TuneStateResult res;
   static_cast<TuneStats&>(res) = search(m.config.tune, tune_state_box(), tune_state_params_of(z0, ranges, m), rules0,
-                                        static_cast<int>(kO), obj, o, "tune_state");
+                                        static_cast<int>(kO), obj, objective(z0), o, "tune_state");
   const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
   res.tuned = system(b.x, b.rules);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

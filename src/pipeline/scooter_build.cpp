@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "core/atomic_file.hpp"
+#include "core/parallel.hpp"
 #include "core/format.hpp"
 #include "core/hdf5_io.hpp"
 #include "ems/fuzzy_io.hpp"
@@ -53,16 +54,25 @@ ScooterBuild build_scooter(const fs::path& config, const ScooterBuildOptions& op
   std::string ct = "Every strategy on the tuner's runs (SOC-corrected fuel; gap_dp_% = gap to the DP optimum).\n"
                    "training runs (the tuner's objective):\n";
   nlohmann::ordered_json tj = nlohmann::ordered_json::array(), vj = nlohmann::ordered_json::array();
-  for (const auto& r : tp.training) {
-    b.training.push_back(compare_strategies(b.model, make_tune_run_profile(b.model, r), r.soc0, tune_run_label(r)));
-    ct += comparison_text(b.training.back());
-    tj.push_back(comparison_json(b.training.back()));
+  // Every run's comparison (its DP is seconds of one thread) on opt.jobs
+  // threads; each writes its own slot, so the result does not depend on them.
+  std::vector<const TuneRunParams*> all;
+  for (const auto& r : tp.training) all.push_back(&r);
+  for (const auto& r : tp.validation) all.push_back(&r);
+  std::vector<EmsComparison> cmp(all.size());
+  parallel_for(all.size(), std::max(1u, opt.jobs), [&](std::size_t i) {
+    cmp[i] = compare_strategies(b.model, make_tune_run_profile(b.model, *all[i]), all[i]->soc0, tune_run_label(*all[i]));
+  });
+  b.training.assign(cmp.begin(), cmp.begin() + static_cast<std::ptrdiff_t>(tp.training.size()));
+  b.validation.assign(cmp.begin() + static_cast<std::ptrdiff_t>(tp.training.size()), cmp.end());
+  for (const auto& c : b.training) {
+    ct += comparison_text(c);
+    tj.push_back(comparison_json(c));
   }
   ct += "validation runs (never used in tuning):\n";
-  for (const auto& r : tp.validation) {
-    b.validation.push_back(compare_strategies(b.model, make_tune_run_profile(b.model, r), r.soc0, tune_run_label(r)));
-    ct += comparison_text(b.validation.back());
-    vj.push_back(comparison_json(b.validation.back()));
+  for (const auto& c : b.validation) {
+    ct += comparison_text(c);
+    vj.push_back(comparison_json(c));
   }
   const TuneObjective obj(b.model, tp.training);
   ct += "tuning objective on the training runs: config's system " + num(obj(b.model.fuzzy), 8) + ", tuned " +

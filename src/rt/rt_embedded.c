@@ -4,7 +4,8 @@
  * CF_RT_SET_UC name the set (lower / upper case), CF_RT_TABLES_HEADER /
  * CF_RT_PLANT_HEADER the two header files. An EV's set (the regen table)
  * by default; with CF_RT_SCOOTER defined, a scooter's (<name>_fuzzy: the
- * tuned fuzzy map).
+ * tuned fuzzy map, and the tuned stateful manager's two maps and scalars for
+ * --manager fuzzy_state).
  *
  * The headers hold single-precision floats: the plant (and the fuzzy map,
  * which the ECU evaluates in double) are widened back to double here, so
@@ -152,6 +153,32 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
 
 #define RT_NGP RT_PN(GENSET_POWER_W)
 
+/* The stateful manager of the set (SPEC C.2: fuzzy_state_* tables of the
+ * tuned file, the tuned_state system), widened like the map and bound
+ * through cf_fuzzy_state_bind (which checks and copies). */
+static int rt_bind_fuzzy_state(rt_scooter_model *m, char *err, size_t errlen) {
+  double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], off[CF_FUZZY_MAP_SIZE], on[CF_FUZZY_MAP_SIZE];
+  int rc;
+  if (RT_TN(FUZZY_STATE_SOC_PCT) != CF_FUZZY_SOC_SETS || RT_TN(FUZZY_STATE_MOTOR_POWER_KW) != CF_FUZZY_PM_SETS) {
+    snprintf(err, errlen, "compiled-in stateful maps of %s are not %d x %d", RT_STR(CF_RT_SET), CF_FUZZY_SOC_SETS,
+             CF_FUZZY_PM_SETS);
+    return -1;
+  }
+  rt_widen(soc, RT_T(fuzzy_state_soc_pct), CF_FUZZY_SOC_SETS);
+  rt_widen(pm, RT_T(fuzzy_state_motor_power_kW), CF_FUZZY_PM_SETS);
+  rt_widen(off, RT_T(fuzzy_state_off_battery_power_kW), CF_FUZZY_MAP_SIZE);
+  rt_widen(on, RT_T(fuzzy_state_on_battery_power_kW), CF_FUZZY_MAP_SIZE);
+  rc = cf_fuzzy_state_bind(&m->fuzzy_state, soc, pm, off, on, rt_widen1(RT_T(fuzzy_state_p_start_kW)),
+                           rt_widen1(RT_T(fuzzy_state_p_stop_kW)), rt_widen1(RT_T(fuzzy_state_min_on_time_s)));
+  if (rc != CF_OK) {
+    snprintf(err, errlen, "compiled-in stateful manager of %s rejected by the runtime: %s", RT_STR(CF_RT_SET),
+             cf_strerror(rc));
+    return -1;
+  }
+  m->has_state = 1;
+  return 0;
+}
+
 static double rt_gp[RT_NGP], rt_fuel[RT_NGP];
 
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
@@ -179,6 +206,7 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
              cf_strerror(rc));
     return -1;
   }
+  if (rt_bind_fuzzy_state(&out->scooter, err, errlen) != 0) return -1;
   PLANT_SCOOTER_SCALARS(RT_WIDEN_SCALAR)
   rt_motor_maps_and_voc(&p->motor_drive_loss_W, &p->motor_gen_loss_W, &p->battery_voc_V);
   rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);

@@ -225,12 +225,24 @@ TEST(CalforgeRtScooterEmbedded, AgreesWithTheCppSimulatorOnTheShippedSystem) {
   const auto b = run_rt("--braking active --cycle " + shell_quote(cycle_file("ece15")), CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
   EXPECT_EQ(b.exit_code, 1);
   EXPECT_NE(b.err.find("--braking: only for an EV table file"), std::string::npos) << b.err;
-  // The compiled-in set binds the tuned map only: the stateful manager is refused, one line.
-  const auto st = run_rt("--manager fuzzy_state --cycle " + shell_quote(cycle_file("ece15")),
-                         CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
-  EXPECT_EQ(st.exit_code, 1);
-  EXPECT_NE(st.err.find("has no stateful manager (fuzzy_state_* tables)"), std::string::npos) << st.err;
-  EXPECT_EQ(st.err.find('\n'), st.err.size() - 1) << st.err;
+  // The compiled-in set carries the tuned stateful manager too (tuned_state,
+  // SPEC C.2): --manager fuzzy_state agrees with the C++ simulator on the
+  // committed FLL within the float rounding of the header (its thresholds
+  // and maps are floats; a decision at a threshold may move by a step).
+  const std::string zfll = shell_quote((cf::test::source_dir() / "tables" / "scooter_rex_fuzzy_state.fll").string());
+  for (const char* args : {"--repeat 300 --grade-pct 5", "--repeat 31 --soc0-pct 100"}) {
+    SCOPED_TRACE(std::string("fuzzy_state ") + args);
+    const std::string common = " --cycle " + shell_quote(cycle_file("ece15")) + " " + args + " --json";
+    const auto emb = run_rt(common + " --manager fuzzy_state", CF_CALFORGE_RT_EMBEDDED_SCOOTER_EXE);
+    const auto cpp = run_calforge("ems simulate --strategy tuned_state --config " + cfg + " --tables " + zfll + common);
+    ASSERT_EQ(emb.exit_code, 0) << emb.err;
+    ASSERT_EQ(cpp.exit_code, 0) << cpp.err;
+    const auto e = nlohmann::json::parse(emb.out), c = nlohmann::json::parse(cpp.out);
+    EXPECT_EQ(e["strategy"], "tuned_state");
+    for (const char* k : {"soc_end_pct", "genset_energy_kWh", "battery_current_rms_A", "traction_energy_kWh"})
+      EXPECT_NEAR(e[k].get<double>(), c[k].get<double>(), 1e-4 * std::fabs(c[k].get<double>())) << k;
+    EXPECT_LE(std::abs(e["genset_starts"].get<int>() - c["genset_starts"].get<int>()), kMaxExtraStarts);
+  }
 }
 #endif
 

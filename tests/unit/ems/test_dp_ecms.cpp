@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ems/fuzzy_io.hpp"
+
 #include <cmath>
 
 #include "ems/ecms.hpp"
@@ -63,9 +65,13 @@ TEST(Dp, LowerBoundOfEveryStrategyOnAShortCycle) {
   EXPECT_GE(d.run.soc_end, 0.65 - model().config.dp.soc_step);  // the terminal set to one grid step
   // The replay is close to the recursion's value (float cost-to-go, interpolation).
   CF_EXPECT_CLOSE_REL(d.run.fuel_g, d.optimal_fuel_g, 0.02);
+  // The tuned systems are the committed ones of tables/ (the main job's).
+  ScooterModel m = model();
+  m.tuned_fuzzy = read_fuzzy_tables(test::source_dir() / "tables" / "scooter_rex_fuzzy.fll");
+  m.tuned_fuzzy_state = read_fuzzy_state_tables(test::source_dir() / "tables" / "scooter_rex_fuzzy_state.fll");
   for (StrategyKind k : {StrategyKind::electric, StrategyKind::thermostat, StrategyKind::follower, StrategyKind::fuzzy,
-                         StrategyKind::fuzzy_state, StrategyKind::ecms}) {
-    const EmsResult r = simulate_ems(model(), short_run(), k, 0.65);
+                         StrategyKind::tuned, StrategyKind::fuzzy_state, StrategyKind::tuned_state, StrategyKind::ecms}) {
+    const EmsResult r = simulate_ems(m, short_run(), k, 0.65);
     EXPECT_LE(d.run.fuel_soc_corrected_g, r.fuel_soc_corrected_g) << strategy_name(k);
   }
 }
