@@ -8,7 +8,7 @@ foreach(src IN LISTS CF_BENCH_SOURCES)
   target_compile_definitions(${name} PRIVATE CF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # Smoke run (one short repetition, no timing asserted) so benchmarks do not rot.
   add_test(NAME bench_smoke.${name} COMMAND ${name} --benchmark_min_time=0.01)
-  set_tests_properties(bench_smoke.${name} PROPERTIES LABELS bench-smoke)
+  set_tests_properties(bench_smoke.${name} PROPERTIES LABELS bench-smoke ENVIRONMENT CF_BENCH_SMOKE=1)
 endforeach()
 
 # The runtime benchmark also drives calforge-rt's simulation core and loader (src/rt/).

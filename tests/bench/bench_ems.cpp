@@ -1,9 +1,13 @@
 // Scooter EMS: 300 x ECE-15 at dt = 1 s (58,500 steps) per strategy (target
 // <= 2 ms; the fuzzy one is also the tuner's evaluation), the fuzzy system in
 // map form (>= 100 M/s) and rule form (>= 20 M/s), the DP optimum on the same
-// run (target <= 10 s) and one tuner objective evaluation. Run from a Release build.
+// run (target <= 5 s, issue 20), one tuner objective evaluation of each
+// system, and the default tune of scooter_rex, memoryless then stateful, on
+// 2 threads (issue 20: <= 120 s together). Run from a Release build. The
+// ctest smoke run (CF_BENCH_SMOKE set) cuts the tune to a few evaluations.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "ems/dp.hpp"
@@ -59,9 +63,53 @@ void BM_TunerObjectiveEvaluation(benchmark::State& st) {
   static const cf::TuneObjective obj(model(), model().config.tune.training);
   const cf::FuzzySystem f = cf::FuzzySystem::paper_default();
   for (auto _ : st) benchmark::DoNotOptimize(obj(f));
-  st.SetLabel("default training run: 300 x ece15, 5 %");
+  st.SetLabel(std::to_string(obj.runs().size()) + " training runs of scooter_rex");
 }
 BENCHMARK(BM_TunerObjectiveEvaluation)->Unit(benchmark::kMillisecond);
+
+// The stateful system's objective over every training run of the config (3 on scooter_rex).
+void BM_StateTunerObjectiveEvaluation(benchmark::State& st) {
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  static const cf::TuneObjective obj(model(), model().config.tune.training);
+  for (auto _ : st) benchmark::DoNotOptimize(obj(model().fuzzy_state));
+  st.SetLabel(std::to_string(obj.runs().size()) + " training runs of scooter_rex");
+}
+BENCHMARK(BM_StateTunerObjectiveEvaluation)->Unit(benchmark::kMillisecond);
+
+// The default tune of the shipped scooter_rex: range 0 the memoryless system
+// (`tuned`), 1 the stateful one (`tuned_state`); both on 2 threads.
+void BM_DefaultTune(benchmark::State& st) {
+  setenv("CALFORGE_CALIB_DIR", (std::string(CF_SOURCE_DIR) + "/calib").c_str(), 0);
+  cf::ScooterModel m = model();
+  const bool smoke = std::getenv("CF_BENCH_SMOKE") != nullptr;
+  if (smoke) {
+    m.config.tune.starts = 1;
+    m.config.tune.global_evaluations = 2;
+    m.config.tune.local_evaluations = 2;
+    m.config.tune.rule_sweeps = 0;
+  }
+  double objective = 0;
+  int evaluations = 0;
+  for (auto _ : st) {
+    if (st.range(0) == 0) {
+      const cf::TuneResult r = cf::tune_fuzzy(m, cf::TuneOptions{1, 2});
+      objective = r.objective_tuned;
+      evaluations = r.evaluations;
+    } else {
+      const cf::TuneStateResult r = cf::tune_fuzzy_state(m, cf::TuneOptions{1, 2});
+      objective = r.objective_tuned;
+      evaluations = r.evaluations;
+    }
+  }
+  std::string label = st.range(0) == 0 ? "tuned" : "tuned_state";
+  label += ", ";
+  label += std::to_string(evaluations);
+  label += " evaluations, objective ";
+  label += std::to_string(objective);
+  if (smoke) label += " (SMOKE budget)";
+  st.SetLabel(label);
+}
+BENCHMARK(BM_DefaultTune)->DenseRange(0, 1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 template <bool kMap>
 void BM_Fuzzy(benchmark::State& st) {
