@@ -38,6 +38,7 @@ struct RunOptions {
   std::optional<double> max_memory_GB;  // bound of the run's memory estimate (core/memory_budget)
   bool json = false;
   bool progress = false;  // DP progress lines on stderr when it is not a terminal
+  bool cap_envelope = false;  // --cap-motor-envelope: as a [[tune.*]] run's cap_motor_envelope
 };
 
 // Which tuned systems a command needs (a missing one is then an error; the
@@ -88,6 +89,7 @@ EmsRunSpec spec_of(const ScooterModel& m, const RunOptions& o, const EmsRunSpec&
   if (o.grade_pct) s.grade_pct = *o.grade_pct;
   if (o.soc0_pct) s.soc0 = *o.soc0_pct / 100.0;
   if (o.dt_s) s.dt_s = *o.dt_s;
+  s.cap_envelope = s.cap_envelope || o.cap_envelope;
   check_soc0(m, s.soc0);
   if (!(s.dt_s > 0) || !std::isfinite(s.dt_s)) throw UserError("--dt", std::to_string(s.dt_s) + ": must be > 0 s");
   if (s.repeat < 1) throw UserError("--repeat", std::to_string(s.repeat) + ": must be >= 1");
@@ -237,6 +239,9 @@ void add_run_options(CLI::App* c, RunOptions& o, bool cycle_required) {
   c->add_option("--max-memory-GB", o.max_memory_GB,
                  "Refuse a run whose memory estimate is above this, GB (default: half the available memory)");
   c->add_flag("--json", o.json, "Print JSON on stdout instead of the table");
+  c->add_flag("--cap-motor-envelope", o.cap_envelope,
+              "Run steps beyond the motor's envelope at the envelope torque and count them (a [[tune.*]] run's "
+              "cap_motor_envelope) instead of refusing the run");
   c->add_flag("--progress", o.progress,
               "DP progress lines on stderr when it is not a terminal (on a terminal a bar is always shown)");
 }

@@ -75,6 +75,20 @@ TEST(CliEms, CompareListsEveryStrategyWithTheGapToDp) {
   EXPECT_NE(t.out.find("ecms"), std::string::npos);
 }
 
+// The tuner's WMTC runs are capped at the motor's envelope: ems compare can
+// run them the same way (--cap-motor-envelope), and refuses them without.
+TEST(CliEms, CompareCapsTheMotorEnvelopeOnRequest) {
+  const std::string run = "ems compare --config " + config() + " --cycle " +
+                          shell_quote((test::calib_dir() / "cycles" / "wmtc_part1.csv").string()) +
+                          " --repeat 1 --grade-pct 2";
+  auto refused = run_calforge(run);
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.err.find("the motor cannot follow cycle wmtc_part1"), std::string::npos) << refused.err;
+  auto capped = run_calforge(run + " --cap-motor-envelope");
+  ASSERT_EQ(capped.exit_code, 0) << capped.err;
+  EXPECT_NE(capped.out.find("motor envelope: 5 steps capped at the envelope torque"), std::string::npos) << capped.out;
+}
+
 TEST(CliEms, DpEcmsAndTunedSimulate) {
   for (const char* s : {"tuned", "tuned_state", "ecms", "dp"}) {
     auto r = run_calforge("ems simulate --config " + config() + " --strategy " + s + " --cycle ece15 --repeat 4 --json");
