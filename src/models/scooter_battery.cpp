@@ -77,18 +77,9 @@ double battery_charge_power_max_W(const ScooterBattery& b, double soc, double dt
 }
 
 double battery_energy_between_J(const ScooterBattery& b, double soc_a, double soc_b) {
-  if (b.voc_constant) return b.capacity_As * b.voc_const_V * (soc_a - soc_b);
-  // Integral of the clamped piecewise-linear V_oc from soc_b to soc_a: split at
-  // the breakpoints; on each piece the trapezoid rule is exact.
-  const double lo = std::min(soc_a, soc_b), hi = std::max(soc_a, soc_b);
-  std::vector<double> pts{lo};
-  for (double x : b.voc_V.axis().values())
-    if (x > lo && x < hi) pts.push_back(x);
-  pts.push_back(hi);
-  double integral = 0;
-  for (std::size_t k = 0; k + 1 < pts.size(); ++k)
-    integral += 0.5 * (b.voc(pts[k]) + b.voc(pts[k + 1])) * (pts[k + 1] - pts[k]);
-  return b.capacity_As * integral * (soc_a >= soc_b ? 1.0 : -1.0);
+  // Constant V_oc: voc_V is the one-point curve of voc_const_V.
+  const auto& x = b.voc_V.axis().values();
+  return plant_scooter_energy_between_J(b.capacity_As, x.data(), b.voc_V.values().data(), x.size(), soc_a, soc_b);
 }
 
 }  // namespace cf

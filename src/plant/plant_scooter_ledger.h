@@ -17,6 +17,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "plant_interp.h"
+
 /* Mean and population standard deviation of a stream of samples. */
 typedef struct {
   double ref, n, s1, s2;
@@ -111,6 +113,16 @@ static inline plant_scooter_summary plant_scooter_ledger_finish(plant_scooter_le
   s.genset_power_rate_mean_W_per_s = l->rate_n ? l->rate_sum_W / dt_s / (double)l->rate_n : 0.0;
   s.bsfc_mean_g_per_kWh = l->genset_shaft_J > 0 ? l->fuel_run_g / (l->genset_shaft_J / 3.6e6) : 0.0;
   return s;
+}
+
+/* The energy the pack stores between SOC b and SOC a (J, > 0 when a > b):
+ * capacity (A s) x the integral of V_oc over SOC (fraction), exact for the
+ * clamped piecewise-linear V_oc(soc[0..n-1]); one point: a constant V_oc.
+ * The SOC correction of the fuel (SPEC B.3) in calforge and calforge-rt. */
+static inline double plant_scooter_energy_between_J(double capacity_As, const double *soc, const double *voc_V, size_t n,
+                                                    double soc_a, double soc_b) {
+  if (n == 1) return capacity_As * voc_V[0] * (soc_a - soc_b);
+  return capacity_As * plant_curve_integral(soc, voc_V, n, soc_b, soc_a);
 }
 
 #endif /* PLANT_SCOOTER_LEDGER_H */

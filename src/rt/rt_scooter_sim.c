@@ -218,19 +218,7 @@ fail:
 
 double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc_a, double soc_b) {
   const rt_curve *v = &p->battery_voc_V;
-  const double lo = soc_a < soc_b ? soc_a : soc_b, hi = soc_a < soc_b ? soc_b : soc_a;
-  double integral = 0, prev = lo;
-  size_t i;
-  if (v->x.n == 1) return p->battery_capacity_As * v->v[0] * (soc_a - soc_b);
-  /* Split at the breakpoints strictly inside (lo, hi): the trapezoid rule is
-   * exact on each linear piece. */
-  for (i = 0; i <= v->x.n; ++i) {
-    const double x = i < v->x.n ? v->x.x[i] : hi;
-    if (i < v->x.n && !(x > lo && x < hi)) continue;
-    integral += 0.5 * (rt_curve_at(v, prev) + rt_curve_at(v, x)) * (x - prev);
-    prev = x;
-  }
-  return p->battery_capacity_As * integral * (soc_a >= soc_b ? 1.0 : -1.0);
+  return plant_scooter_energy_between_J(p->battery_capacity_As, v->x.x, v->v, v->x.n, soc_a, soc_b);
 }
 
 /* The run's steps: the ECU's fuzzy manager, the generator, the bus. Kept
