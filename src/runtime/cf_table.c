@@ -8,6 +8,7 @@
  * unlikely to hold the tag by chance; bind failures zero it. */
 #define CF_TABLE_TAG_1 0x43465431UL /* "CFT1" */
 #define CF_TABLE_TAG_2 0x43465432UL /* "CFT2" */
+#define CF_TABLE_TAG_3 0x43465433UL /* "CFT3" */
 
 /* C99's isfinite: a classification macro (no libm call). */
 static int cf_finite_f(float x) { return isfinite(x) ? 1 : 0; }
@@ -212,20 +213,104 @@ float cf_table1_lookup(const cf_table1 *t, float xq) {
   return r;
 }
 
+/* The bilinear lookup of the plane starting at z (ny * nz values, z
+ * fastest) at the located (iy, fy), (iz, fz). */
+static float cf_plane_lookup(const float *p, size_t ny, size_t nz, size_t iy, float fy, size_t iz, float fz) {
+  const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
+  const size_t iz1 = ((nz > 1u) ? (iz + 1u) : iz);
+  const size_t row0 = iy * nz;
+  const size_t row1 = iy1 * nz;
+  return cf_lerp2(cf_lerp2(p[row0 + iz], p[row0 + iz1], fz), cf_lerp2(p[row1 + iz], p[row1 + iz1], fz), fy);
+}
+
 float cf_table2_lookup(const cf_table2 *t, float xq, float yq) {
   float r = 0.0f;
   if (cf_table2_check(t) == CF_OK) {
     float fx;
     float fy;
-    const size_t ny = t->y.n;
     const size_t ix = cf_axis_locate(&t->x, xq, &fx);
     const size_t iy = cf_axis_locate(&t->y, yq, &fy);
+    r = cf_plane_lookup(t->z, t->x.n, t->y.n, ix, fx, iy, fy);
+  }
+  return r;
+}
+
+int cf_table3_bind(cf_table3 *t, const float *x, size_t nx, const float *y, size_t ny, const float *z,
+                   size_t nz, const float *w, size_t nw) {
+  int rc;
+  if (t == NULL) {
+    return CF_ERR_NULL;
+  }
+  cf_axis_clear(&t->x);
+  cf_axis_clear(&t->y);
+  cf_axis_clear(&t->z);
+  t->w = NULL;
+  t->tag = 0UL;
+  rc = cf_axis_check(x, nx, NULL);
+  if (rc == CF_OK) {
+    rc = cf_axis_check(y, ny, NULL);
+  }
+  if (rc == CF_OK) {
+    rc = cf_axis_check(z, nz, NULL);
+  }
+  if ((rc == CF_OK) && (w == NULL)) {
+    rc = CF_ERR_NULL;
+  }
+  /* nx, ny, nz <= CF_TABLE_AXIS_MAX: nx * ny fits in 32 bits; the product
+   * with nz is formed only when nx * ny is at most CF_TABLE_VALUES_MAX, so it
+   * stays below 2^40 and is computed in 64 bits (no overflow either way). */
+  if (rc == CF_OK) {
+    const unsigned long long nxy = (unsigned long long)nx * (unsigned long long)ny;
+    if ((nxy > CF_TABLE_VALUES_MAX) || ((nxy * (unsigned long long)nz) != (unsigned long long)nw) ||
+        (nw > CF_TABLE_VALUES_MAX)) {
+      rc = CF_ERR_SIZE;
+    }
+  }
+  if (rc == CF_OK) {
+    rc = cf_values_check(w, nw);
+  }
+  if (rc == CF_OK) {
+    cf_axis_set(&t->x, x, nx);
+    cf_axis_set(&t->y, y, ny);
+    cf_axis_set(&t->z, z, nz);
+    t->w = w;
+    t->tag = CF_TABLE_TAG_3;
+  }
+  return rc;
+}
+
+int cf_table3_check(const cf_table3 *t) {
+  int rc = CF_OK;
+  if (t == NULL) {
+    rc = CF_ERR_NULL;
+  } else if ((t->tag != CF_TABLE_TAG_3) || (t->x.x == NULL) || (t->y.x == NULL) || (t->z.x == NULL) ||
+             (t->w == NULL) || (t->x.n == 0u) || (t->y.n == 0u) || (t->z.n == 0u)) {
+    rc = CF_ERR_UNBOUND;
+  } else {
+    /* bound */
+  }
+  return rc;
+}
+
+/* Trilinear: the bilinear lookups of the planes x[ix] and x[ix+1], blended
+ * with the two-weight lerp; at fx = 0 the blend returns the first plane's
+ * value exactly, so on an x breakpoint this is cf_table2_lookup of that
+ * plane bit for bit. */
+float cf_table3_lookup(const cf_table3 *t, float xq, float yq, float zq) {
+  float r = 0.0f;
+  if (cf_table3_check(t) == CF_OK) {
+    float fx;
+    float fy;
+    float fz;
+    const size_t ny = t->y.n;
+    const size_t nz = t->z.n;
+    const size_t ix = cf_axis_locate(&t->x, xq, &fx);
+    const size_t iy = cf_axis_locate(&t->y, yq, &fy);
+    const size_t iz = cf_axis_locate(&t->z, zq, &fz);
     const size_t ix1 = ((t->x.n > 1u) ? (ix + 1u) : ix);
-    const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
-    const size_t row0 = ix * ny;
-    const size_t row1 = ix1 * ny;
-    r = cf_lerp2(cf_lerp2(t->z[row0 + iy], t->z[row0 + iy1], fy), cf_lerp2(t->z[row1 + iy], t->z[row1 + iy1], fy),
-                 fx);
+    const float *p0 = &t->w[ix * ny * nz];
+    const float *p1 = &t->w[ix1 * ny * nz];
+    r = cf_lerp2(cf_plane_lookup(p0, ny, nz, iy, fy, iz, fz), cf_plane_lookup(p1, ny, nz, iy, fy, iz, fz), fx);
   }
   return r;
 }

@@ -16,6 +16,11 @@
  *
  * 2-D layout: z[ix * ny + iy] is the value at (x[ix], y[iy]) (second axis
  * fastest, as in the generated headers and the HDF5 files).
+ * 3-D layout: w[(ix * ny + iy) * nz + iz] is the value at (x[ix], y[iy],
+ * z[iz]) (last axis fastest; the regen tables over battery temperature x SOC
+ * x speed). The 3-D lookup is trilinear: the bilinear lookups of the two
+ * neighbouring x planes, blended in x, so on an x breakpoint it is the 2-D
+ * lookup of that plane bit for bit.
  */
 #ifndef CF_TABLE_H
 #define CF_TABLE_H
@@ -55,19 +60,32 @@ typedef struct {
   unsigned long tag; /* CF_TABLE_TAG_2 once bound */
 } cf_table2;
 
+typedef struct {
+  cf_table_axis x;
+  cf_table_axis y;
+  cf_table_axis z;
+  const float *w; /* x.n * y.n * z.n values, z fastest */
+  unsigned long tag; /* CF_TABLE_TAG_3 once bound */
+} cf_table3;
+
 /* Checks the arrays and, on CF_OK, points the table at them. On an error the
  * table is left unbound (every field zeroed); CF_ERR_NULL if t is NULL. */
 int cf_table1_bind(cf_table1 *t, const float *x, size_t nx, const float *v, size_t nv);
 int cf_table2_bind(cf_table2 *t, const float *x, size_t nx, const float *y, size_t ny,
                    const float *z, size_t nz);
+int cf_table3_bind(cf_table3 *t, const float *x, size_t nx, const float *y, size_t ny, const float *z,
+                   size_t nz, const float *w, size_t nw);
 
 /* CF_OK if the struct is a bound table, CF_ERR_NULL / CF_ERR_UNBOUND else. */
 int cf_table1_check(const cf_table1 *t);
 int cf_table2_check(const cf_table2 *t);
+int cf_table3_check(const cf_table3 *t);
 
-/* Clamped linear / bilinear lookup; 0 on a table that is not bound. */
+/* Clamped linear / bilinear / trilinear lookup; 0 on a table that is not
+ * bound. */
 float cf_table1_lookup(const cf_table1 *t, float xq);
 float cf_table2_lookup(const cf_table2 *t, float xq, float yq);
+float cf_table3_lookup(const cf_table3 *t, float xq, float yq, float zq);
 
 /* Checks one axis (finite, strictly increasing, 1 .. CF_TABLE_AXIS_MAX
  * points): CF_OK or the code of the first problem; *bad_index (if not NULL)

@@ -120,6 +120,39 @@ void BM_RuntimeLookupRegenTable(benchmark::State& state) {
 }
 BENCHMARK(BM_RuntimeLookupRegenTable);
 
+// cf_table3 (issue 21, target >= 50 M lookups/s): the shipped 21 x 171 regen
+// table stacked over 3 battery temperatures (0, 25, 41 degC; each plane the
+// shipped one scaled, so the values differ), random queries as above and
+// -10 .. 50 degC.
+void BM_RuntimeLookupRegenTable3(benchmark::State& state) {
+  const cf_table2& t2 = setup().model.model.regen;
+  static const std::vector<float> temps = {0.0f, 25.0f, 41.0f};
+  static std::vector<float> w;
+  const std::size_t plane = t2.x.n * t2.y.n;
+  if (w.empty())
+    for (std::size_t k = 0; k < temps.size(); ++k)
+      for (std::size_t i = 0; i < plane; ++i) w.push_back(t2.z[i] * (0.6f + 0.2f * static_cast<float>(k)));
+  cf_table3 t;
+  if (cf_table3_bind(&t, temps.data(), temps.size(), t2.x.x, t2.x.n, t2.y.x, t2.y.n, w.data(), w.size()) != CF_OK)
+    state.SkipWithError("cf_table3_bind refused the stacked table");
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<float> temp(-10.0f, 50.0f), soc(-5.0f, 105.0f), rpm(0.0f, 9000.0f);
+  constexpr std::size_t kN = 4096;
+  std::vector<float> qt(kN), qs(kN), qr(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    qt[i] = temp(rng);
+    qs[i] = soc(rng);
+    qr[i] = rpm(rng);
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cf_table3_lookup(&t, qt[i], qs[i], qr[i]));
+    i = (i + 1) & (kN - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RuntimeLookupRegenTable3);
+
 // ---- scooter mode ----------------------------------------------------------
 
 struct ScooterSetup {

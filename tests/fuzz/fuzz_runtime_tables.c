@@ -44,7 +44,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   float x[MAXN], y[MAXN], z[MAXN * MAXN];
   cf_table2 t2;
   cf_table1 t1;
+  cf_table3 t3;
   int rc;
+  memset(z, 0, sizeof z); /* the 3-D block may read past the values taken */
   take(&data, &size, hdr, sizeof hdr);
   nx = hdr[0] % (MAXN + 1);
   ny = hdr[1] % (MAXN + 1);
@@ -73,6 +75,28 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         check_range(v, z, nz);
       } else if (v != 0.0f) {
         abort();
+      }
+    }
+  }
+  /* The 3-D table over (x, x, y): the same arrays, the value block read as
+   * nx * nx * ny values when it holds them (or a wrong count). */
+  {
+    const size_t n3 = (hdr[2] & 8) ? nx * nx * ny : nz;
+    rc = cf_table3_bind(&t3, x, nx, x, nx, y, ny, z, n3 <= MAXN * MAXN ? n3 : MAXN * MAXN + 1u);
+    if (rc != CF_OK && rc != CF_ERR_EMPTY && rc != CF_ERR_SIZE && rc != CF_ERR_AXIS_NONFINITE &&
+        rc != CF_ERR_AXIS_ORDER && rc != CF_ERR_VALUE_NONFINITE)
+      abort();
+    for (k = 0; k < 4; ++k) {
+      float q[3];
+      take(&data, &size, q, sizeof q);
+      {
+        const float v = cf_table3_lookup(&t3, q[0], q[1], q[2]);
+        if (rc == CF_OK) {
+          if (v != cf_lut3(x, nx, x, nx, y, ny, z, q[0], q[1], q[2])) abort();
+          check_range(v, z, n3);
+        } else if (v != 0.0f) {
+          abort();
+        }
       }
     }
   }

@@ -122,6 +122,84 @@ TEST(CfTable, RawLookupsGuardNullAndEmpty) {
   EXPECT_EQ(cf_lut_locate(kY.data(), kY.size(), 400.0f, nullptr), 1u);
 }
 
+// The 3-D table (issue 21: regen tables over battery temperature x SOC x
+// speed): on every node plane of the first axis it is the 2-D table of that
+// plane bit for bit; inside it equals a trilinear interpolation computed by
+// hand; it clamps at every edge, equals the raw cf_lut3, and binding refuses
+// what cf_table2 refuses plus a value count that is not nx * ny * nz.
+const std::vector<float> kT = {0.0f, 25.0f, 41.0f};  // temperature, first axis
+
+std::vector<float> cube() {
+  std::vector<float> w(kT.size() * kX.size() * kY.size());
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = kZ[i % kZ.size()] * (1.0f + 0.25f * static_cast<float>(i / kZ.size()));
+  return w;
+}
+
+TEST(CfTable3, EqualsTheBilinearTableOnEveryNodePlaneAndTheHandTrilinearInside) {
+  const std::vector<float> w = cube();
+  cf_table3 t;
+  ASSERT_EQ(cf_table3_bind(&t, kT.data(), kT.size(), kX.data(), kX.size(), kY.data(), kY.size(), w.data(), w.size()),
+            CF_OK);
+  EXPECT_EQ(cf_table3_check(&t), CF_OK);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> qx(-30.0f, 60.0f), qy(-1000.0f, 9000.0f), qt(-20.0f, 60.0f);
+  const std::size_t plane = kX.size() * kY.size();
+  for (std::size_t k = 0; k < kT.size(); ++k) {
+    cf_table2 p;
+    ASSERT_EQ(cf_table2_bind(&p, kX.data(), kX.size(), kY.data(), kY.size(), &w[k * plane], plane), CF_OK);
+    for (int n = 0; n < 500; ++n) {
+      const float a = qx(rng), b = qy(rng);
+      EXPECT_EQ(cf_table3_lookup(&t, kT[k], a, b), cf_table2_lookup(&p, a, b)) << k << ": " << a << ", " << b;
+    }
+  }
+  // Interior point by hand: T = 10 (0.4 of 0 .. 25), x = 21.25 (0.5 of 2.5 .. 40), y = 650 (0.368 of 300 .. 1250).
+  const float ft = 10.0f / 25.0f, fx = (21.25f - 2.5f) / 37.5f, fy = (650.0f - 300.0f) / 950.0f;
+  auto at = [&](std::size_t it, std::size_t ix, std::size_t iy) { return w[(it * kX.size() + ix) * kY.size() + iy]; };
+  auto bil = [&](std::size_t it) {
+    const float lo = (1 - fy) * at(it, 1, 1) + fy * at(it, 1, 2), hi = (1 - fy) * at(it, 2, 1) + fy * at(it, 2, 2);
+    return (1 - fx) * lo + fx * hi;
+  };
+  const double hand = (1 - ft) * static_cast<double>(bil(0)) + ft * static_cast<double>(bil(1));
+  EXPECT_NEAR(cf_table3_lookup(&t, 10.0f, 21.25f, 650.0f), hand, 1e-5 * std::fabs(hand) + 1e-6);
+  // Clamped at every edge; the raw lookup agrees bit for bit.
+  EXPECT_EQ(cf_table3_lookup(&t, -40.0f, -99.0f, -5000.0f), at(0, 0, 0));
+  EXPECT_EQ(cf_table3_lookup(&t, 99.0f, 99.0f, 99999.0f), at(2, 2, 4));
+  for (int n = 0; n < 2000; ++n) {
+    const float c = qt(rng), a = qx(rng), b = qy(rng);
+    EXPECT_EQ(cf_table3_lookup(&t, c, a, b),
+              cf_lut3(kT.data(), kT.size(), kX.data(), kX.size(), kY.data(), kY.size(), w.data(), c, a, b));
+  }
+}
+
+TEST(CfTable3, RejectsEachMalformedInputAndAnUnboundTableIsNeverRead) {
+  const std::vector<float> w = cube();
+  cf_table3 t;
+  auto bind = [&](const std::vector<float>& a, const std::vector<float>& v) {
+    return cf_table3_bind(&t, a.data(), a.size(), kX.data(), kX.size(), kY.data(), kY.size(), v.data(), v.size());
+  };
+  std::vector<float> w_short(w.begin(), w.end() - 1);
+  EXPECT_EQ(bind(kT, w_short), CF_ERR_SIZE);
+  EXPECT_EQ(cf_table3_check(&t), CF_ERR_UNBOUND);
+  EXPECT_EQ(cf_table3_lookup(&t, 1.0f, 1.0f, 1.0f), 0.0f);
+  std::vector<float> t_bad = kT;
+  t_bad[2] = 25.0f;
+  EXPECT_EQ(bind(t_bad, w), CF_ERR_AXIS_ORDER);
+  t_bad[2] = kNaNf;
+  EXPECT_EQ(bind(t_bad, w), CF_ERR_AXIS_NONFINITE);
+  std::vector<float> w_bad = w;
+  w_bad[20] = kInff;
+  EXPECT_EQ(bind(kT, w_bad), CF_ERR_VALUE_NONFINITE);
+  EXPECT_EQ(cf_table3_bind(&t, kT.data(), 3, kX.data(), 3, kY.data(), 5, nullptr, w.size()), CF_ERR_NULL);
+  EXPECT_EQ(cf_table3_bind(nullptr, kT.data(), 3, kX.data(), 3, kY.data(), 5, w.data(), w.size()), CF_ERR_NULL);
+  const std::size_t huge = std::numeric_limits<std::size_t>::max() / 4;
+  EXPECT_EQ(cf_table3_bind(&t, kT.data(), huge, kX.data(), huge, kY.data(), huge, w.data(), 1), CF_ERR_SIZE);
+  std::memset(&t, 0xA5, sizeof t);
+  EXPECT_EQ(cf_table3_check(&t), CF_ERR_UNBOUND);
+  EXPECT_EQ(cf_table3_lookup(&t, 1.0f, 2.0f, 3.0f), 0.0f);
+  EXPECT_EQ(cf_table3_lookup(nullptr, 1.0f, 2.0f, 3.0f), 0.0f);
+  EXPECT_EQ(cf_lut3(kT.data(), 3, kX.data(), 3, kY.data(), 0, w.data(), 1.0f, 1.0f, 1.0f), 0.0f);
+}
+
 TEST(CfStatus, EveryCodeHasItsOwnMessage) {
   std::vector<std::string> seen;
   for (int c = CF_ERR_UNBOUND; c <= CF_OK; ++c) {
