@@ -375,7 +375,7 @@ std::vector<double> read_doubles(const Ctx& c, hid_t ds, const std::string& obje
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) c.bad(self + " is not numeric");
   Hid space = c.hold(H5Dget_space(ds), H5Sclose, what, self);
   const int rank = c.check(H5Sget_simple_extent_ndims(space), what, self);
-  if (rank > 2) c.bad(self + " has rank " + std::to_string(rank) + " (at most 2)");
+  if (rank > 3) c.bad(self + " has rank " + std::to_string(rank) + " (at most 3)");
   dims.assign(static_cast<std::size_t>(rank), 0);
   if (rank > 0) c.check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), what, self);
   const hssize_t n = c.check(H5Sget_simple_extent_npoints(space), what, self);

@@ -7,14 +7,16 @@
 //                 "input_sha256:<file>" for each Provenance::inputs entry,
 //                 "setting:<key>" for each Provenance::settings entry
 //     /<set>/<table>               float64 dataset, one per table, in table order;
-//                                  rank 0 (scalar), 1 (curve) or 2 (map [n0][n1],
-//                                  row-major, last axis fastest, as in TableSet)
+//                                  rank 0 (scalar), 1 (curve), 2 (map [n0][n1]) or
+//                                  3 (3-D table [n0][n1][n2], e.g. the regen tables
+//                                  over battery temperature x SOC x speed),
+//                                  row-major, last axis fastest, as in TableSet
 //       attributes: unit, description, "attr:<key>" for each Table::attributes
 //       dimension d has the axis dataset of table axis d attached (H5DSattach_scale)
 //     /<set>/<axis>                float64 1-D dataset, one per distinct axis name,
 //                                  an HDF5 dimension scale named <axis>
 //       attributes: unit, description (plus CLASS/NAME/REFERENCE_LIST of H5DS)
-// Strings are fixed-length UTF-8. Every 1-D/2-D dataset is chunked (one chunk)
+// Strings are fixed-length UTF-8. Every 1-D/2-D/3-D dataset is chunked (one chunk)
 // with a Fletcher-32 checksum; a scalar is stored compact, i.e. inside its object
 // header, which the v2 object header format checksums. Link creation order is
 // tracked so sets and tables read back in the order they were written.

@@ -82,6 +82,10 @@ void check_axis(Problems& out, const std::string& where, const TableAxis& a) {
 }
 
 std::string index_text(const Table& t, std::size_t k) {
+  if (t.axes.size() == 3 && !t.axes[1].breakpoints.empty() && !t.axes[2].breakpoints.empty()) {
+    const std::size_t n1 = t.axes[1].breakpoints.size(), n2 = t.axes[2].breakpoints.size();
+    return "(" + std::to_string(k / (n1 * n2)) + ", " + std::to_string(k / n2 % n1) + ", " + std::to_string(k % n2) + ")";
+  }
   if (t.axes.size() == 2 && !t.axes[1].breakpoints.empty()) {
     const std::size_t n1 = t.axes[1].breakpoints.size();
     return "(" + std::to_string(k / n1) + ", " + std::to_string(k % n1) + ")";
@@ -134,9 +138,9 @@ void TableSet::validate() const {
       out.add(where, "table name " + quoted(t.name) + " used twice (tables #" +
                          std::to_string(it->second) + " and #" + std::to_string(ti) + ")");
     }
-    if (t.axes.size() > 2) {
+    if (t.axes.size() > 3) {
       out.add(where, "has " + std::to_string(t.axes.size()) +
-                         " axes: at most 2 are supported (scalar, curve, map)");
+                         " axes: at most 3 are supported (scalar, curve, map, 3-D table)");
     }
     bool axes_ok = true;
     for (std::size_t ai = 0; ai < t.axes.size(); ++ai) {

@@ -4,7 +4,8 @@
 //
 // Layout convention (documented in every output): a table with axes
 // (a0, a1, ...) stores its values row-major, the LAST axis varying fastest:
-//   value(i0, i1) = values[i0 * a1.size() + i1].
+//   value(i0, i1) = values[i0 * a1.size() + i1],
+//   value(i0, i1, i2) = values[(i0 * a1.size() + i1) * a2.size() + i2].
 // Axes are shared by name within a set: two tables naming the same axis must
 // give it the same unit and breakpoints (ECU practice: one axis, many maps).
 #pragma once
@@ -28,7 +29,7 @@ struct Table {
   std::string name;  // C identifier, snake_case with unit last: "regen_torque_opt_Nm"
   std::string unit;
   std::string description;
-  std::vector<TableAxis> axes;  // 0 axes: a scalar; 1: a curve; 2: a map
+  std::vector<TableAxis> axes;  // 0 axes: a scalar; 1: a curve; 2: a map; 3: a 3-D table
   std::vector<double> values;   // row-major, last axis fastest; finite
   // Free-form extra metadata (e.g. "sign_convention" = "magnitude, >= 0",
   // "codes" = "0 interior, 1 torque limit, ..."). Sorted, so output is stable.
@@ -37,6 +38,9 @@ struct Table {
   std::size_t size() const;  // product of axis sizes (1 for a scalar)
   double at(std::size_t i0) const { return values.at(i0); }
   double at(std::size_t i0, std::size_t i1) const { return values.at(i0 * axes.at(1).breakpoints.size() + i1); }
+  double at(std::size_t i0, std::size_t i1, std::size_t i2) const {
+    return values.at((i0 * axes.at(1).breakpoints.size() + i1) * axes.at(2).breakpoints.size() + i2);
+  }
 };
 
 // Where a table set came from. Never a timestamp, never an absolute path:

@@ -216,6 +216,15 @@ class Writer {
       const TableAxis& a = t.axes[0];
       s_ += " * axis: " + a.name + " [" + one_line(a.unit) + "] (" + axis_macro(a.name) + " points)\n";
       s_ += " * layout: v[i] is the value at " + a.name + "[i]\n";
+    } else if (t.axes.size() == 3) {
+      const TableAxis& a0 = t.axes[0];
+      const TableAxis& a1 = t.axes[1];
+      const TableAxis& a2 = t.axes[2];
+      s_ += " * axes: " + a0.name + " [" + one_line(a0.unit) + "] (planes, k) x " + a1.name + " [" +
+            one_line(a1.unit) + "] (rows, i) x " + a2.name + " [" + one_line(a2.unit) + "] (columns, j)\n";
+      s_ += " * layout: row-major, " + a2.name + " fastest: v[(k*" + axis_macro(a1.name) + " + i)*" +
+            axis_macro(a2.name) + " + j] is the value at (" + a0.name + "[k], " + a1.name + "[i], " + a2.name +
+            "[j])\n";
     } else {
       const TableAxis& a0 = t.axes[0];
       const TableAxis& a1 = t.axes[1];
@@ -239,10 +248,22 @@ class Writer {
         continue;
       }
       std::string dims = axis_macro(t.axes[0].name);
-      if (t.axes.size() == 2) dims += " * " + axis_macro(t.axes[1].name);
+      for (std::size_t d = 1; d < t.axes.size(); ++d) dims += " * " + axis_macro(t.axes[d].name);
       s_ += storage() + std::string(" float ") + array + "[" + dims + "] CF_GEN_UNUSED = {\n";
       if (t.axes.size() == 1) {
         numbers(t.values, 0, t.values.size(), "    ");
+      } else if (t.axes.size() == 3) {
+        const TableAxis& a0 = t.axes[0];
+        const TableAxis& a1 = t.axes[1];
+        const std::size_t n2 = t.axes[2].breakpoints.size();
+        for (std::size_t k = 0; k < a0.breakpoints.size(); ++k)
+          for (std::size_t i = 0; i < a1.breakpoints.size(); ++i) {
+            const std::size_t row = k * a1.breakpoints.size() + i;
+            s_ += "    /* k = " + std::to_string(k) + ", i = " + std::to_string(i) + ": " + a0.name + " = " +
+                  g9(static_cast<float>(a0.breakpoints[k])) + ", " + a1.name + " = " +
+                  g9(static_cast<float>(a1.breakpoints[i])) + " */\n";
+            numbers(t.values, row * n2, (row + 1) * n2, "    ");
+          }
       } else {
         const TableAxis& a0 = t.axes[0];
         const std::size_t n1 = t.axes[1].breakpoints.size();
@@ -347,6 +368,16 @@ class Writer {
       return;
     }
     const TableAxis& a1 = t.axes[1];
+    if (t.axes.size() == 3) {
+      const TableAxis& a2 = t.axes[2];
+      s_ += "/* Trilinear interpolation over (" + a0.name + ", " + a1.name + ", " + a2.name +
+            "), clamped at the edges. */\n";
+      s_ += "static inline float " + fn + "(float " + a0.name + ", float " + a1.name + ", float " + a2.name + ") {\n";
+      s_ += "    return cf_lut3(" + axis_array(a0.name) + ", " + axis_macro(a0.name) + ", " + axis_array(a1.name) +
+            ", " + axis_macro(a1.name) + ",\n                   " + axis_array(a2.name) + ", " + axis_macro(a2.name) +
+            ", " + array + ", " + a0.name + ", " + a1.name + ", " + a2.name + ");\n}\n";
+      return;
+    }
     s_ += "/* Bilinear interpolation over (" + a0.name + ", " + a1.name + "), clamped at the edges. */\n";
     s_ += "static inline float " + fn + "(float " + a0.name + ", float " + a1.name + ") {\n";
     s_ += "    return cf_lut2(" + axis_array(a0.name) + ", " + axis_macro(a0.name) + ", " + axis_array(a1.name) +

@@ -34,7 +34,19 @@ ExportTables default_export_tables(const std::string& format);
 // "--tables") when that leaves none, naming the set and what else to ask for.
 TableSet export_selection(const TableSet& set, ExportTables which);
 
-// The text of `set` in `format` (`storage` applies to "c" only). Throws
+// The form of `set` for the formats that have no 3-D table (DCM, CDFX, the
+// A2L and the calibratable C header it describes, CSV; issue 21): every 3-D
+// table becomes one 2-D table per breakpoint of its first axis, named
+// <table>_T<t>C (t the breakpoint: "T0C", "T41C", "Tm10C" for -10, "T2p5C"
+// for 2.5), with the plane's values and the breakpoint in its description
+// and attributes (plane_axis, plane_value); each first axis is added as a
+// 1-D table <axis>_breakpoints over an index axis, so the temperatures
+// travel with the maps. A set without 3-D tables comes back unchanged.
+TableSet split_3d_planes(const TableSet& set);
+
+// The text of `set` in `format` (`storage` applies to "c" only; the static C
+// header keeps 3-D tables as 3-D arrays with a trilinear lookup, the other
+// formats and the calibratable header get split_3d_planes()). Throws
 // UserError for an unknown format or an invalid set.
 std::string export_text(const TableSet& set, const std::string& format, CStorage storage = CStorage::static_const);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/progress.hpp"
 #include "core/table_set.hpp"
@@ -27,21 +28,37 @@ struct RegenBuildOptions {
   std::optional<double> max_memory_GB;
 };
 
-struct RegenBuild {
-  EvModel model;
+// The 2-D build at one battery temperature.
+struct RegenPlane {
+  double temperature_C = 25;
   RegenProblem problem;
   RegenSweep sweep;
   RegenTable final;
   CurrentLimitTables limits;
-  TableSet tables;
+};
+
+struct RegenBuild {
+  EvModel model;
+  // The plane at battery.temperature_C when it is one of the table
+  // temperatures (always, with one temperature), else the first plane.
+  RegenProblem problem;
+  RegenSweep sweep;
+  RegenTable final;
+  CurrentLimitTables limits;
+  std::vector<RegenPlane> planes;  // one per [regen] temperature_C, in order
+  TableSet tables;  // 2-D with one temperature, else 3-D (regen/regen_temperature.hpp)
   TableSet plant;       // ev/plant_tables.hpp: the car for calforge-rt, written into <name>.h5
   std::string summary;  // regen_summary(); deterministic (no timings)
 };
 
 // Loads the EV config, checks the memory estimate (UserError naming the
-// config when it is over the bound), sweeps the grid, runs the method,
-// assembles the tables. The tables do not depend on options.threads or
-// options.progress.
+// config when it is over the bound), then per battery temperature of
+// [regen] temperature_C (issue 21; default the cell data's) sweeps the grid,
+// runs the method and the charge-current limit, and stacks the planes into
+// the tables (regen/regen_temperature.hpp). The sweeps and the refinement use
+// options.threads inside each temperature; the charge-current limits run the
+// temperatures on the threads; Ipopt solves one temperature after the other.
+// The tables do not depend on options.threads or options.progress.
 RegenBuild build_regen(const std::filesystem::path& config, const RegenBuildOptions& options = {});
 // The same for an already loaded model (a study case: config + overrides).
 RegenBuild build_regen(EvModel model, const RegenBuildOptions& options = {});

@@ -31,7 +31,10 @@ const config::Schema<RegenGridParams>& regen_grid_schema() {
               {.default_value = 0.0, .min = 0.0, .max = 1e9, .doc = "smooth: weight of SOC-neighbour differences"})
         .real("smooth_max_step_Nm", &P::smooth_max_step_Nm,
               {.default_value = 20.0, .min = 0.0, .max = 1e4, .min_exclusive = true,
-               .doc = "smooth: largest step between speed neighbours, N*m"});
+               .doc = "smooth: largest step between speed neighbours, N*m"})
+        .reals("temperature_C", &P::temperature_C,
+               {.default_value = std::vector<double>{}, .min = -40.0, .max = 80.0, .strictly_increasing = true,
+                .doc = "battery temperatures of the regen tables, C (default: the cell data's temperatures)"});
     return d;
   }();
   return s;

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 
@@ -22,6 +23,12 @@ struct RegenGridParams {
   double smooth_lambda_W_per_Nm2 = 10;      // weight of speed-neighbour differences
   double smooth_lambda_soc_W_per_Nm2 = 0;   // weight of SOC-neighbour differences
   double smooth_max_step_Nm = 20;           // bound on a step between speed neighbours
+  // Battery temperatures of the tables, C, strictly increasing (issue 21).
+  // Empty (key absent): the cell data's temperature breakpoints. One value
+  // (it must be battery.temperature_C): today's 2-D tables over (SOC,
+  // speed); several: every battery-dependent table gains a first axis
+  // battery_temperature_C (regen/regen_temperature.hpp).
+  std::vector<double> temperature_C;
 };
 const config::Schema<RegenGridParams>& regen_grid_schema();
 

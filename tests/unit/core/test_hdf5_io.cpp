@@ -167,6 +167,30 @@ TEST(Hdf5Io, RoundTripIsExact) {
   EXPECT_TRUE(std::signbit(m.at(0, 4)));
 }
 
+// A 3-D table (issue 21: battery temperature x SOC x speed) is a rank-3
+// dataset with three dimension scales, element order kept, read back exactly.
+TEST(Hdf5Io, ThreeDimensionalTableRoundTripsWithThreeScales) {
+  TempDir tmp;
+  TableSet s = sample_set();
+  const Table m2 = s.table("regen_torque_opt_Nm");  // a copy: push_back below moves the tables
+  Table m3 = m2;
+  m3.name = "regen_torque_opt_3d_Nm";
+  m3.axes.insert(m3.axes.begin(), TableAxis{"battery_temperature_C", "degC", "battery temperature", {0, 25, 41}});
+  m3.values.clear();
+  for (int k = 0; k < 3; ++k)
+    for (double v : m2.values) m3.values.push_back(v + 1000.0 * k);
+  s.tables.push_back(m3);
+  write_h5(tmp / "t.h5", s);
+  const TableSet r = cf::read_h5_single(tmp / "t.h5");
+  expect_same_set(s, r);
+  const Table& t = r.table("regen_torque_opt_3d_Nm");
+  ASSERT_EQ(t.axes.size(), 3u);
+  EXPECT_EQ(t.axes[0].name, "battery_temperature_C");
+  EXPECT_EQ(t.axes[1].name, "soc_pct");
+  EXPECT_EQ(t.axes[2].name, "motor_speed_rpm");
+  EXPECT_EQ(t.at(2, 1, 3), m2.at(1, 3) + 2000.0);
+}
+
 TEST(Hdf5Io, TwoSetsInOneFileKeepTheirOrder) {
   TempDir tmp;
   TableSet b = sample_set("zz_first");

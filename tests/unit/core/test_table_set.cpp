@@ -155,9 +155,9 @@ TEST(TableSet, RejectsSizeMismatch) {
 
 TEST(TableSet, RejectsTooManyAxes) {
   TableSet s = sample_set();
-  s.tables[1].axes.push_back({"a", "-", "", {1, 2}});
-  s.tables[1].axes.push_back({"b", "-", "", {1, 2}});
-  EXPECT_TRUE(any_contains(problems_of(s), "at most 2"));
+  while (s.tables[1].axes.size() < 4)  // four axes, whatever the table had
+    s.tables[1].axes.push_back({"a" + std::to_string(s.tables[1].axes.size()), "-", "", {1, 2}});
+  EXPECT_TRUE(any_contains(problems_of(s), "at most 3")) << all_text(problems_of(s));
 }
 
 TEST(TableSet, RejectsInconsistentSharedAxis) {
