@@ -69,3 +69,17 @@ float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_
   }
   return r;
 }
+
+float cf_lut3(const volatile float *x, size_t nx, const volatile float *y, size_t ny, const volatile float *z,
+              size_t nz, const volatile float *w, float xq, float yq, float zq) {
+  float r = 0.0f;
+  if ((x != NULL) && (y != NULL) && (z != NULL) && (w != NULL) && (nx > 0u) && (ny > 0u) && (nz > 0u)) {
+    float fx;
+    const size_t ix = cf_lut_locate(x, nx, xq, &fx);
+    const size_t ix1 = ((nx > 1u) ? (ix + 1u) : ix);
+    const float v0 = cf_lut2(y, ny, z, nz, &w[ix * ny * nz], yq, zq);
+    const float v1 = cf_lut2(y, ny, z, nz, &w[ix1 * ny * nz], yq, zq);
+    r = cf_lerp(v0, v1, fx);
+  }
+  return r;
+}

@@ -13,6 +13,8 @@
  *
  * 2-D layout: z is row-major with the SECOND axis varying fastest:
  *   z[ix * ny + iy] is the value at (x[ix], y[iy]).
+ * 3-D layout: w is row-major with the LAST axis varying fastest:
+ *   w[(ix * ny + iy) * nz + iz] is the value at (x[ix], y[iy], z[iz]).
  *
  * The arrays are read through pointers to const volatile float, so the same
  * functions serve the static const arrays of a generated header (converted
@@ -35,6 +37,12 @@ float cf_lut1(const volatile float *x, size_t n, const volatile float *y, float 
 /* Bilinear interpolation of z over (x, y), clamped at the edges. */
 float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
               const volatile float *z, float xq, float yq);
+
+/* Trilinear interpolation of w over (x, y, z), clamped at the edges: the
+ * bilinear lookups (cf_lut2) of the planes x[ix] and x[ix+1], blended in x,
+ * so on an x breakpoint it is cf_lut2 of that plane bit for bit. */
+float cf_lut3(const volatile float *x, size_t nx, const volatile float *y, size_t ny, const volatile float *z,
+              size_t nz, const volatile float *w, float xq, float yq, float zq);
 
 /* Index i of the interval [x[i], x[i+1]] holding xq (0 <= i <= n-2, clamped),
  * and the fraction f in [0, 1] of xq within it. For n <= 1 or x == NULL:
