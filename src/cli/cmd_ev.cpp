@@ -43,14 +43,14 @@ struct LoadedEv {
 LoadedEv load_ev(const EvOptions& o) {
   if (o.tables.empty()) {
     RegenBuild b = build_regen(o.config);
-    RegenLimit limit = regen_limit_from_tables(b.tables, b.model.name);
+    RegenLimit limit = regen_limit_from_tables(b.tables, b.model.name, b.model.config.battery.temperature_C);
     return {std::move(b.model), std::move(limit)};
   }
   EvModel model = load_ev_config(o.config);
   const std::string where = "--tables " + o.tables;
   const TableSet set = read_h5_single(o.tables);
   check_tables_match_config(set, model, where);
-  return {std::move(model), regen_limit_from_tables(set, where)};
+  return {std::move(model), regen_limit_from_tables(set, where, model.config.battery.temperature_C)};
 }
 
 void run_simulate(const EvOptions& o) {

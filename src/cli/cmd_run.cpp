@@ -164,7 +164,7 @@ void run_main_job(const RunOptions& o) {
     // The thesis's experiment matrix (SPEC A.11) of each EV config, limited by its own regen table.
     for (const auto& b : builds) {
       progress.status("experiments of " + b.model.provenance.config_name);
-      experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name)));
+      experiments.push_back(run_ev_experiments(b.model, regen_limit_from_tables(b.tables, b.model.name, b.model.config.battery.temperature_C)));
       progress.tick();
     }
     // DCM, A2L, CDFX, calibratable header and CSV of every set, generated before anything is written.

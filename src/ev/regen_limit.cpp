@@ -1,13 +1,18 @@
 #include "ev/regen_limit.hpp"
 
+#include "regen/regen_temperature.hpp"
+
 #include "core/format.hpp"
 #include "regen/grid_sweep.hpp"
 
 namespace cf {
 
-RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where) {
+RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where, double battery_temperature_C) {
   const Table* t = set.find(kRegenTorqueTable);
   if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
+  if (t->axes.size() == 3 && t->axes[0].name == kBatteryTemperatureAxis)
+    return regen_limit_from_tables(regen_tables_at_temperature(set, battery_temperature_C, where), where,
+                                   battery_temperature_C);
   if (t->axes.size() != 2 || t->axes[0].name != "soc_pct" || t->axes[1].name != "motor_speed_rpm")
     throw UserError(where, std::string(kRegenTorqueTable) + ": must have axes (soc_pct, motor_speed_rpm)");
   for (double v : t->values)
@@ -43,8 +48,11 @@ void check_tables_match_config(const TableSet& set, const EvModel& model, const 
   const Table* t = set.find(kRegenTorqueTable);
   if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
   const RegenProblem pb = make_regen_problem(model.motor, model.pack, model.config.regen);
-  if (t->axes.size() != 2 || t->axes[0].breakpoints != pb.soc_pct.values() ||
-      t->axes[1].breakpoints != pb.speed_rpm.values())
+  // A 3-D set (issue 21): the first axis is the battery temperature; the
+  // inputs hash above already ties it to the config's regen.temperature_C.
+  const std::size_t k = t->axes.size() == 3 && t->axes[0].name == kBatteryTemperatureAxis ? 1 : 0;
+  if (t->axes.size() != 2 + k || t->axes[k].breakpoints != pb.soc_pct.values() ||
+      t->axes[k + 1].breakpoints != pb.speed_rpm.values())
     throw UserError(where, std::string(kRegenTorqueTable) + ": its axes are not the SOC x speed grid of " + cfg +
                                "'s [regen]; rebuild it with calforge regen build --config " + cfg);
 }

@@ -30,8 +30,12 @@ struct RegenLimit {
 };
 
 // From the table regen_torque_opt_Nm of `set` (axes soc_pct, motor_speed_rpm).
-// Throws UserError naming `where` if the table is missing or malformed.
-RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where);
+// A 3-D set over battery temperature (issue 21, regen/regen_temperature.hpp)
+// gives its plane at `battery_temperature_C` (the pack's, which the
+// simulator holds fixed until the thermal model: exact at a breakpoint,
+// linear between two, an error outside the axis). Throws UserError naming
+// `where` if the table is missing or malformed.
+RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where, double battery_temperature_C);
 
 // The limit the thesis's controller knows without the regen tables: the
 // motor's generating-torque curve tau_gen,max(speed) alone, the same at every

@@ -159,7 +159,7 @@ CaseResult run_case(const CaseInputs& in, const std::vector<config::Override>& o
   o.threads = 1;  // cases run in parallel; each case on one thread
   RegenBuild b = build_regen(load_ev_config(in.pipeline.base, overrides), o);
   CaseResult r;
-  const RegenLimit limit = regen_limit_from_tables(b.tables, b.model.name);
+  const RegenLimit limit = regen_limit_from_tables(b.tables, b.model.name, b.model.config.battery.temperature_C);
   {
     const Table* t = nullptr;
     for (const auto& x : b.tables.tables)

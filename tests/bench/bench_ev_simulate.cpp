@@ -20,7 +20,7 @@ const Setup& setup() {
     o.method = "grid";  // the table's values do not change the cost of a lookup
     Setup x{cf::build_regen(std::string(CF_SOURCE_DIR) + "/calib/ev_thesis.toml", o), {},
             cf::load_cycle_csv(std::string(CF_SOURCE_DIR) + "/calib/cycles/ftp75.csv", "ftp75")};
-    x.limit = cf::regen_limit_from_tables(x.build.tables, "bench");
+    x.limit = cf::regen_limit_from_tables(x.build.tables, "bench", 25.0);
     return x;
   }();
   return s;

@@ -6,6 +6,8 @@
 #include <algorithm>
 
 #include <nlohmann/json.hpp>
+
+#include "support/rt_support.hpp"
 #include <regex>
 
 #include "core/hdf5_io.hpp"
@@ -79,6 +81,44 @@ TEST(CliEv, TablesComputedOnTheFlyEqualTheBuiltFile) {
   ASSERT_EQ(with.exit_code, 0) << with.err;
   ASSERT_EQ(without.exit_code, 0) << without.err;
   EXPECT_EQ(with.out, without.out);
+}
+
+// Tables over battery temperature (issue 21): a config with three
+// temperatures builds a 3-D file; ev simulate on it runs the plane at the
+// pack's temperature (25 C, a breakpoint), exactly as the 2-D build does;
+// every export of the file works, DCM with one map per temperature;
+// calforge-rt, which reads 2-D tables only so far, refuses it in one line.
+TEST(CliEv, ThreeDimensionalTablesRunThePlaneAtThePacksTemperature) {
+  test::TempDir d;
+  fs::copy(test::calib_dir(), d / "calib", fs::copy_options::recursive);
+  std::string text = test::read_text(d / "calib" / "ev_thesis.toml");
+  const std::string one = "temperature_C = [25.0]";
+  ASSERT_NE(text.find(one), std::string::npos);
+  text.replace(text.find(one), one.size(), "temperature_C = [0.0, 25.0, 41.0]");
+  test::write_text(d / "calib" / "ev_t3.toml", text);
+  const std::string cfg = shell_quote((d / "calib" / "ev_t3.toml").string());
+  auto b = run_calforge("regen build --config " + cfg + " --method grid --quiet --out " + shell_quote((d / "out").string()));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string h5 = shell_quote((d / "out" / "ev_t3.h5").string());
+  const std::string run = " --cycle ece15 --braking active --json";
+  auto t3 = run_calforge("ev simulate --config " + cfg + " --tables " + h5 + run);
+  auto t2 = run_calforge("ev simulate --config " + config() + " --tables " +
+                         shell_quote(grid_tables("ev_thesis.toml").string()) + run);
+  ASSERT_EQ(t3.exit_code, 0) << t3.err;
+  ASSERT_EQ(t2.exit_code, 0) << t2.err;
+  const auto j3 = nlohmann::json::parse(t3.out), j2 = nlohmann::json::parse(t2.out);
+  for (const char* k : {"e_dis_J", "e_reg_J", "err_pct", "e_traction_J"})  // the 25 C plane is the 2-D table
+    EXPECT_EQ(j3.at(k), j2.at(k)) << k;
+  for (const char* f : {"dcm", "a2l", "cdfx", "csv", "c"}) {
+    const fs::path out = d / (std::string("x.") + f);
+    auto e = run_calforge("export --in " + h5 + " --format " + f + " --out " + shell_quote(out.string()));
+    ASSERT_EQ(e.exit_code, 0) << f << ": " << e.err;
+  }
+  EXPECT_NE(test::read_text(d / "x.dcm").find("regen_torque_opt_Nm_T41C"), std::string::npos);
+  EXPECT_NE(test::read_text(d / "x.c").find("cf_lut3("), std::string::npos);
+  auto rt = test::run_rt("--tables " + h5 + " --cycle " + shell_quote(test::cycle_file("ece15")) + " --braking active");
+  EXPECT_EQ(rt.exit_code, 1);
+  EXPECT_NE(rt.err.find("has rank 3: expected rank 2"), std::string::npos) << rt.err;
 }
 
 TEST(CliEv, TextReportAndTrace) {

@@ -30,7 +30,7 @@ const Fixture& fixture() {
     RegenBuildOptions o;
     o.method = "grid";
     Fixture x{build_regen(test::calib_dir() / "ev_thesis.toml", o), {}};
-    x.limit = regen_limit_from_tables(x.build.tables, "test");
+    x.limit = regen_limit_from_tables(x.build.tables, "test", 25.0);
     return x;
   }();
   return f;
@@ -339,7 +339,7 @@ TEST(EvSim, EveryStopOfTheMatrixIsFollowedOnBothConfigs) {
     RegenBuildOptions o;
     o.method = "grid";
     const RegenBuild b = build_regen(test::calib_dir() / name, o);
-    const EvExperiments e = run_ev_experiments(b.model, regen_limit_from_tables(b.tables, "test"));
+    const EvExperiments e = run_ev_experiments(b.model, regen_limit_from_tables(b.tables, "test", b.model.config.battery.temperature_C));
     ASSERT_EQ(e.stops.size(), 18u);
     for (const auto& s : e.stops) {
       EXPECT_LE(s.speed_error_max_kmh, 0.5) << s.v0_kmh << " km/h in " << s.stop_s << " s " << braking_name(s.braking);

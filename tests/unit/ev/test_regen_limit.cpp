@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "regen/regen_temperature.hpp"
+
 #include "pipeline/regen_build.hpp"
 #include "support/test_support.hpp"
 
@@ -31,7 +33,7 @@ std::string message_of(const TableSet& set) {
 
 TEST(RegenLimit, LooksUpTheOptimalTorqueTable) {
   const TableSet& set = built().tables;
-  const RegenLimit lim = regen_limit_from_tables(set, "test");
+  const RegenLimit lim = regen_limit_from_tables(set, "test", 25.0);
   const Table& t = set.table(kRegenTorqueTable);
   const std::size_t n1 = t.axes[1].breakpoints.size();
   // At breakpoints: the stored value (SOC 70 % = row 14, 3000 rpm = column 60;
@@ -68,10 +70,32 @@ TEST(RegenLimit, DifferentAxesAreRefused) {
 TEST(RegenLimit, MalformedTablesAreUserErrors) {
   TableSet none = built().tables;
   none.tables.clear();
-  EXPECT_THROW(regen_limit_from_tables(none, "f"), UserError);
+  EXPECT_THROW(regen_limit_from_tables(none, "f", 25.0), UserError);
   TableSet neg = built().tables;
   neg.find(kRegenTorqueTable)->values[5] = -1.0;
-  EXPECT_THROW(regen_limit_from_tables(neg, "f"), UserError);
+  EXPECT_THROW(regen_limit_from_tables(neg, "f", 25.0), UserError);
+}
+
+// A 3-D set over battery temperature gives the simulator its plane at the
+// pack's temperature: at a breakpoint that plane, between two the blend,
+// outside the axis an error (no silent clamp).
+TEST(RegenLimit, ThreeDimensionalSetGivesThePlaneAtThePacksTemperature) {
+  const TableSet two = built().tables;
+  const Table& t2 = *two.find(kRegenTorqueTable);
+  TableSet three = two;
+  Table& t3 = *three.find(kRegenTorqueTable);
+  t3.axes.insert(t3.axes.begin(), TableAxis{kBatteryTemperatureAxis, "degC", "battery temperature", {0, 25, 41}});
+  t3.values.clear();
+  for (double f : {0.5, 1.0, 1.25})
+    for (double v : t2.values) t3.values.push_back(f * v);
+  const RegenLimit a = regen_limit_from_tables(two, "2d", 25.0), b = regen_limit_from_tables(three, "3d", 25.0);
+  const RegenLimit c = regen_limit_from_tables(three, "3d", 12.5);
+  for (double soc : {0.2, 0.55, 0.9})
+    for (double w : {100.0, 400.0, 800.0}) {
+      EXPECT_EQ(b.at(soc, w), a.at(soc, w));
+      CF_EXPECT_CLOSE(c.at(soc, w), 0.75 * a.at(soc, w), 1e-9 * (1 + a.at(soc, w)));
+    }
+  EXPECT_THROW(regen_limit_from_tables(three, "3d", 45.0), UserError);
 }
 
 }  // namespace
