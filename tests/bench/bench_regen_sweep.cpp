@@ -4,6 +4,7 @@
 // and >= 10x faster than the reference.
 #include <benchmark/benchmark.h>
 
+#include "components/battery_cells.hpp"
 #include "ev/ev_config.hpp"
 #include "regen/grid_sweep.hpp"
 
@@ -60,6 +61,36 @@ void BM_ParallelCeiling(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(cells));
 }
 BENCHMARK(BM_ParallelCeiling)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Issue 21: the sweep of every battery temperature of the tables, as
+// build_regen runs it (one plane after the other, the threads inside each).
+// Args: temperatures (1: 25 C; 3: 0, 25, 41 C), threads. Targets: 3
+// temperatures <= 3.5 x one on one thread, >= 1.7 x faster on two.
+void BM_RegenSweepTemperatures(benchmark::State& state) {
+  static const std::vector<cf::RegenProblem> planes = [] {
+    cf::EvModel m = cf::load_ev_config(std::string(CF_SOURCE_DIR) + "/calib/ev_thesis.toml");
+    const cf::CellTableData cells = cf::load_cell_table(m.config.battery.cells);
+    std::vector<cf::RegenProblem> v;
+    for (double t : {25.0, 0.0, 41.0}) {
+      cf::BatteryParams b = m.config.battery;
+      b.temperature_C = t;
+      v.push_back(cf::make_regen_problem(m.motor, cf::make_battery_pack(cells, b, "bench"), m.config.regen));
+    }
+    return v;
+  }();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto threads = static_cast<unsigned>(state.range(1));
+  for (auto _ : state)
+    for (std::size_t k = 0; k < n; ++k) benchmark::DoNotOptimize(cf::sweep_regen_grid(planes[k], threads).torque_Nm.data());
+  state.SetLabel(std::to_string(n) + " battery temperature(s), " + std::to_string(threads) + " thread(s)");
+}
+BENCHMARK(BM_RegenSweepTemperatures)
+    ->Args({1, 1})
+    ->Args({3, 1})
+    ->Args({1, 2})
+    ->Args({3, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RegenSweepReference(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cf::sweep_regen_grid_reference(problem()));
