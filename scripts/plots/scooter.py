@@ -136,22 +136,32 @@ def make_fuel(experiments: Path, name: str) -> Figure:
     return Figure(fig_id=fig_id, title=title, caption=caption, svg=to_svg(fig, fig_id))
 
 
+def _comparison_runs(comparison: Path):
+    """The runs of <name>_comparison.json as (part, run) pairs, training first,
+    and the causal strategies in first-seen order (DP excluded); or a reason
+    the figure is skipped (the third value, empty when the runs are there)."""
+    if not comparison.is_file():
+        return [], [], f"{comparison.name} not found (calforge run writes it with the tuned system)"
+    d = json.loads(comparison.read_text())
+    runs = [(part, r) for part in ("training", "validation") for r in d.get(part, [])
+            if isinstance(r, dict) and r.get("strategies")]
+    if not runs:
+        return [], [], f"{comparison.name} has no training or validation runs"
+    strategies = []
+    for _, r in runs:
+        strategies += [s["strategy"] for s in r["strategies"] if s["strategy"] != "dp" and s["strategy"] not in strategies]
+    return runs, strategies, ""
+
+
 def make_comparison_fuel(comparison: Path, name: str) -> Figure:
     """<name>_comparison.json (the tuner's training and validation runs, every
     strategy on each): SOC-corrected fuel per strategy and run, the DP optimum
     of each run as a dashed line over its group."""
     fig_id = f"{name}-comparison-fuel"
     title = f"{name}: fuel per strategy on the tuning runs"
-    if not comparison.is_file():
-        return skipped(fig_id, title, f"{comparison.name} not found (calforge run writes it with the tuned system)")
-    d = json.loads(comparison.read_text())
-    runs = [(part, r) for part in ("training", "validation") for r in d.get(part, [])
-            if isinstance(r, dict) and r.get("strategies")]
-    if not runs:
-        return skipped(fig_id, title, f"{comparison.name} has no training or validation runs")
-    strategies = []
-    for _, r in runs:
-        strategies += [s["strategy"] for s in r["strategies"] if s["strategy"] != "dp" and s["strategy"] not in strategies]
+    runs, strategies, missing = _comparison_runs(comparison)
+    if missing:
+        return skipped(fig_id, title, missing)
     width = 0.8 / max(1, len(strategies))
     fig, ax = plt.subplots(figsize=(max(8.0, 1.6 * len(runs) + 3.0), 4.2))
     dp_drawn = False
@@ -205,17 +215,9 @@ def make_comparison_gap(comparison: Path, name: str) -> Figure:
     with * and never framed as the best."""
     fig_id = f"{name}-comparison-gap"
     title = f"{name}: gap to the DP optimum per run and strategy"
-    if not comparison.is_file():
-        return skipped(fig_id, title, f"{comparison.name} not found (calforge run writes it with the tuned system)")
-    d = json.loads(comparison.read_text())
-    runs = [(part, r) for part in ("training", "validation") for r in d.get(part, [])
-            if isinstance(r, dict) and r.get("strategies")]
-    if not runs:
-        return skipped(fig_id, title, f"{comparison.name} has no training or validation runs")
-    strategies = []
-    for _, r in runs:
-        strategies += [s["strategy"] for s in r["strategies"]
-                       if s["strategy"] != "dp" and s["strategy"] not in strategies]
+    runs, strategies, missing = _comparison_runs(comparison)
+    if missing:
+        return skipped(fig_id, title, missing)
     gap = np.full((len(runs), len(strategies)), np.nan)
     unmet = np.zeros((len(runs), len(strategies)), dtype=bool)
     for i, (_, r) in enumerate(runs):
