@@ -49,6 +49,20 @@ float cf_lut1(const volatile float *x, size_t n, const volatile float *y, float 
   return r;
 }
 
+/* The bilinear value of the plane z (rows ny values long) in the located
+ * cells (ix, ix1, fx) x (iy, iy1, fy): what cf_lut2 and each plane of
+ * cf_lut3 compute, written once. */
+static float cf_lut_plane(const volatile float *z, size_t ny, size_t ix, size_t ix1, float fx, size_t iy,
+                          size_t iy1, float fy) {
+  const size_t row0 = ix * ny;
+  const size_t row1 = ix1 * ny;
+  const float z00 = z[row0 + iy];
+  const float z01 = z[row0 + iy1];
+  const float z10 = z[row1 + iy];
+  const float z11 = z[row1 + iy1];
+  return cf_lerp(cf_lerp(z00, z01, fy), cf_lerp(z10, z11, fy), fx);
+}
+
 float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
               const volatile float *z, float xq, float yq) {
   float r = 0.0f;
@@ -59,26 +73,27 @@ float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_
     const size_t iy = cf_lut_locate(y, ny, yq, &fy);
     const size_t ix1 = ((nx > 1u) ? (ix + 1u) : ix);
     const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
-    const size_t row0 = ix * ny;
-    const size_t row1 = ix1 * ny;
-    const float z00 = z[row0 + iy];
-    const float z01 = z[row0 + iy1];
-    const float z10 = z[row1 + iy];
-    const float z11 = z[row1 + iy1];
-    r = cf_lerp(cf_lerp(z00, z01, fy), cf_lerp(z10, z11, fy), fx);
+    r = cf_lut_plane(z, ny, ix, ix1, fx, iy, iy1, fy);
   }
   return r;
 }
 
+/* The two planes x[ix], x[ix1] share the (y, z) cells: located once. */
 float cf_lut3(const volatile float *x, size_t nx, const volatile float *y, size_t ny, const volatile float *z,
               size_t nz, const volatile float *w, float xq, float yq, float zq) {
   float r = 0.0f;
   if ((x != NULL) && (y != NULL) && (z != NULL) && (w != NULL) && (nx > 0u) && (ny > 0u) && (nz > 0u)) {
     float fx;
+    float fy;
+    float fz;
     const size_t ix = cf_lut_locate(x, nx, xq, &fx);
+    const size_t iy = cf_lut_locate(y, ny, yq, &fy);
+    const size_t iz = cf_lut_locate(z, nz, zq, &fz);
     const size_t ix1 = ((nx > 1u) ? (ix + 1u) : ix);
-    const float v0 = cf_lut2(y, ny, z, nz, &w[ix * ny * nz], yq, zq);
-    const float v1 = cf_lut2(y, ny, z, nz, &w[ix1 * ny * nz], yq, zq);
+    const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
+    const size_t iz1 = ((nz > 1u) ? (iz + 1u) : iz);
+    const float v0 = cf_lut_plane(&w[ix * ny * nz], nz, iy, iy1, fy, iz, iz1, fz);
+    const float v1 = cf_lut_plane(&w[ix1 * ny * nz], nz, iy, iy1, fy, iz, iz1, fz);
     r = cf_lerp(v0, v1, fx);
   }
   return r;

@@ -60,10 +60,12 @@ void load_tuned(ScooterModel& m, const std::vector<std::string>& tables, TunedNe
       m.tuned_fuzzy_state = read_fuzzy_state_tables(p);
     } else {
       std::ifstream in(p);
+      if (!in) throw UserError(p.generic_string(), "cannot read the file");
       std::stringstream ss;
       ss << in.rdbuf();
-      if (in && fll_is_stateful(ss.str())) m.tuned_fuzzy_state = read_fuzzy_state_tables(p);
-      else m.tuned_fuzzy = read_fuzzy_tables(p);
+      const std::string text = ss.str();  // read once, parsed as what it holds
+      if (fll_is_stateful(text)) m.tuned_fuzzy_state = fuzzy_state_from_fll(text, p.generic_string());
+      else m.tuned_fuzzy = fuzzy_from_fll(text, p.generic_string());
     }
   }
   const std::filesystem::path dir = calib_dir().parent_path() / "tables";

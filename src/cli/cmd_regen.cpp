@@ -32,7 +32,8 @@ void run_regen_build(const RegenOptions& o) {
   RegenBuild b = build_regen(o.config, {o.method, o.jobs, o.verbose, progress_mode(o.progress), o.max_memory_GB});
   const auto t1 = std::chrono::steady_clock::now();
   OutputFiles f = write_table_outputs(o.out, b.tables, b.summary, b.plant);
-  if (o.verbose && !b.final.solver_log.empty()) std::cerr << b.final.solver_log;
+  if (o.verbose)
+    for (const RegenPlane& p : b.planes) std::cerr << p.final.solver_log;
   if (o.quiet) return;
   std::cout << b.model.name << ": " << b.summary;
   std::cout << "swept in " << std::chrono::duration<double, std::milli>(t1 - t0).count()

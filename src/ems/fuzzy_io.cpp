@@ -422,6 +422,14 @@ TableSet fuzzy_table_set(const FuzzySystem& f, const std::string& name, const st
   return s;
 }
 
+namespace {
+// A stored rule consequent back to its output index; -1 (which the system's
+// check names) when it is not an integer in 0 .. 12.
+int consequent_of(double v) {
+  return (v >= 0 && v <= static_cast<double>(kFuzzyOutputs - 1) && v == std::floor(v)) ? static_cast<int>(v) : -1;
+}
+}  // namespace
+
 FuzzySystem read_fuzzy_tables(const std::filesystem::path& file) {
   if (file.extension() == ".fll") return read_fll_file(file);
   const TableSet s = read_h5_single(file);
@@ -441,10 +449,7 @@ FuzzySystem read_fuzzy_tables(const std::filesystem::path& file) {
   std::copy(a.begin(), a.end(), f.soc_peaks_pct.begin());
   std::copy(b.begin(), b.end(), f.pm_peaks_kW.begin());
   std::copy(c.begin(), c.end(), f.singletons_kW.begin());
-  for (std::size_t k = 0; k < kFuzzyRules; ++k) {
-    const double v = r[k];
-    f.rules[k] = (v >= 0 && v <= 12 && v == std::floor(v)) ? static_cast<int>(v) : -1;
-  }
+  for (std::size_t k = 0; k < kFuzzyRules; ++k) f.rules[k] = consequent_of(r[k]);
   if (auto p = f.check(where); !p.empty()) throw UserError(p);
   return f;
 }
@@ -471,8 +476,7 @@ FuzzyStateSystem read_fuzzy_state_tables(const std::filesystem::path& file) {
   for (const bool running : {false, true}) {
     const auto& r = get(std::string("fuzzy_state_") + (running ? "on" : "off") + "_rule_consequent", kFuzzyRules).values;
     auto& dst = running ? z.rules_on : z.rules_off;
-    for (std::size_t k = 0; k < kFuzzyRules; ++k)
-      dst[k] = (r[k] >= 0 && r[k] <= 12 && r[k] == std::floor(r[k])) ? static_cast<int>(r[k]) : -1;
+    for (std::size_t k = 0; k < kFuzzyRules; ++k) dst[k] = consequent_of(r[k]);
   }
   z.p_start_kW = get("fuzzy_state_p_start_kW", 1).values[0];
   z.p_stop_kW = get("fuzzy_state_p_stop_kW", 1).values[0];

@@ -312,7 +312,6 @@ TuneStats search(const TuneParams& t, const TuneBox& box, const std::vector<doub
                  const std::vector<int>& rules_default, int choices, const SearchObjective& objective,
                  double objective_default, const TuneOptions& o, const char* bar) {
   const nlopt_algorithm galg = algorithm_of(t.global_algorithm), lalg = algorithm_of(t.local_algorithm);
-  const auto t0 = std::chrono::steady_clock::now();
   TuneStats res;
   res.seed = o.seed;
   res.objective_default = objective_default;
@@ -397,6 +396,31 @@ TuneStats search(const TuneParams& t, const TuneBox& box, const std::vector<doub
     res.evaluations += st.evaluations_global + st.evaluations_local + st.evaluations_rules;
     res.time_cap_hit = res.time_cap_hit || st.time_cap_global || st.time_cap_local;
   }
+  return res;  // wall_s: the caller's, which counts the runs' preparation too
+}
+
+}  // namespace
+
+namespace {
+
+// Either tuner: the search from the config's system z0 (its parameter vector
+// x0 and consequents rules0) over `box`, where system(x, rules) is the system
+// a point stands for; the result holds the best start's system. The wall
+// time counts the runs' preparation too.
+template <class Result, class System, class MakeSystem>
+Result tune_system(const ScooterModel& m, const TuneOptions& o, const TuneBox& box, const System& z0,
+                   const std::vector<double>& x0, const std::vector<int>& rules0, const MakeSystem& system,
+                   const char* bar) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const TuneObjective objective(m, m.config.tune.training);
+  const SearchObjective obj = [&](const std::vector<double>& x, const std::vector<int>& rules) {
+    return objective(system(x, rules));
+  };
+  Result res;
+  static_cast<TuneStats&>(res) =
+      search(m.config.tune, box, x0, rules0, static_cast<int>(kO), obj, objective(z0), o, bar);
+  const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
+  res.tuned = system(b.x, b.rules);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
@@ -404,8 +428,6 @@ TuneStats search(const TuneParams& t, const TuneBox& box, const std::vector<doub
 }  // namespace
 
 TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const TuneObjective objective(m, m.config.tune.training);
   const TuneRanges ranges = tune_ranges(m);
   const std::vector<int> rules0(m.fuzzy.rules.begin(), m.fuzzy.rules.end());
   auto system = [&](const std::vector<double>& x, const std::vector<int>& rules) {
@@ -413,21 +435,10 @@ TuneResult tune_fuzzy(const ScooterModel& m, const TuneOptions& o) {
     std::copy(rules.begin(), rules.end(), f.rules.begin());
     return f;
   };
-  const SearchObjective obj = [&](const std::vector<double>& x, const std::vector<int>& rules) {
-    return objective(system(x, rules));
-  };
-  TuneResult res;
-  static_cast<TuneStats&>(res) = search(m.config.tune, tune_box(), tune_params_of(m.fuzzy, ranges), rules0,
-                                        static_cast<int>(kO), obj, objective(m.fuzzy), o, "tune");
-  const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
-  res.tuned = system(b.x, b.rules);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+  return tune_system<TuneResult>(m, o, tune_box(), m.fuzzy, tune_params_of(m.fuzzy, ranges), rules0, system, "tune");
 }
 
 TuneStateResult tune_fuzzy_state(const ScooterModel& m, const TuneOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const TuneObjective objective(m, m.config.tune.training);
   const TuneRanges ranges = tune_ranges(m);
   const FuzzyStateSystem& z0 = m.fuzzy_state;
   std::vector<int> rules0(z0.rules_off.begin(), z0.rules_off.end());
@@ -438,16 +449,8 @@ TuneStateResult tune_fuzzy_state(const ScooterModel& m, const TuneOptions& o) {
     std::copy(rules.begin() + kFuzzyRules, rules.end(), z.rules_on.begin());
     return z;
   };
-  const SearchObjective obj = [&](const std::vector<double>& x, const std::vector<int>& rules) {
-    return objective(system(x, rules));
-  };
-  TuneStateResult res;
-  static_cast<TuneStats&>(res) = search(m.config.tune, tune_state_box(), tune_state_params_of(z0, ranges, m), rules0,
-                                        static_cast<int>(kO), obj, objective(z0), o, "tune_state");
-  const TuneStart& b = res.starts[static_cast<std::size_t>(res.best_start)];
-  res.tuned = system(b.x, b.rules);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+  return tune_system<TuneStateResult>(m, o, tune_state_box(), z0, tune_state_params_of(z0, ranges, m), rules0, system,
+                                      "tune_state");
 }
 
 std::string TuneStats::report(const std::string& what) const {

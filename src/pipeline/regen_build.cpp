@@ -54,7 +54,7 @@ RegenBuild build_regen(const fs::path& config, const RegenBuildOptions& o) {
 }
 
 RegenBuild build_regen(EvModel model, const RegenBuildOptions& o) {
-  RegenBuild b{std::move(model), {}, {}, {}, {}, {}, {}, {}, {}};
+  RegenBuild b{std::move(model), {}, {}, {}, {}};
   const RegenGridParams& rp = b.model.config.regen;
   const std::string where = location(b.model.file);
   const RegenMethod method = parse_method(o.method.empty() ? rp.method : o.method, "--method");
@@ -91,17 +91,9 @@ RegenBuild build_regen(EvModel model, const RegenBuildOptions& o) {
   const WheelConversion wheel{b.model.config.drivetrain.gear_ratio, b.model.config.drivetrain.efficiency,
                               b.model.config.vehicle.wheel_radius_m};
   std::vector<TableSet> sets;
-  std::size_t ref = 0;
-  for (std::size_t t = 0; t < temps.size(); ++t) {
-    const RegenPlane& p = b.planes[t];
+  for (const RegenPlane& p : b.planes)
     sets.push_back(regen_table_set(b.model.name, p.problem, p.sweep, p.final, p.limits, wheel, b.model.provenance));
-    if (p.temperature_C == b.model.config.battery.temperature_C) ref = t;
-  }
   b.tables = stack_temperature_planes(sets, temps);
-  b.problem = b.planes[ref].problem;
-  b.sweep = b.planes[ref].sweep;
-  b.final = b.planes[ref].final;
-  b.limits = b.planes[ref].limits;
   b.plant = plant_table_set(b.model);
   b.summary = plane_summaries(b.planes);
   return b;

@@ -39,12 +39,6 @@ struct RegenPlane {
 
 struct RegenBuild {
   EvModel model;
-  // The plane at battery.temperature_C when it is one of the table
-  // temperatures (always, with one temperature), else the first plane.
-  RegenProblem problem;
-  RegenSweep sweep;
-  RegenTable final;
-  CurrentLimitTables limits;
   std::vector<RegenPlane> planes;  // one per [regen] temperature_C, in order
   TableSet tables;  // 2-D with one temperature, else 3-D (regen/regen_temperature.hpp)
   TableSet plant;       // ev/plant_tables.hpp: the car for calforge-rt, written into <name>.h5

@@ -138,15 +138,14 @@ static inline double plant_map_value(const double *z, size_t ny, size_t next_x, 
 /* The integral of the clamped piecewise-linear curve y(x) (x[0..n-1], n >= 1)
  * from a to b, signed (negative when b < a): split at the breakpoints strictly
  * between a and b, the trapezoid rule on each piece, which is exact there (and
- * beyond the ends, where the curve is constant). A one-point curve is the
- * constant y[0]. Used for the battery's stored energy between two SOCs (V_oc
+ * beyond the ends, where the curve is constant; a one-point curve is the
+ * constant y[0] everywhere). Used for the battery's stored energy between two SOCs (V_oc
  * over SOC), in calforge and calforge-rt alike. */
 static inline double plant_curve_integral(const double *x, const double *y, size_t n, double a, double b) {
   const size_t next = n > 1 ? 1 : 0;
   const double lo = a < b ? a : b, hi = a < b ? b : a;
   double sum = 0.0, prev = lo, y_prev;
   size_t i;
-  if (n == 1) return y[0] * (b - a);
   y_prev = plant_curve_value(y, next, plant_locate(x, n, lo));
   for (i = 0; i <= n; ++i) {
     const double xi = i < n ? x[i] : hi;

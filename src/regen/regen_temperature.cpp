@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "plant_interp.h"
 
 namespace cf {
 
@@ -76,22 +77,19 @@ TableSet regen_tables_at_temperature(const TableSet& set, double t_C, const std:
     throw UserError(where, "battery temperature " + num(t_C, 17) + " C: outside the tables' " +
                                kBatteryTemperatureAxis + " axis " + num(temps.front()) + " .. " +
                                num(temps.back()) + " C");
-  // The interval and the fraction as the lookups find them: a breakpoint
-  // gives its own plane with weight 1 (f = 0).
-  std::size_t i = 0;
-  while (i + 2 < temps.size() && t_C >= temps[i + 1]) ++i;
-  double f = temps.size() > 1 ? (t_C - temps[i]) / (temps[i + 1] - temps[i]) : 0.0;
-  if (temps.size() > 1 && t_C == temps.back()) { i = temps.size() - 2; f = 1.0; }
+  // The interval and the fraction of the one clamped search (plant_interp.h,
+  // what every lookup uses): a breakpoint gives its own plane (t = 0, or t = 1
+  // at the last), and the two-weight lerp returns it exactly.
+  const plant_cell c = plant_locate(temps.data(), temps.size(), t_C);
+  const std::size_t next = temps.size() > 1 ? 1 : 0;
   TableSet out = set;
   for (Table& t : out.tables) {
     if (t.axes.empty() || t.axes[0].name != kBatteryTemperatureAxis) continue;
     const std::size_t n = t.values.size() / temps.size();
     std::vector<double> v(n);
-    const std::size_t i1 = temps.size() > 1 ? i + 1 : i;
-    for (std::size_t c = 0; c < n; ++c) {
-      const double a = t.values[i * n + c], b = t.values[i1 * n + c];
-      v[c] = f == 0.0 ? a : (f == 1.0 ? b : (1.0 - f) * a + f * b);
-    }
+    const double* lo = t.values.data() + c.i * n;
+    const double* hi = lo + next * n;
+    for (std::size_t k = 0; k < n; ++k) v[k] = plant_lerp(lo[k], hi[k], c.t);
     t.values = std::move(v);
     t.axes.erase(t.axes.begin());
     t.attributes["battery_temperature_C"] = num(t_C, 17);
