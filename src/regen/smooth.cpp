@@ -9,6 +9,8 @@
 #include <cstdarg>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -93,19 +95,29 @@ class SmoothNlp : public Ipopt::TNLP {
     return true;
   }
 
-  // P_stored = V_oc eta_b I(P_e(tau)) and its first two derivatives for
-  // cell c, with I = 2P / (V_oc + sqrt(D)), D = V_oc^2 + 4 R P,
-  // I' = D^(-1/2), I'' = -2 R D^(-3/2).
+  // P_stored = V_oc eta I(P_e(tau)) and its first two derivatives for cell
+  // c, with I = 2P / (V_oc + sqrt(D)), D = V_oc^2 + 4 R P (I, P charge
+  // magnitudes), I' = D^(-1/2), I'' = -2 R D^(-3/2). Signed, as the grid's
+  // objective (regen_point.hpp): where the loss exceeds tau w (low speed,
+  // high torque) P_e < 0 discharges the pack through R_dis with eta = 1, so
+  // the stored power falls below 0 and keeps its slope. (Clipping P_e at 0
+  // made the objective flat there while its gradient was not: Ipopt's line
+  // search then cycled without end on the Li7 pack at 0 C.) At P_e = 0 the
+  // slope steps by the factor eta_b (1 % for Li7) and the curvature by the
+  // switch of R: the optimum lies at P_e > 0 wherever regen pays.
   void stored(std::size_t c, double x, double& p, double& dp, double* d2p = nullptr) const {
     const RegenBatteryState& b = battery_[c / ns_];
     const PowerSlope ps = gen_power_and_slope(pb_.motor, x, w_[c % ns_]);
-    const double r = b.r_chg_ohm + b.r_conn_ohm;
-    const double pe = std::max(0.0, ps.p_W);
+    const bool charging = ps.p_W >= 0.0;
+    const double r = (charging ? b.r_chg_ohm : b.r_dis_ohm) + b.r_conn_ohm;
+    const double pe = ps.p_W;
     // The Rint kernel (plant_rint.h) at discharge power -P_e, as magnitudes.
     const double d = plant_rint_discriminant(b.voc_V, r, -pe);
+    if (!(d > 0.0))  // the motor would drain more than the pack's P_max: not a braking point
+      throw std::runtime_error("regen smooth: P_e = " + std::to_string(pe) + " W beyond the pack's power at a cell");
     const double sq = std::sqrt(d);
     const double i = -plant_rint_current_d(b.voc_V, -pe, d);
-    const double k = b.voc_V * b.eta_coulomb;
+    const double k = b.voc_V * (charging ? b.eta_coulomb : 1.0);
     p = k * i;
     dp = k / sq * ps.dp_dtau;
     if (d2p) *d2p = k * (-plant_rint_d2i_dp2(r, d) * ps.dp_dtau * ps.dp_dtau + ps.d2p_dtau2 / sq);
@@ -282,6 +294,22 @@ SmoothTable smooth_regen_table(const RegenProblem& pb, const std::vector<double>
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // The objective is only piecewise smooth: P_e(tau) interpolates the loss
+  // map linearly in torque, so its slope jumps at the map's torque
+  // breakpoints, and an optimum may sit on such a kink, where the dual
+  // infeasibility cannot vanish. The Li7 pack at 0 C does that at 95 % SOC
+  // below 800 rpm: the objective settles to 8 digits in 13 iterations, then
+  // 3000 iterations cycle at dual infeasibility 0.14 while a few cells move
+  // by 2 N*m along a ridge flat to 1e-8 of the objective. Stop there as
+  // "acceptable" once the objective has moved by less than 1e-8 (relative)
+  // for 25 iterations with the iterate feasible and complementary. A smooth
+  // problem still ends by tol first (both shipped configs at 25 C: 23
+  // iterations, "optimal", tables unchanged).
+  app->Options()->SetNumericValue("acceptable_tol", 1e6);
+  app->Options()->SetNumericValue("acceptable_obj_change_tol", 1e-8);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-9);
+  app->Options()->SetNumericValue("acceptable_compl_inf_tol", 1e-6);
+  app->Options()->SetIntegerValue("acceptable_iter", 25);
   // Keep the iterates inside the original bounds and constraint limits (by
   // default Ipopt relaxes them by 1e-8 relative), so the table it returns
   // needs no correction.
@@ -295,8 +323,11 @@ SmoothTable smooth_regen_table(const RegenProblem& pb, const std::vector<double>
   if (nlp->error) std::rethrow_exception(nlp->error);
   t.status = status_name(st);
   if (Ipopt::IsValid(app->Statistics())) t.iterations = app->Statistics()->IterationCount();
-  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level)
-    throw UserError("regen --method smooth", std::string("Ipopt did not converge: ") + t.status);
+  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level) {
+    if (o.verbose) std::fputs(t.log.c_str(), stderr);  // the iterations that failed, for the user who asked
+    throw UserError("regen --method smooth", std::string("Ipopt did not converge: ") + t.status + " after " +
+                                                 std::to_string(t.iterations) + " iterations");
+  }
 
   const std::size_t ns = pb.speed_rpm.size(), n = nlp->solution_.size();
   t.torque_Nm = nlp->solution_;
