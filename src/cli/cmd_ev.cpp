@@ -1,5 +1,6 @@
 // calforge ev simulate --config F --cycle C --braking active|passive
 //                      [--tables FILE.h5] [--dt S] [--json] [--trace FILE.h5]
+//                      [--ambient-C T] [--battery-temperature-C T] [--thermal on|off]
 // calforge ev experiments --config F [--tables FILE.h5] [--json]
 //
 // The regen limit of both strategies is the optimal regen table of the
@@ -33,6 +34,9 @@ struct EvOptions {
   std::string trace;
   bool json = false;
   std::optional<double> max_memory_GB;  // bound of the run's memory estimate (ev/sim_memory.hpp)
+  std::optional<double> ambient_C;              // issue 21: the pack's surroundings
+  std::optional<double> battery_temperature_C;  // the pack's start (thermal) or fixed temperature
+  std::string thermal;                          // "on" | "off" | "" (the config's)
 };
 
 struct LoadedEv {
@@ -66,7 +70,14 @@ void run_simulate(const EvOptions& o) {
   so.braking = o.braking == "passive" ? Braking::kPassive : Braking::kActive;
   so.dt_s = o.dt_s;
   so.trace = !o.trace.empty();
+  so.ambient_C = o.ambient_C;
+  so.battery_temperature_C = o.battery_temperature_C;
+  if (!o.thermal.empty()) so.thermal = o.thermal == "on";
   const SimResult r = simulate_ev(ev.model, ev.limit, cycle, so);
+  const double table_C = ev.model.config.battery.temperature_C;
+  if (!ev.limit.has_temperature_axis() && (r.thermal.enabled || r.thermal.temperature_start_C != table_C))
+    std::cerr << "note: the regen table has no battery-temperature axis: its plane for " << table_C
+              << " C limits the pack at every temperature of this run\n";
   if (so.trace) write_h5(o.trace, trace_table_set(r, ev.model.provenance));
   if (o.json) {
     std::cout << sim_result_json(r).dump(2) << '\n';
@@ -107,6 +118,16 @@ void add_ev_command(CLI::App& app) {
   sim->add_option("--max-memory-GB", so->max_memory_GB,
                   "Refuse a run whose memory estimate (cycle, --trace) is above this (default: half the available "
                   "memory)");
+  sim->add_option("--ambient-C", so->ambient_C,
+                  "Ambient air, C (default: [battery.thermal] ambient_C); without --battery-temperature-C the pack "
+                  "starts soaked at it")
+      ->check(CLI::Range(-40.0, 60.0));
+  sim->add_option("--battery-temperature-C", so->battery_temperature_C,
+                  "Pack temperature at the start (with the thermal model) or throughout (without), C (default: "
+                  "battery.temperature_C, or --ambient-C)");
+  sim->add_option("--thermal", so->thermal, "Lumped thermal model of the pack: on or off (default: "
+                                             "[battery.thermal] enabled)")
+      ->check(CLI::IsMember({"on", "off"}));
   sim->callback([so] { run_simulate(*so); });
 
   auto eo = std::make_shared<EvOptions>();

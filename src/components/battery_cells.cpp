@@ -1,10 +1,50 @@
 #include "components/battery_cells.hpp"
 
+#include <cmath>
+
 #include "components/component_file.hpp"
 #include "core/format.hpp"
 #include "core/lut.hpp"
 
 namespace cf {
+
+namespace {
+
+// [thermal] and the module's mass and cell count: every key required once
+// the file has a [thermal] table; nullopt (problems recorded) if one is bad.
+std::optional<CellThermalData> load_thermal(ComponentFile& f) {
+  Problems& pr = f.problems();
+  const std::size_t before = pr.size();
+  auto read = [&](const char* key, double& out, bool zero_ok) {
+    const auto v = f.real(key);
+    if (!v) return;
+    if (!(zero_ok ? *v >= 0.0 : *v > 0.0)) pr.add(f.where(key), std::string(key) + " = " + num(*v) +
+                                                                 (zero_ok ? ": must be >= 0" : ": must be > 0"));
+    out = *v;
+  };
+  CellThermalData t;
+  read("module.mass_kg", t.module_mass_kg, false);
+  double cells = 0;
+  read("module.cells_in_series", cells, false);
+  if (cells > 0 && (cells != std::floor(cells) || cells > 1000))
+    pr.add(f.where("module.cells_in_series"), "module.cells_in_series = " + num(cells) + ": must be an integer 1 .. 1000");
+  t.cells_per_module = static_cast<int>(cells);
+  read("thermal.module_cp_J_per_kgK", t.module_cp_J_per_kgK, false);
+  if (const auto v = f.real("thermal.fan_on_temp_C")) {
+    if (!(*v >= -40.0 && *v <= 120.0))
+      pr.add(f.where("thermal.fan_on_temp_C"), "thermal.fan_on_temp_C = " + num(*v) + ": must be in -40 .. 120 C");
+    t.fan_on_temp_C = *v;
+  }
+  read("thermal.module_surface_area_m2", t.module_surface_area_m2, false);
+  read("thermal.cooling_air_flow_kg_s", t.cooling_air_flow_kg_s, false);
+  read("thermal.cooling_flow_area_m2", t.cooling_flow_area_m2, false);
+  read("thermal.case_thickness_m", t.case_thickness_m, true);
+  read("thermal.case_thermal_conductivity_W_per_mK", t.case_thermal_conductivity_W_per_mK, false);
+  if (pr.size() != before) return std::nullopt;
+  return t;
+}
+
+}  // namespace
 
 CellTableData load_cell_table(const std::filesystem::path& file) {
   ComponentFile f(file);
@@ -66,6 +106,7 @@ CellTableData load_cell_table(const std::filesystem::path& file) {
                                               " V: need 0 < min_voltage_V < max_voltage_V");
   c.min_voltage_V = vmin.value_or(0);
   c.max_voltage_V = vmax.value_or(0);
+  if (f.has("thermal")) c.thermal = load_thermal(f);
   pr.throw_if_any();
   return c;
 }

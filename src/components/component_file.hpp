@@ -32,6 +32,8 @@ class ComponentFile {
   // A rows x cols matrix (array of arrays); dimensions are checked.
   std::optional<std::vector<double>> matrix(const std::string& key, std::size_t rows,
                                             std::size_t cols, bool required = true);
+  // Whether the file has the key (a value or a table).
+  bool has(const std::string& key) const { return find(key) != nullptr; }
   // "file:line:col" of a key's value (or of the file).
   std::string where(const std::string& key) const;
 

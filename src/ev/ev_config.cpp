@@ -63,6 +63,11 @@ EvModel load_ev_config(const std::filesystem::path& file, const std::vector<conf
   pr.throw_if_any();
   m.motor = make_motor(*map, m.config.motor.torque_scale, m.config.motor.speed_scale);
   m.pack = make_battery_pack(*cells, m.config.battery, location(file));
+  m.pack_columns = make_battery_packs(*cells, m.config.battery);
+  if (cells->thermal || m.config.battery.thermal.enabled)
+    m.thermal = make_pack_thermal(*cells, m.config.battery, m.config.battery.thermal,
+                                  location(file) + ": battery.thermal");
+  m.cells = std::move(*cells);
   m.provenance = make_provenance(file, ctx.named_files);
   record_overrides(m.provenance, overrides);
   return m;

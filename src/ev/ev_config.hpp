@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/config_override.hpp"
@@ -13,6 +14,7 @@
 #include "models/brake_blend.hpp"
 #include "models/driver.hpp"
 #include "models/battery.hpp"
+#include "models/battery_thermal.hpp"
 #include "models/motor.hpp"
 #include "models/vehicle.hpp"
 #include "regen/regen_params.hpp"
@@ -39,7 +41,12 @@ struct EvModel {
   std::filesystem::path file;  // the config file as the user named it (for messages)
   EvConfig config;
   Motor motor;
-  BatteryPack pack;
+  BatteryPack pack;  // at battery.temperature_C
+  // A pack whose temperature moves (issue 21): the cell data, the pack at
+  // each of its temperatures, and the thermal model when the data has one.
+  CellTableData cells;
+  BatteryPackOverTemperature pack_columns;
+  std::optional<PackThermal> thermal;
   Provenance provenance;
 };
 

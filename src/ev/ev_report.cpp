@@ -63,6 +63,22 @@ nlohmann::ordered_json sim_result_json(const SimResult& r) {
   j["energy_balance_rel_error"] = wheel.rel_error;
   j["powertrain_balance_rel_error"] = pt.rel_error;
   j["flagged_steps"] = L.flagged_steps;
+  const BatteryThermalResult& th = r.thermal;
+  if (th.enabled) {  // issue 21: only with the thermal model, so a fixed-temperature run reads as before
+    nlohmann::ordered_json t;
+    t["ambient_C"] = th.ambient_C;
+    t["temperature_start_C"] = th.temperature_start_C;
+    t["temperature_end_C"] = th.temperature_end_C;
+    t["temperature_max_C"] = th.temperature_max_C;
+    t["heat_capacity_J_per_K"] = th.heat_capacity_J_per_K;
+    t["heat_joule_J"] = th.heat_joule_J;
+    t["heat_stored_J"] = th.heat_stored_J;
+    t["heat_out_J"] = th.heat_out_J;
+    t["heat_balance_rel_error"] = thermal_balance_rel_error(th);
+    t["fan_on_s"] = th.fan_on_s;
+    t["outside_data_s"] = th.outside_data_s;
+    j["battery_thermal"] = t;
+  }
   return j;
 }
 
@@ -87,6 +103,17 @@ std::string sim_result_text(const SimResult& r, const std::string& config_name) 
     << fixed(r.speed_error_max_mps * kKmh, 3) << " km/h\n";
   o << "energy balance: wheel " << num_sci(L.wheel_balance().rel_error) << ", powertrain "
     << num_sci(L.powertrain_balance().rel_error) << " of the largest term; flagged steps " << L.flagged_steps << "\n";
+  const BatteryThermalResult& th = r.thermal;
+  if (th.enabled) {
+    o << "battery temperature: " << fixed(th.temperature_start_C, 3) << " -> " << fixed(th.temperature_end_C, 3)
+      << " C (max " << fixed(th.temperature_max_C, 3) << " C), ambient " << fixed(th.ambient_C, 1) << " C, fan on "
+      << fixed(th.fan_on_s, 1) << " s\n";
+    o << "battery heat: I^2R " << kj(th.heat_joule_J) << " = stored " << kj(th.heat_stored_J) << " + to the air "
+      << kj(th.heat_out_J) << " (balance " << num_sci(thermal_balance_rel_error(th)) << ")\n";
+    if (th.outside_data_s > 0.0)
+      o << "WARNING: the pack spent " << fixed(th.outside_data_s, 1)
+        << " s outside the cell data's temperatures; its parameters were held at the nearest column\n";
+  }
   if (r.speed_error_rms_mps * kKmh > kTrackingRmsLimit_kmh)
     o << "WARNING: speed-tracking RMS error above " << fixed(kTrackingRmsLimit_kmh, 1)
       << " km/h: the driver does not follow the cycle and these energies are not to be trusted\n";
@@ -126,6 +153,8 @@ TableSet trace_table_set(const SimResult& r, const Provenance& provenance) {
   add("battery_current_A", "A", "battery current (> 0 discharging)", t.battery_current_A);
   add("battery_voltage_V", "V", "battery terminal voltage", t.battery_voltage_V);
   add("soc_pct", "%", "battery state of charge", t.soc_pct);
+  add("battery_temperature_C", "C", "battery pack temperature (fixed without the thermal model)",
+      t.battery_temperature_C);
   return set;
 }
 

@@ -10,6 +10,7 @@
 #include "models/driver.hpp"
 #include "models/longitudinal.hpp"
 #include "models/powertrain.hpp"
+#include "plant_battery_thermal.h"
 #include "cf_regen_blend_step.h"
 
 namespace cf {
@@ -46,11 +47,12 @@ class CycleCursor {
 };
 
 // The trace's columns, in the order of a TraceRow.
-constexpr std::size_t kTraceColumns = 12;
+constexpr std::size_t kTraceColumns = 13;
 std::array<std::vector<double>*, kTraceColumns> trace_columns(SimTrace& t) {
-  return {&t.time_s,          &t.speed_ref_kmh,    &t.speed_kmh,       &t.motor_torque_Nm,
-          &t.motor_speed_rpm, &t.regen_force_N,    &t.friction_force_N, &t.regen_limit_Nm,
-          &t.battery_power_W, &t.battery_current_A, &t.battery_voltage_V, &t.soc_pct};
+  return {&t.time_s,          &t.speed_ref_kmh,     &t.speed_kmh,         &t.motor_torque_Nm,
+          &t.motor_speed_rpm, &t.regen_force_N,     &t.friction_force_N,  &t.regen_limit_Nm,
+          &t.battery_power_W, &t.battery_current_A, &t.battery_voltage_V, &t.soc_pct,
+          &t.battery_temperature_C};
 }
 
 void reserve_trace(SimTrace& t, std::size_t n) {
@@ -68,6 +70,11 @@ void record_trace(SimTrace& t, const TraceRow& row) {
 }
 
 }  // namespace
+
+double thermal_balance_rel_error(const BatteryThermalResult& t) {
+  const double largest = std::max({std::fabs(t.heat_joule_J), std::fabs(t.heat_stored_J), std::fabs(t.heat_out_J)});
+  return largest > 0.0 ? std::fabs(t.heat_joule_J - t.heat_stored_J - t.heat_out_J) / largest : 0.0;
+}
 
 std::vector<StopRecord> find_stops(const Cycle& c) {
   std::vector<StopRecord> stops;
@@ -161,6 +168,49 @@ struct LookupHints {
   std::size_t battery_soc = 0;
 };
 
+// The pack of a run and its temperature (SimOptions's thermal fields over
+// the config's [battery] and [battery.thermal]).
+struct RunPack {
+  std::optional<BatteryPack> rebuilt;  // the fixed pack at another temperature than the config's
+  const BatteryPack* fixed = nullptr;  // the pack of a run without the thermal model
+  bool thermal = false;
+  plant_pack_thermal kernel{};
+  double temperature_start_C = 0;
+};
+
+RunPack run_pack(const EvModel& model, const SimOptions& opt) {
+  const BatteryParams& b = model.config.battery;
+  RunPack p;
+  p.thermal = opt.thermal.value_or(b.thermal.enabled);
+  const double ambient = opt.ambient_C.value_or(b.thermal.ambient_C);
+  p.temperature_start_C = opt.battery_temperature_C.value_or(opt.ambient_C.value_or(b.temperature_C));
+  if (!(ambient >= -40.0 && ambient <= 60.0))
+    throw UserError("--ambient-C", "ambient " + num(ambient) + " C: must be in -40 .. 60 C");
+  const auto& tc = model.cells.temperature_C;
+  if (!(p.temperature_start_C >= tc.front() && p.temperature_start_C <= tc.back()))
+    throw UserError(opt.battery_temperature_C ? "--battery-temperature-C" : "--ambient-C",
+                    "battery temperature " + num(p.temperature_start_C) + " C: outside the cell data's " +
+                        num(tc.front()) + " .. " + num(tc.back()) + " C (" + model.cells.file.filename().string() +
+                        "); not extrapolated");
+  if (p.thermal) {
+    if (!model.thermal)
+      throw UserError("--thermal", "the cell data " + model.cells.file.filename().string() +
+                                       " has no [thermal] table: no thermal model for this pack");
+    p.kernel = model.thermal->kernel;
+    p.kernel.ambient_C = ambient;
+    return p;
+  }
+  if (p.temperature_start_C == b.temperature_C) {
+    p.fixed = &model.pack;
+  } else {
+    BatteryParams at = b;
+    at.temperature_C = p.temperature_start_C;
+    p.rebuilt = make_battery_pack(model.cells, at, "--battery-temperature-C");
+    p.fixed = &*p.rebuilt;
+  }
+  return p;
+}
+
 }  // namespace
 
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt) {
@@ -192,8 +242,17 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   const double drive_full_N = g_mtr * fpt_drive;
   const double g_brk = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
   const double drive_loss_max = model.motor.drive_loss_max_W;  // P_dis <= tau w + this
-  // No discharge limit can bind below this inverter power: skip its lookups.
-  const double p_limit_floor = discharge_power_floor_W(model.pack);
+  // The pack: at one temperature, or warming with the thermal model (then
+  // its parameters come from the data's columns at the step's temperature).
+  const RunPack rp = run_pack(model, opt);
+  const BatteryPack& pack = rp.fixed != nullptr ? *rp.fixed : model.pack_columns.packs.front();
+  const bool thermal = rp.thermal;
+  // No discharge limit can bind below this inverter power: skip its lookups
+  // (over every temperature column when the temperature moves: interpolated
+  // values lie within the columns').
+  double p_limit_floor = discharge_power_floor_W(pack);
+  if (thermal)
+    for (const BatteryPack& col : model.pack_columns.packs) p_limit_floor = std::min(p_limit_floor, discharge_power_floor_W(col));
   const cf_blend_params bp = make_blend_params(cfg.brake, cfg.blending, veh, dtr, opt.braking,
                                                model.provenance.config_name);
   cf_blend_state bs;
@@ -214,8 +273,15 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
   if (opt.trace) reserve_trace(r.trace, n);
   LookupHints hints;
   BatteryExtremes ext;
-  const double i_charge_over = model.pack.charge_current_max_A * (1.0 + kBatteryLimitTolerance);
-  const double v_over = model.pack.voltage_max_V * (1.0 + kBatteryLimitTolerance);
+  const double i_charge_over = pack.charge_current_max_A * (1.0 + kBatteryLimitTolerance);
+  const double v_over = pack.voltage_max_V * (1.0 + kBatteryLimitTolerance);
+  BatteryThermalResult th;
+  th.enabled = thermal;
+  th.ambient_C = thermal ? rp.kernel.ambient_C : opt.ambient_C.value_or(cfg.battery.thermal.ambient_C);
+  th.heat_capacity_J_per_K = thermal ? rp.kernel.heat_capacity_J_per_K : 0.0;
+  double temp = rp.temperature_start_C;  // the pack's temperature, C
+  double temp_max = temp;
+  double chem_in_eta_W = 0.0;  // sum of eta_c V_oc I over the charging steps (eta_c moves with temperature)
 
   CycleCursor cur(cycle);
   cur.seek(t0);
@@ -251,7 +317,7 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     // exactly as they are (adding +0). Only the driver's reset and the
     // blending's clock (its zero-order hold runs on) change. A traced run
     // takes the full step, and tests compare the two bit for bit.
-    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && !opt.trace) {
+    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && !opt.trace && !thermal) {
       ds.integral_m = 0.0;
       const cf_blend_input idle{0.0, 0.0, 0.0, dt};
       cf_blend_output idle_out;
@@ -272,18 +338,20 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
 
     // 3. Motor torque or brakes.
     const double w = plant_motor_speed_rad_s(v, gear_ratio, wheel_radius);
+    const PackState ps = thermal ? pack_state(model.pack_columns, temp, soc) : PackState{};
     double tau_drive = 0.0;
     if (drv.accelerator > 0.0) {
       tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w, hints.torque_max));
       if (tau_drive * w + drive_loss_max > p_limit_floor) {  // the battery might limit: check
-        const double p_lim = discharge_power_limit_W(model.pack, soc);
+        const double p_lim = thermal ? discharge_power_limit_W(pack, ps.voc_V, ps.r_dis_ohm)
+                                     : discharge_power_limit_W(pack, soc);
         const double p = drive_electrical_power(model.motor, tau_drive, w, hints.drive_eff);
         if (p > p_lim) tau_drive *= p_lim / p;
       }
     }
     double tau_limit = 0.0;
     cf_blend_input bin{drv.brake_pedal, g_brk * drv.brake_pedal, 0.0, dt};
-    if (drv.brake_pedal > 0.0) bin.regen_torque_max_Nm = tau_limit = limit.at(soc, w, hints.regen_limit);
+    if (drv.brake_pedal > 0.0) bin.regen_torque_max_Nm = tau_limit = limit.at(soc, w, temp, hints.regen_limit);
     cf_blend_output bout;
     if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_BLEND_OK) blend_rejected(t);
 
@@ -307,7 +375,20 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     q.p_reg_W = q.regen_torque_Nm > 0.0
                     ? gen_electrical_power(model.motor, q.regen_torque_Nm, q.motor_speed_mean_rad_s, hints.gen_eff)
                     : 0.0;
-    q.battery = battery_step(model.pack, soc, q.p_dis_W - q.p_reg_W, dt, hints.battery_soc);
+    const double p_bus = q.p_dis_W - q.p_reg_W;
+    double temp_next = temp;
+    if (thermal) {
+      q.battery = plant_battery_step_at(ps.voc_V, p_bus < 0.0 ? ps.r_chg_ohm : ps.r_dis_ohm,
+                                        pack.connection_resistance_ohm, ps.coulombic_eff, ps.capacity_Ah, soc, p_bus, dt);
+      if (q.battery.current_A < 0.0) chem_in_eta_W += ps.coulombic_eff * q.battery.p_chemical_W;
+      const plant_pack_thermal_step ts = plant_pack_thermal_step_at(&rp.kernel, temp, q.battery.loss_internal_W, dt);
+      temp_next = ts.temperature_end_C;
+      th.heat_out_J += ts.heat_out_J;
+      if (ts.fan_on) th.fan_on_s += dt;
+      if (ps.outside_data) th.outside_data_s += dt;
+    } else {
+      q.battery = battery_step(pack, soc, p_bus, dt, hints.battery_soc);
+    }
     sums.add(q);
     const double i_charge = -q.battery.current_A;
     ext.charge_current_max_A = std::max(ext.charge_current_max_A, i_charge);
@@ -318,16 +399,27 @@ SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle
     if (opt.trace)
       record_trace(r.trace, {t, v_ref * kKmh, v * kKmh, q.drive_torque_Nm - q.regen_torque_Nm,
                              w / config::kRpmToRadPerS, q.regen_N, q.friction_N, tau_limit, q.battery.p_terminal_W,
-                             q.battery.current_A, q.battery.terminal_V, soc * 100.0});
+                             q.battery.current_A, q.battery.terminal_V, soc * 100.0, temp});
 
     v = ls.speed_end_mps;
     v_ref = v_ref_next;
     soc = q.battery.soc_end;
+    temp = temp_next;
+    temp_max = std::max(temp_max, temp);
   }
   // Every event falls inside the run; a stop whose last event is its begin
   // lasts to the end of the run.
   if (!events.empty() && events.back().begins) close_stop(r.stops[events.back().stop], stop_start_sums, sums, dt);
-  r.ledger = sums.ledger(dt, model.pack.connection_resistance_ohm, model.pack.coulombic_eff);
+  // With the temperature moving, eta_c moved too: the ledger's one eta_c is
+  // the charge-weighted mean, so that eta_c * sum(V_oc I) is the steps' sum.
+  const double eta_c = thermal && sums.chem_in_W != 0.0 ? chem_in_eta_W / sums.chem_in_W : pack.coulombic_eff;
+  r.ledger = sums.ledger(dt, pack.connection_resistance_ohm, eta_c);
+  th.temperature_start_C = rp.temperature_start_C;
+  th.temperature_end_C = temp;
+  th.temperature_max_C = temp_max;
+  th.heat_joule_J = sums.i2r_W * dt;
+  th.heat_stored_J = th.heat_capacity_J_per_K * (temp - rp.temperature_start_C);
+  r.thermal = th;
   r.ledger.e_kin_start_J = e_kin_start;
   r.ledger.e_kin_end_J = 0.5 * m_eq * v * v;
   r.distance_m = sums.distance_mps * dt;

@@ -35,6 +35,28 @@ struct SimOptions {
   std::optional<double> dt_s;         // absent: [simulation] dt_s
   std::optional<double> initial_soc;  // fraction; absent: [simulation] initial_soc_pct
   bool trace = false;                 // record the time series
+  // The pack's temperature (issue 21). battery_temperature_C: where the pack
+  // starts (with the thermal model) or stays (without); absent:
+  // battery.temperature_C, or ambient_C when only that is given (a car soaked
+  // at the ambient). thermal: absent = [battery.thermal] enabled.
+  std::optional<double> ambient_C;              // absent: [battery.thermal] ambient_C
+  std::optional<double> battery_temperature_C;
+  std::optional<bool> thermal;
+};
+
+// The pack's temperature over a run (issue 21, models/battery_thermal.hpp).
+// Heat balance: heat_joule_J = heat_stored_J + heat_out_J, with heat_stored_J
+// = C (T_end - T_start).
+struct BatteryThermalResult {
+  bool enabled = false;             // the thermal model ran (else the pack sat at temperature_start_C)
+  double ambient_C = 0;
+  double temperature_start_C = 0, temperature_end_C = 0, temperature_max_C = 0;
+  double heat_capacity_J_per_K = 0;  // C of the pack (0 without the model)
+  double heat_joule_J = 0;    // the cells' I^2 R_b over the run
+  double heat_stored_J = 0;   // C (T_end - T_start)
+  double heat_out_J = 0;      // to the ambient air (sum of the steps')
+  double fan_on_s = 0;        // time the cooling fan ran
+  double outside_data_s = 0;  // time the pack spent outside the cell data's temperatures (held at the end column)
 };
 
 // One stop of the reference: its final strictly decreasing run of samples
@@ -53,7 +75,8 @@ struct StopRecord {
 // torques and battery quantities are the step's).
 struct SimTrace {
   std::vector<double> time_s, speed_ref_kmh, speed_kmh, motor_torque_Nm, motor_speed_rpm, regen_force_N,
-      friction_force_N, regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct;
+      friction_force_N, regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct,
+      battery_temperature_C;
 };
 
 // The battery's extremes over a run and the time it spends above its charge
@@ -71,6 +94,9 @@ struct BatteryExtremes {
   double over_voltage_s = 0;          // time above voltage_max_V, s
 };
 
+// |heat_joule - heat_stored - heat_out| / the largest of the three (0 when all are 0).
+double thermal_balance_rel_error(const BatteryThermalResult& t);
+
 struct SimResult {
   std::string cycle;
   Braking braking = Braking::kActive;
@@ -84,6 +110,7 @@ struct SimResult {
   std::vector<StopRecord> stops;
   double e_kin_stops_J = 0;  // sum of the stops' E_kin
   BatteryExtremes battery;
+  BatteryThermalResult thermal;
   SimTrace trace;
 };
 

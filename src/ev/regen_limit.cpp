@@ -3,16 +3,33 @@
 #include "regen/regen_temperature.hpp"
 
 #include "core/format.hpp"
+#include "plant_interp.h"
 #include "regen/grid_sweep.hpp"
 
 namespace cf {
 
+double RegenLimit::at(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const {
+  if (planes.empty()) return at(soc, w_rad_s, hint);
+  const plant_cell c = plant_locate(temperature_C.data(), temperature_C.size(), battery_C);
+  const double x = soc * 100.0, y = w_rad_s * (1.0 / config::kRpmToRadPerS);
+  // Every plane has the same (SOC, speed) axes: one hint serves both.
+  const double lo = planes[c.i].clamped_near(x, y, hint);
+  if (c.t == 0.0) return lo;
+  return plant_lerp(lo, planes[c.i + 1].clamped_near(x, y, hint), c.t);
+}
+
 RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where, double battery_temperature_C) {
   const Table* t = set.find(kRegenTorqueTable);
   if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
-  if (t->axes.size() == 3 && t->axes[0].name == kBatteryTemperatureAxis)
-    return regen_limit_from_tables(regen_tables_at_temperature(set, battery_temperature_C, where), where,
-                                   battery_temperature_C);
+  if (t->axes.size() == 3 && t->axes[0].name == kBatteryTemperatureAxis) {
+    RegenLimit r = regen_limit_from_tables(regen_tables_at_temperature(set, battery_temperature_C, where), where,
+                                           battery_temperature_C);
+    r.temperature_C = t->axes[0].breakpoints;
+    for (double tb : r.temperature_C)
+      r.planes.push_back(
+          regen_limit_from_tables(regen_tables_at_temperature(set, tb, where), where, tb).torque_Nm);
+    return r;
+  }
   if (t->axes.size() != 2 || t->axes[0].name != "soc_pct" || t->axes[1].name != "motor_speed_rpm")
     throw UserError(where, std::string(kRegenTorqueTable) + ": must have axes (soc_pct, motor_speed_rpm)");
   for (double v : t->values)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/lut.hpp"
@@ -17,6 +18,12 @@ inline constexpr const char* kRegenTorqueTable = "regen_torque_opt_Nm";
 
 struct RegenLimit {
   Lut2 torque_Nm;  // over (soc_pct, motor_speed_rpm); magnitudes >= 0
+  // A pack whose temperature moves (the thermal model): the planes of a 3-D
+  // table at its temperature breakpoints (C, increasing). Empty for a 2-D
+  // table, whose one plane torque_Nm holds at every temperature.
+  std::vector<double> temperature_C;
+  std::vector<Lut2> planes;
+  bool has_temperature_axis() const { return !planes.empty(); }
   // tau* at SOC (fraction) and motor speed (rad/s), N*m.
   // `hint`: the cell of a previous call, where the search starts
   // (Lut2::clamped_near); the result does not depend on it.
@@ -27,6 +34,11 @@ struct RegenLimit {
     Lut2::Hint hint;
     return at(soc, w_rad_s, hint);
   }
+  // tau* at battery temperature T (C) as well: trilinear, CLAMPED in T at
+  // the axis's ends as the ECU's cf_table3 (the table ends where its data
+  // ends; the simulator reports the time the pack spends outside it). A 2-D
+  // table: its plane, whatever T.
+  double at(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const;
 };
 
 // From the table regen_torque_opt_Nm of `set` (axes soc_pct, motor_speed_rpm).

@@ -23,7 +23,8 @@ const config::Schema<BatteryParams>& battery_schema() {
         .real("cell_voltage_min_V", &BatteryParams::cell_voltage_min_V,
               {.min = 0.0, .max = 10.0, .min_exclusive = true, .doc = "cell terminal-voltage limit on discharge, V"})
         .real("connection_resistance_ohm", &BatteryParams::connection_resistance_ohm,
-              {.default_value = 0.0, .min = 0.0, .max = 10.0, .doc = "inverter-battery connection resistance, ohm"});
+              {.default_value = 0.0, .min = 0.0, .max = 10.0, .doc = "inverter-battery connection resistance, ohm"})
+        .table("thermal", &BatteryParams::thermal, battery_thermal_schema(), /*required=*/false);
     return d;
   }();
   return s;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include <filesystem>
+#include <optional>
 
 #include "components/battery_cells.hpp"
 #include "core/config.hpp"
@@ -17,6 +18,17 @@
 #include "plant_rint.h"
 
 namespace cf {
+
+// [battery.thermal] in a config: the lumped thermal model of the pack
+// (models/battery_thermal.hpp). The pack starts at battery.temperature_C;
+// with the model off it stays there.
+struct BatteryThermalParams {
+  bool enabled = false;
+  double ambient_C = 25;                     // C, -40 .. 60: air around and into the pack
+  double natural_convection_W_per_m2K = 4;   // W/(m^2 K), fan off (still air on a module case)
+  std::optional<double> forced_convection_W_per_m2K;  // fan on; absent: from the data's air flow
+};
+const config::Schema<BatteryThermalParams>& battery_thermal_schema();
 
 // [battery] in a config.
 struct BatteryParams {
@@ -29,6 +41,7 @@ struct BatteryParams {
   double cell_voltage_max_V = 0;      // V per cell, terminal-voltage limit on charge
   double cell_voltage_min_V = 0;      // V per cell, terminal-voltage limit on discharge
   double connection_resistance_ohm = 0;  // ohm, inverter <-> battery (R_reg of SPEC A.10)
+  BatteryThermalParams thermal;          // [battery.thermal]
 };
 const config::Schema<BatteryParams>& battery_schema();
 

@@ -16,6 +16,10 @@ double discharge_power_limit_W(const BatteryPack& pack, double soc) {
   return power_limit(pack, pack.voc_V.clamped(soc), pack.r_dis_ohm.clamped(soc));
 }
 
+double discharge_power_limit_W(const BatteryPack& pack, double voc_V, double r_dis_ohm) {
+  return power_limit(pack, voc_V, r_dis_ohm);
+}
+
 double discharge_power_floor_W(const BatteryPack& pack) {
   // Interpolated values stay within the breakpoint values, and the limit
   // falls with lower V_oc and higher R: the worst pair bounds it from below.

@@ -42,6 +42,9 @@ inline double drive_electrical_power(const Motor& m, double tau_Nm, double w_rad
 // the discharge-current limit or the minimum terminal voltage (the drive
 // controller enforces them, SPEC A.5).
 double discharge_power_limit_W(const BatteryPack& pack, double soc);
+// The same at V_oc (V) and R_dis (ohm) of the caller's (a pack whose
+// temperature moves); the limits and R_conn are `pack`'s.
+double discharge_power_limit_W(const BatteryPack& pack, double voc_V, double r_dis_ohm);
 // A lower bound of discharge_power_limit_W over every SOC (from the lowest
 // V_oc and the highest R_dis of the tables): below it no check is needed.
 double discharge_power_floor_W(const BatteryPack& pack);
