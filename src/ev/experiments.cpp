@@ -125,6 +125,21 @@ EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit) 
     active.braking = Braking::kActive;
     e.table_value.push_back({c.name, simulate_ev(model, limit, c, active), simulate_ev(model, curve, c, active)});
   }
+
+  // 5. Over battery temperature: FTP-75 and the capped US06 of item 4.
+  e.table_temperatures_C = limit.temperature_C;
+  e.table_temperature_C = model.config.battery.temperature_C;
+  if (model.thermal) {
+    for (const Cycle* c : {&runs[0], &runs[1]})
+      for (double ambient : kExperimentAmbientsC)
+        for (bool thermal : {false, true}) {
+          SimOptions at;
+          at.braking = Braking::kActive;
+          at.ambient_C = ambient;
+          at.thermal = thermal;
+          e.battery_temperature.push_back({c->name, ambient, thermal, simulate_ev(model, limit, *c, at)});
+        }
+  }
   return e;
 }
 
@@ -197,6 +212,37 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
       j["table_value"].push_back(row);
     }
   }
+  j["battery_temperature"] = nlohmann::ordered_json::array();
+  for (const auto& t : e.battery_temperature) {
+    const SimResult& r = t.result;
+    nlohmann::ordered_json row;
+    row["run"] = t.run;
+    row["braking"] = "active";
+    row["ambient_C"] = t.ambient_C;
+    row["thermal_model"] = t.thermal ? "on" : "off";
+    if (e.table_temperatures_C.empty()) row["regen_table_temperature_C"] = e.table_temperature_C;
+    else row["regen_table_temperature_C"] = "3-D";
+    row["e_reg_J"] = r_J(r.ledger.e_reg_J);
+    row["e_dis_J"] = r_J(r.ledger.e_dis_J);
+    row["err_pct"] = r_pct(r.ledger.err_pct());
+    row["e_battery_in_J"] = r_J(r.ledger.e_battery_in_J);
+    row["e_battery_i2r_loss_J"] = r_J(r.ledger.e_i2r_loss_J);
+    row["soc_end_pct"] = round_to(r.soc_end * 100.0, 1e9);
+    row["charge_current_max_A"] = round_to(r.battery.charge_current_max_A, 1e6);
+    row["terminal_voltage_max_V"] = round_to(r.battery.terminal_voltage_max_V, 1e6);
+    row["over_charge_current_s"] = round_to(r.battery.over_charge_current_s, 1e6);
+    row["over_voltage_s"] = round_to(r.battery.over_voltage_s, 1e6);
+    row["battery_temperature_start_C"] = round_to(r.thermal.temperature_start_C, 1e9);
+    row["battery_temperature_end_C"] = round_to(r.thermal.temperature_end_C, 1e9);
+    row["battery_temperature_max_C"] = round_to(r.thermal.temperature_max_C, 1e9);
+    row["battery_temperature_rise_K"] = round_to(r.thermal.temperature_end_C - r.thermal.temperature_start_C, 1e9);
+    row["heat_stored_J"] = r_J(r.thermal.heat_stored_J);
+    row["heat_to_air_J"] = r_J(r.thermal.heat_out_J);
+    row["fan_on_s"] = round_to(r.thermal.fan_on_s, 1e6);
+    row["outside_cell_data_s"] = round_to(r.thermal.outside_data_s, 1e6);
+    row["speed_error_max_kmh"] = r_pct(r.speed_error_max_mps * kKmh);
+    j["battery_temperature"].push_back(row);
+  }
   return j;
 }
 
@@ -261,6 +307,37 @@ std::string ev_experiments_text(const EvExperiments& e) {
         << cell(fixed(r->battery.over_voltage_s, 2) + " s", 10)
         << cell(fixed(r->speed_error_max_mps * kKmh, 2) + " km/h", 12) << "\n";
     }
+  }
+  if (!e.battery_temperature.empty()) {
+    o << "\n5. over battery temperature: active braking, the pack soaked at the ambient; thermal model off (the pack "
+         "stays there) or on (it warms)\n   regen table: ";
+    if (e.table_temperatures_C.empty()) {
+      o << "2-D, built for " << fixed(e.table_temperature_C, 1) << " C: that plane limits the pack at every "
+           "temperature\n";
+    } else {
+      o << "3-D over";
+      for (double t : e.table_temperatures_C) o << " " << fixed(t, 1);
+      o << " C, looked up at the pack's temperature (clamped at the ends)\n";
+    }
+    o << cell("run", 20) << cell("ambient", 9) << cell("thermal", 9) << cell("E_reg", w) << cell("ERR", 9)
+      << cell("into pack", w) << cell("I^2R", w) << cell("max I_chg", 11) << cell("t over I", 10)
+      << cell("T end", 10) << cell("rise", 9) << cell("to air", w) << "\n";
+    std::size_t outside = 0;
+    for (const auto& t : e.battery_temperature) {
+      const SimResult& r = t.result;
+      o << cell(t.run, 20) << cell(fixed(t.ambient_C, 0) + " C", 9) << cell(t.thermal ? "on" : "off", 9)
+        << cell(kj(r.ledger.e_reg_J), w) << cell(fixed(r.ledger.err_pct(), 2) + " %", 9)
+        << cell(kj(r.ledger.e_battery_in_J), w) << cell(kj(r.ledger.e_i2r_loss_J), w)
+        << cell(fixed(r.battery.charge_current_max_A, 1) + " A", 11)
+        << cell(fixed(r.battery.over_charge_current_s, 2) + " s", 10)
+        << cell(fixed(r.thermal.temperature_end_C, 3) + " C", 10)
+        << cell(fixed(r.thermal.temperature_end_C - r.thermal.temperature_start_C, 3) + " K", 9)
+        << cell(t.thermal ? kj(r.thermal.heat_out_J) : "", w) << "\n";
+      if (r.thermal.outside_data_s > 0.0) ++outside;
+    }
+    if (outside > 0)
+      o << "   " << outside << " run(s) warmed the pack above the cell data's last column (41 C): its parameters "
+           "were held there\n";
   }
   return o.str();
 }

@@ -10,7 +10,11 @@
 //      speed) and the 90 km/h stops, active, limited once by the regen table
 //      and once by the motor's generating-torque curve alone: E_reg, the
 //      battery's largest charge current and terminal voltage, and the time
-//      spent above the charge-current and voltage limits.
+//      spent above the charge-current and voltage limits;
+//   5. over battery temperature (issue 21): FTP-75 and US06 (capped), active,
+//      at 0, 25 and 41 C ambient with the pack soaked there, the thermal
+//      model off and on: E_reg, ERR, the largest charge current, the pack's
+//      temperature rise and heat.
 // Both strategies are limited by the same regen table (SPEC A.6).
 #pragma once
 
@@ -62,6 +66,16 @@ struct EvTableValue {
   SimResult curve;        // limited by the generating-torque curve alone
 };
 
+// One run of item 5 (issue 21): active braking at an ambient temperature,
+// the pack soaked at it, with the thermal model off (the pack stays at the
+// ambient) or on (it warms from there).
+struct EvTemperatureRun {
+  std::string run;  // "ftp75", "us06_capped_115kmh"
+  double ambient_C = 0;
+  bool thermal = false;
+  SimResult result;  // without trace
+};
+
 struct EvExperiments {
   std::string config;  // config name, e.g. "ev_thesis"
   std::vector<EvStopExperiment> stops;
@@ -69,7 +83,14 @@ struct EvExperiments {
   EvUddsBraking udds;
   std::vector<EvTableValue> table_value;
   double charge_current_limit_A = 0, voltage_limit_V = 0;  // the pack's, for item 4
+  // 5. over battery temperature (only when the cell data has a thermal model)
+  std::vector<EvTemperatureRun> battery_temperature;
+  std::vector<double> table_temperatures_C;  // the regen table's temperature axis; empty: a 2-D table
+  double table_temperature_C = 0;            // the 2-D table's battery temperature
 };
+
+// Item 5's ambient temperatures, C: the cell data's columns.
+inline constexpr double kExperimentAmbientsC[] = {0.0, 25.0, 41.0};
 
 // `cycle` with its speed capped at v_max (m/s), named NAME_capped_<km/h>kmh:
 // for a cycle faster than the car's top speed (US06 on the shipped gear).
