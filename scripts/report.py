@@ -130,6 +130,8 @@ def build(args) -> str:
     sections = []
 
     figs = [safe(regen_map.make, f"regen-map-{c}", f"Regen torque map of {c}", tables / f"{c}.h5", c) for c in ev]
+    figs += [safe(regen_map.make_temperature, f"regen-temperature-{c}", f"Regen torque over battery temperature, {c}",
+                  tables / f"{c}.h5", c) for c in ev]
     sections.append(("Regenerative braking tables", figs))
 
     with tempfile.TemporaryDirectory(prefix="calforge-report-") as tmp:

@@ -44,7 +44,9 @@ cf::test::RunResult python(const std::string& py, const fs::path& script, const 
 
 // Every figure of the page for these outputs: fig id = drawn|skipped.
 std::string figures(bool with_realistic) {
-  return std::string("regen-map-ev_thesis=drawn regen-map-ev_realistic=") + (with_realistic ? "drawn" : "skipped") +
+  const std::string realistic = with_realistic ? "drawn" : "skipped";
+  return "regen-map-ev_thesis=drawn regen-map-ev_realistic=" + realistic +
+         " regen-temperature-ev_thesis=skipped regen-temperature-ev_realistic=" + realistic +  // ev_thesis: 2-D
          " ev-trace=drawn ev-experiments-ev_thesis=drawn ev-experiments-ev_realistic=drawn"
          " scooter_paper-traces=drawn scooter_paper-traces-zoom=drawn scooter_paper-fuel=drawn"
          " scooter_paper-comparison-fuel=drawn scooter_paper-fuzzy=drawn"
@@ -112,7 +114,8 @@ TEST(Report, MissingInputsAreSkippedWithANoteNotACrash) {
   const fs::path page = t / "report.html";
   ASSERT_TRUE(fs::exists(page));
   r = python(py, kCheck, shell_quote(page.string()) +
-                             " regen-map-ev_thesis=skipped regen-map-ev_realistic=skipped ev-trace=skipped"
+                             " regen-map-ev_thesis=skipped regen-map-ev_realistic=skipped"
+                             " regen-temperature-ev_thesis=skipped regen-temperature-ev_realistic=skipped ev-trace=skipped"
                              " ev-experiments-ev_thesis=skipped ev-experiments-ev_realistic=skipped"
                              " scooter_paper-traces=skipped scooter_paper-traces-zoom=skipped scooter_paper-fuel=skipped"
                              " scooter_paper-comparison-fuel=skipped scooter_paper-fuzzy=skipped"
