@@ -6,7 +6,7 @@
  *   table set:       ev_realistic_plant
  *   config:          ev_realistic.toml
  *   inputs SHA-256:  32f63378cafe979df5f72ab88227bb8e1adfb78890e6b507790d1333ef4178d4
- *   content SHA-256: bda5944bb92308be74ec8ad1959ce84da96bce9c09f43131f954af02a228f770
+ *   content SHA-256: 1974f6d6098a425ac41a23e75ffc20ce71dc46431820b17d34e010032a9a125f
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -424,6 +424,12 @@ static const float ev_realistic_plant_plant_battery_discharge_current_max_A CF_G
  * plant: yes
  */
 static const float ev_realistic_plant_plant_battery_connection_resistance_ohm CF_GEN_UNUSED = 0.0199999996f;
+
+/* plant_battery_temperature_C [degC]: pack temperature the battery tables are for (the plane of a 3-D regen table the controller uses)
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_temperature_C CF_GEN_UNUSED = 25.0f;
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -6,7 +6,7 @@
  *   table set:       ev_thesis_plant
  *   config:          ev_thesis.toml
  *   inputs SHA-256:  8147e272ea579187d9caa4b8bf0131d8af7a5acec8978cdda5557b326305e495
- *   content SHA-256: 40c76ebbfca8403d01fd37e6b8f14377a3f783c7f50d3403929d02e6a5711ae9
+ *   content SHA-256: de8067a43bbda8b891a2d39e69471031c29af7c6366c9e4774e4d79849c4148f
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -424,6 +424,12 @@ static const float ev_thesis_plant_plant_battery_discharge_current_max_A CF_GEN_
  * plant: yes
  */
 static const float ev_thesis_plant_plant_battery_connection_resistance_ohm CF_GEN_UNUSED = 0.0199999996f;
+
+/* plant_battery_temperature_C [degC]: pack temperature the battery tables are for (the plane of a 3-D regen table the controller uses)
+ * scalar
+ * plant: yes
+ */
+static const float ev_thesis_plant_plant_battery_temperature_C CF_GEN_UNUSED = 25.0f;
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -79,6 +79,7 @@ TableSet plant_table_set(const EvModel& m) {
   add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_discharge_current_max_A), b.discharge_current_max_A);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_connection_resistance_ohm),
          b.connection_resistance_ohm);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_temperature_C), b.temperature_C);
   mark_plant(set);
   return set;
 }

@@ -57,7 +57,9 @@
   X(PLANT_REAL, battery_discharge_current_max_A, battery_discharge_current_max_A, "A", 0.0, 1, PLANT_NO_MAX,         \
     "pack discharge-current limit")                                                                                  \
   X(PLANT_REAL, battery_connection_resistance_ohm, battery_connection_resistance_ohm, "ohm", 0.0, 0, 10.0,           \
-    "inverter <-> battery connection resistance")
+    "inverter <-> battery connection resistance")                                                                     \
+  X(PLANT_REAL, battery_temperature_C, battery_temperature_C, "degC", -40.0, 0, 80.0,                                 \
+    "pack temperature the battery tables are for (the plane of a 3-D regen table the controller uses)")
 
 #define PLANT_EV_ARRAYS(Y)                                                                                            \
   Y(brake_pedal_frac, "-", "brake pedal position (0 .. 1)")                                                           \

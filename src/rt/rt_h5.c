@@ -84,7 +84,7 @@ static void rt_unit(hid_t ds, char *buf, size_t len) {
 
 /* Reads dataset `name` (rank `rank`, unit `unit`) as doubles; dims out.
  * Checks: present, numeric, rank, unit, readable (checksum), finite. */
-int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values) {
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[3], double **values) {
   char msg[512], got[64];
   hid_t ds, space, type;
   int r;
@@ -107,8 +107,8 @@ int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dim
   if (type >= 0) H5Tclose(type);
   space = H5Dget_space(ds);
   r = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
-  dims[0] = dims[1] = 0;
-  if (r >= 1 && r <= 2) H5Sget_simple_extent_dims(space, dims, NULL);
+  dims[0] = dims[1] = dims[2] = 0;
+  if (r >= 1 && r <= 3) H5Sget_simple_extent_dims(space, dims, NULL);
   npts = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
   if (space >= 0) H5Sclose(space);
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
@@ -119,7 +119,7 @@ int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dim
   if (r != rank) {
     H5Dclose(ds);
     snprintf(msg, sizeof msg, "dataset %s/%s has rank %d: expected rank %d (%s)", c->set, name, r, rank,
-             rank == 0 ? "a scalar" : (rank == 1 ? "a curve" : "a map"));
+             rank == 0 ? "a scalar" : (rank == 1 ? "a curve" : (rank == 2 ? "a map" : "a 3-D table")));
     return rt_fail(c, msg);
   }
   rt_unit(ds, got, sizeof got);
@@ -158,7 +158,7 @@ int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dim
 }
 
 int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
-  hsize_t dims[2];
+  hsize_t dims[3];
   double *v;
   if (rt_read(c, name, 0, unit, dims, &v) != 0) return -1;
   *out = v[0];
@@ -168,7 +168,7 @@ int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
 /* An axis: rank 1, strictly increasing. */
 int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
   char msg[512];
-  hsize_t dims[2];
+  hsize_t dims[3];
   double *v;
   size_t i;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
@@ -216,7 +216,7 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsi
 }
 
 int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out) {
-  hsize_t dims[2];
+  hsize_t dims[3];
   double *v;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
   if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
@@ -226,7 +226,7 @@ int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *
 }
 
 int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out) {
-  hsize_t dims[2];
+  hsize_t dims[3];
   double *v;
   if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
   if (rt_check_size(c, name, 0, x->name, dims[0], x->n) || rt_check_size(c, name, 1, y->name, dims[1], y->n)) return -1;
@@ -252,22 +252,31 @@ int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
 static int rt_load_ev(rt_ctx *c) {
   rt_plant *p = &c->out->model.plant;
   char msg[512];
-  rt_axis soc, rpm, w, bsoc, pedal;
-  hsize_t dims[2];
+  rt_axis soc, rpm, w, bsoc, pedal, temp;
+  hsize_t dims[3];
   double *tau;
-  float *fsoc, *frpm, *ftau;
-  size_t i, n;
-  int rc;
-  /* The ECU's regen table. */
+  float *fsoc, *frpm, *ftemp = NULL, *ftau;
+  size_t i, n, nt = 1;
+  unsigned k;
+  int rc, three;
+  /* The ECU's regen table: 2-D over (SOC, speed), or 3-D with a first axis
+   * battery_temperature_C (issue 21, regen/regen_temperature.hpp). */
+  three = H5Lexists(c->group, "battery_temperature_C", H5P_DEFAULT) > 0;
   if (rt_axis_read(c, "soc_pct", "%", &soc) || rt_axis_read(c, "motor_speed_rpm", "rpm", &rpm)) return -1;
-  if (rt_read(c, "regen_torque_opt_Nm", 2, "N*m", dims, &tau)) return -1;
-  if (rt_check_size(c, "regen_torque_opt_Nm", 0, "soc_pct", dims[0], soc.n) ||
-      rt_check_size(c, "regen_torque_opt_Nm", 1, "motor_speed_rpm", dims[1], rpm.n))
+  if (three && rt_axis_read(c, "battery_temperature_C", "degC", &temp)) return -1;
+  if (rt_read(c, "regen_torque_opt_Nm", three ? 3 : 2, "N*m", dims, &tau)) return -1;
+  k = three ? 1u : 0u;
+  if (three) {
+    if (rt_check_dim(c, "regen_torque_opt_Nm", 0, "battery_temperature_C", dims[0], temp.n)) return -1;
+    nt = temp.n;
+  }
+  if (rt_check_size(c, "regen_torque_opt_Nm", k, "soc_pct", dims[k], soc.n) ||
+      rt_check_size(c, "regen_torque_opt_Nm", k + 1, "motor_speed_rpm", dims[k + 1], rpm.n))
     return -1;
-  if (rt_check_dim(c, "regen_torque_opt_Nm", 0, "soc_pct", dims[0], soc.n) ||
-      rt_check_dim(c, "regen_torque_opt_Nm", 1, "motor_speed_rpm", dims[1], rpm.n))
+  if (rt_check_dim(c, "regen_torque_opt_Nm", k, "soc_pct", dims[k], soc.n) ||
+      rt_check_dim(c, "regen_torque_opt_Nm", k + 1, "motor_speed_rpm", dims[k + 1], rpm.n))
     return -1;
-  n = soc.n * rpm.n;
+  n = nt * soc.n * rpm.n;
   for (i = 0; i < n; ++i) {
     if (!(tau[i] >= 0.0) || tau[i] > 3.0e38) {
       snprintf(msg, sizeof msg, "dataset %s/regen_torque_opt_Nm holds %.17g at index %lu: a regen torque magnitude must be in 0 .. 3e38 N*m", c->set, tau[i], (unsigned long)i);
@@ -278,11 +287,18 @@ static int rt_load_ev(rt_ctx *c) {
   fsoc = (float *)rt_own(c, soc.n * sizeof(float));
   frpm = (float *)rt_own(c, rpm.n * sizeof(float));
   ftau = (float *)rt_own(c, n * sizeof(float));
-  if (!fsoc || !frpm || !ftau) return rt_fail(c, "out of memory");
+  if (three) ftemp = (float *)rt_own(c, nt * sizeof(float));
+  if (!fsoc || !frpm || !ftau || (three && !ftemp)) return rt_fail(c, "out of memory");
   for (i = 0; i < soc.n; ++i) fsoc[i] = (float)soc.x[i];
   for (i = 0; i < rpm.n; ++i) frpm[i] = (float)rpm.x[i];
   for (i = 0; i < n; ++i) ftau[i] = (float)tau[i];
-  rc = cf_table2_bind(&c->out->model.regen, fsoc, soc.n, frpm, rpm.n, ftau, n);
+  if (three) {
+    for (i = 0; i < nt; ++i) ftemp[i] = (float)temp.x[i];
+    rc = cf_table3_bind(&c->out->model.regen3, ftemp, nt, fsoc, soc.n, frpm, rpm.n, ftau, n);
+  } else {
+    rc = cf_table2_bind(&c->out->model.regen, fsoc, soc.n, frpm, rpm.n, ftau, n);
+  }
+  c->out->model.regen_3d = three;
   if (rc != CF_OK) {
     snprintf(msg, sizeof msg, "table %s/regen_torque_opt_Nm rejected by the runtime (in single precision): %s", c->set,
              cf_strerror(rc));
@@ -294,6 +310,13 @@ static int rt_load_ev(rt_ctx *c) {
   rt_scalar(c, plant_ev_table(PLANT_EV_##id)->name, unit, &p->field) ||
   if (PLANT_EV_SCALARS(RT_EV_SCALAR) 0) return -1;
 #undef RT_EV_SCALAR
+  /* The pack's temperature must lie on the 3-D table's axis: no silent clamp
+   * (the toolchain refuses it too, regen_tables_at_temperature). */
+  if (three && !(p->battery_temperature_C >= temp.x[0] && p->battery_temperature_C <= temp.x[temp.n - 1])) {
+    snprintf(msg, sizeof msg, "plant of %s: plant_battery_temperature_C = %.17g lies outside the regen table's battery_temperature_C axis %.17g .. %.17g C",
+             c->set, p->battery_temperature_C, temp.x[0], temp.x[temp.n - 1]);
+    return rt_fail(c, msg);
+  }
   {
     rt_curve brake;
     if (rt_axis_read(c, RT_NU(brake_pedal_frac), &pedal) || rt_curve_read(c, RT_NU(brake_force_N), &pedal, &brake))

@@ -23,7 +23,7 @@ typedef struct {
 int rt_fail(rt_ctx *c, const char *what);
 /* Dataset `name` of rank `rank` (0 scalar, 1 curve, 2 map) with unit
  * `unit`: present, numeric, readable (checksum), finite; dims out. */
-int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[2], double **values);
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[3], double **values);
 int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out);
 /* An axis: rank 1, strictly increasing. */
 int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a);

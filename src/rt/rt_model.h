@@ -61,11 +61,16 @@ typedef struct {
   rt_curve battery_voc_V, battery_r_dis_ohm, battery_r_chg_ohm;
   double battery_capacity_Ah, battery_coulombic_eff, battery_voltage_min_V;
   double battery_discharge_current_max_A, battery_connection_resistance_ohm;
+  double battery_temperature_C; /* the pack's (fixed): where a 3-D regen table is looked up */
 } rt_plant;
 
 typedef struct {
   char name[64];       /* table set name ("ev_thesis") */
-  cf_table2 regen;     /* tau*(soc_pct, motor_speed_rpm), N*m, bound */
+  /* tau*, N*m, bound: over (soc_pct, motor_speed_rpm), or over
+   * (battery_temperature_C, soc_pct, motor_speed_rpm) when regen_3d */
+  cf_table2 regen;
+  cf_table3 regen3;
+  int regen_3d;
   rt_plant plant;
 } rt_model;
 

@@ -193,7 +193,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     char why[256];
     if (rt_plant_problem(&m->plant, why, sizeof why) != NULL) return CF_ERR_BADPARAM;
   }
-  if (cf_table2_check(&m->regen) != CF_OK) return CF_ERR_UNBOUND;
+  if ((m->regen_3d ? cf_table3_check(&m->regen3) : cf_table2_check(&m->regen)) != CF_OK) return CF_ERR_UNBOUND;
   if (c == NULL || c->n < 2) return CF_ERR_BADPARAM;
   if (!(dt > 0.0) || !(dt <= 1e300) || !(soc0 >= 0.0 && soc0 <= 1.0)) return CF_ERR_BADPARAM;
   t0 = c->time_s[0];
@@ -296,7 +296,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     }
     if (drv.brake_pedal > 0.0) {
       /* The ECU's lookup: float table, float query, as flashed. */
-      const float lim = cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
+      const float lim = m->regen_3d ? cf_table3_lookup(&m->regen3, (float)p->battery_temperature_C, (float)(soc * 100.0),
+                                                       (float)(w * kw_to_rpm))
+                                    : cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
       regen_max_Nm = lim > 0.0f ? (double)lim : 0.0;
       bin = rt_blend_in(drv.brake_pedal, g_brk * drv.brake_pedal, regen_max_Nm, dt);
       if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;

@@ -137,6 +137,40 @@ TEST_F(CalforgeRt, AgreesWithTheCppSimulatorInThePassiveCurveModel) {
   }
 }
 
+// Issue 21: a 3-D regen table over battery temperature (ev_realistic's,
+// 0/25/41 C) with the pack at 12.5 C, between two planes: calforge-rt looks
+// it up trilinearly in single precision (cf_table3) as the ECU would, the
+// C++ simulator in double; both give the same run. A pack temperature off
+// the table's axis is refused, not clamped.
+TEST_F(CalforgeRt, ReadsA3dTableAndLooksItUpAtThePacksTemperature) {
+  TempDir d;
+  fs::copy(cf::test::calib_dir(), d.path(), fs::copy_options::recursive);
+  const fs::path config = d.path() / "ev_realistic.toml";
+  std::string text = cf::test::read_text(config);
+  const std::string from = "temperature_C = 25.0  ";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "temperature_C = 12.5  ");
+  cf::test::write_text(config, text);
+  const auto b = run_calforge("regen build --quiet --method grid --config " + shell_quote(config.string()) +
+                              " --out " + shell_quote((d.path() / "out").string()));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const fs::path h5 = d.path() / "out" / "ev_realistic.h5";
+  for (const char* braking : {"active", "passive"}) {
+    SCOPED_TRACE(braking);
+    const std::string common = " --cycle " + shell_quote(cycle_file("ftp75")) + " --braking " + braking + " --json";
+    const auto cpp = parse(run_calforge("ev simulate --config " + shell_quote(config.string()) + " --tables " +
+                                        shell_quote(h5.string()) + common));
+    const auto rt = parse(run_rt("--tables " + shell_quote(h5.string()) + common));
+    for (const char* key : {"e_reg_J", "e_dis_J", "e_brake_friction_J", "e_brake_regen_wheel_J", "soc_end_pct",
+                            "e_battery_chemical_J"})
+      EXPECT_TRUE(cf::test::IsClose(rt[key].get<double>(), cpp[key].get<double>(), 1.0, 1e-6)) << key;
+  }
+  H5Edit(h5).write("plant_battery_temperature_C", {45.0});
+  expect_rejected(h5, "plant of ev_realistic: plant_battery_temperature_C = 45 lies outside the regen table's "
+                      "battery_temperature_C axis 0 .. 41 C");
+}
+
 TEST_F(CalforgeRt, ActiveBrakingRecoversEnergyPassiveLess) {
   const std::string t = "--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(cycle_file("udds"));
   const auto a = parse(run_rt(t + " --braking active --json"));

@@ -87,7 +87,7 @@ TEST(CliEv, TablesComputedOnTheFlyEqualTheBuiltFile) {
 // temperatures builds a 3-D file; ev simulate on it runs the plane at the
 // pack's temperature (25 C, a breakpoint), exactly as the 2-D build does;
 // every export of the file works, DCM with one map per temperature;
-// calforge-rt, which reads 2-D tables only so far, refuses it in one line.
+// calforge-rt runs the file's cf_table3 at the pack's temperature alike.
 TEST(CliEv, ThreeDimensionalTablesRunThePlaneAtThePacksTemperature) {
   test::TempDir d;
   fs::copy(test::calib_dir(), d / "calib", fs::copy_options::recursive);
@@ -116,9 +116,18 @@ TEST(CliEv, ThreeDimensionalTablesRunThePlaneAtThePacksTemperature) {
   }
   EXPECT_NE(test::read_text(d / "x.dcm").find("regen_torque_opt_Nm_T41C"), std::string::npos);
   EXPECT_NE(test::read_text(d / "x.c").find("cf_lut3("), std::string::npos);
-  auto rt = test::run_rt("--tables " + h5 + " --cycle " + shell_quote(test::cycle_file("ece15")) + " --braking active");
-  EXPECT_EQ(rt.exit_code, 1);
-  EXPECT_NE(rt.err.find("has rank 3: expected rank 2"), std::string::npos) << rt.err;
+  auto rt = test::run_rt("--tables " + h5 + " --cycle " + shell_quote(test::cycle_file("ece15")) +
+                         " --braking active --json");
+  auto rt2 = test::run_rt("--tables " + shell_quote(grid_tables("ev_thesis.toml").string()) + " --cycle " +
+                          shell_quote(test::cycle_file("ece15")) + " --braking active --json");
+  ASSERT_EQ(rt.exit_code, 0) << rt.err;
+  ASSERT_EQ(rt2.exit_code, 0) << rt2.err;
+  const auto jr = nlohmann::json::parse(rt.out), jr2 = nlohmann::json::parse(rt2.out);
+  for (const char* k : {"e_dis_J", "e_reg_J", "err_pct", "e_traction_J"}) {
+    EXPECT_EQ(jr.at(k), jr2.at(k)) << k;  // cf_table3 at the 25 C node is cf_table2 on its plane, bit for bit
+    // and the single-precision lookup agrees with the C++ double one (the existing rt cross-check's measure)
+    EXPECT_TRUE(test::IsClose(jr.at(k).get<double>(), j2.at(k).get<double>(), 0.0, 1e-9)) << k;
+  }
 }
 
 TEST(CliEv, TextReportAndTrace) {
