@@ -68,15 +68,21 @@ class Axis {
   // previous query; any value is safe) and leaving x's interval there. A
   // simulator's queries move little between steps: the hinted interval
   // usually holds x, and the lookup costs two comparisons and no search.
+  // The hit is small enough to inline at every call site; the miss is
+  // out of line.
   Cell locate_near(double x, std::size_t& hint) const {
     const std::size_t i = hint;
-    if (plant_interval_holds(v_.data(), n_, i, x)) return {i, plant_fraction(v_.data(), i, x)};
+    if (plant_interval_holds(v_.data(), n_, i, x)) [[likely]] return {i, plant_fraction(v_.data(), i, x)};
+    return locate_moved(x, hint);
+  }
+
+ private:
+  // locate_near's miss: the interval moved; search, and leave it in `hint`.
+  [[gnu::noinline]] Cell locate_moved(double x, std::size_t& hint) const {
     const Cell c = locate_clamped(x);
     hint = c.i;
     return c;
   }
-
- private:
   std::vector<double> v_;
   std::string what_;
   double inv_step_ = 0.0;    // (n-1) / span on uniform axes

@@ -8,8 +8,7 @@
 
 namespace cf {
 
-double RegenLimit::at(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const {
-  if (planes.empty()) return at(soc, w_rad_s, hint);
+double RegenLimit::at_temperature(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const {
   const plant_cell c = plant_locate(temperature_C.data(), temperature_C.size(), battery_C);
   const double x = soc * 100.0, y = w_rad_s * (1.0 / config::kRpmToRadPerS);
   // Every plane has the same (SOC, speed) axes: one hint serves both.
@@ -18,12 +17,33 @@ double RegenLimit::at(double soc, double w_rad_s, double battery_C, Lut2::Hint& 
   return plant_lerp(lo, planes[c.i + 1].clamped_near(x, y, hint), c.t);
 }
 
+RegenLimit RegenLimit::plane_at(double battery_C) const {
+  RegenLimit r;
+  r.plane_temperature_C = battery_C;
+  if (planes.empty()) {
+    r.torque_Nm = torque_Nm;
+    return r;
+  }
+  const plant_cell c = plant_locate(temperature_C.data(), temperature_C.size(), battery_C);
+  const Lut2& lo = planes[c.i];
+  if (c.t == 0.0) {
+    r.torque_Nm = lo;
+    return r;
+  }
+  const Lut2& hi = planes[c.i + 1];
+  std::vector<double> z(lo.values().size());
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = plant_lerp(lo.values()[k], hi.values()[k], c.t);
+  r.torque_Nm = Lut2(lo.x(), lo.y(), std::move(z), "regen table plane at " + num(battery_C) + " C");
+  return r;
+}
+
 RegenLimit regen_limit_from_tables(const TableSet& set, const std::string& where, double battery_temperature_C) {
   const Table* t = set.find(kRegenTorqueTable);
   if (t == nullptr) throw UserError(where, "table set " + set.name + " has no table " + kRegenTorqueTable);
   if (t->axes.size() == 3 && t->axes[0].name == kBatteryTemperatureAxis) {
     RegenLimit r = regen_limit_from_tables(regen_tables_at_temperature(set, battery_temperature_C, where), where,
                                            battery_temperature_C);
+    r.plane_temperature_C = battery_temperature_C;
     r.temperature_C = t->axes[0].breakpoints;
     for (double tb : r.temperature_C)
       r.planes.push_back(

@@ -23,7 +23,13 @@ struct RegenLimit {
   // table, whose one plane torque_Nm holds at every temperature.
   std::vector<double> temperature_C;
   std::vector<Lut2> planes;
+  double plane_temperature_C = 0;  // the battery temperature torque_Nm is the plane of (3-D tables)
   bool has_temperature_axis() const { return !planes.empty(); }
+  // The limit of a pack held at T (C): torque_Nm the plane at T (at a
+  // breakpoint that plane bit for bit, between two the linear blend of their
+  // values, so its bilinear lookup is the trilinear one up to rounding;
+  // clamped at the axis's ends), without planes. A 2-D limit: a copy.
+  RegenLimit plane_at(double battery_C) const;
   // tau* at SOC (fraction) and motor speed (rad/s), N*m.
   // `hint`: the cell of a previous call, where the search starts
   // (Lut2::clamped_near); the result does not depend on it.
@@ -38,7 +44,12 @@ struct RegenLimit {
   // the axis's ends as the ECU's cf_table3 (the table ends where its data
   // ends; the simulator reports the time the pack spends outside it). A 2-D
   // table: its plane, whatever T.
-  double at(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const;
+  double at(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const {
+    return planes.empty() ? at(soc, w_rad_s, hint) : at_temperature(soc, w_rad_s, battery_C, hint);
+  }
+
+ private:
+  double at_temperature(double soc, double w_rad_s, double battery_C, Lut2::Hint& hint) const;
 };
 
 // From the table regen_torque_opt_Nm of `set` (axes soc_pct, motor_speed_rpm).
