@@ -6,7 +6,7 @@
  *   table set:       ev_realistic_plant
  *   config:          ev_realistic.toml
  *   inputs SHA-256:  32f63378cafe979df5f72ab88227bb8e1adfb78890e6b507790d1333ef4178d4
- *   content SHA-256: 1974f6d6098a425ac41a23e75ffc20ce71dc46431820b17d34e010032a9a125f
+ *   content SHA-256: 434c2477791158b4bf6fe61a8f15dc1106a140e37140ba4571ddefc986d2b3c4
  *
  * Values are single-precision floats. 2-D tables are row-major with the
  * second axis varying fastest. The _lookup functions interpolate linearly
@@ -64,6 +64,12 @@ static const float ev_realistic_plant_plant_motor_gen_torque_Nm[EV_REALISTIC_PLA
 #define EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N 7
 static const float ev_realistic_plant_plant_battery_soc_frac[EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N] CF_GEN_UNUSED = {
     0.0f, 0.100000001f, 0.200000003f, 0.400000006f, 0.600000024f, 0.800000012f, 1.0f,
+};
+
+/* plant_battery_data_temperature_C [degC]: temperatures of the cell data's columns (a pack that warms) */
+#define EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N 3
+static const float ev_realistic_plant_plant_battery_data_temperature_C[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N] CF_GEN_UNUSED = {
+    0.0f, 25.0f, 41.0f,
 };
 
 /* ---- tables ---- */
@@ -430,6 +436,125 @@ static const float ev_realistic_plant_plant_battery_connection_resistance_ohm CF
  * plant: yes
  */
 static const float ev_realistic_plant_plant_battery_temperature_C CF_GEN_UNUSED = 25.0f;
+
+/* plant_battery_voc_by_temperature_V [V]: pack open-circuit voltage over (data temperature, SOC)
+ * axes: plant_battery_data_temperature_C [degC] (rows, i) x plant_battery_soc_frac [-] (columns, j)
+ * layout: row-major, plant_battery_soc_frac fastest: v[i*EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N + j] is the value at (plant_battery_data_temperature_C[i], plant_battery_soc_frac[j])
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_voc_by_temperature_V[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N * EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N] CF_GEN_UNUSED = {
+    /* i = 0: plant_battery_data_temperature_C = 0 */
+    330.23999f, 333.40799f, 335.615997f, 342.528015f, 349.152008f, 360.671997f, 374.015991f,
+    /* i = 1: plant_battery_data_temperature_C = 25 */
+    299.903992f, 321.503998f, 329.567993f, 337.727997f, 347.135986f, 360.191986f, 374.208008f,
+    /* i = 2: plant_battery_data_temperature_C = 41 */
+    300.287994f, 322.559998f, 330.23999f, 338.687988f, 347.808014f, 361.056f, 374.303986f,
+};
+/* Bilinear interpolation over (plant_battery_data_temperature_C, plant_battery_soc_frac), clamped at the edges. */
+static inline float ev_realistic_plant_plant_battery_voc_by_temperature_V_lookup(float plant_battery_data_temperature_C, float plant_battery_soc_frac) {
+    return cf_lut2(ev_realistic_plant_plant_battery_data_temperature_C, EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N, ev_realistic_plant_plant_battery_soc_frac, EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N,
+                   ev_realistic_plant_plant_battery_voc_by_temperature_V, plant_battery_data_temperature_C, plant_battery_soc_frac);
+}
+
+/* plant_battery_r_dis_by_temperature_ohm [ohm]: pack resistance while discharging over (data temperature, SOC)
+ * axes: plant_battery_data_temperature_C [degC] (rows, i) x plant_battery_soc_frac [-] (columns, j)
+ * layout: row-major, plant_battery_soc_frac fastest: v[i*EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N + j] is the value at (plant_battery_data_temperature_C[i], plant_battery_soc_frac[j])
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_r_dis_by_temperature_ohm[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N * EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N] CF_GEN_UNUSED = {
+    /* i = 0: plant_battery_data_temperature_C = 0 */
+    0.402240008f, 0.276479989f, 0.212160006f, 0.134399995f, 0.139200002f, 0.139200002f, 0.155520007f,
+    /* i = 1: plant_battery_data_temperature_C = 25 */
+    0.691200018f, 0.145439997f, 0.0805440024f, 0.047327999f, 0.0484800003f, 0.0530304015f, 0.054931201f,
+    /* i = 2: plant_battery_data_temperature_C = 41 */
+    0.513599992f, 0.127680004f, 0.0787200034f, 0.0566399992f, 0.0566399992f, 0.057599999f, 0.0604799986f,
+};
+/* Bilinear interpolation over (plant_battery_data_temperature_C, plant_battery_soc_frac), clamped at the edges. */
+static inline float ev_realistic_plant_plant_battery_r_dis_by_temperature_ohm_lookup(float plant_battery_data_temperature_C, float plant_battery_soc_frac) {
+    return cf_lut2(ev_realistic_plant_plant_battery_data_temperature_C, EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N, ev_realistic_plant_plant_battery_soc_frac, EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N,
+                   ev_realistic_plant_plant_battery_r_dis_by_temperature_ohm, plant_battery_data_temperature_C, plant_battery_soc_frac);
+}
+
+/* plant_battery_r_chg_by_temperature_ohm [ohm]: pack resistance while charging over (data temperature, SOC)
+ * axes: plant_battery_data_temperature_C [degC] (rows, i) x plant_battery_soc_frac [-] (columns, j)
+ * layout: row-major, plant_battery_soc_frac fastest: v[i*EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N + j] is the value at (plant_battery_data_temperature_C[i], plant_battery_soc_frac[j])
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_r_chg_by_temperature_ohm[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N * EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N] CF_GEN_UNUSED = {
+    /* i = 0: plant_battery_data_temperature_C = 0 */
+    0.2016f, 0.172800004f, 0.169919997f, 0.15072f, 0.132479995f, 0.132479995f, 0.143999994f,
+    /* i = 1: plant_battery_data_temperature_C = 25 */
+    0.119039997f, 0.0652799979f, 0.0520896018f, 0.042431999f, 0.0444479994f, 0.0559680015f, 0.0559680015f,
+    /* i = 2: plant_battery_data_temperature_C = 41 */
+    0.0998400003f, 0.0758399963f, 0.0691199973f, 0.0614399984f, 0.0566399992f, 0.0556799993f, 0.057599999f,
+};
+/* Bilinear interpolation over (plant_battery_data_temperature_C, plant_battery_soc_frac), clamped at the edges. */
+static inline float ev_realistic_plant_plant_battery_r_chg_by_temperature_ohm_lookup(float plant_battery_data_temperature_C, float plant_battery_soc_frac) {
+    return cf_lut2(ev_realistic_plant_plant_battery_data_temperature_C, EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N, ev_realistic_plant_plant_battery_soc_frac, EV_REALISTIC_PLANT_PLANT_BATTERY_SOC_FRAC_N,
+                   ev_realistic_plant_plant_battery_r_chg_by_temperature_ohm, plant_battery_data_temperature_C, plant_battery_soc_frac);
+}
+
+/* plant_battery_capacity_by_temperature_Ah [A*h]: pack capacity over data temperature
+ * axis: plant_battery_data_temperature_C [degC] (EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N points)
+ * layout: v[i] is the value at plant_battery_data_temperature_C[i]
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_capacity_by_temperature_Ah[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N] CF_GEN_UNUSED = {
+    59.4300003f, 70.3499985f, 74.0500031f,
+};
+/* Linear interpolation over plant_battery_data_temperature_C, clamped at the ends. */
+static inline float ev_realistic_plant_plant_battery_capacity_by_temperature_Ah_lookup(float plant_battery_data_temperature_C) {
+    return cf_lut1(ev_realistic_plant_plant_battery_data_temperature_C, EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N, ev_realistic_plant_plant_battery_capacity_by_temperature_Ah, plant_battery_data_temperature_C);
+}
+
+/* plant_battery_coulombic_eff_by_temperature [-]: coulombic efficiency (on charge) over data temperature
+ * axis: plant_battery_data_temperature_C [degC] (EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N points)
+ * layout: v[i] is the value at plant_battery_data_temperature_C[i]
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_battery_coulombic_eff_by_temperature[EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N] CF_GEN_UNUSED = {
+    0.967999995f, 0.99000001f, 0.991999984f,
+};
+/* Linear interpolation over plant_battery_data_temperature_C, clamped at the ends. */
+static inline float ev_realistic_plant_plant_battery_coulombic_eff_by_temperature_lookup(float plant_battery_data_temperature_C) {
+    return cf_lut1(ev_realistic_plant_plant_battery_data_temperature_C, EV_REALISTIC_PLANT_PLANT_BATTERY_DATA_TEMPERATURE_C_N, ev_realistic_plant_plant_battery_coulombic_eff_by_temperature, plant_battery_data_temperature_C);
+}
+
+/* plant_thermal_enabled [-]: 1: the pack warms (lumped thermal model, [battery.thermal] enabled), 0: it stays at battery_temperature_C
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_enabled CF_GEN_UNUSED = 0.0f;
+
+/* plant_thermal_heat_capacity_J_per_K [J/K]: pack heat capacity C (0: the cell data has no thermal model)
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_heat_capacity_J_per_K CF_GEN_UNUSED = 288672.781f;
+
+/* plant_thermal_conductance_fan_off_W_per_K [W/K]: pack-to-ambient conductance with the fan off
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_conductance_fan_off_W_per_K CF_GEN_UNUSED = 40.9490814f;
+
+/* plant_thermal_conductance_fan_on_W_per_K [W/K]: pack-to-ambient conductance with the fan on
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_conductance_fan_on_W_per_K CF_GEN_UNUSED = 258.667786f;
+
+/* plant_thermal_fan_on_C [degC]: the cooling fan runs at or above this
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_fan_on_C CF_GEN_UNUSED = 35.0f;
+
+/* plant_thermal_ambient_C [degC]: ambient air ([battery.thermal])
+ * scalar
+ * plant: yes
+ */
+static const float ev_realistic_plant_plant_thermal_ambient_C CF_GEN_UNUSED = 25.0f;
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -80,6 +80,31 @@ TableSet plant_table_set(const EvModel& m) {
   add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_connection_resistance_ohm),
          b.connection_resistance_ohm);
   add_plant_scalar(set, plant_ev_table(PLANT_EV_battery_temperature_C), b.temperature_C);
+  // A pack that warms (issue 21): the pack at each temperature of the cell
+  // data, and the lumped thermal model (zeros when the data has none).
+  const BatteryPackOverTemperature& cols = m.pack_columns;
+  const TableAxis tcol = plant_axis(plant_ev_table(PLANT_EV_battery_data_temperature_C), cols.temperature_C);
+  std::vector<double> voc, rdis, rchg, cap, eta;
+  for (const BatteryPack& col : cols.packs) {
+    voc.insert(voc.end(), col.voc_V.values().begin(), col.voc_V.values().end());
+    rdis.insert(rdis.end(), col.r_dis_ohm.values().begin(), col.r_dis_ohm.values().end());
+    rchg.insert(rchg.end(), col.r_chg_ohm.values().begin(), col.r_chg_ohm.values().end());
+    cap.push_back(col.capacity_Ah);
+    eta.push_back(col.coulombic_eff);
+  }
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_by_temperature_V), {tcol, soc}, voc);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_dis_by_temperature_ohm), {tcol, soc}, rdis);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_chg_by_temperature_ohm), {tcol, soc}, rchg);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_capacity_by_temperature_Ah), {tcol}, cap);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_coulombic_eff_by_temperature), {tcol}, eta);
+  const plant_pack_thermal th = m.thermal ? m.thermal->kernel : plant_pack_thermal{};
+  const BatteryThermalParams& tp = m.config.battery.thermal;
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_enabled), tp.enabled ? 1.0 : 0.0);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_heat_capacity_J_per_K), th.heat_capacity_J_per_K);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_conductance_fan_off_W_per_K), th.conductance_fan_off_W_per_K);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_conductance_fan_on_W_per_K), th.conductance_fan_on_W_per_K);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_fan_on_C), m.thermal ? th.fan_on_C : 120.0);
+  add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_ambient_C), tp.ambient_C);
   mark_plant(set);
   return set;
 }

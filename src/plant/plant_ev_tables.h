@@ -59,7 +59,17 @@
   X(PLANT_REAL, battery_connection_resistance_ohm, battery_connection_resistance_ohm, "ohm", 0.0, 0, 10.0,           \
     "inverter <-> battery connection resistance")                                                                     \
   X(PLANT_REAL, battery_temperature_C, battery_temperature_C, "degC", -40.0, 0, 80.0,                                 \
-    "pack temperature the battery tables are for (the plane of a 3-D regen table the controller uses)")
+    "pack temperature the battery tables are for (the plane of a 3-D regen table the controller uses)")            \
+  X(PLANT_FLAG, thermal_enabled, thermal_enabled, "-", 0.0, 0, 1.0,                                                   \
+    "1: the pack warms (lumped thermal model, [battery.thermal] enabled), 0: it stays at battery_temperature_C")    \
+  X(PLANT_REAL, thermal_heat_capacity_J_per_K, thermal_heat_capacity_J_per_K, "J/K", 0.0, 0, PLANT_NO_MAX,           \
+    "pack heat capacity C (0: the cell data has no thermal model)")                                                  \
+  X(PLANT_REAL, thermal_conductance_fan_off_W_per_K, thermal_conductance_fan_off_W_per_K, "W/K", 0.0, 0,             \
+    PLANT_NO_MAX, "pack-to-ambient conductance with the fan off")                                                    \
+  X(PLANT_REAL, thermal_conductance_fan_on_W_per_K, thermal_conductance_fan_on_W_per_K, "W/K", 0.0, 0, PLANT_NO_MAX, \
+    "pack-to-ambient conductance with the fan on")                                                                   \
+  X(PLANT_REAL, thermal_fan_on_C, thermal_fan_on_C, "degC", -40.0, 0, 120.0, "the cooling fan runs at or above this") \
+  X(PLANT_REAL, thermal_ambient_C, thermal_ambient_C, "degC", -40.0, 0, 60.0, "ambient air ([battery.thermal])")
 
 #define PLANT_EV_ARRAYS(Y)                                                                                            \
   Y(brake_pedal_frac, "-", "brake pedal position (0 .. 1)")                                                           \
@@ -73,7 +83,13 @@
   Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
   Y(battery_voc_V, "V", "pack open-circuit voltage")                                                                  \
   Y(battery_r_dis_ohm, "ohm", "pack resistance while discharging")                                                    \
-  Y(battery_r_chg_ohm, "ohm", "pack resistance while charging")
+  Y(battery_r_chg_ohm, "ohm", "pack resistance while charging")                                                     \
+  Y(battery_data_temperature_C, "degC", "temperatures of the cell data's columns (a pack that warms)")               \
+  Y(battery_voc_by_temperature_V, "V", "pack open-circuit voltage over (data temperature, SOC)")                     \
+  Y(battery_r_dis_by_temperature_ohm, "ohm", "pack resistance while discharging over (data temperature, SOC)")       \
+  Y(battery_r_chg_by_temperature_ohm, "ohm", "pack resistance while charging over (data temperature, SOC)")          \
+  Y(battery_capacity_by_temperature_Ah, "A*h", "pack capacity over data temperature")                                \
+  Y(battery_coulombic_eff_by_temperature, "-", "coulombic efficiency (on charge) over data temperature")
 
 /* PLANT_EV_<id>: the index of each table in plant_ev_table(). */
 #define PLANT_EV_ENUM_X_(kind, field, id, unit, lo, lo_open, hi, desc) PLANT_EV_##id,

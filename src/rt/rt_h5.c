@@ -340,6 +340,17 @@ static int rt_load_ev(rt_ctx *c) {
       rt_curve_read(c, RT_NU(battery_r_chg_ohm), &bsoc, &p->battery_r_chg_ohm))
     return -1;
   {
+    rt_axis tcol;
+    if (rt_axis_read(c, RT_NU(battery_data_temperature_C), &tcol) ||
+        rt_map_read(c, RT_NU(battery_voc_by_temperature_V), &tcol, &bsoc, &p->battery_voc_by_temperature_V) ||
+        rt_map_read(c, RT_NU(battery_r_dis_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_dis_by_temperature_ohm) ||
+        rt_map_read(c, RT_NU(battery_r_chg_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_chg_by_temperature_ohm) ||
+        rt_curve_read(c, RT_NU(battery_capacity_by_temperature_Ah), &tcol, &p->battery_capacity_by_temperature_Ah) ||
+        rt_curve_read(c, RT_NU(battery_coulombic_eff_by_temperature), &tcol,
+                      &p->battery_coulombic_eff_by_temperature))
+      return -1;
+  }
+  {
     char why[256];
     const char *problem = rt_plant_problem(p, why, sizeof why);
     cf_blend_params bp;

@@ -5,6 +5,7 @@
  *   EV (regen table, cf_regen_blend):
  *   calforge-rt --tables tables/ev_thesis.h5 --cycle calib/cycles/ftp75.csv
  *               [--braking active|passive] [--dt S] [--json] [--allow-unhashed]
+ *               [--thermal on|off] [--ambient-C T] [--battery-temperature-C T]
  *   scooter (tuned fuzzy energy manager, cf_fuzzy_map):
  *   calforge-rt --tables tables/scooter_rex_fuzzy.h5 --cycle calib/cycles/ece15.csv
  *               [--repeat N] [--grade-pct G] [--soc0-pct S] [--dt S] [--json]
@@ -26,7 +27,8 @@
 static int rt_usage(FILE *out) {
   if (rt_load_reads_files())
     fprintf(out, "usage: calforge-rt --tables FILE.h5 --cycle FILE.csv [--dt S] [--json] [--allow-unhashed]\n"
-                 "  EV table file:      [--braking active|passive]\n"
+                 "  EV table file:      [--braking active|passive] [--thermal on|off] [--ambient-C T]\n"
+                 "                      [--battery-temperature-C T]\n"
                  "  scooter table file: [--repeat N] [--grade-pct G] [--soc0-pct S] [--manager fuzzy|fuzzy_state]\n");
   else
     fprintf(out, "usage: calforge-rt --cycle FILE.csv [--dt S] [--json]   (tables compiled in)\n"
@@ -55,9 +57,19 @@ static int rt_number(const char *opt, const char *v, double lo, double hi, const
   return 0;
 }
 
+/* The EV's pack temperature options (ev simulate's): --thermal on|off,
+ * --ambient-C (soaks the pack there), --battery-temperature-C (its start). */
+typedef struct {
+  int have_thermal, thermal_on, have_ambient, have_start;
+  double ambient_C, start_C;
+} rt_ev_thermal_opts;
+
 /* EV mode: the cycle through the regen table and the brake blending. */
 static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *cycle_path, cf_braking_t braking,
-                     double dt, int json) {
+                     double dt, const rt_ev_thermal_opts *to, int json) {
+  const rt_plant *p = &model->model.plant;
+  const int thermal = to->have_thermal ? to->thermal_on : p->thermal_enabled != 0.0;
+  rt_thermal_run th;
   char err[1024];
   rt_stop *stops;
   size_t n_stops, k;
@@ -71,10 +83,32 @@ static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *
              cycle_path, cycle->name, vmax * 3.6, top * 3.6);
     return rt_die(err);
   }
+  if (thermal) {
+    const rt_axis *tc = &p->battery_voc_by_temperature_V.x;
+    if (tc->n == 0 || !(p->thermal_heat_capacity_J_per_K > 0.0))
+      return rt_die(tc->n == 0 ? "--thermal on: this build carries no battery tables over temperature"
+                               : "--thermal on: the table file's plant has no thermal model (cell data without [thermal])");
+    th.ambient_C = to->have_ambient ? to->ambient_C : p->thermal_ambient_C;
+    th.temperature_start_C = to->have_start ? to->start_C : (to->have_ambient ? to->ambient_C : p->battery_temperature_C);
+    if (!(th.temperature_start_C >= tc->x[0] && th.temperature_start_C <= tc->x[tc->n - 1])) {
+      snprintf(err, sizeof err, "%s: battery temperature %g C: outside the cell data's %g .. %g C; not extrapolated",
+               to->have_start ? "--battery-temperature-C" : "--ambient-C", th.temperature_start_C, tc->x[0],
+               tc->x[tc->n - 1]);
+      return rt_die(err);
+    }
+  } else if ((to->have_start && to->start_C != p->battery_temperature_C) ||
+             (!to->have_start && to->have_ambient && to->ambient_C != p->battery_temperature_C)) {
+    snprintf(err, sizeof err, "%s = %g C: without the thermal model the pack stays at the plant's %g C (ev simulate "
+             "rebuilds it; here rebuild the tables with battery.temperature_C = %g, or pass --thermal on)",
+             to->have_start ? "--battery-temperature-C" : "--ambient-C", to->have_start ? to->start_C : to->ambient_C,
+             p->battery_temperature_C, to->have_start ? to->start_C : to->ambient_C);
+    return rt_die(err);
+  }
   n_stops = rt_find_stops(cycle, NULL, 0);
   stops = (rt_stop *)malloc((n_stops > 0 ? n_stops : 1) * sizeof *stops);
   if (stops == NULL) return rt_die("out of memory");
-  rc = rt_simulate(&model->model, cycle, braking, dt, model->model.plant.initial_soc, stops, n_stops, &res);
+  rc = rt_simulate_thermal(&model->model, cycle, braking, dt, p->initial_soc, thermal ? &th : NULL, stops, n_stops,
+                           &res);
   free(stops);
   if (rc != CF_OK) {
     snprintf(err, sizeof err, "the simulation stopped: %s", cf_strerror(rc));
@@ -124,6 +158,8 @@ int main(int argc, char **argv) {
   double dt = 0.0, grade_pct = 0.0, soc0_pct = 0.0, repeat_d = 1.0;
   int json = 0, have_soc0 = 0, i, rc;
   rt_load_options load_opt = {0};
+  rt_ev_thermal_opts thermal_opt = {0, 0, 0, 0, 0.0, 0.0};
+  const char *ev_opt = NULL; /* the first EV-only temperature option given */
   cf_braking_t braking = CF_BRAKING_ACTIVE;
   char err[1024];
   rt_loaded model;
@@ -140,9 +176,28 @@ int main(int argc, char **argv) {
       load_opt.allow_unhashed = 1;
     } else if ((strcmp(a, "--tables") == 0 || strcmp(a, "--cycle") == 0 || strcmp(a, "--braking") == 0 ||
                 strcmp(a, "--dt") == 0 || strcmp(a, "--repeat") == 0 || strcmp(a, "--grade-pct") == 0 ||
-                strcmp(a, "--soc0-pct") == 0 || strcmp(a, "--manager") == 0) && i + 1 < argc) {
+                strcmp(a, "--soc0-pct") == 0 || strcmp(a, "--manager") == 0 || strcmp(a, "--thermal") == 0 ||
+                strcmp(a, "--ambient-C") == 0 || strcmp(a, "--battery-temperature-C") == 0) &&
+               i + 1 < argc) {
       const char *v = argv[++i];
       if (strcmp(a, "--tables") == 0) tables = v;
+      else if (strcmp(a, "--thermal") == 0 || strcmp(a, "--ambient-C") == 0 || strcmp(a, "--battery-temperature-C") == 0) {
+        if (ev_opt == NULL) ev_opt = a;
+        if (strcmp(a, "--thermal") == 0) {
+          if (strcmp(v, "on") != 0 && strcmp(v, "off") != 0) {
+            snprintf(err, sizeof err, "--thermal = %s: must be on or off", v);
+            return rt_die(err);
+          }
+          thermal_opt.have_thermal = 1;
+          thermal_opt.thermal_on = strcmp(v, "on") == 0;
+        } else if (strcmp(a, "--ambient-C") == 0) {
+          if (rt_number(a, v, -40.0, 60.0, "C", &thermal_opt.ambient_C, err, sizeof err)) return rt_die(err);
+          thermal_opt.have_ambient = 1;
+        } else {
+          if (rt_number(a, v, -40.0, 80.0, "C", &thermal_opt.start_C, err, sizeof err)) return rt_die(err);
+          thermal_opt.have_start = 1;
+        }
+      }
       else if (strcmp(a, "--cycle") == 0) cycle_path = v;
       else if (strcmp(a, "--braking") == 0) braking_s = v;
       else if (strcmp(a, "--dt") == 0) {
@@ -191,6 +246,12 @@ int main(int argc, char **argv) {
     rt_loaded_free(&model);
     return rt_die(err);
   }
+  if (model.kind == RT_KIND_SCOOTER && ev_opt != NULL) {
+    snprintf(err, sizeof err, "%s: only for an EV table file; %s is a scooter's (fuzzy energy manager)", ev_opt,
+             tables ? tables : "the compiled-in set");
+    rt_loaded_free(&model);
+    return rt_die(err);
+  }
   if (model.kind == RT_KIND_SCOOTER && braking_s != NULL) {
     snprintf(err, sizeof err, "--braking: only for an EV table file; %s is a scooter's (fuzzy energy manager)",
              tables ? tables : "the compiled-in set");
@@ -214,7 +275,7 @@ int main(int argc, char **argv) {
                             manager_s != NULL && strcmp(manager_s, "fuzzy_state") == 0 ? RT_MANAGER_FUZZY_STATE
                                                                                          : RT_MANAGER_FUZZY,
                             json)
-           : rt_run_ev(&model, &cycle, cycle_path, braking, dt, json);
+           : rt_run_ev(&model, &cycle, cycle_path, braking, dt, &thermal_opt, json);
   rt_cycle_free(&cycle);
   rt_loaded_free(&model);
   if (rc != 0) return rc;

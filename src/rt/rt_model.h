@@ -62,6 +62,15 @@ typedef struct {
   double battery_capacity_Ah, battery_coulombic_eff, battery_voltage_min_V;
   double battery_discharge_current_max_A, battery_connection_resistance_ohm;
   double battery_temperature_C; /* the pack's (fixed): where a 3-D regen table is looked up */
+  /* A pack that warms (issue 21): the pack over (data temperature C, SOC),
+   * capacity and coulombic efficiency over data temperature, and the lumped
+   * thermal model (src/plant/plant_battery_thermal.h; C = 0 when the cell
+   * data has none). The embedded build leaves the maps unbound (n = 0). */
+  rt_map battery_voc_by_temperature_V, battery_r_dis_by_temperature_ohm, battery_r_chg_by_temperature_ohm;
+  rt_curve battery_capacity_by_temperature_Ah, battery_coulombic_eff_by_temperature;
+  double thermal_enabled; /* 1: the pack warms by default */
+  double thermal_heat_capacity_J_per_K, thermal_conductance_fan_off_W_per_K, thermal_conductance_fan_on_W_per_K;
+  double thermal_fan_on_C, thermal_ambient_C;
 } rt_plant;
 
 typedef struct {

@@ -91,6 +91,25 @@ const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
   if (!rt_same_axis(&p->battery_r_dis_ohm.x, &p->battery_voc_V.x) ||
       !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
     return "battery tables must share one SOC axis"; /* the simulator locates SOC once for all three */
+  if (p->battery_voc_by_temperature_V.x.n > 0) { /* a pack that warms (absent in the embedded build) */
+    const rt_map *m[3] = {&p->battery_voc_by_temperature_V, &p->battery_r_dis_by_temperature_ohm,
+                          &p->battery_r_chg_by_temperature_ohm};
+    const rt_curve *cap = &p->battery_capacity_by_temperature_Ah, *eta = &p->battery_coulombic_eff_by_temperature;
+    size_t i;
+    for (i = 0; i < 3; ++i) {
+      if (!rt_map_ok(m[i]) || !rt_positive_values(m[i]->z, m[i]->x.n * m[i]->y.n))
+        return "battery tables over temperature must have increasing finite axes and values > 0";
+      if (!rt_same_axis(&m[i]->y, &p->battery_voc_V.x) || !rt_same_axis(&m[i]->x, &cap->x))
+        return "battery tables over temperature must share the data's temperature axis and the SOC axis";
+    }
+    if (!rt_curve_ok(cap) || !rt_positive_values(cap->v, cap->x.n) || !rt_curve_ok(eta) ||
+        !rt_same_axis(&eta->x, &cap->x))
+      return "battery capacity and coulombic efficiency over temperature must be curves of values > 0";
+    for (i = 0; i < eta->x.n; ++i)
+      if (!(eta->v[i] > 0.0 && eta->v[i] <= 1.0)) return "coulombic efficiency over temperature must be in (0, 1]";
+  }
+  if (p->thermal_enabled != 0.0 && !(p->thermal_heat_capacity_J_per_K > 0.0))
+    return "the thermal model is enabled but the pack has no heat capacity (cell data without [thermal])";
   return NULL;
 }
 

@@ -1,5 +1,7 @@
 #include "rt_report.h"
 
+#include <math.h>
+
 #define RT_KMH 3.6
 
 /* JSON string of a plain name (cycle file stems): escapes " and \ and
@@ -60,7 +62,23 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
           r->speed_error_rms_mps * RT_KMH <= RT_TRACKING_RMS_LIMIT_KMH ? "true" : "false");
   rt_num(out, "energy_balance_rel_error", plant_ev_wheel_balance(L).rel_error, 0);
   rt_num(out, "powertrain_balance_rel_error", plant_ev_powertrain_balance(L).rel_error, 0);
-  fprintf(out, "  \"flagged_steps\": %lu\n}\n", (unsigned long)L->flagged_steps);
+  fprintf(out, "  \"flagged_steps\": %lu%s\n", (unsigned long)L->flagged_steps, r->thermal.enabled ? "," : "");
+  if (r->thermal.enabled) { /* as ev simulate: only with the thermal model */
+    const rt_thermal_result *t = &r->thermal;
+    const double largest = fmax(fabs(t->heat_joule_J), fmax(fabs(t->heat_stored_J), fabs(t->heat_out_J)));
+    fprintf(out, "  \"battery_thermal\": {\n");
+    fprintf(out, "    \"ambient_C\": %.17g,\n    \"temperature_start_C\": %.17g,\n", t->ambient_C,
+            t->temperature_start_C);
+    fprintf(out, "    \"temperature_end_C\": %.17g,\n    \"temperature_max_C\": %.17g,\n", t->temperature_end_C,
+            t->temperature_max_C);
+    fprintf(out, "    \"heat_capacity_J_per_K\": %.17g,\n    \"heat_joule_J\": %.17g,\n", t->heat_capacity_J_per_K,
+            t->heat_joule_J);
+    fprintf(out, "    \"heat_stored_J\": %.17g,\n    \"heat_out_J\": %.17g,\n", t->heat_stored_J, t->heat_out_J);
+    fprintf(out, "    \"heat_balance_rel_error\": %.17g,\n",
+            largest > 0.0 ? fabs(t->heat_joule_J - t->heat_stored_J - t->heat_out_J) / largest : 0.0);
+    fprintf(out, "    \"fan_on_s\": %.17g,\n    \"outside_data_s\": %.17g\n  }\n", t->fan_on_s, t->outside_data_s);
+  }
+  fprintf(out, "}\n");
 }
 
 void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r) {
@@ -77,6 +95,11 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
           r->soc_end * 100.0, r->speed_error_rms_mps * RT_KMH, r->speed_error_max_mps * RT_KMH);
   fprintf(out, "energy balance: wheel %.2e, powertrain %.2e of the largest term; flagged steps %lu\n",
           plant_ev_wheel_balance(L).rel_error, plant_ev_powertrain_balance(L).rel_error, (unsigned long)L->flagged_steps);
+  if (r->thermal.enabled)
+    fprintf(out, "battery temperature: %.3f -> %.3f C (max %.3f C), ambient %.1f C; heat I^2R %.1f kJ = stored %.1f kJ + to the air %.1f kJ\n",
+            r->thermal.temperature_start_C, r->thermal.temperature_end_C, r->thermal.temperature_max_C,
+            r->thermal.ambient_C, r->thermal.heat_joule_J / 1000.0, r->thermal.heat_stored_J / 1000.0,
+            r->thermal.heat_out_J / 1000.0);
   if (r->speed_error_rms_mps * RT_KMH > RT_TRACKING_RMS_LIMIT_KMH)
     fprintf(out, "WARNING: speed-tracking RMS error above %.1f km/h: these energies are not to be trusted\n",
             RT_TRACKING_RMS_LIMIT_KMH);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cf_regen_blend_step.h"
+#include "plant_battery_thermal.h"
 #include "plant_driver.h"
 #include "plant_ev_ledger.h"
 #include "plant_interp.h"
@@ -111,6 +112,15 @@ static void rt_cursor_init(rt_cursor *k, const rt_cycle *c) {
   k->tn = -HUGE_VAL; /* the first seek loads segment 0 */
 }
 
+/* The step's small helpers and the run are inlined into each of the run's
+ * two instantiations (rt_run): GCC's own heuristics stop inlining them once
+ * the run is inlined twice. */
+#if defined(__GNUC__)
+#define RT_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define RT_ALWAYS_INLINE inline
+#endif
+
 static void rt_seek_segment(rt_cursor *k, double t) {
   const rt_cycle *c = k->c;
   const int first = k->tn == -HUGE_VAL;
@@ -129,7 +139,7 @@ static void rt_seek_segment(rt_cursor *k, double t) {
 }
 
 /* Inline: the common case (t inside the current segment) is one comparison. */
-static void rt_seek(rt_cursor *k, double t) {
+static RT_ALWAYS_INLINE void rt_seek(rt_cursor *k, double t) {
   if (t < k->tn) k->f = (t - k->tj) * k->inv;
   else rt_seek_segment(k, t);
 }
@@ -167,10 +177,53 @@ static size_t rt_next_stop(const rt_stop *stops, size_t n_stops, size_t i, doubl
   return n_stops;
 }
 
+/* ---- a pack that warms (ev/ev_sim_loop.hpp, models/battery_thermal.cpp pack_state) ---- */
+
+typedef struct {
+  double voc, r_dis, r_chg, capacity_Ah, eta;
+  int outside; /* the temperature lies outside the data's columns (held at the end one) */
+} rt_pack_state;
+
+static rt_pack_state rt_pack_at(const rt_plant *p, double t_C, double soc) {
+  const rt_map *voc = &p->battery_voc_by_temperature_V;
+  const size_t nt = voc->x.n, ns = voc->y.n, next_t = nt > 1 ? 1 : 0;
+  const plant_cell ct = plant_locate(voc->x.x, nt, t_C);
+  const plant_cell cs = plant_locate(voc->y.x, ns, soc);
+  rt_pack_state s;
+  s.voc = plant_map_value(voc->z, ns, next_t * ns, 1, ct, cs);
+  s.r_dis = plant_map_value(p->battery_r_dis_by_temperature_ohm.z, ns, next_t * ns, 1, ct, cs);
+  s.r_chg = plant_map_value(p->battery_r_chg_by_temperature_ohm.z, ns, next_t * ns, 1, ct, cs);
+  s.capacity_Ah = plant_curve_value(p->battery_capacity_by_temperature_Ah.v, next_t, ct);
+  s.eta = plant_curve_value(p->battery_coulombic_eff_by_temperature.v, next_t, ct);
+  s.outside = !(t_C >= voc->x.x[0] && t_C <= voc->x.x[nt - 1]);
+  return s;
+}
+
+/* The discharge-power floor over every column (each column's worst V_oc and
+ * R_dis), as the C++ simulator's min over the columns' floors. */
+static double rt_discharge_power_floor_columns(const rt_plant *p) {
+  const rt_map *voc = &p->battery_voc_by_temperature_V, *rd = &p->battery_r_dis_by_temperature_ohm;
+  double floor_W = rt_discharge_power_floor(p);
+  size_t t, j;
+  for (t = 0; t < voc->x.n; ++t) {
+    double voc_min = voc->z[t * voc->y.n], r_max = rd->z[t * rd->y.n];
+    for (j = 1; j < voc->y.n; ++j) {
+      voc_min = rt_min(voc_min, voc->z[t * voc->y.n + j]);
+      r_max = rt_max(r_max, rd->z[t * rd->y.n + j]);
+    }
+    floor_W = rt_min(floor_W, rt_power_limit(p, voc_min, r_max));
+  }
+  return floor_W;
+}
+
 /* ---- the run ---- */
 
-int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0, rt_stop *stops,
-                size_t stops_cap, rt_result *r) {
+/* The run, inlined twice with `thermal` a constant (0: the fixed pack, with
+ * nothing of the warming path left in its loop; 1: the pack warms), as the
+ * C++ simulator compiles its loop twice (ev/ev_sim_loop.hpp). */
+static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0,
+                                   const int thermal, const rt_thermal_run *th, rt_stop *stops, size_t stops_cap,
+                                   rt_result *r) {
   /* The step reads the plant and the blending's parameters and state from
    * locals whose address no outside function sees: the compiler can keep
    * them in registers across the stores to stops[] and the table lookup. */
@@ -186,6 +239,9 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, drive_loss_max,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, kw_to_rpm, e_kin_start;
   size_t n, k, i, n_stops, stop_i, stop_k;
+  /* the pack's temperature (thermal: it warms, from th) */
+  plant_pack_thermal kernel;
+  double temp = 0.0, temp_max = 0.0, chem_in_eta = 0.0;
 
   memset(r, 0, sizeof *r);
   memset(&hints, 0, sizeof hints);
@@ -218,6 +274,26 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     for (i = 1; i < e->x.n * e->y.n; ++i) drive_loss_max = rt_max(drive_loss_max, e->z[i]);
   }
   p_limit_floor = rt_discharge_power_floor(p);
+  memset(&kernel, 0, sizeof kernel);
+  if (thermal) {
+    const rt_axis *tc = &p->battery_voc_by_temperature_V.x;
+    if (tc->n == 0 || !(p->thermal_heat_capacity_J_per_K > 0.0)) return CF_ERR_BADPARAM;
+    if (!(th->temperature_start_C >= tc->x[0] && th->temperature_start_C <= tc->x[tc->n - 1])) return CF_ERR_BADPARAM;
+    if (!(th->ambient_C >= -40.0 && th->ambient_C <= 60.0)) return CF_ERR_BADPARAM;
+    kernel.heat_capacity_J_per_K = p->thermal_heat_capacity_J_per_K;
+    kernel.conductance_fan_off_W_per_K = p->thermal_conductance_fan_off_W_per_K;
+    kernel.conductance_fan_on_W_per_K = p->thermal_conductance_fan_on_W_per_K;
+    kernel.fan_on_C = p->thermal_fan_on_C;
+    kernel.ambient_C = th->ambient_C;
+    temp = temp_max = th->temperature_start_C;
+    p_limit_floor = rt_discharge_power_floor_columns(p);
+    r->thermal.enabled = 1;
+    r->thermal.ambient_C = th->ambient_C;
+    r->thermal.temperature_start_C = temp;
+    r->thermal.heat_capacity_J_per_K = kernel.heat_capacity_J_per_K;
+  } else {
+    temp = p->battery_temperature_C;
+  }
   kw_to_rpm = 1.0 / RT_RPM_TO_RAD_PER_S;
   driver.kp_per_mps = p->kp_per_mps;
   driver.ki_per_m = p->ki_per_m;
@@ -257,6 +333,8 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     plant_longitudinal ls;
     plant_battery_step bat;
     plant_ev_step q;
+    rt_pack_state ps = {0.0, 0.0, 0.0, 0.0, 1.0, 0}; /* read only when thermal */
+    double temp_next = temp;
     double w_mean, drive_tau, regen_tau, p_dis, p_reg;
 
     rt_seek(&cur, t0 + (double)(k + 1) * dt);
@@ -267,7 +345,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
      * SOC stay as they are; only the driver's reset and the blending's clock
      * change (ev_sim.cpp takes the same short path). No stop begins here:
      * the reference moves at a stop's first step. */
-    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && k != stop_k) {
+    if (v == 0.0 && v_ref == 0.0 && v_ref_next == 0.0 && grade == 0.0 && k != stop_k && !thermal) {
       integral = 0.0;
       bin = rt_blend_in(0.0, 0.0, 0.0, dt);
       if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) return CF_ERR_BADINPUT;
@@ -286,17 +364,18 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
 
     /* 3. motor torque, or the brakes through the ECU's blending */
     w = plant_motor_speed_rad_s(v, p->gear_ratio, p->wheel_radius_m);
+    if (thermal) ps = rt_pack_at(p, temp, soc);
     if (drv.accelerator > 0.0) {
       tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w + drive_loss_max > p_limit_floor) {
-        const double p_lim = rt_discharge_power_limit(p, soc, &hints);
+        const double p_lim = thermal ? rt_power_limit(p, ps.voc, ps.r_dis) : rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
         if (pw > p_lim) tau_drive *= p_lim / pw;
       }
     }
     if (drv.brake_pedal > 0.0) {
       /* The ECU's lookup: float table, float query, as flashed. */
-      const float lim = m->regen_3d ? cf_table3_lookup(&m->regen3, (float)p->battery_temperature_C, (float)(soc * 100.0),
+      const float lim = m->regen_3d ? cf_table3_lookup(&m->regen3, (float)temp, (float)(soc * 100.0),
                                                        (float)(w * kw_to_rpm))
                                     : cf_table2_lookup(&m->regen, (float)(soc * 100.0), (float)(w * kw_to_rpm));
       regen_max_Nm = lim > 0.0f ? (double)lim : 0.0;
@@ -319,7 +398,20 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     regen_tau = bout.regen_torque_Nm * ls.moving_fraction;
     p_dis = rt_drive_power(p, drive_tau, w_mean, &hints);
     p_reg = regen_tau > 0.0 ? rt_gen_power(p, regen_tau, w_mean, &hints) : 0.0;
-    bat = rt_battery(p, soc, p_dis - p_reg, dt, &hints);
+    if (thermal) {
+      const double p_bus = p_dis - p_reg;
+      plant_pack_thermal_step ts;
+      bat = plant_battery_step_at(ps.voc, p_bus < 0.0 ? ps.r_chg : ps.r_dis, p->battery_connection_resistance_ohm,
+                                  ps.eta, ps.capacity_Ah, soc, p_bus, dt);
+      if (bat.current_A < 0.0) chem_in_eta += ps.eta * bat.p_chemical_W;
+      ts = plant_pack_thermal_step_at(&kernel, temp, bat.loss_internal_W, dt);
+      temp_next = ts.temperature_end_C;
+      r->thermal.heat_out_J += ts.heat_out_J;
+      if (ts.fan_on) r->thermal.fan_on_s += dt;
+      if (ps.outside) r->thermal.outside_data_s += dt;
+    } else {
+      bat = rt_battery(p, soc, p_dis - p_reg, dt, &hints);
+    }
     q = plant_ev_step_of(&ls, w_mean, drive_tau, regen_tau, p_dis, p_reg, &bat);
     plant_ev_sums_add(&sums, &q);
 
@@ -332,8 +424,21 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     v = ls.speed_end_mps;
     v_ref = v_ref_next;
     soc = bat.soc_end;
+    if (thermal) {
+      temp = temp_next;
+      temp_max = rt_max(temp_max, temp);
+    }
   }
-  r->ledger = plant_ev_ledger_of(&sums, dt, p->battery_connection_resistance_ohm, p->battery_coulombic_eff);
+  /* With the temperature moving, eta_c moved too: the charge-weighted mean. */
+  r->ledger = plant_ev_ledger_of(&sums, dt, p->battery_connection_resistance_ohm,
+                                 thermal && sums.chem_in_W != 0.0 ? chem_in_eta / sums.chem_in_W
+                                                                  : p->battery_coulombic_eff);
+  if (thermal) {
+    r->thermal.temperature_end_C = temp;
+    r->thermal.temperature_max_C = temp_max;
+    r->thermal.heat_joule_J = sums.i2r_W * dt;
+    r->thermal.heat_stored_J = kernel.heat_capacity_J_per_K * (temp - th->temperature_start_C);
+  }
   r->ledger.e_kin_start_J = e_kin_start;
   r->ledger.e_kin_end_J = 0.5 * m_eq * v * v;
   r->distance_m = sums.distance_mps * dt;
@@ -342,4 +447,15 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
   r->speed_error_max_mps = err_max;
   for (i = 0; i < n_stops; ++i) r->e_kin_stops_J += stops[i].e_kin_start_J;
   return CF_OK;
+}
+
+int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0, rt_stop *stops,
+                size_t stops_cap, rt_result *r) {
+  return rt_run(m, c, braking, dt, soc0, 0, NULL, stops, stops_cap, r);
+}
+
+int rt_simulate_thermal(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0,
+                        const rt_thermal_run *th, rt_stop *stops, size_t stops_cap, rt_result *r) {
+  if (th == NULL) return rt_simulate(m, c, braking, dt, soc0, stops, stops_cap, r);
+  return rt_run(m, c, braking, dt, soc0, 1, th, stops, stops_cap, r);
 }

@@ -39,6 +39,20 @@ typedef struct {
   double e_kin_start_J; /* 1/2 m_eq V^2 of the car at t_start */
 } rt_stop;
 
+/* A pack that warms (issue 21): the ambient air and the pack's temperature
+ * at the start, C. */
+typedef struct {
+  double ambient_C, temperature_start_C;
+} rt_thermal_run;
+
+/* The pack's temperature over a run (ev/ev_sim.hpp BatteryThermalResult):
+ * heat_joule_J = heat_stored_J + heat_out_J. */
+typedef struct {
+  int enabled;
+  double ambient_C, temperature_start_C, temperature_end_C, temperature_max_C, heat_capacity_J_per_K;
+  double heat_joule_J, heat_stored_J, heat_out_J, fan_on_s, outside_data_s;
+} rt_thermal_result;
+
 typedef struct {
   cf_braking_t braking;
   double dt_s;
@@ -49,6 +63,7 @@ typedef struct {
   double speed_error_rms_mps, speed_error_max_mps;
   size_t stops;
   double e_kin_stops_J;
+  rt_thermal_result thermal;
 } rt_result;
 
 /* Stops of a cycle, written to buf (at most cap; the cycle has at most n/2).
@@ -64,6 +79,13 @@ double rt_top_speed_mps(const rt_plant *p);
  * table), CF_ERR_BADINPUT (the blending step rejected an input). */
 int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt_s, double soc0,
                 rt_stop *stops, size_t stops_cap, rt_result *r);
+/* The same with the pack warming (th != NULL): its Rint data at the step's
+ * temperature (bilinear over the data's columns, held at the ends and
+ * counted), a 3-D regen table looked up there, the lumped thermal step
+ * (plant_battery_thermal.h). CF_ERR_BADPARAM also when the plant has no
+ * thermal model or the start temperature lies outside the cell data. */
+int rt_simulate_thermal(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt_s, double soc0,
+                        const rt_thermal_run *th, rt_stop *stops, size_t stops_cap, rt_result *r);
 
 #ifdef __cplusplus
 }

@@ -171,6 +171,54 @@ TEST_F(CalforgeRt, ReadsA3dTableAndLooksItUpAtThePacksTemperature) {
                       "battery_temperature_C axis 0 .. 41 C");
 }
 
+// Issue 21: a pack that warms up, in calforge-rt as in ev simulate: the pack
+// over the data's temperatures and its thermal model travel in the plant
+// tables; FTP-75 and UDDS from 0 and 41 C ambient, both strategies, on
+// ev_realistic's 3-D tables: every number both print, the heat balance too.
+TEST_F(CalforgeRt, AgreesWithTheCppSimulatorOnAPackThatWarms) {
+  TempDir d;
+  const auto b = run_calforge("regen build --quiet --method grid --config " +
+                              shell_quote((cf::test::calib_dir() / "ev_realistic.toml").string()) + " --out " +
+                              shell_quote(d.path().string()));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string h5 = shell_quote((d.path() / "ev_realistic.h5").string());
+  for (const char* cycle : {"ftp75", "udds"})
+    for (const char* ambient : {"0", "41"})
+      for (const char* braking : {"active", "passive"}) {
+        SCOPED_TRACE(std::string(cycle) + " " + ambient + " C " + braking);
+        const std::string common = " --cycle " + shell_quote(cycle_file(cycle)) + " --braking " + braking +
+                                   " --thermal on --ambient-C " + ambient + " --json";
+        const auto cpp = parse(run_calforge("ev simulate --config " +
+                                            shell_quote((cf::test::calib_dir() / "ev_realistic.toml").string()) +
+                                            " --tables " + h5 + common));
+        const auto rt = parse(run_rt("--tables " + h5 + common));
+        ASSERT_TRUE(rt.contains("battery_thermal"));
+        for (const auto* obj : {&cpp, &cpp["battery_thermal"]}) {
+          const auto& other = obj == &cpp ? rt : rt["battery_thermal"];
+          for (auto it = obj->begin(); it != obj->end(); ++it) {
+            if (!it.value().is_number()) continue;
+            ASSERT_TRUE(other.contains(it.key())) << it.key();
+            EXPECT_TRUE(cf::test::IsClose(other[it.key()].get<double>(), it.value().get<double>(), 1e-12, 1e-9))
+                << it.key() << ": rt " << other[it.key()] << ", C++ " << it.value();
+          }
+        }
+        EXPECT_GT(rt["battery_thermal"]["temperature_end_C"].get<double>(), std::stod(ambient));
+        EXPECT_LT(rt["battery_thermal"]["heat_balance_rel_error"].get<double>(), 1e-6);
+      }
+  // Bad temperature options: one line, exit 1.
+  const std::string ftp = " --cycle " + shell_quote(cycle_file("ftp75"));
+  auto r = run_rt("--tables " + h5 + ftp + " --thermal on --battery-temperature-C 50");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--battery-temperature-C: battery temperature 50 C: outside the cell data's 0 .. 41 C"),
+            std::string::npos) << r.err;
+  r = run_rt("--tables " + h5 + ftp + " --ambient-C 5");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("without the thermal model the pack stays at the plant's 25 C"), std::string::npos) << r.err;
+  r = run_rt("--tables " + h5 + ftp + " --thermal warm");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--thermal = warm: must be on or off"), std::string::npos) << r.err;
+}
+
 TEST_F(CalforgeRt, ActiveBrakingRecoversEnergyPassiveLess) {
   const std::string t = "--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(cycle_file("udds"));
   const auto a = parse(run_rt(t + " --braking active --json"));
