@@ -7,23 +7,12 @@
 #include <cmath>
 
 #include "support/test_support.hpp"
+#include "unit/models/thesis_pack.hpp"
 
 namespace cf {
 namespace {
 
-BatteryParams thesis_pack_params() {
-  BatteryParams p;
-  p.cells = test::calib_dir() / "components/battery_li7_saft6ah.toml";
-  p.cells_series = 96;
-  p.cells_parallel = 10;
-  p.temperature_C = 25;
-  p.charge_current_max_A = 150;
-  p.discharge_current_max_A = 400;
-  p.cell_voltage_max_V = 3.9;
-  p.cell_voltage_min_V = 2.0;
-  p.connection_resistance_ohm = 0.02;
-  return p;
-}
+using test::thesis_pack_params;
 
 TEST(Rint, ConstantPowerHasTheClosedFormCurrent) {
   // voc = 350 V, r = 0.1 ohm, P = 30 kW: I = (350 - sqrt(350^2 - 4*0.1*30000)) / 0.2

@@ -9,32 +9,19 @@
 #include <cmath>
 
 #include "support/test_support.hpp"
+#include "unit/models/thesis_pack.hpp"
 
 namespace cf {
 namespace {
 
 const std::filesystem::path kLi7 = test::calib_dir() / "components" / "battery_li7_saft6ah.toml";
 
-BatteryParams pack_96s10p() {
-  BatteryParams b;
-  b.cells = kLi7;
-  b.cells_series = 96;
-  b.cells_parallel = 10;
-  b.temperature_C = 25.0;
-  b.charge_current_max_A = 150;
-  b.discharge_current_max_A = 400;
-  b.cell_voltage_max_V = 3.9;
-  b.cell_voltage_min_V = 2.0;
-  b.connection_resistance_ohm = 0.02;
-  return b;
-}
-
 TEST(BatteryThermal, HeatCapacityAndConductancesFromTheModuleData) {
   const CellTableData cells = load_cell_table(kLi7);
   ASSERT_TRUE(cells.thermal.has_value());
   BatteryThermalParams th;
   th.ambient_C = 10.0;
-  const PackThermal p = make_pack_thermal(cells, pack_96s10p(), th, "t");
+  const PackThermal p = make_pack_thermal(cells, test::thesis_pack_params(), th, "t");
   // 960 cells = 320 modules of 3 (1.13472 kg, 795 J/(kg K), 0.032 m^2).
   EXPECT_DOUBLE_EQ(p.modules, 320.0);
   CF_EXPECT_CLOSE_REL(p.kernel.heat_capacity_J_per_K, 320.0 * 1.13472 * 795.0, 1e-14);
@@ -48,14 +35,14 @@ TEST(BatteryThermal, HeatCapacityAndConductancesFromTheModuleData) {
   EXPECT_EQ(p.kernel.fan_on_C, 35.0);
   EXPECT_EQ(p.kernel.ambient_C, 10.0);
   th.forced_convection_W_per_m2K = 50.0;
-  EXPECT_NEAR(make_pack_thermal(cells, pack_96s10p(), th, "t").h_forced_W_per_m2K, 50.0, 0.0);
+  EXPECT_NEAR(make_pack_thermal(cells, test::thesis_pack_params(), th, "t").h_forced_W_per_m2K, 50.0, 0.0);
 }
 
 TEST(BatteryThermal, CellDataWithoutThermalIsAnError) {
   CellTableData cells = load_cell_table(kLi7);
   cells.thermal.reset();
   try {
-    make_pack_thermal(cells, pack_96s10p(), {}, "cfg.toml: battery.thermal");
+    make_pack_thermal(cells, test::thesis_pack_params(), {}, "cfg.toml: battery.thermal");
     FAIL() << "no error";
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("has no [thermal]"), std::string::npos) << e.what();
@@ -82,10 +69,10 @@ TEST(BatteryThermal, BadThermalDataIsReportedWithItsKey) {
 
 TEST(BatteryThermal, PackBetweenTheColumnsIsThePackAtThatTemperature) {
   const CellTableData cells = load_cell_table(kLi7);
-  const BatteryPackOverTemperature cols = make_battery_packs(cells, pack_96s10p());
+  const BatteryPackOverTemperature cols = make_battery_packs(cells, test::thesis_pack_params());
   ASSERT_EQ(cols.temperature_C, (std::vector<double>{0.0, 25.0, 41.0}));
   for (double t : {0.0, 7.5, 25.0, 33.0, 41.0}) {
-    BatteryParams b = pack_96s10p();
+    BatteryParams b = test::thesis_pack_params();
     b.temperature_C = t;
     const BatteryPack ref = make_battery_pack(cells, b);
     for (double soc : {0.0, 0.05, 0.3, 0.7, 0.95, 1.0}) {
