@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/format.hpp"
+
 namespace cf {
 
 namespace {
@@ -139,6 +141,21 @@ EvExperiments run_ev_experiments(const EvModel& model, const RegenLimit& limit) 
           at.thermal = thermal;
           e.battery_temperature.push_back({c->name, ambient, thermal, simulate_ev(model, limit, *c, at)});
         }
+    // 6. What the temperature axis buys: a high SOC, where the voltage limit
+    // binds and a cold pack takes far less torque.
+    if (limit.has_temperature_axis()) {
+      const RegenLimit plane = limit.plane_at(e.table_temperature_C);
+      for (const Cycle* c : {&runs[0], &runs[1]})
+        for (double ambient : kTemperatureAxisAmbientsC) {
+          SimOptions at;
+          at.braking = Braking::kActive;
+          at.ambient_C = ambient;
+          at.thermal = true;
+          at.initial_soc = kTemperatureAxisSoc;
+          e.temperature_axis_value.push_back(
+              {c->name, ambient, simulate_ev(model, limit, *c, at), simulate_ev(model, plane, *c, at)});
+        }
+    }
   }
   return e;
 }
@@ -243,6 +260,27 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
     row["speed_error_max_kmh"] = r_pct(r.speed_error_max_mps * kKmh);
     j["battery_temperature"].push_back(row);
   }
+  j["temperature_axis_value"] = nlohmann::ordered_json::array();
+  for (const auto& tv : e.temperature_axis_value) {
+    for (const SimResult* r : {&tv.table, &tv.plane}) {
+      nlohmann::ordered_json row;
+      row["run"] = tv.run;
+      row["braking"] = "active";
+      row["ambient_C"] = tv.ambient_C;
+      row["soc_start_pct"] = round_to(r->soc_start * 100.0, 1e9);
+      row["limit"] = r == &tv.table ? "3-D table" : "plane at " + num(e.table_temperature_C) + " C";
+      row["e_reg_J"] = r_J(r->ledger.e_reg_J);
+      row["e_battery_in_J"] = r_J(r->ledger.e_battery_in_J);
+      row["charge_current_max_A"] = round_to(r->battery.charge_current_max_A, 1e6);
+      row["charge_current_limit_A"] = e.charge_current_limit_A;
+      row["terminal_voltage_max_V"] = round_to(r->battery.terminal_voltage_max_V, 1e6);
+      row["voltage_limit_V"] = e.voltage_limit_V;
+      row["over_charge_current_s"] = round_to(r->battery.over_charge_current_s, 1e6);
+      row["over_voltage_s"] = round_to(r->battery.over_voltage_s, 1e6);
+      row["battery_temperature_end_C"] = round_to(r->thermal.temperature_end_C, 1e9);
+      j["temperature_axis_value"].push_back(row);
+    }
+  }
   return j;
 }
 
@@ -338,6 +376,23 @@ std::string ev_experiments_text(const EvExperiments& e) {
     if (outside > 0)
       o << "   " << outside << " run(s) warmed the pack above the cell data's last column (41 C): its parameters "
            "were held there\n";
+  }
+  if (!e.temperature_axis_value.empty()) {
+    o << "\n6. what the temperature axis buys: active braking from " << fixed(kTemperatureAxisSoc * 100.0, 0)
+      << " % SOC, the pack soaked at the ambient and warming, limited by the 3-D table or by its plane at "
+      << fixed(e.table_temperature_C, 1) << " C alone\n   (battery limits: charge current "
+      << fixed(e.charge_current_limit_A, 1) << " A, terminal voltage " << fixed(e.voltage_limit_V, 1) << " V)\n";
+    o << cell("run", 20) << cell("ambient", 9) << cell("limit", 16) << cell("E_reg", w) << cell("into pack", w)
+      << cell("max I_chg", 11) << cell("max V_b", 10) << cell("t over I", 10) << cell("t over V", 10) << "\n";
+    for (const auto& tv : e.temperature_axis_value)
+      for (const SimResult* r : {&tv.table, &tv.plane})
+        o << cell(tv.run, 20) << cell(fixed(tv.ambient_C, 0) + " C", 9)
+          << cell(r == &tv.table ? "3-D table" : "plane " + fixed(e.table_temperature_C, 0) + " C", 16)
+          << cell(kj(r->ledger.e_reg_J), w) << cell(kj(r->ledger.e_battery_in_J), w)
+          << cell(fixed(r->battery.charge_current_max_A, 1) + " A", 11)
+          << cell(fixed(r->battery.terminal_voltage_max_V, 1) + " V", 10)
+          << cell(fixed(r->battery.over_charge_current_s, 2) + " s", 10)
+          << cell(fixed(r->battery.over_voltage_s, 2) + " s", 10) << "\n";
   }
   return o.str();
 }

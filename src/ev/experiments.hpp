@@ -14,7 +14,11 @@
 //   5. over battery temperature (issue 21): FTP-75 and US06 (capped), active,
 //      at 0, 25 and 41 C ambient with the pack soaked there, the thermal
 //      model off and on: E_reg, ERR, the largest charge current, the pack's
-//      temperature rise and heat.
+//      temperature rise and heat;
+//   6. what the temperature axis buys (a 3-D table): the same cycles from 90 %
+//      SOC at 0 and 41 C ambient, the pack warming, limited by the 3-D table
+//      and by its plane at battery.temperature_C alone: E_reg, the largest
+//      charge current and terminal voltage, the time over the limits.
 // Both strategies are limited by the same regen table (SPEC A.6).
 #pragma once
 
@@ -76,6 +80,19 @@ struct EvTemperatureRun {
   SimResult result;  // without trace
 };
 
+// One run of item 6 (issue 21): what the temperature axis buys. Active
+// braking from kTemperatureAxisSoc, the pack soaked at the ambient and
+// warming, limited by the 3-D table at the pack's temperature and by its
+// plane at battery.temperature_C alone (the 2-D map a calibration without
+// the axis would flash).
+struct EvTemperatureAxisValue {
+  std::string run;
+  double ambient_C = 0;
+  SimResult table, plane;  // without traces
+};
+inline constexpr double kTemperatureAxisSoc = 0.90;  // where the voltage limit binds
+inline constexpr double kTemperatureAxisAmbientsC[] = {0.0, 41.0};
+
 struct EvExperiments {
   std::string config;  // config name, e.g. "ev_thesis"
   std::vector<EvStopExperiment> stops;
@@ -87,6 +104,8 @@ struct EvExperiments {
   std::vector<EvTemperatureRun> battery_temperature;
   std::vector<double> table_temperatures_C;  // the regen table's temperature axis; empty: a 2-D table
   double table_temperature_C = 0;            // the 2-D table's battery temperature
+  // 6. what the temperature axis buys (3-D tables and a thermal model only)
+  std::vector<EvTemperatureAxisValue> temperature_axis_value;
 };
 
 // Item 5's ambient temperatures, C: the cell data's columns.

@@ -152,6 +152,32 @@ TEST(EvThermal, ControllerLooksTheTablesUpAtThePacksTemperature) {
   EXPECT_GT(between, 100u);
 }
 
+// What the temperature axis buys (the premise): from 90 % SOC a cold
+// pack takes far less charge before its terminal voltage reaches the limit.
+// The 3-D table holds the limit; its 25 C plane alone, the map without the
+// axis, drives the cold pack over it.
+TEST(EvThermal, TheTemperatureAxisKeepsAColdPackBelowItsVoltageLimit) {
+  SimOptions o;
+  o.braking = Braking::kActive;
+  o.thermal = true;
+  o.ambient_C = 0.0;
+  o.initial_soc = 0.9;
+  const RegenLimit& lim = fixture().limit;
+  const SimResult with_axis = simulate_ev(model(), lim, cycle_of("us06_capped"), o);
+  const SimResult plane_25 = simulate_ev(model(), lim.plane_at(25.0), cycle_of("us06_capped"), o);
+  std::cout << "US06 from 90 % SOC at 0 C: max V_b " << with_axis.battery.terminal_voltage_max_V << " V (3-D), "
+            << plane_25.battery.terminal_voltage_max_V << " V (25 C plane); over the limit "
+            << with_axis.battery.over_voltage_s << " / " << plane_25.battery.over_voltage_s << " s; E_reg "
+            << with_axis.ledger.e_reg_J << " / " << plane_25.ledger.e_reg_J << " J\n";
+  EXPECT_EQ(with_axis.battery.over_voltage_s, 0.0);
+  EXPECT_GT(plane_25.battery.over_voltage_s, 1.0);
+  EXPECT_GT(plane_25.battery.terminal_voltage_max_V, model().pack.voltage_max_V * (1.0 + kBatteryLimitTolerance));
+  EXPECT_LT(with_axis.ledger.e_reg_J, plane_25.ledger.e_reg_J);  // the price: less regen while the pack is cold
+  // A warm pack: the 25 C plane is the table there, nothing over.
+  o.ambient_C = 25.0;
+  EXPECT_EQ(simulate_ev(model(), lim.plane_at(25.0), cycle_of("us06_capped"), o).battery.over_voltage_s, 0.0);
+}
+
 TEST(EvThermal, BadTemperaturesAreErrors) {
   SimOptions o;
   o.battery_temperature_C = 50.0;  // the data ends at 41 C
