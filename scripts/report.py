@@ -139,6 +139,8 @@ def build(args) -> str:
         sections.append(("EV run", [safe(ev_plot.make, "ev-trace", "EV run on a drive cycle", trace, why)]))
     sections.append(("EV experiments (the thesis's, and what the regen table buys)",
                      [safe(ev_experiments.make, f"ev-experiments-{c}", f"{c}: EV experiments",
+                           tables / f"{c}_experiments.json", c) for c in ev] +
+                     [safe(ev_experiments.make_temperature, f"ev-temperature-{c}", f"{c}: battery temperature",
                            tables / f"{c}_experiments.json", c) for c in ev]))
 
     for c in sc:

@@ -48,6 +48,7 @@ std::string figures(bool with_realistic) {
   return "regen-map-ev_thesis=drawn regen-map-ev_realistic=" + realistic +
          " regen-temperature-ev_thesis=skipped regen-temperature-ev_realistic=" + realistic +  // ev_thesis: 2-D
          " ev-trace=drawn ev-experiments-ev_thesis=drawn ev-experiments-ev_realistic=drawn"
+         " ev-temperature-ev_thesis=drawn ev-temperature-ev_realistic=drawn"
          " scooter_paper-traces=drawn scooter_paper-traces-zoom=drawn scooter_paper-fuel=drawn"
          " scooter_paper-comparison-fuel=drawn scooter_paper-fuzzy=drawn"
          " scooter_rex-traces=drawn scooter_rex-traces-zoom=drawn scooter_rex-fuel=drawn"
@@ -117,6 +118,7 @@ TEST(Report, MissingInputsAreSkippedWithANoteNotACrash) {
                              " regen-map-ev_thesis=skipped regen-map-ev_realistic=skipped"
                              " regen-temperature-ev_thesis=skipped regen-temperature-ev_realistic=skipped ev-trace=skipped"
                              " ev-experiments-ev_thesis=skipped ev-experiments-ev_realistic=skipped"
+                             " ev-temperature-ev_thesis=skipped ev-temperature-ev_realistic=skipped"
                              " scooter_paper-traces=skipped scooter_paper-traces-zoom=skipped scooter_paper-fuel=skipped"
                              " scooter_paper-comparison-fuel=skipped scooter_paper-fuzzy=skipped"
                              " scooter_rex-traces=skipped scooter_rex-traces-zoom=skipped scooter_rex-fuel=skipped"
