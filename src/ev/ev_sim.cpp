@@ -13,8 +13,7 @@ using ev_loop::kKmh;
 
 
 double thermal_balance_rel_error(const BatteryThermalResult& t) {
-  const double largest = std::max({std::fabs(t.heat_joule_J), std::fabs(t.heat_stored_J), std::fabs(t.heat_out_J)});
-  return largest > 0.0 ? std::fabs(t.heat_joule_J - t.heat_stored_J - t.heat_out_J) / largest : 0.0;
+  return plant_pack_thermal_balance_rel_error(t.heat_joule_J, t.heat_stored_J, t.heat_out_J);
 }
 
 std::vector<StopRecord> find_stops(const Cycle& c) {
@@ -87,7 +86,9 @@ RunPack run_pack(const EvModel& model, const SimOptions& opt) {
 
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt) {
   const ev_loop::RunPack rp = ev_loop::run_pack(model, opt);
-  if (rp.thermal) return ev_loop::run_ev_thermal(model, limit, cycle, opt, rp, model.pack_columns.packs.front());
+  // A warming pack: its Rint data from the columns, its limits and R_conn
+  // (the same at every temperature) from the config's pack.
+  if (rp.thermal) return ev_loop::run_ev_thermal(model, limit, cycle, opt, rp, model.pack);
   // A fixed pack: the regen plane at its temperature (a 3-D table's plane
   // there; the table itself when 2-D or built there).
   if (limit.has_temperature_axis() && rp.temperature_start_C != limit.plane_temperature_C)

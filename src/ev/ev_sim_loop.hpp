@@ -189,12 +189,13 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
   // The pack: at one temperature, or warming with the thermal model (then
   // its parameters come from the data's columns at the step's temperature).
   constexpr bool thermal = kThermal;
+  const plant_pack_columns columns = model.pack_columns.columns();
   // No discharge limit can bind below this inverter power: skip its lookups
-  // (over every temperature column when the temperature moves: interpolated
-  // values lie within the columns').
+  // (over every temperature column when the temperature moves).
   double p_limit_floor = discharge_power_floor_W(pack);
   if constexpr (thermal)
-    for (const BatteryPack& col : model.pack_columns.packs) p_limit_floor = std::min(p_limit_floor, discharge_power_floor_W(col));
+    p_limit_floor = plant_pack_discharge_power_floor_W(&columns, pack.connection_resistance_ohm, pack.voltage_min_V,
+                                                       pack.discharge_current_max_A);
   const cf_blend_params bp = make_blend_params(cfg.brake, cfg.blending, veh, dtr, opt.braking,
                                                model.provenance.config_name);
   cf_blend_state bs;
@@ -281,7 +282,7 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
     // 3. Motor torque or brakes.
     const double w = plant_motor_speed_rad_s(v, gear_ratio, wheel_radius);
     PackState ps;
-    if constexpr (thermal) ps = pack_state(model.pack_columns, temp, soc);
+    if constexpr (thermal) ps = plant_pack_state_at(&columns, temp, soc);
     double tau_drive = 0.0;
     if (drv.accelerator > 0.0) {
       tau_drive = std::min(g_mtr * drv.accelerator, drive_torque_max(model.motor, w, hints.torque_max));

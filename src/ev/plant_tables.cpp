@@ -84,19 +84,11 @@ TableSet plant_table_set(const EvModel& m) {
   // data, and the lumped thermal model (zeros when the data has none).
   const BatteryPackOverTemperature& cols = m.pack_columns;
   const TableAxis tcol = plant_axis(plant_ev_table(PLANT_EV_battery_data_temperature_C), cols.temperature_C);
-  std::vector<double> voc, rdis, rchg, cap, eta;
-  for (const BatteryPack& col : cols.packs) {
-    voc.insert(voc.end(), col.voc_V.values().begin(), col.voc_V.values().end());
-    rdis.insert(rdis.end(), col.r_dis_ohm.values().begin(), col.r_dis_ohm.values().end());
-    rchg.insert(rchg.end(), col.r_chg_ohm.values().begin(), col.r_chg_ohm.values().end());
-    cap.push_back(col.capacity_Ah);
-    eta.push_back(col.coulombic_eff);
-  }
-  add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_by_temperature_V), {tcol, soc}, voc);
-  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_dis_by_temperature_ohm), {tcol, soc}, rdis);
-  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_chg_by_temperature_ohm), {tcol, soc}, rchg);
-  add_plant_table(set, plant_ev_table(PLANT_EV_battery_capacity_by_temperature_Ah), {tcol}, cap);
-  add_plant_table(set, plant_ev_table(PLANT_EV_battery_coulombic_eff_by_temperature), {tcol}, eta);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_by_temperature_V), {tcol, soc}, cols.voc_V);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_dis_by_temperature_ohm), {tcol, soc}, cols.r_dis_ohm);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_r_chg_by_temperature_ohm), {tcol, soc}, cols.r_chg_ohm);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_capacity_by_temperature_Ah), {tcol}, cols.capacity_Ah);
+  add_plant_table(set, plant_ev_table(PLANT_EV_battery_coulombic_eff_by_temperature), {tcol}, cols.coulombic_eff);
   const plant_pack_thermal th = m.thermal ? m.thermal->kernel : plant_pack_thermal{};
   const BatteryThermalParams& tp = m.config.battery.thermal;
   add_plant_scalar(set, plant_ev_table(PLANT_EV_thermal_enabled), tp.enabled ? 1.0 : 0.0);

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/format.hpp"
-#include "plant_interp.h"
 
 namespace cf {
 
@@ -55,29 +54,21 @@ PackThermal make_pack_thermal(const CellTableData& cells, const BatteryParams& b
 BatteryPackOverTemperature make_battery_packs(const CellTableData& cells, const BatteryParams& battery) {
   BatteryPackOverTemperature p;
   p.temperature_C = cells.temperature_C;
+  p.soc = cells.soc;
   for (double t : cells.temperature_C) {
     BatteryParams at = battery;
     at.temperature_C = t;
-    p.packs.push_back(make_battery_pack(cells, at));
+    const BatteryPack col = make_battery_pack(cells, at);
+    auto append = [](std::vector<double>& to, const Lut1& from) {
+      to.insert(to.end(), from.values().begin(), from.values().end());
+    };
+    append(p.voc_V, col.voc_V);
+    append(p.r_dis_ohm, col.r_dis_ohm);
+    append(p.r_chg_ohm, col.r_chg_ohm);
+    p.capacity_Ah.push_back(col.capacity_Ah);
+    p.coulombic_eff.push_back(col.coulombic_eff);
   }
   return p;
-}
-
-PackState pack_state(const BatteryPackOverTemperature& p, double temperature_C, double soc) {
-  const std::vector<double>& tc = p.temperature_C;
-  const plant_cell c = plant_locate(tc.data(), tc.size(), temperature_C);
-  const std::size_t i1 = tc.size() > 1 ? c.i + 1 : c.i;
-  const BatteryPack& a = p.packs[c.i];
-  const BatteryPack& b = p.packs[i1];
-  const Axis::Cell s = a.voc_V.axis().locate_clamped(soc);  // every column shares the data's SOC axis
-  PackState r;
-  r.voc_V = plant_lerp(a.voc_V.value(s), b.voc_V.value(s), c.t);
-  r.r_dis_ohm = plant_lerp(a.r_dis_ohm.value(s), b.r_dis_ohm.value(s), c.t);
-  r.r_chg_ohm = plant_lerp(a.r_chg_ohm.value(s), b.r_chg_ohm.value(s), c.t);
-  r.capacity_Ah = plant_lerp(a.capacity_Ah, b.capacity_Ah, c.t);
-  r.coulombic_eff = plant_lerp(a.coulombic_eff, b.coulombic_eff, c.t);
-  r.outside_data = !(temperature_C >= tc.front() && temperature_C <= tc.back());
-  return r;
 }
 
 }  // namespace cf

@@ -21,6 +21,7 @@
 
 #include "components/battery_cells.hpp"
 #include "models/battery.hpp"
+#include "plant_battery.h"
 #include "plant_battery_thermal.h"
 
 namespace cf {
@@ -42,21 +43,29 @@ struct PackThermal {
 PackThermal make_pack_thermal(const CellTableData& cells, const BatteryParams& battery,
                               const BatteryThermalParams& thermal, const std::string& where);
 
-// The pack at each temperature breakpoint of its cell data
-// (make_battery_pack at each), for a pack whose temperature moves.
+// The pack at each temperature breakpoint of its cell data (make_battery_pack
+// at each), for a pack whose temperature moves: V_oc, R_dis, R_chg over
+// (temperature, SOC), row-major, capacity and coulombic efficiency over
+// temperature; plant_pack_state_at (plant_battery.h) interpolates them.
 struct BatteryPackOverTemperature {
   std::vector<double> temperature_C;  // the data's, strictly increasing
-  std::vector<BatteryPack> packs;     // one per temperature
+  std::vector<double> soc;            // fraction, the data's
+  std::vector<double> voc_V, r_dis_ohm, r_chg_ohm;  // temperature_C.size() x soc.size()
+  std::vector<double> capacity_Ah, coulombic_eff;   // per temperature
+  plant_pack_columns columns() const {
+    return {temperature_C.data(), temperature_C.size(), soc.data(), soc.size(), voc_V.data(), r_dis_ohm.data(),
+            r_chg_ohm.data(), capacity_Ah.data(), coulombic_eff.data()};
+  }
 };
 BatteryPackOverTemperature make_battery_packs(const CellTableData& cells, const BatteryParams& battery);
 
 // The pack's Rint parameters at temperature T (C) and SOC (fraction):
 // bilinear in (T, SOC) over the data, held at the data's end columns outside
-// its temperature range (the caller counts that time, see outside_data).
-struct PackState {
-  double voc_V = 0, r_dis_ohm = 0, r_chg_ohm = 0, capacity_Ah = 0, coulombic_eff = 1;
-  bool outside_data = false;  // T outside the data's temperature range
-};
-PackState pack_state(const BatteryPackOverTemperature& p, double temperature_C, double soc);
+// its temperature range (outside_data says so; the caller counts that time).
+using PackState = plant_pack_state;
+inline PackState pack_state(const BatteryPackOverTemperature& p, double temperature_C, double soc) {
+  const plant_pack_columns c = p.columns();
+  return plant_pack_state_at(&c, temperature_C, soc);
+}
 
 }  // namespace cf

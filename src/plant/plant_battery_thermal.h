@@ -63,4 +63,12 @@ static inline plant_pack_thermal_step plant_pack_thermal_step_at(const plant_pac
   return s;
 }
 
+/* The run's heat balance: |Q_joule - Q_stored - Q_out| / the largest of the
+ * three (J), 0 when all are 0. */
+static inline double plant_pack_thermal_balance_rel_error(double joule_J, double stored_J, double out_J) {
+  const double a = fabs(joule_J), b = fabs(stored_J), c = fabs(out_J);
+  const double largest = a > b ? (a > c ? a : c) : (b > c ? b : c);
+  return largest > 0.0 ? fabs(joule_J - stored_J - out_J) / largest : 0.0;
+}
+
 #endif /* PLANT_BATTERY_THERMAL_H */

@@ -1,6 +1,6 @@
 #include "rt_report.h"
 
-#include <math.h>
+#include "plant_battery_thermal.h"
 
 #define RT_KMH 3.6
 
@@ -65,7 +65,6 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   fprintf(out, "  \"flagged_steps\": %lu%s\n", (unsigned long)L->flagged_steps, r->thermal.enabled ? "," : "");
   if (r->thermal.enabled) { /* as ev simulate: only with the thermal model */
     const rt_thermal_result *t = &r->thermal;
-    const double largest = fmax(fabs(t->heat_joule_J), fmax(fabs(t->heat_stored_J), fabs(t->heat_out_J)));
     fprintf(out, "  \"battery_thermal\": {\n");
     fprintf(out, "    \"ambient_C\": %.17g,\n    \"temperature_start_C\": %.17g,\n", t->ambient_C,
             t->temperature_start_C);
@@ -75,7 +74,7 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
             t->heat_joule_J);
     fprintf(out, "    \"heat_stored_J\": %.17g,\n    \"heat_out_J\": %.17g,\n", t->heat_stored_J, t->heat_out_J);
     fprintf(out, "    \"heat_balance_rel_error\": %.17g,\n",
-            largest > 0.0 ? fabs(t->heat_joule_J - t->heat_stored_J - t->heat_out_J) / largest : 0.0);
+            plant_pack_thermal_balance_rel_error(t->heat_joule_J, t->heat_stored_J, t->heat_out_J));
     fprintf(out, "    \"fan_on_s\": %.17g,\n    \"outside_data_s\": %.17g\n  }\n", t->fan_on_s, t->outside_data_s);
   }
   fprintf(out, "}\n");

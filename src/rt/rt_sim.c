@@ -177,43 +177,20 @@ static size_t rt_next_stop(const rt_stop *stops, size_t n_stops, size_t i, doubl
   return n_stops;
 }
 
-/* ---- a pack that warms (ev/ev_sim_loop.hpp, models/battery_thermal.cpp pack_state) ---- */
+/* ---- a pack that warms: the columns of the plant tables (plant_battery.h) ---- */
 
-typedef struct {
-  double voc, r_dis, r_chg, capacity_Ah, eta;
-  int outside; /* the temperature lies outside the data's columns (held at the end one) */
-} rt_pack_state;
-
-static rt_pack_state rt_pack_at(const rt_plant *p, double t_C, double soc) {
-  const rt_map *voc = &p->battery_voc_by_temperature_V;
-  const size_t nt = voc->x.n, ns = voc->y.n, next_t = nt > 1 ? 1 : 0;
-  const plant_cell ct = plant_locate(voc->x.x, nt, t_C);
-  const plant_cell cs = plant_locate(voc->y.x, ns, soc);
-  rt_pack_state s;
-  s.voc = plant_map_value(voc->z, ns, next_t * ns, 1, ct, cs);
-  s.r_dis = plant_map_value(p->battery_r_dis_by_temperature_ohm.z, ns, next_t * ns, 1, ct, cs);
-  s.r_chg = plant_map_value(p->battery_r_chg_by_temperature_ohm.z, ns, next_t * ns, 1, ct, cs);
-  s.capacity_Ah = plant_curve_value(p->battery_capacity_by_temperature_Ah.v, next_t, ct);
-  s.eta = plant_curve_value(p->battery_coulombic_eff_by_temperature.v, next_t, ct);
-  s.outside = !(t_C >= voc->x.x[0] && t_C <= voc->x.x[nt - 1]);
-  return s;
-}
-
-/* The discharge-power floor over every column (each column's worst V_oc and
- * R_dis), as the C++ simulator's min over the columns' floors. */
-static double rt_discharge_power_floor_columns(const rt_plant *p) {
-  const rt_map *voc = &p->battery_voc_by_temperature_V, *rd = &p->battery_r_dis_by_temperature_ohm;
-  double floor_W = rt_discharge_power_floor(p);
-  size_t t, j;
-  for (t = 0; t < voc->x.n; ++t) {
-    double voc_min = voc->z[t * voc->y.n], r_max = rd->z[t * rd->y.n];
-    for (j = 1; j < voc->y.n; ++j) {
-      voc_min = rt_min(voc_min, voc->z[t * voc->y.n + j]);
-      r_max = rt_max(r_max, rd->z[t * rd->y.n + j]);
-    }
-    floor_W = rt_min(floor_W, rt_power_limit(p, voc_min, r_max));
-  }
-  return floor_W;
+static plant_pack_columns rt_pack_columns(const rt_plant *p) {
+  plant_pack_columns c;
+  c.t_C = p->battery_voc_by_temperature_V.x.x;
+  c.nt = p->battery_voc_by_temperature_V.x.n;
+  c.soc = p->battery_voc_by_temperature_V.y.x;
+  c.ns = p->battery_voc_by_temperature_V.y.n;
+  c.voc_V = p->battery_voc_by_temperature_V.z;
+  c.r_dis_ohm = p->battery_r_dis_by_temperature_ohm.z;
+  c.r_chg_ohm = p->battery_r_chg_by_temperature_ohm.z;
+  c.capacity_Ah = p->battery_capacity_by_temperature_Ah.v;
+  c.coulombic_eff = p->battery_coulombic_eff_by_temperature.v;
+  return c;
 }
 
 /* ---- the run ---- */
@@ -241,6 +218,7 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
   size_t n, k, i, n_stops, stop_i, stop_k;
   /* the pack's temperature (thermal: it warms, from th) */
   plant_pack_thermal kernel;
+  plant_pack_columns columns;
   double temp = 0.0, temp_max = 0.0, chem_in_eta = 0.0;
 
   memset(r, 0, sizeof *r);
@@ -275,6 +253,7 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
   }
   p_limit_floor = rt_discharge_power_floor(p);
   memset(&kernel, 0, sizeof kernel);
+  memset(&columns, 0, sizeof columns);
   if (thermal) {
     const rt_axis *tc = &p->battery_voc_by_temperature_V.x;
     if (tc->n == 0 || !(p->thermal_heat_capacity_J_per_K > 0.0)) return CF_ERR_BADPARAM;
@@ -286,7 +265,9 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
     kernel.fan_on_C = p->thermal_fan_on_C;
     kernel.ambient_C = th->ambient_C;
     temp = temp_max = th->temperature_start_C;
-    p_limit_floor = rt_discharge_power_floor_columns(p);
+    columns = rt_pack_columns(p);
+    p_limit_floor = plant_pack_discharge_power_floor_W(&columns, p->battery_connection_resistance_ohm,
+                                                       p->battery_voltage_min_V, p->battery_discharge_current_max_A);
     r->thermal.enabled = 1;
     r->thermal.ambient_C = th->ambient_C;
     r->thermal.temperature_start_C = temp;
@@ -333,7 +314,7 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
     plant_longitudinal ls;
     plant_battery_step bat;
     plant_ev_step q;
-    rt_pack_state ps = {0.0, 0.0, 0.0, 0.0, 1.0, 0}; /* read only when thermal */
+    plant_pack_state ps = {0.0, 0.0, 0.0, 0.0, 1.0, 0}; /* read only when thermal */
     double temp_next = temp;
     double w_mean, drive_tau, regen_tau, p_dis, p_reg;
 
@@ -364,11 +345,11 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
 
     /* 3. motor torque, or the brakes through the ECU's blending */
     w = plant_motor_speed_rad_s(v, p->gear_ratio, p->wheel_radius_m);
-    if (thermal) ps = rt_pack_at(p, temp, soc);
+    if (thermal) ps = plant_pack_state_at(&columns, temp, soc);
     if (drv.accelerator > 0.0) {
       tau_drive = rt_min(g_mtr * drv.accelerator, rt_curve_at_hint2(&p->motor_drive_torque_max_Nm, w, &hints.tmax_w));
       if (tau_drive * w + drive_loss_max > p_limit_floor) {
-        const double p_lim = thermal ? rt_power_limit(p, ps.voc, ps.r_dis) : rt_discharge_power_limit(p, soc, &hints);
+        const double p_lim = thermal ? rt_power_limit(p, ps.voc_V, ps.r_dis_ohm) : rt_discharge_power_limit(p, soc, &hints);
         const double pw = rt_drive_power(p, tau_drive, w, &hints);
         if (pw > p_lim) tau_drive *= p_lim / pw;
       }
@@ -401,14 +382,14 @@ static RT_ALWAYS_INLINE int rt_run(const rt_model *m, const rt_cycle *c, cf_brak
     if (thermal) {
       const double p_bus = p_dis - p_reg;
       plant_pack_thermal_step ts;
-      bat = plant_battery_step_at(ps.voc, p_bus < 0.0 ? ps.r_chg : ps.r_dis, p->battery_connection_resistance_ohm,
-                                  ps.eta, ps.capacity_Ah, soc, p_bus, dt);
-      if (bat.current_A < 0.0) chem_in_eta += ps.eta * bat.p_chemical_W;
+      bat = plant_battery_step_at(ps.voc_V, p_bus < 0.0 ? ps.r_chg_ohm : ps.r_dis_ohm, p->battery_connection_resistance_ohm,
+                                  ps.coulombic_eff, ps.capacity_Ah, soc, p_bus, dt);
+      if (bat.current_A < 0.0) chem_in_eta += ps.coulombic_eff * bat.p_chemical_W;
       ts = plant_pack_thermal_step_at(&kernel, temp, bat.loss_internal_W, dt);
       temp_next = ts.temperature_end_C;
       r->thermal.heat_out_J += ts.heat_out_J;
       if (ts.fan_on) r->thermal.fan_on_s += dt;
-      if (ps.outside) r->thermal.outside_data_s += dt;
+      if (ps.outside_data) r->thermal.outside_data_s += dt;
     } else {
       bat = rt_battery(p, soc, p_dis - p_reg, dt, &hints);
     }
