@@ -2,32 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
-#include "ev/ev_sim_loop.hpp"
+#include "plant_ev_sim.h"
 
 namespace cf {
 
-using ev_loop::kKmh;
+namespace {
 
+constexpr double kKmh = 3.6;
+
+}  // namespace
 
 double thermal_balance_rel_error(const BatteryThermalResult& t) {
   return plant_pack_thermal_balance_rel_error(t.heat_joule_J, t.heat_stored_J, t.heat_out_J);
 }
 
+namespace {
+
+plant_cycle cycle_view(const Cycle& c) {
+  return plant_cycle{c.time_s.data(), c.speed_mps.data(), c.grade_rad.data(), c.size()};
+}
+
+}  // namespace
+
 std::vector<StopRecord> find_stops(const Cycle& c) {
-  std::vector<StopRecord> stops;
-  for (std::size_t i = 1; i < c.size(); ++i) {
-    if (!(c.speed_mps[i] == 0.0 && c.speed_mps[i - 1] > 0.0)) continue;
-    std::size_t j = i - 1;
-    while (j > 0 && c.speed_mps[j - 1] > c.speed_mps[j]) --j;
-    StopRecord s;
-    s.t_start_s = c.time_s[j];
-    s.t_end_s = c.time_s[i];
-    stops.push_back(s);
-  }
-  return stops;
+  const plant_cycle pc = cycle_view(c);
+  std::vector<plant_ev_stop> buf(plant_ev_find_stops(&pc, nullptr, 0));
+  plant_ev_find_stops(&pc, buf.data(), buf.size());
+  return std::vector<StopRecord>(buf.begin(), buf.end());
 }
 
 double top_speed_mps(const EvModel& m) {
@@ -47,7 +54,17 @@ void check_cycle_reachable(const EvModel& m, const Cycle& c, const std::string& 
 }
 
 
-namespace ev_loop {
+namespace {
+
+// The pack of a run and its temperature (SimOptions's thermal fields over
+// the config's [battery] and [battery.thermal]).
+struct RunPack {
+  std::optional<BatteryPack> rebuilt;  // the fixed pack at another temperature than the config's
+  const BatteryPack* fixed = nullptr;  // the pack of a run without the thermal model
+  bool thermal = false;
+  plant_pack_thermal kernel{};
+  double temperature_start_C = 0;
+};
 
 RunPack run_pack(const EvModel& model, const SimOptions& opt) {
   const BatteryParams& b = model.config.battery;
@@ -82,18 +99,185 @@ RunPack run_pack(const EvModel& model, const SimOptions& opt) {
   return p;
 }
 
-}  // namespace ev_loop
+
+// The plant of a run as the shared loop reads it (plant_ev.h): views of the
+// C++ models' arrays, which outlive the run. `pack`: the fixed pack, or the
+// config's (whose limits and R_conn every temperature column shares).
+plant_axis axis_view(const Axis& a) { return plant_axis{a.values().data(), a.values().size(), nullptr}; }
+plant_curve curve_view(const Lut1& c) { return plant_curve{axis_view(c.axis()), c.values().data()}; }
+plant_map map_view(const Lut2& m) { return plant_map{axis_view(m.x()), axis_view(m.y()), m.values().data()}; }
+
+plant_ev plant_view(const EvModel& model, const BatteryPack& pack) {
+  const EvConfig& cfg = model.config;
+  plant_ev p{};
+  p.mass_kg = cfg.vehicle.mass_kg;
+  p.rotating_mass_kg = cfg.vehicle.rotating_mass_kg;
+  p.frontal_area_m2 = cfg.vehicle.frontal_area_m2;
+  p.drag_coefficient = cfg.vehicle.drag_coefficient;
+  p.wheel_radius_m = cfg.vehicle.wheel_radius_m;
+  p.rolling_resistance = cfg.vehicle.rolling_resistance;
+  p.air_density_kg_m3 = cfg.vehicle.air_density_kg_m3;
+  p.gravity_mps2 = cfg.vehicle.gravity_mps2;
+  p.gear_ratio = cfg.drivetrain.gear_ratio;
+  p.drivetrain_efficiency = cfg.drivetrain.efficiency;
+  p.kp_per_mps = cfg.driver.kp_per_mps;
+  p.ki_per_m = cfg.driver.ki_per_m;
+  p.feed_forward = cfg.driver.feed_forward ? 1.0 : 0.0;
+  p.brake_pedal_gain_N = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
+  p.motor_drive_torque_max_Nm = curve_view(model.motor.drive_torque_max_Nm);
+  p.motor_drive_loss_W = map_view(model.motor.drive_loss_W);
+  p.motor_gen_loss_W = map_view(model.motor.gen_loss_W);
+  p.battery_voc_V = curve_view(pack.voc_V);
+  p.battery_r_dis_ohm = curve_view(pack.r_dis_ohm);
+  p.battery_r_chg_ohm = curve_view(pack.r_chg_ohm);
+  p.battery_capacity_Ah = pack.capacity_Ah;
+  p.battery_coulombic_eff = pack.coulombic_eff;
+  p.battery_voltage_min_V = pack.voltage_min_V;
+  p.battery_discharge_current_max_A = pack.discharge_current_max_A;
+  p.battery_connection_resistance_ohm = pack.connection_resistance_ohm;
+  p.battery_temperature_C = pack.temperature_C;
+  return p;
+}
+
+// The regen limit of the loop: the table's plane (a pack at one
+// temperature), or the 3-D table at the pack's temperature.
+struct LimitContext {
+  const RegenLimit* limit;
+  Lut2::Hint hint;
+};
+double limit_plane(void* ctx, double soc, double w_rad_s, double /*battery_C*/) {
+  auto* c = static_cast<LimitContext*>(ctx);
+  return c->limit->at(soc, w_rad_s, c->hint);
+}
+double limit_3d(void* ctx, double soc, double w_rad_s, double battery_C) {
+  auto* c = static_cast<LimitContext*>(ctx);
+  return c->limit->at(soc, w_rad_s, battery_C, c->hint);
+}
+
+void record_trace(void* ctx, const plant_ev_trace_row* r) {
+  SimTrace& t = *static_cast<SimTrace*>(ctx);
+  t.time_s.push_back(r->t_s);
+  t.speed_ref_kmh.push_back(r->speed_ref_mps * kKmh);
+  t.speed_kmh.push_back(r->speed_mps * kKmh);
+  t.motor_torque_Nm.push_back(r->motor_torque_Nm);
+  t.motor_speed_rpm.push_back(r->motor_speed_rad_s / config::kRpmToRadPerS);
+  t.regen_force_N.push_back(r->regen_force_N);
+  t.friction_force_N.push_back(r->friction_force_N);
+  t.regen_limit_Nm.push_back(r->regen_limit_Nm);
+  t.battery_power_W.push_back(r->battery_power_W);
+  t.battery_current_A.push_back(r->battery_current_A);
+  t.battery_voltage_V.push_back(r->battery_voltage_V);
+  t.soc_pct.push_back(r->soc * 100.0);
+  t.battery_temperature_C.push_back(r->battery_temperature_C);
+}
+
+// The shared loop's two instantiations (plant_ev_sim.h): the fixed pack,
+// with nothing of the thermal path in its loop (bench_ev_simulate measures
+// it), and the pack that warms.
+int run_fixed(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 0, out); }
+int run_thermal(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 1, out); }
+
+SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt,
+                 const RunPack& rp, const BatteryPack& pack) {
+  const EvConfig& cfg = model.config;
+  const double dt = opt.dt_s.value_or(cfg.simulation.dt_s);
+  if (!std::isfinite(dt) || !(dt > 0.0)) throw UserError("--dt", "dt = " + num(dt) + ": must be finite and > 0 s");
+  if (cycle.size() < 2) throw UserError(cycle.name, "a cycle needs at least 2 samples");
+  const double span = cycle.time_s.back() - cycle.time_s.front();
+  if (!(dt <= span)) throw UserError("--dt", "dt = " + num(dt) + " s: longer than the cycle (" + num(span) + " s)");
+  if (!(std::floor(span / dt + 1e-9) <= PLANT_EV_SIM_MAX_STEPS))
+    throw UserError("--dt", "dt = " + num(dt) + " s: more than 1e8 steps over " + num(span) + " s");
+  const double soc0 = opt.initial_soc.value_or(cfg.simulation.initial_soc);
+  if (!(soc0 >= 0.0 && soc0 <= 1.0)) throw UserError("", "initial SOC " + num(soc0 * 100) + " %: must be in 0 .. 100 %");
+
+  const plant_ev plant = plant_view(model, pack);
+  if (const char* why = plant_ev_sim_problem(&plant)) throw UserError(model.provenance.config_name, why);
+  const plant_pack_columns columns = model.pack_columns.columns();
+  LimitContext lc{&limit, {}};
+  SimResult r;
+  std::vector<plant_ev_stop> stops;
+  {
+    const plant_cycle pc = cycle_view(cycle);
+    stops.resize(plant_ev_find_stops(&pc, nullptr, 0));
+    plant_ev_find_stops(&pc, stops.data(), stops.size());
+  }
+  if (opt.trace)
+    for (auto* c : {&r.trace.time_s, &r.trace.speed_ref_kmh, &r.trace.speed_kmh, &r.trace.motor_torque_Nm,
+                    &r.trace.motor_speed_rpm, &r.trace.regen_force_N, &r.trace.friction_force_N,
+                    &r.trace.regen_limit_Nm, &r.trace.battery_power_W, &r.trace.battery_current_A,
+                    &r.trace.battery_voltage_V, &r.trace.soc_pct, &r.trace.battery_temperature_C})
+      c->reserve(static_cast<std::size_t>(std::floor(span / dt + 1e-9)));
+
+  plant_ev_run_in in{};
+  in.plant = &plant;
+  in.cycle = cycle_view(cycle);
+  in.blend = make_blend_params(cfg.brake, cfg.blending, cfg.vehicle, cfg.drivetrain, opt.braking,
+                               model.provenance.config_name);
+  in.dt_s = dt;
+  in.soc_start = soc0;
+  in.temperature_start_C = rp.temperature_start_C;
+  in.ambient_C = rp.thermal ? rp.kernel.ambient_C : opt.ambient_C.value_or(cfg.battery.thermal.ambient_C);
+  in.thermal = rp.thermal ? &rp.kernel : nullptr;
+  in.columns = &columns;
+  in.regen_limit = rp.thermal ? limit_3d : limit_plane;
+  in.regen_ctx = &lc;
+  in.trace = opt.trace ? record_trace : nullptr;
+  in.trace_ctx = &r.trace;
+  in.charge_current_over_A = pack.charge_current_max_A * (1.0 + kBatteryLimitTolerance);
+  in.voltage_over_V = pack.voltage_max_V * (1.0 + kBatteryLimitTolerance);
+  in.stops = stops.data();
+  in.n_stops = stops.size();
+
+  plant_ev_run_out out;
+  const int rc = rp.thermal ? run_thermal(&in, &out) : run_fixed(&in, &out);
+  if (rc == CF_ERR_BADINPUT)
+    throw std::runtime_error("cf_blend_step rejected its input at t = " + num(out.failed_at_s) + " s");
+  if (rc != CF_OK) throw std::logic_error("the EV loop refused a run its caller checked (status " + num(rc) + ")");
+
+  r.cycle = cycle.name;
+  r.braking = opt.braking;
+  r.dt_s = out.dt_s;
+  r.steps = out.steps;
+  r.duration_s = out.duration_s;
+  r.distance_m = out.distance_m;
+  r.soc_start = out.soc_start;
+  r.soc_end = out.soc_end;
+  r.ledger = EnergyLedger(out.ledger);
+  r.speed_error_rms_mps = out.speed_error_rms_mps;
+  r.speed_error_max_mps = out.speed_error_max_mps;
+  r.stops.assign(stops.begin(), stops.end());
+  r.e_kin_stops_J = out.e_kin_stops_J;
+  r.battery.charge_current_max_A = out.battery.charge_current_max_A;
+  r.battery.terminal_voltage_max_V = out.battery.terminal_voltage_max_V;
+  r.battery.over_charge_current_s = out.battery.over_charge_current_s;
+  r.battery.over_voltage_s = out.battery.over_voltage_s;
+  const plant_ev_thermal_result& t = out.thermal;
+  r.thermal.enabled = t.enabled != 0;
+  r.thermal.ambient_C = t.ambient_C;
+  r.thermal.temperature_start_C = t.temperature_start_C;
+  r.thermal.temperature_end_C = t.temperature_end_C;
+  r.thermal.temperature_max_C = t.temperature_max_C;
+  r.thermal.heat_capacity_J_per_K = t.heat_capacity_J_per_K;
+  r.thermal.heat_joule_J = t.heat_joule_J;
+  r.thermal.heat_stored_J = t.heat_stored_J;
+  r.thermal.heat_out_J = t.heat_out_J;
+  r.thermal.fan_on_s = t.fan_on_s;
+  r.thermal.outside_data_s = t.outside_data_s;
+  return r;
+}
+
+}  // namespace
 
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt) {
-  const ev_loop::RunPack rp = ev_loop::run_pack(model, opt);
+  const RunPack rp = run_pack(model, opt);
   // A warming pack: its Rint data from the columns, its limits and R_conn
   // (the same at every temperature) from the config's pack.
-  if (rp.thermal) return ev_loop::run_ev_thermal(model, limit, cycle, opt, rp, model.pack);
+  if (rp.thermal) return run_ev(model, limit, cycle, opt, rp, model.pack);
   // A fixed pack: the regen plane at its temperature (a 3-D table's plane
   // there; the table itself when 2-D or built there).
   if (limit.has_temperature_axis() && rp.temperature_start_C != limit.plane_temperature_C)
-    return ev_loop::run_ev<false>(model, limit.plane_at(rp.temperature_start_C), cycle, opt, rp, *rp.fixed);
-  return ev_loop::run_ev<false>(model, limit, cycle, opt, rp, *rp.fixed);
+    return run_ev(model, limit.plane_at(rp.temperature_start_C), cycle, opt, rp, *rp.fixed);
+  return run_ev(model, limit, cycle, opt, rp, *rp.fixed);
 }
 
 }  // namespace cf

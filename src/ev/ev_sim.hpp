@@ -4,6 +4,8 @@
 // integrates SOC; fixed step dt. Every step's quantities feed the energy
 // ledger (ev/energy_ledger.hpp), which therefore closes.
 //
+// The loop is the one of calforge-rt too (src/plant/plant_ev_sim.h); this
+// file gives it the C++ models and the double-precision regen tables.
 // One step k, from t_k to t_k + dt (forces at the start, works at the mean
 // speed, see models/longitudinal.hpp):
 //   1. reference V_ref(t_k), V_ref(t_k + dt) (linear in the cycle's samples);
@@ -27,6 +29,7 @@
 #include "ev/ev_config.hpp"
 #include "ev/regen_limit.hpp"
 #include "models/brake_blend.hpp"
+#include "plant_ev_sim.h"
 
 namespace cf {
 
@@ -60,14 +63,14 @@ struct BatteryThermalResult {
 };
 
 // One stop of the reference: its final strictly decreasing run of samples
-// down to standstill, [t_start, t_end].
-struct StopRecord {
-  double t_start_s = 0, t_end_s = 0;
-  double speed_start_mps = 0;   // actual speed at t_start
-  double e_kin_start_J = 0;     // 1/2 m_eq V^2 at t_start (thesis "total kinetic energy")
-  double e_roll_J = 0, e_aero_J = 0;  // over the stop
-  double e_brake_friction_J = 0, e_brake_regen_wheel_J = 0;
-  double e_reg_J = 0;           // electrical, over the stop
+// down to standstill, [t_start, t_end], and what the car did over it
+// (plant_ev_stop: t_start_s, t_end_s, speed_start_mps, e_kin_start_J = 1/2
+// m_eq V^2 at t_start (the thesis's "total kinetic energy"), e_roll_J,
+// e_aero_J, e_brake_friction_J, e_brake_regen_wheel_J and the electrical
+// e_reg_J over the stop).
+struct StopRecord : plant_ev_stop {
+  StopRecord() : plant_ev_stop{} {}
+  StopRecord(const plant_ev_stop& s) : plant_ev_stop(s) {}  // NOLINT: the loop's record, as is
   double recoverable_J() const { return e_kin_start_J - e_roll_J - e_aero_J; }  // SPEC A.7
 };
 

@@ -159,4 +159,64 @@ static inline double plant_curve_integral(const double *x, const double *y, size
   return a <= b ? sum : -sum;
 }
 
+/* A curve y(x) / map z(x, y) as plain arrays on strictly increasing axes
+ * (the plant tables of calforge-rt, and views of the C++ models' Lut1/Lut2
+ * for the shared simulation loops), looked up with the functions above. */
+typedef struct {
+  const double *x;
+  size_t n;
+  const char *name; /* the axis table's name (for messages; NULL if none) */
+} plant_axis;
+typedef struct {
+  plant_axis x;
+  const double *v; /* x.n values */
+} plant_curve;
+typedef struct {
+  plant_axis x, y;
+  const double *z; /* x.n * y.n values, y fastest */
+} plant_map;
+
+
+/* Clamped lookups in a curve / map (any axis length >= 1): searched, or
+ * hinted (the interval of a previous query; any value is safe, the result
+ * is the same bit for bit, only the search's start moves). */
+static inline double plant_curve_at(const plant_curve *c, double x) {
+  return plant_curve_value(c->v, c->x.n > 1 ? 1 : 0, plant_locate(c->x.x, c->x.n, x));
+}
+static inline double plant_map_at(const plant_map *m, double x, double y) {
+  const size_t ny = m->y.n;
+  return plant_map_value(m->z, ny, m->x.n > 1 ? ny : 0, ny > 1 ? 1 : 0, plant_locate(m->x.x, m->x.n, x),
+                         plant_locate(m->y.x, ny, y));
+}
+static inline double plant_curve_at_hint(const plant_curve *c, double x, size_t *hint) {
+  return plant_curve_value(c->v, c->x.n > 1 ? 1 : 0, plant_locate_near(c->x.x, c->x.n, x, hint));
+}
+static inline double plant_map_at_hint(const plant_map *m, double x, double y, size_t *hx, size_t *hy) {
+  const size_t ny = m->y.n;
+  return plant_map_value(m->z, ny, m->x.n > 1 ? ny : 0, ny > 1 ? 1 : 0, plant_locate_near(m->x.x, m->x.n, x, hx),
+                         plant_locate_near(m->y.x, ny, y, hy));
+}
+
+/* The hinted lookups of a simulation loop's curves and maps whose axes have
+ * at least 2 points (the loop checks it) and whose hints only these
+ * functions set (so always <= n - 2): the next breakpoint is +1 and the
+ * hinted interval needs no bounds test. The values of plant_locate_near bit
+ * for bit. */
+static inline plant_cell plant_locate_near2(const plant_axis *a, double x, size_t *hint) {
+  const size_t i = *hint;
+  plant_cell c;
+  if (x >= a->x[i] && x < a->x[i + 1]) {
+    c.i = i;
+    c.t = plant_fraction(a->x, i, x);
+    return c;
+  }
+  return plant_locate_near(a->x, a->n, x, hint);
+}
+static inline double plant_curve_at_hint2(const plant_curve *c, double x, size_t *hint) {
+  return plant_curve_value(c->v, 1, plant_locate_near2(&c->x, x, hint));
+}
+static inline double plant_map_at_hint2(const plant_map *m, double x, double y, size_t *hx, size_t *hy) {
+  return plant_map_value(m->z, m->y.n, m->y.n, 1, plant_locate_near2(&m->x, x, hx), plant_locate_near2(&m->y, y, hy));
+}
+
 #endif /* PLANT_INTERP_H */

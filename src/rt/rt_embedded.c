@@ -76,7 +76,7 @@ static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
 static double rt_loss_d[RT_NW * RT_NTD], rt_loss_g[RT_NW * RT_NTG], rt_voc[RT_NSOC];
 
 /* Widens the common tables and points the plant's maps and curve at them. */
-static void rt_motor_maps_and_voc(rt_map *drive, rt_map *gen, rt_curve *voc) {
+static void rt_motor_maps_and_voc(plant_map *drive, plant_map *gen, plant_curve *voc) {
   rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
   rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
   rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
@@ -105,7 +105,7 @@ static void rt_motor_maps_and_voc(rt_map *drive, rt_map *gen, rt_curve *voc) {
 static double rt_tmax[RT_NW], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
 
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
-  rt_plant *p = &out->model.plant;
+  plant_ev *p = &out->model.plant;
   char why[256];
   const char *problem;
   size_t i;

@@ -166,7 +166,7 @@ int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
 }
 
 /* An axis: rank 1, strictly increasing. */
-int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a) {
+int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a) {
   char msg[512];
   hsize_t dims[3];
   double *v;
@@ -215,7 +215,7 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsi
   return 0;
 }
 
-int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out) {
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out) {
   hsize_t dims[3];
   double *v;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
@@ -225,7 +225,7 @@ int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *
   return 0;
 }
 
-int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out) {
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, const plant_axis *y, plant_map *out) {
   hsize_t dims[3];
   double *v;
   if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
@@ -238,8 +238,8 @@ int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x,
   return 0;
 }
 
-int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
-  rt_axis td, tg;
+int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen) {
+  plant_axis td, tg;
   return rt_axis_read(c, RT_NU(motor_speed_rad_s), w) || rt_axis_read(c, RT_NU(motor_drive_torque_Nm), &td) ||
                  rt_axis_read(c, RT_NU(motor_gen_torque_Nm), &tg) ||
                  rt_map_read(c, RT_NU(motor_drive_loss_W), w, &td, drive) ||
@@ -250,9 +250,9 @@ int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen) {
 
 /* The EV set: the ECU's regen table and the EV plant (ev/plant_tables.hpp). */
 static int rt_load_ev(rt_ctx *c) {
-  rt_plant *p = &c->out->model.plant;
+  plant_ev *p = &c->out->model.plant;
   char msg[512];
-  rt_axis soc, rpm, w, bsoc, pedal, temp;
+  plant_axis soc, rpm, w, bsoc, pedal, temp;
   hsize_t dims[3];
   double *tau;
   float *fsoc, *frpm, *ftemp = NULL, *ftau;
@@ -318,7 +318,7 @@ static int rt_load_ev(rt_ctx *c) {
     return rt_fail(c, msg);
   }
   {
-    rt_curve brake;
+    plant_curve brake;
     if (rt_axis_read(c, RT_NU(brake_pedal_frac), &pedal) || rt_curve_read(c, RT_NU(brake_force_N), &pedal, &brake))
       return -1;
     if (pedal.n < 2 || pedal.n > CF_BLEND_CURVE_MAX) {
@@ -340,7 +340,7 @@ static int rt_load_ev(rt_ctx *c) {
       rt_curve_read(c, RT_NU(battery_r_chg_ohm), &bsoc, &p->battery_r_chg_ohm))
     return -1;
   {
-    rt_axis tcol;
+    plant_axis tcol;
     if (rt_axis_read(c, RT_NU(battery_data_temperature_C), &tcol) ||
         rt_map_read(c, RT_NU(battery_voc_by_temperature_V), &tcol, &bsoc, &p->battery_voc_by_temperature_V) ||
         rt_map_read(c, RT_NU(battery_r_dis_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_dis_by_temperature_ohm) ||

@@ -26,20 +26,20 @@ int rt_fail(rt_ctx *c, const char *what);
 int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[3], double **values);
 int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out);
 /* An axis: rank 1, strictly increasing. */
-int rt_axis_read(rt_ctx *c, const char *name, const char *unit, rt_axis *a);
+int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a);
 /* Dimension d of `table` has as many points as its axis (`rt_check_dim`:
  * and that axis is attached to it as its dimension scale). */
 int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
 int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
 /* A curve over axis x / a map over axes x, y (as rt_axis_read returned them,
  * names set): the sizes match and the file attaches those axes. */
-int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, rt_curve *out);
-int rt_map_read(rt_ctx *c, const char *name, const char *unit, const rt_axis *x, const rt_axis *y, rt_map *out);
+int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out);
+int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, const plant_axis *y, plant_map *out);
 
 /* The motor's loss maps, as both plants store them: the shared speed
  * axis plant_motor_speed_rad_s (out in w), the drive and generating maps on
  * their own torque axes. */
-int rt_motor_maps_read(rt_ctx *c, rt_axis *w, rt_map *drive, rt_map *gen);
+int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen);
 
 /* The scooter set into c->out->scooter (rt_h5_scooter.c). */
 int rt_load_scooter(rt_ctx *c);

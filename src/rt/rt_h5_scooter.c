@@ -13,8 +13,8 @@
 
 static int rt_load_fuzzy(rt_ctx *c) {
   char msg[512];
-  rt_axis soc, pm;
-  rt_map map;
+  plant_axis soc, pm;
+  plant_map map;
   int rc;
   if (rt_axis_read(c, "fuzzy_soc_pct", "%", &soc) || rt_axis_read(c, "fuzzy_motor_power_kW", "kW", &pm)) return -1;
   if (soc.n != CF_FUZZY_SOC_SETS || pm.n != CF_FUZZY_PM_SETS) {
@@ -40,8 +40,8 @@ static int rt_load_fuzzy(rt_ctx *c) {
  * a set written without it). */
 static int rt_load_fuzzy_state(rt_ctx *c) {
   char msg[512];
-  rt_axis soc, pm;
-  rt_map off, on;
+  plant_axis soc, pm;
+  plant_map off, on;
   double p_start, p_stop, min_on;
   int rc;
   c->out->scooter.has_state = 0;
@@ -71,7 +71,7 @@ static int rt_load_fuzzy_state(rt_ctx *c) {
 int rt_load_scooter(rt_ctx *c) {
   rt_scooter_plant *p = &c->out->scooter.plant;
   char msg[512];
-  rt_axis w, bsoc, gp;
+  plant_axis w, bsoc, gp;
   char why[256];
   const char *problem;
   if (rt_load_fuzzy(c) || rt_load_fuzzy_state(c)) return -1;

@@ -67,7 +67,7 @@ typedef struct {
 /* EV mode: the cycle through the regen table and the brake blending. */
 static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *cycle_path, cf_braking_t braking,
                      double dt, const rt_ev_thermal_opts *to, int json) {
-  const rt_plant *p = &model->model.plant;
+  const plant_ev *p = &model->model.plant;
   const int thermal = to->have_thermal ? to->thermal_on : p->thermal_enabled != 0.0;
   rt_thermal_run th;
   char err[1024];
@@ -84,7 +84,7 @@ static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *
     return rt_die(err);
   }
   if (thermal) {
-    const rt_axis *tc = &p->battery_voc_by_temperature_V.x;
+    const plant_axis *tc = &p->battery_voc_by_temperature_V.x;
     if (tc->n == 0 || !(p->thermal_heat_capacity_J_per_K > 0.0))
       return rt_die(tc->n == 0 ? "--thermal on: this build carries no battery tables over temperature"
                                : "--thermal on: the table file's plant has no thermal model (cell data without [thermal])");

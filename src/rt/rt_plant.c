@@ -9,19 +9,9 @@
 
 /* Clamped lookups by binary search (plant_interp.h: the toolchain's
  * Axis::locate_clamped and Lut1/Lut2 values, same arithmetic). */
-double rt_curve_at(const rt_curve *c, double x) {
-  return plant_curve_value(c->v, c->x.n > 1 ? 1 : 0, plant_locate(c->x.x, c->x.n, x));
-}
-
-double rt_map_at(const rt_map *m, double x, double y) {
-  const size_t ny = m->y.n;
-  return plant_map_value(m->z, ny, m->x.n > 1 ? ny : 0, ny > 1 ? 1 : 0, plant_locate(m->x.x, m->x.n, x),
-                         plant_locate(m->y.x, ny, y));
-}
-
 static int rt_finite(double x) { return isfinite(x) ? 1 : 0; }
 
-static int rt_axis_ok(const rt_axis *a) {
+static int rt_axis_ok(const plant_axis *a) {
   size_t i;
   if (a->x == NULL || a->n == 0) return 0;
   for (i = 0; i < a->n; ++i) {
@@ -38,7 +28,7 @@ static int rt_values_ok(const double *v, size_t n) {
   return 1;
 }
 /* Same breakpoints, value for value. */
-static int rt_same_axis(const rt_axis *a, const rt_axis *b) {
+static int rt_same_axis(const plant_axis *a, const plant_axis *b) {
   size_t i;
   if (a->n != b->n) return 0;
   for (i = 0; i < a->n; ++i)
@@ -46,8 +36,8 @@ static int rt_same_axis(const rt_axis *a, const rt_axis *b) {
   return 1;
 }
 
-static int rt_curve_ok(const rt_curve *c) { return rt_axis_ok(&c->x) && rt_values_ok(c->v, c->x.n); }
-static int rt_map_ok(const rt_map *m) {
+static int rt_curve_ok(const plant_curve *c) { return rt_axis_ok(&c->x) && rt_values_ok(c->v, c->x.n); }
+static int rt_map_ok(const plant_map *m) {
   return rt_axis_ok(&m->x) && rt_axis_ok(&m->y) && rt_values_ok(m->z, m->x.n * m->y.n);
 }
 static int rt_positive_values(const double *v, size_t n) {
@@ -57,7 +47,7 @@ static int rt_positive_values(const double *v, size_t n) {
   return 1;
 }
 /* Both motor loss maps hold losses >= 0 (models/motor.hpp builds them so). */
-static int rt_motor_losses_ok(const rt_map *drive, const rt_map *gen) {
+static int rt_motor_losses_ok(const plant_map *drive, const plant_map *gen) {
   size_t i;
   for (i = 0; i < drive->x.n * drive->y.n; ++i)
     if (!(drive->z[i] >= 0.0)) return 0;
@@ -72,7 +62,7 @@ static int rt_motor_losses_ok(const rt_map *drive, const rt_map *gen) {
 #define RT_SCOOTER_BOUND(kind, field, id, unit, lo, lo_open, hi, desc) \
   if (plant_table_bound_problem(plant_scooter_table(PLANT_SCOOTER_##id), p->field, buf, len) != NULL) return buf;
 
-const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
+const char *rt_plant_problem(const plant_ev *p, char *buf, size_t len) {
   PLANT_EV_SCALARS(RT_EV_BOUND)
   if (!rt_curve_ok(&p->motor_drive_torque_max_Nm) || !rt_map_ok(&p->motor_drive_loss_W) ||
       !rt_map_ok(&p->motor_gen_loss_W))
@@ -92,9 +82,9 @@ const char *rt_plant_problem(const rt_plant *p, char *buf, size_t len) {
       !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
     return "battery tables must share one SOC axis"; /* the simulator locates SOC once for all three */
   if (p->battery_voc_by_temperature_V.x.n > 0) { /* a pack that warms (absent in the embedded build) */
-    const rt_map *m[3] = {&p->battery_voc_by_temperature_V, &p->battery_r_dis_by_temperature_ohm,
+    const plant_map *m[3] = {&p->battery_voc_by_temperature_V, &p->battery_r_dis_by_temperature_ohm,
                           &p->battery_r_chg_by_temperature_ohm};
-    const rt_curve *cap = &p->battery_capacity_by_temperature_Ah, *eta = &p->battery_coulombic_eff_by_temperature;
+    const plant_curve *cap = &p->battery_capacity_by_temperature_Ah, *eta = &p->battery_coulombic_eff_by_temperature;
     size_t i;
     for (i = 0; i < 3; ++i) {
       if (!rt_map_ok(m[i]) || !rt_positive_values(m[i]->z, m[i]->x.n * m[i]->y.n))
@@ -129,7 +119,7 @@ const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_
   return NULL;
 }
 
-void rt_blend_params_of(const rt_plant *p, cf_braking_t braking, cf_blend_params *bp) {
+void rt_blend_params_of(const plant_ev *p, cf_braking_t braking, cf_blend_params *bp) {
   size_t i;
   memset(bp, 0, sizeof *bp);
   bp->strategy = braking;

@@ -40,16 +40,16 @@ typedef struct {
    * power_max / w, 0 beyond speed_max; regen 1 / 0; ideal 1 (lossless,
    * the maps unused) / 0 (the maps) */
   double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen, motor_ideal;
-  rt_map motor_drive_loss_W, motor_gen_loss_W; /* loss maps (W >= 0) over (rad/s, N*m) */
+  plant_map motor_drive_loss_W, motor_gen_loss_W; /* loss maps (W >= 0) over (rad/s, N*m) */
   /* Rint battery: V_oc over SOC (one point: constant) */
-  rt_curve battery_voc_V;
+  plant_curve battery_voc_V;
   double battery_r_ohm, battery_capacity_As, battery_charge_current_max_A, battery_discharge_current_max_A;
   double battery_soc_min, battery_soc_max; /* fractions */
   /* engine-generator: electrical range when on, dynamics, fuel curve over electrical power */
   double genset_power_min_W, genset_power_max_W, genset_efficiency;
   double genset_rate_limit_W_per_s, genset_time_constant_s, genset_start_fuel_g;
   double genset_best_fuel_per_elec_g_per_J;
-  rt_curve genset_fuel_rate_g_per_s;
+  plant_curve genset_fuel_rate_g_per_s;
   /* energy manager window and the run defaults */
   double ems_soc_low, ems_soc_high, dt_s, initial_soc;
 } rt_scooter_plant;

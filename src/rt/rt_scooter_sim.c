@@ -14,7 +14,6 @@
 
 #include "cf_status.h"
 #include "plant_scooter_bus.h"
-#include "rt_interp.h"
 
 /* The largest run the profile builds (as core/cycle.cpp kMaxSamples). */
 #define RT_SCOOTER_MAX_SAMPLES 1e8
@@ -191,14 +190,14 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
           continue;
         }
         d = plant_scooter_traction(
-            tau, w, plant_scooter_drive_loss(ideal, rt_map_at_hint(&pl->motor_drive_loss_W, w, tau, &hw, &hd)), wheel);
+            tau, w, plant_scooter_drive_loss(ideal, plant_map_at_hint(&pl->motor_drive_loss_W, w, tau, &hw, &hd)), wheel);
       } else if (wheel < 0) {
         const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
         const int regen = pl->motor_regen == 1.0 && w > 0;
         const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
         d = plant_scooter_braking(wheel, tau_brake, w, regen, tau_gen,
                                   regen ? plant_scooter_drive_loss(
-                                              ideal, rt_map_at_hint(&pl->motor_gen_loss_W, w, tau_gen, &hw, &hg))
+                                              ideal, plant_map_at_hint(&pl->motor_gen_loss_W, w, tau_gen, &hw, &hg))
                                         : 0.0);
       }
       p->speed_mps[k] = V;
@@ -217,7 +216,7 @@ fail:
 }
 
 double rt_scooter_battery_energy_between_J(const rt_scooter_plant *p, double soc_a, double soc_b) {
-  const rt_curve *v = &p->battery_voc_V;
+  const plant_curve *v = &p->battery_voc_V;
   return plant_scooter_energy_between_J(p->battery_capacity_As, v->x.x, v->v, v->x.n, soc_a, soc_b);
 }
 
@@ -252,8 +251,8 @@ static PLANT_NOINLINE void rt_scooter_steps(const rt_scooter_model *m, const rt_
       cmd = plant_genset_request(motor_W - p_ba_W, pmin, pmax);
     }
     gen = plant_scooter_run_genset(run, cmd.on, cmd.power_W);
-    const double voc = rt_curve_at_hint(&b->battery_voc_V, run->soc, &h_voc);
-    const double fuel = gen.on ? rt_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
+    const double voc = plant_curve_at_hint(&b->battery_voc_V, run->soc, &h_voc);
+    const double fuel = gen.on ? plant_curve_at_hint(&b->genset_fuel_rate_g_per_s, gen.power_W, &h_fuel) : 0.0;
     plant_scooter_demand d;
     d.motor_W = motor_W;
     d.regen_mech_W = regen_mech[k];
