@@ -171,11 +171,12 @@ void record_trace(void* ctx, const plant_ev_trace_row* r) {
   t.battery_temperature_C.push_back(r->battery_temperature_C);
 }
 
-// The shared loop's two instantiations (plant_ev_sim.h): the fixed pack,
-// with nothing of the thermal path in its loop (bench_ev_simulate measures
-// it), and the pack that warms.
-int run_fixed(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 0, out); }
-int run_thermal(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 1, out); }
+// The shared loop's two instantiations (plant_ev_sim.h), both observed (the
+// battery's extremes, the trace when asked): the fixed pack, with nothing of
+// the thermal path in its loop (bench_ev_simulate measures it), and the pack
+// that warms.
+int run_fixed(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 0, 1, out); }
+int run_thermal(const plant_ev_run_in* in, plant_ev_run_out* out) { return plant_ev_sim_run(in, 1, 1, out); }
 
 SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt,
                  const RunPack& rp, const BatteryPack& pack) {

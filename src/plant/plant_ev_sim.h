@@ -179,6 +179,54 @@ static inline void plant_ev_close_stop(plant_ev_stop *s, const plant_ev_sums *at
   s->e_reg_J = (now->reg_W - at_start->reg_W) * dt;
 }
 
+/* Where the run stands in the cycle's stops: the stop now open or next,
+ * the step of its next event (begin, or end when open), the sums when the
+ * open stop began. */
+typedef struct {
+  plant_ev_stop *stops;
+  size_t n_stops, i, k, k_end, n;
+  double t0, dt;
+  int open;
+  plant_ev_sums at_start;
+} plant_ev_stop_cursor;
+
+static inline void plant_ev_stop_cursor_init(plant_ev_stop_cursor *e, plant_ev_stop *stops, size_t n_stops, double t0,
+                                             double dt, size_t n) {
+  memset(e, 0, sizeof *e);
+  e->stops = stops;
+  e->n_stops = n_stops;
+  e->t0 = t0;
+  e->dt = dt;
+  e->n = n;
+  e->i = plant_ev_next_stop(stops, n_stops, 0, t0, dt, n, &e->k, &e->k_end);
+}
+
+/* The events at step k (an end and the next stop's begin may share a step:
+ * the end first); v the car's speed at the step's start, m_eq its
+ * equivalent mass, now the run's sums before the step. A stop whose end
+ * step is past the run stays open (plant_ev_stop_cursor_close). */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void plant_ev_stop_events(plant_ev_stop_cursor *e, size_t k, double v, double m_eq, const plant_ev_sums *now) {
+  while (k == e->k) {
+    if (e->open) {
+      plant_ev_close_stop(&e->stops[e->i], &e->at_start, now, e->dt);
+      e->open = 0;
+      e->i = plant_ev_next_stop(e->stops, e->n_stops, e->i + 1, e->t0, e->dt, e->n, &e->k, &e->k_end);
+    } else {
+      e->stops[e->i].speed_start_mps = v;
+      e->stops[e->i].e_kin_start_J = 0.5 * m_eq * v * v;
+      e->at_start = *now;
+      e->open = 1;
+      e->k = e->k_end;
+    }
+  }
+}
+static inline void plant_ev_stop_cursor_close(plant_ev_stop_cursor *e, const plant_ev_sums *now) {
+  if (e->open) plant_ev_close_stop(&e->stops[e->i], &e->at_start, now, e->dt);
+}
+
 /* ---- the run's inputs and results ---- */
 
 /* One step's row of the trace (at the step's start; the forces, torques and
@@ -210,9 +258,9 @@ typedef struct {
   const plant_pack_columns *columns;
   plant_ev_regen_limit_fn regen_limit;
   void *regen_ctx;
-  plant_ev_trace_fn trace; /* NULL: no trace */
+  plant_ev_trace_fn trace; /* an observed run's trace; NULL: none */
   void *trace_ctx;
-  /* The time above these is counted (HUGE_VAL: never): the charge current
+  /* An observed run counts the time above these: the charge current
    * (magnitude, A) and terminal voltage (V) a step must exceed. */
   double charge_current_over_A, voltage_over_V;
   /* The cycle's stops (plant_ev_find_stops), filled in by the run. */
@@ -245,7 +293,7 @@ typedef struct {
   double speed_error_rms_mps, speed_error_max_mps;
   size_t stops;
   double e_kin_stops_J; /* sum of the stops' E_kin */
-  plant_ev_extremes battery;
+  plant_ev_extremes battery; /* an observed run's (else 0) */
   plant_ev_thermal_result thermal;
   double failed_at_s; /* where the blending step rejected its input (CF_ERR_BADINPUT) */
 } plant_ev_run_out;
@@ -330,14 +378,21 @@ static inline cf_blend_input plant_ev_blend_in(double pedal, double cmd_N, doubl
 
 /* ---- the run ---- */
 
-/* The run, for a caller to instantiate with `thermal` a constant (0: the
- * fixed pack, with nothing of the warming path left in its loop; 1: the pack
- * warms, its Rint data from in->columns at the step's temperature, the
- * thermal step in->thermal). Returns CF_OK; CF_ERR_BADPARAM when the cycle,
- * dt, SOC, start temperature, stops or plant cannot run (the callers check
- * them first, with their own messages); CF_ERR_BADINPUT when the blending
- * step rejected an input (out->failed_at_s says when). */
-static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const int thermal, plant_ev_run_out *r) {
+/* The run, for a caller to instantiate with `thermal` and `observed`
+ * constants. thermal 0: the fixed pack, with nothing of the warming path
+ * left in its loop; 1: the pack warms, its Rint data from in->columns at the
+ * step's temperature, the thermal step in->thermal. observed 0: the ledger,
+ * the stops and the tracking error only (calforge-rt); 1: also the battery's
+ * extremes against in->*_over_*, and the trace when in->trace is set (ev
+ * simulate). Each is a constant so that a loop carries only what it reports:
+ * the extremes' four accumulators alone cost calforge-rt's loop 9 % of its
+ * instructions in registers they took from the step.
+ * Returns CF_OK; CF_ERR_BADPARAM when the cycle, dt, SOC, start temperature,
+ * stops or plant cannot run (the callers check them first, with their own
+ * messages); CF_ERR_BADINPUT when the blending step rejected an input
+ * (out->failed_at_s says when). */
+static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const int thermal, const int observed,
+                                                plant_ev_run_out *r) {
   /* The step reads the plant and the blending's parameters and state from
    * locals whose address no outside function sees: the compiler can keep
    * them in registers across the stores to stops[] and the limit's call. */
@@ -346,30 +401,39 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
   const plant_cycle cycle = in->cycle;
   const cf_blend_params bp = in->blend;
   const double dt = in->dt_s, soc0 = in->soc_start;
-  const int traced = in->trace != NULL;
-  plant_ev_stop *stops = in->stops;
+  /* The run's inputs and accumulators in locals too: the limit's call is
+   * opaque, and anything behind a pointer would be reloaded after it. */
+  const plant_ev_regen_limit_fn regen_limit = in->regen_limit;
+  void *const regen_ctx = in->regen_ctx;
+  const plant_ev_trace_fn trace = in->trace;
+  void *const trace_ctx = in->trace_ctx;
+  const int traced = observed && trace != NULL;
+  const double i_charge_over = in->charge_current_over_A, v_over = in->voltage_over_V;
+  plant_ev_stop *const stops = in->stops;
+  const size_t n_stops = in->n_stops;
+  plant_ev_extremes ext = {0.0, 0.0, 0.0, 0.0};
+  double heat_out = 0.0, fan_on_s = 0.0, outside_s = 0.0;
   plant_driver_params driver;
   cf_blend_state bs;
   plant_cycle_cursor cur;
   plant_ev_hints hints;
   plant_road_coeffs road_k;
-  plant_ev_sums sums, stop_start_sums; /* the run's, and the run's when the open stop began */
+  plant_ev_sums sums; /* the run's */
+  plant_ev_stop_cursor events;
   plant_pack_thermal kernel;
   plant_pack_columns columns;
   double t0, span, m_eq, inv_m_eq, m_eq_over_dt, fpt_drive, g_mtr, drive_full_N, g_brk, drive_loss_max,
       p_limit_floor, v, v_ref, soc, integral = 0.0, err_sq = 0.0, err_max = 0.0, e_kin_start;
   double temp, temp_max, chem_in_eta = 0.0; /* chem_in_eta: sum of eta_c V_oc I over the charging steps */
-  size_t n, k, i, stop_i, stop_k0, stop_k1, event_k;
-  int stop_open = 0;
+  size_t n, k, i;
 
   memset(r, 0, sizeof *r);
   memset(&hints, 0, sizeof hints);
   memset(&sums, 0, sizeof sums);
-  memset(&stop_start_sums, 0, sizeof stop_start_sums);
   memset(&kernel, 0, sizeof kernel);
   memset(&columns, 0, sizeof columns);
-  if (plant_ev_sim_problem(p) != NULL || in->regen_limit == NULL) return CF_ERR_BADPARAM;
-  if (cycle.n < 2 || (in->n_stops > 0 && stops == NULL)) return CF_ERR_BADPARAM;
+  if (plant_ev_sim_problem(p) != NULL || regen_limit == NULL) return CF_ERR_BADPARAM;
+  if (cycle.n < 2 || (n_stops > 0 && stops == NULL)) return CF_ERR_BADPARAM;
   if (!(dt > 0.0) || !(dt <= 1e300) || !(soc0 >= 0.0 && soc0 <= 1.0)) return CF_ERR_BADPARAM;
   t0 = cycle.time_s[0];
   span = cycle.time_s[cycle.n - 1] - t0;
@@ -419,7 +483,7 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
   r->steps = n;
   r->duration_s = (double)n * dt;
   r->soc_start = soc0;
-  r->stops = in->n_stops;
+  r->stops = n_stops;
   road_k = plant_road_coeffs_of(p->mass_kg, p->gravity_mps2, p->rolling_resistance, p->air_density_kg_m3,
                                 p->drag_coefficient, p->frontal_area_m2);
 
@@ -429,8 +493,7 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
   v_ref = v;
   soc = soc0;
   e_kin_start = 0.5 * m_eq * v * v;
-  stop_i = plant_ev_next_stop(stops, in->n_stops, 0, t0, dt, n, &stop_k0, &stop_k1);
-  event_k = stop_k0;
+  plant_ev_stop_cursor_init(&events, stops, n_stops, t0, dt, n);
 
   for (k = 0; k < n; ++k) {
     double grade, v_ref_next, err, w, tau_drive = 0.0, tau_limit = 0.0;
@@ -445,23 +508,9 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
     double temp_next = temp;
     double w_mean, drive_tau, regen_tau, p_dis, p_reg, i_charge;
 
-    /* A stop of the reference begins or ends at this step (an end and the
-     * next stop's begin may share a step: the end first). A stop whose end
-     * step is past the run lasts to its end. */
-    while (k == event_k) {
-      if (stop_open) {
-        plant_ev_close_stop(&stops[stop_i], &stop_start_sums, &sums, dt);
-        stop_open = 0;
-        stop_i = plant_ev_next_stop(stops, in->n_stops, stop_i + 1, t0, dt, n, &stop_k0, &stop_k1);
-        event_k = stop_k0;
-      } else {
-        stops[stop_i].speed_start_mps = v;
-        stops[stop_i].e_kin_start_J = 0.5 * m_eq * v * v;
-        stop_start_sums = sums;
-        stop_open = 1;
-        event_k = stop_k1;
-      }
-    }
+    /* A stop of the reference begins or ends at this step: rare, out of the
+     * step's line. */
+    if (k == events.k) plant_ev_stop_events(&events, k, v, m_eq, &sums);
     grade = plant_cursor_grade(&cur); /* the segment of t_k (the cursor sits at t_k here) */
     plant_cursor_seek(&cur, t0 + (double)(k + 1) * dt);
     v_ref_next = plant_cursor_speed(&cur);
@@ -506,7 +555,7 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
       }
     }
     if (drv.brake_pedal > 0.0) {
-      tau_limit = in->regen_limit(in->regen_ctx, soc, w, temp);
+      tau_limit = regen_limit(regen_ctx, soc, w, temp);
       bin = plant_ev_blend_in(drv.brake_pedal, g_brk * drv.brake_pedal, tau_limit, dt);
       if (cf_blend_step_inline(&bp, &bs, &bin, &bout) != CF_OK) {
         r->failed_at_s = t0 + (double)k * dt;
@@ -540,19 +589,21 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
       if (bat.current_A < 0.0) chem_in_eta += ps.coulombic_eff * bat.p_chemical_W;
       ts = plant_pack_thermal_step_at(&kernel, temp, bat.loss_internal_W, dt);
       temp_next = ts.temperature_end_C;
-      r->thermal.heat_out_J += ts.heat_out_J;
-      if (ts.fan_on) r->thermal.fan_on_s += dt;
-      if (ps.outside_data) r->thermal.outside_data_s += dt;
+      heat_out += ts.heat_out_J;
+      if (ts.fan_on) fan_on_s += dt;
+      if (ps.outside_data) outside_s += dt;
     } else {
       bat = plant_ev_battery(p, soc, p_dis - p_reg, dt, &hints);
     }
     q = plant_ev_step_of(&ls, w_mean, drive_tau, regen_tau, p_dis, p_reg, &bat);
     plant_ev_sums_add(&sums, &q);
-    i_charge = -bat.current_A;
-    if (r->battery.charge_current_max_A < i_charge) r->battery.charge_current_max_A = i_charge;
-    if (r->battery.terminal_voltage_max_V < bat.terminal_V) r->battery.terminal_voltage_max_V = bat.terminal_V;
-    if (i_charge > in->charge_current_over_A) r->battery.over_charge_current_s += dt;
-    if (bat.terminal_V > in->voltage_over_V) r->battery.over_voltage_s += dt;
+    if (observed) {
+      i_charge = -bat.current_A;
+      if (ext.charge_current_max_A < i_charge) ext.charge_current_max_A = i_charge;
+      if (ext.terminal_voltage_max_V < bat.terminal_V) ext.terminal_voltage_max_V = bat.terminal_V;
+      if (i_charge > i_charge_over) ext.over_charge_current_s += dt;
+      if (bat.terminal_V > v_over) ext.over_voltage_s += dt;
+    }
 
     if (traced) {
       plant_ev_trace_row row;
@@ -569,7 +620,7 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
       row.battery_voltage_V = bat.terminal_V;
       row.soc = soc;
       row.battery_temperature_C = temp;
-      in->trace(in->trace_ctx, &row);
+      trace(trace_ctx, &row);
     }
 
     v = ls.speed_end_mps;
@@ -580,12 +631,16 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
       if (temp_max < temp) temp_max = temp;
     }
   }
-  if (stop_open) plant_ev_close_stop(&stops[stop_i], &stop_start_sums, &sums, dt);
+  plant_ev_stop_cursor_close(&events, &sums);
   /* With the temperature moving, eta_c moved too: the ledger's one eta_c is
    * the charge-weighted mean, so that eta_c Sum(V_oc I) is the steps' sum. */
   r->ledger = plant_ev_ledger_of(&sums, dt, p->battery_connection_resistance_ohm,
                                  thermal && sums.chem_in_W != 0.0 ? chem_in_eta / sums.chem_in_W
                                                                   : p->battery_coulombic_eff);
+  r->battery = ext;
+  r->thermal.heat_out_J = heat_out;
+  r->thermal.fan_on_s = fan_on_s;
+  r->thermal.outside_data_s = outside_s;
   r->thermal.temperature_end_C = temp;
   r->thermal.temperature_max_C = temp_max;
   r->thermal.heat_joule_J = sums.i2r_W * dt;
@@ -596,7 +651,7 @@ static PLANT_ALWAYS_INLINE int plant_ev_sim_run(const plant_ev_run_in *in, const
   r->soc_end = soc;
   r->speed_error_rms_mps = sqrt(err_sq / (double)n);
   r->speed_error_max_mps = err_max;
-  for (i = 0; i < in->n_stops; ++i) r->e_kin_stops_J += stops[i].e_kin_start_J;
+  for (i = 0; i < n_stops; ++i) r->e_kin_stops_J += stops[i].e_kin_start_J;
   return CF_OK;
 }
 

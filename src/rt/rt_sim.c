@@ -5,9 +5,10 @@
 
 #include "plant_ev_sim.h"
 
-/* The run is the shared loop (src/plant/plant_ev_sim.h); this file gives it
- * the ECU's view: the regen limit from the flashed float table, and the
- * plant as the table file or the compiled-in headers hold it. */
+/* The run is the shared loop (src/plant/plant_ev_sim.h), not observed (the
+ * plant tables carry no charge limits, and the runtime prints no trace); this
+ * file gives it the ECU's view: the regen limit from the flashed float
+ * table, and the plant as the table file or the compiled-in headers hold it. */
 
 static plant_cycle rt_plant_cycle(const rt_cycle *c) {
   plant_cycle pc;
@@ -75,8 +76,6 @@ static int rt_run_in(const rt_model *m, const rt_cycle *c, cf_braking_t braking,
   in->ambient_C = m->plant.thermal_ambient_C;
   in->regen_limit = m->regen_3d ? rt_limit_3d : rt_limit_2d;
   in->regen_ctx = m->regen_3d ? (void *)&m->regen3 : (void *)&m->regen;
-  in->charge_current_over_A = HUGE_VAL; /* the plant tables carry no charge limits */
-  in->voltage_over_V = HUGE_VAL;
   in->stops = stops;
   in->n_stops = rt_find_stops(c, stops, stops_cap);
   if (in->n_stops > stops_cap) return CF_ERR_BADPARAM;
@@ -91,7 +90,7 @@ int rt_simulate(const rt_model *m, const rt_cycle *c, cf_braking_t braking, doub
     memset(r, 0, sizeof *r);
     return rc;
   }
-  return plant_ev_sim_run(&in, 0, r);
+  return plant_ev_sim_run(&in, 0, 0, r);
 }
 
 int rt_simulate_thermal(const rt_model *m, const rt_cycle *c, cf_braking_t braking, double dt, double soc0,
@@ -118,5 +117,5 @@ int rt_simulate_thermal(const rt_model *m, const rt_cycle *c, cf_braking_t braki
   in.columns = &columns;
   in.temperature_start_C = th->temperature_start_C;
   in.ambient_C = th->ambient_C;
-  return plant_ev_sim_run(&in, 1, r);
+  return plant_ev_sim_run(&in, 1, 0, r);
 }
