@@ -40,6 +40,8 @@ class Axis {
   double front() const { return v_.front(); }
   double back() const { return v_.back(); }
   const std::vector<double>& values() const { return v_; }
+  // The axis as the C kernels read it (plant_interp.h), pointing into this.
+  plant_axis view() const { return plant_axis{v_.data(), v_.size(), nullptr}; }
   const std::string& what() const { return what_; }
 
   // All steps equal to within 1e-12 of the span (true for 1 or 2 breakpoints).
@@ -108,6 +110,8 @@ class Lut1 {  // y(x), linear, CLAMPED at the ends (never extrapolates)
 
   const Axis& axis() const { return x_; }
   const std::vector<double>& values() const { return y_; }
+  // The curve as the C kernels read it (plant_interp.h), pointing into this.
+  plant_curve view() const { return plant_curve{x_.view(), y_.data()}; }
 
  private:
   Axis x_;
@@ -139,6 +143,8 @@ class Lut2 {  // z(x, y), bilinear, CLAMPED at the edges; z[i*ny + j] = z(x_i, y
   const Axis& x() const { return x_; }
   const Axis& y() const { return y_; }
   const std::vector<double>& values() const { return z_; }
+  // The map as the C kernels read it (plant_interp.h), pointing into this.
+  plant_map view() const { return plant_map{x_.view(), y_.view(), z_.data()}; }
 
  private:
   Axis x_, y_;

@@ -169,15 +169,17 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
   const plant_scooter_drivetrain drive = drivetrain_kernel(dr);
   const plant_scooter_motor env = motor_kernel(mo);
   const double A = body.road_load_A_N, B = body.road_load_B_N_per_kmh2;
+  const plant_map drive_loss = mo.map.drive_loss_W.view(), gen_loss = mo.map.gen_loss_W.view();
+  plant_scooter_losses losses{&drive_loss, &gen_loss, mo.ideal ? 1 : 0, mo.regen ? 1 : 0, 0, 0, 0};
   for (std::size_t k = 0; k < n; ++k) {
     const double v0 = c.speed_mps[k], v1 = c.speed_mps[k + 1];
-    const double V = 0.5 * (v0 + v1), a = (v1 - v0) / dt;
     const double alpha = 0.5 * (c.grade_rad[k] + c.grade_rad[k + 1]);
     const double sin_a = std::sin(alpha), cos_a = std::cos(alpha);
-    const double F = plant_scooter_wheel_force_N(&body, V, a, sin_a, cos_a);
+    const plant_scooter_need need = plant_scooter_need_at(&body, &drive, &env, v0, v1, dt, sin_a, cos_a);
+    const double V = need.speed_mps, w = need.motor_speed_rad_s;
     EmsDemandStep s;
     s.speed_mps = V;
-    s.wheel_W = F * V;
+    s.wheel_W = need.wheel_W;
     p.distance_m += V * dt;
     p.grade_J += v.mass_kg * v.gravity_mps2 * sin_a * V * dt;
     if (V > 0) {
@@ -185,38 +187,27 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
       p.rolling_J += A * cos_a * V * dt;
       p.aero_J += B * vk * vk * V * dt;
     }
-    const double w = plant_scooter_motor_speed_rad_s(&drive, V);
-    plant_scooter_demand dem{0, 0, 0, 0, 0};
-    if (s.wheel_W > 0) {
-      double tau = plant_scooter_drive_torque_Nm(&drive, F);
-      const double tau_max = plant_scooter_envelope_Nm(&env, w);
-      if (tau > tau_max * (1 + 1e-9)) {
-        if (!cap_envelope)
-          throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
-                                     " %: at t = " + num(c.time_s[k]) + " .. " + num(c.time_s[k + 1]) + " s (" +
-                                     num(V * 3.6, 4) + " km/h, " + num(w / config::kRpmToRadPerS, 5) + " rpm) it needs " +
-                                     num(tau, 4) + " N*m, its envelope gives " + num(tau_max, 4) + " N*m");
-        // Capped: the envelope torque; the wheel gets tau_max w eta_t, the rest is the shortfall.
-        const double excess = tau / tau_max - 1;
-        if (excess > p.envelope_torque_excess_max) {
-          p.envelope_torque_excess_max = excess;
-          p.envelope_worst_time_s = c.time_s[k];
-        }
-        tau = tau_max;
-        s.envelope_shortfall_W = s.wheel_W - tau * w * drive.efficiency;
-        p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
-        ++p.envelope_capped_steps;
+    double tau = need.tau_Nm;
+    if (need.beyond_envelope) {
+      const double tau_max = need.tau_max_Nm;
+      if (!cap_envelope)
+        throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
+                                   " %: at t = " + num(c.time_s[k]) + " .. " + num(c.time_s[k + 1]) + " s (" +
+                                   num(V * 3.6, 4) + " km/h, " + num(w / config::kRpmToRadPerS, 5) + " rpm) it needs " +
+                                   num(tau, 4) + " N*m, its envelope gives " + num(tau_max, 4) + " N*m");
+      // Capped: the envelope torque; the wheel gets tau_max w eta_t, the rest is the shortfall.
+      const double excess = tau / tau_max - 1;
+      if (excess > p.envelope_torque_excess_max) {
+        p.envelope_torque_excess_max = excess;
+        p.envelope_worst_time_s = c.time_s[k];
       }
-      dem = plant_scooter_traction(tau, w, plant_scooter_drive_loss(mo.ideal, mo.map.drive_loss_W.clamped(w, tau)),
-                                   s.wheel_W - s.envelope_shortfall_W);
-    } else if (s.wheel_W < 0) {
-      const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
-      const bool regen = mo.regen && w > 0;
-      const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
-      dem = plant_scooter_braking(s.wheel_W, tau_brake, w, regen, tau_gen,
-                                  regen ? plant_scooter_drive_loss(mo.ideal, mo.map.gen_loss_W.clamped(w, tau_gen))
-                                        : 0.0);
+      tau = tau_max;
+      s.envelope_shortfall_W = s.wheel_W - tau * w * drive.efficiency;
+      p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
+      ++p.envelope_capped_steps;
     }
+    const plant_scooter_demand dem =
+        plant_scooter_demand_at(&need, tau, s.wheel_W - s.envelope_shortfall_W, &drive, &env, &losses);
     s.motor_W = dem.motor_W;
     s.regen_mech_W = dem.regen_mech_W;
     s.shaft_brake_W = dem.shaft_brake_W;

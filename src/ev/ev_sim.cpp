@@ -101,12 +101,8 @@ RunPack run_pack(const EvModel& model, const SimOptions& opt) {
 
 
 // The plant of a run as the shared loop reads it (plant_ev.h): views of the
-// C++ models' arrays, which outlive the run. `pack`: the fixed pack, or the
+// C++ models' arrays (Lut1/Lut2::view), which outlive the run. `pack`: the fixed pack, or the
 // config's (whose limits and R_conn every temperature column shares).
-plant_axis axis_view(const Axis& a) { return plant_axis{a.values().data(), a.values().size(), nullptr}; }
-plant_curve curve_view(const Lut1& c) { return plant_curve{axis_view(c.axis()), c.values().data()}; }
-plant_map map_view(const Lut2& m) { return plant_map{axis_view(m.x()), axis_view(m.y()), m.values().data()}; }
-
 plant_ev plant_view(const EvModel& model, const BatteryPack& pack) {
   const EvConfig& cfg = model.config;
   plant_ev p{};
@@ -124,12 +120,12 @@ plant_ev plant_view(const EvModel& model, const BatteryPack& pack) {
   p.ki_per_m = cfg.driver.ki_per_m;
   p.feed_forward = cfg.driver.feed_forward ? 1.0 : 0.0;
   p.brake_pedal_gain_N = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
-  p.motor_drive_torque_max_Nm = curve_view(model.motor.drive_torque_max_Nm);
-  p.motor_drive_loss_W = map_view(model.motor.drive_loss_W);
-  p.motor_gen_loss_W = map_view(model.motor.gen_loss_W);
-  p.battery_voc_V = curve_view(pack.voc_V);
-  p.battery_r_dis_ohm = curve_view(pack.r_dis_ohm);
-  p.battery_r_chg_ohm = curve_view(pack.r_chg_ohm);
+  p.motor_drive_torque_max_Nm = model.motor.drive_torque_max_Nm.view();
+  p.motor_drive_loss_W = model.motor.drive_loss_W.view();
+  p.motor_gen_loss_W = model.motor.gen_loss_W.view();
+  p.battery_voc_V = pack.voc_V.view();
+  p.battery_r_dis_ohm = pack.r_dis_ohm.view();
+  p.battery_r_chg_ohm = pack.r_chg_ohm.view();
   p.battery_capacity_Ah = pack.capacity_Ah;
   p.battery_coulombic_eff = pack.coulombic_eff;
   p.battery_voltage_min_V = pack.voltage_min_V;

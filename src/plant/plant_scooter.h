@@ -20,6 +20,7 @@
 #ifndef PLANT_SCOOTER_H
 #define PLANT_SCOOTER_H
 
+#include "plant_interp.h"
 #include "plant_motor.h"
 
 /* Body and road load: F = m a + A cos(alpha) + B V_kmh^2 + m g sin(alpha). */
@@ -147,6 +148,70 @@ static inline plant_scooter_demand plant_scooter_braking(double wheel_W, double 
       s.regen_mech_W = tau_gen_Nm * w_rad_s;
       s.motor_W = -p_reg;
     }
+  }
+  return s;
+}
+
+/* One step of the demand profile, the cycle from v0 to v1 (m/s) over dt_s
+ * (s) on a road at angle alpha (sin_a, cos_a): the mean speed and the motor
+ * speed there, the wheel's force and power, and for traction the torque the
+ * wheel needs and the envelope's at that speed. */
+typedef struct {
+  double speed_mps;         /* V = (v0 + v1) / 2 */
+  double motor_speed_rad_s; /* w at V */
+  double force_N;           /* wheel tractive force (> 0 propels) */
+  double wheel_W;           /* F V */
+  double tau_Nm;            /* traction: the motor torque F needs (0 otherwise) */
+  double tau_max_Nm;        /* traction: the envelope at w */
+  int beyond_envelope;      /* traction needing more than the envelope (by 1e-9 relative) */
+} plant_scooter_need;
+
+static inline plant_scooter_need plant_scooter_need_at(const plant_scooter_body *b, const plant_scooter_drivetrain *d,
+                                                       const plant_scooter_motor *m, double v0_mps, double v1_mps,
+                                                       double dt_s, double sin_a, double cos_a) {
+  plant_scooter_need n;
+  n.speed_mps = 0.5 * (v0_mps + v1_mps);
+  n.force_N = plant_scooter_wheel_force_N(b, n.speed_mps, (v1_mps - v0_mps) / dt_s, sin_a, cos_a);
+  n.wheel_W = n.force_N * n.speed_mps;
+  n.motor_speed_rad_s = plant_scooter_motor_speed_rad_s(d, n.speed_mps);
+  n.tau_Nm = 0.0;
+  n.tau_max_Nm = 0.0;
+  n.beyond_envelope = 0;
+  if (n.wheel_W > 0) {
+    n.tau_Nm = plant_scooter_drive_torque_Nm(d, n.force_N);
+    n.tau_max_Nm = plant_scooter_envelope_Nm(m, n.motor_speed_rad_s);
+    n.beyond_envelope = n.tau_Nm > n.tau_max_Nm * (1 + 1e-9);
+  }
+  return n;
+}
+
+/* The motor's loss maps over (speed rad/s, torque N*m), W >= 0, and the
+ * hints of their lookups (any value is safe). */
+typedef struct {
+  const plant_map *drive_loss_W, *gen_loss_W;
+  int ideal; /* 1: the ideal drive, no loss (the maps are not read) */
+  int regen; /* 1: the motor regenerates when braking */
+  size_t h_speed, h_drive, h_gen;
+} plant_scooter_losses;
+
+/* What step `n` asks of the bus: traction with motor torque tau_Nm (the
+ * need's, or the envelope's when the caller caps it) delivering
+ * wheel_delivered_W; braking through the generator (regen on, w > 0) and the
+ * friction brake; nothing when the wheel power is 0. */
+static inline plant_scooter_demand plant_scooter_demand_at(const plant_scooter_need *n, double tau_Nm,
+                                                           double wheel_delivered_W, const plant_scooter_drivetrain *d,
+                                                           const plant_scooter_motor *m, plant_scooter_losses *l) {
+  const double w = n->motor_speed_rad_s;
+  plant_scooter_demand s = {0.0, 0.0, 0.0, 0.0, 0.0};
+  if (n->wheel_W > 0) {
+    const double loss = l->ideal ? 0.0 : plant_map_at_hint(l->drive_loss_W, w, tau_Nm, &l->h_speed, &l->h_drive);
+    s = plant_scooter_traction(tau_Nm, w, loss, wheel_delivered_W);
+  } else if (n->wheel_W < 0) {
+    const double tau_brake = plant_scooter_brake_torque_Nm(d, n->force_N);
+    const int regen = l->regen && w > 0;
+    const double tau_gen = plant_scooter_regen_torque_Nm(m, w, tau_brake);
+    const double loss = regen && !l->ideal ? plant_map_at_hint(l->gen_loss_W, w, tau_gen, &l->h_speed, &l->h_gen) : 0.0;
+    s = plant_scooter_braking(n->wheel_W, tau_brake, w, regen, tau_gen, loss);
   }
   return s;
 }

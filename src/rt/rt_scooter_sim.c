@@ -132,14 +132,19 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const plant_scooter_body body = {pl->mass_kg, pl->road_load_A_N, pl->road_load_B_N_per_kmh2, pl->gravity_mps2};
   const plant_scooter_drivetrain drive = {pl->gear_ratio, pl->drivetrain_efficiency, pl->wheel_radius_m};
   const plant_scooter_motor env = rt_motor(pl);
-  const int ideal = pl->motor_ideal == 1.0;
   const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
   const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
-  size_t hw = 0, hd = 0, hg = 0, k, n; /* lookup hints: speed, drive and generating torque */
+  plant_scooter_losses losses;
+  size_t k, n;
   double t0, v0, t1 = 0, v1 = 0, *block;
   int envelope_failed = 0; /* reported after the whole trace passed the top-speed check, as the C++ orders them */
   rt_resampler rs;
   memset(p, 0, sizeof *p);
+  memset(&losses, 0, sizeof losses);
+  losses.drive_loss_W = &pl->motor_drive_loss_W;
+  losses.gen_loss_W = &pl->motor_gen_loss_W;
+  losses.ideal = pl->motor_ideal == 1.0;
+  losses.regen = pl->motor_regen == 1.0;
   if (c->n < 2 || repeat < 1 || !(dt > 0.0) || !isfinite(grade_pct)) {
     snprintf(err, errlen, "the run is unusable: %lu cycle samples, repeat %d, dt %g s, grade %g %%",
              (unsigned long)c->n, repeat, dt, grade_pct);
@@ -167,41 +172,25 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   {
     const double sin_a = sin(alpha), cos_a = cos(alpha);
     for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
-      double V, a, w, F, wheel;
-      plant_scooter_demand d = {0.0, 0.0, 0.0, 0.0, 0.0};
+      plant_scooter_need need;
+      plant_scooter_demand d;
       rt_resampler_at(&rs, k + 1, &t1, &v1);
       if (rt_beyond_top_speed(pl, c, t1, v1, vmax, err, errlen)) goto fail;
       if (envelope_failed) continue; /* only the top speed is still checked */
-      V = 0.5 * (v0 + v1);
-      a = (v1 - v0) / dt;
-      w = plant_scooter_motor_speed_rad_s(&drive, V);
-      F = plant_scooter_wheel_force_N(&body, V, a, sin_a, cos_a);
-      wheel = F * V;
-      p->distance_m += V * dt;
-      if (wheel > 0) {
-        const double tau = plant_scooter_drive_torque_Nm(&drive, F);
-        const double tau_max = plant_scooter_envelope_Nm(&env, w);
-        if (tau > tau_max * (1 + 1e-9)) {
-          snprintf(err, errlen,
-                   "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
-                   "it needs %.4g N*m, its envelope gives %.4g N*m",
-                   c->name, tan(alpha) * 100, t0, t1, V * 3.6, w / RT_RPM_TO_RAD_PER_S, tau, tau_max);
-          envelope_failed = 1;
-          continue;
-        }
-        d = plant_scooter_traction(
-            tau, w, plant_scooter_drive_loss(ideal, plant_map_at_hint(&pl->motor_drive_loss_W, w, tau, &hw, &hd)), wheel);
-      } else if (wheel < 0) {
-        const double tau_brake = plant_scooter_brake_torque_Nm(&drive, F);
-        const int regen = pl->motor_regen == 1.0 && w > 0;
-        const double tau_gen = plant_scooter_regen_torque_Nm(&env, w, tau_brake);
-        d = plant_scooter_braking(wheel, tau_brake, w, regen, tau_gen,
-                                  regen ? plant_scooter_drive_loss(
-                                              ideal, plant_map_at_hint(&pl->motor_gen_loss_W, w, tau_gen, &hw, &hg))
-                                        : 0.0);
+      need = plant_scooter_need_at(&body, &drive, &env, v0, v1, dt, sin_a, cos_a);
+      p->distance_m += need.speed_mps * dt;
+      if (need.beyond_envelope) {
+        snprintf(err, errlen,
+                 "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
+                 "it needs %.4g N*m, its envelope gives %.4g N*m",
+                 c->name, tan(alpha) * 100, t0, t1, need.speed_mps * 3.6, need.motor_speed_rad_s / RT_RPM_TO_RAD_PER_S,
+                 need.tau_Nm, need.tau_max_Nm);
+        envelope_failed = 1;
+        continue;
       }
-      p->speed_mps[k] = V;
-      p->wheel_W[k] = wheel;
+      d = plant_scooter_demand_at(&need, need.tau_Nm, need.wheel_W, &drive, &env, &losses);
+      p->speed_mps[k] = need.speed_mps;
+      p->wheel_W[k] = need.wheel_W;
       p->motor_W[k] = d.motor_W;
       p->regen_mech_W[k] = d.regen_mech_W;
       p->shaft_brake_W[k] = d.shaft_brake_W;
