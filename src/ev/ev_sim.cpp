@@ -100,41 +100,6 @@ RunPack run_pack(const EvModel& model, const SimOptions& opt) {
 }
 
 
-// The plant of a run as the shared loop reads it (plant_ev.h): views of the
-// C++ models' arrays (Lut1/Lut2::view), which outlive the run. `pack`: the fixed pack, or the
-// config's (whose limits and R_conn every temperature column shares).
-plant_ev plant_view(const EvModel& model, const BatteryPack& pack) {
-  const EvConfig& cfg = model.config;
-  plant_ev p{};
-  p.mass_kg = cfg.vehicle.mass_kg;
-  p.rotating_mass_kg = cfg.vehicle.rotating_mass_kg;
-  p.frontal_area_m2 = cfg.vehicle.frontal_area_m2;
-  p.drag_coefficient = cfg.vehicle.drag_coefficient;
-  p.wheel_radius_m = cfg.vehicle.wheel_radius_m;
-  p.rolling_resistance = cfg.vehicle.rolling_resistance;
-  p.air_density_kg_m3 = cfg.vehicle.air_density_kg_m3;
-  p.gravity_mps2 = cfg.vehicle.gravity_mps2;
-  p.gear_ratio = cfg.drivetrain.gear_ratio;
-  p.drivetrain_efficiency = cfg.drivetrain.efficiency;
-  p.kp_per_mps = cfg.driver.kp_per_mps;
-  p.ki_per_m = cfg.driver.ki_per_m;
-  p.feed_forward = cfg.driver.feed_forward ? 1.0 : 0.0;
-  p.brake_pedal_gain_N = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
-  p.motor_drive_torque_max_Nm = model.motor.drive_torque_max_Nm.view();
-  p.motor_drive_loss_W = model.motor.drive_loss_W.view();
-  p.motor_gen_loss_W = model.motor.gen_loss_W.view();
-  p.battery_voc_V = pack.voc_V.view();
-  p.battery_r_dis_ohm = pack.r_dis_ohm.view();
-  p.battery_r_chg_ohm = pack.r_chg_ohm.view();
-  p.battery_capacity_Ah = pack.capacity_Ah;
-  p.battery_coulombic_eff = pack.coulombic_eff;
-  p.battery_voltage_min_V = pack.voltage_min_V;
-  p.battery_discharge_current_max_A = pack.discharge_current_max_A;
-  p.battery_connection_resistance_ohm = pack.connection_resistance_ohm;
-  p.battery_temperature_C = pack.temperature_C;
-  return p;
-}
-
 // The regen limit of the loop: the table's plane (a pack at one
 // temperature), or the 3-D table at the pack's temperature.
 struct LimitContext {
@@ -187,7 +152,7 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
   const double soc0 = opt.initial_soc.value_or(cfg.simulation.initial_soc);
   if (!(soc0 >= 0.0 && soc0 <= 1.0)) throw UserError("", "initial SOC " + num(soc0 * 100) + " %: must be in 0 .. 100 %");
 
-  const plant_ev plant = plant_view(model, pack);
+  const plant_ev plant = ev_plant_view(model, pack);
   if (const char* why = plant_ev_sim_problem(&plant)) throw UserError(model.provenance.config_name, why);
   const plant_pack_columns columns = model.pack_columns.columns();
   LimitContext lc{&limit, {}};
@@ -264,6 +229,38 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
 }
 
 }  // namespace
+
+plant_ev ev_plant_view(const EvModel& model, const BatteryPack& pack) {
+  const EvConfig& cfg = model.config;
+  plant_ev p{};
+  p.mass_kg = cfg.vehicle.mass_kg;
+  p.rotating_mass_kg = cfg.vehicle.rotating_mass_kg;
+  p.frontal_area_m2 = cfg.vehicle.frontal_area_m2;
+  p.drag_coefficient = cfg.vehicle.drag_coefficient;
+  p.wheel_radius_m = cfg.vehicle.wheel_radius_m;
+  p.rolling_resistance = cfg.vehicle.rolling_resistance;
+  p.air_density_kg_m3 = cfg.vehicle.air_density_kg_m3;
+  p.gravity_mps2 = cfg.vehicle.gravity_mps2;
+  p.gear_ratio = cfg.drivetrain.gear_ratio;
+  p.drivetrain_efficiency = cfg.drivetrain.efficiency;
+  p.kp_per_mps = cfg.driver.kp_per_mps;
+  p.ki_per_m = cfg.driver.ki_per_m;
+  p.feed_forward = cfg.driver.feed_forward ? 1.0 : 0.0;
+  p.brake_pedal_gain_N = cfg.driver.brake_gain_N;  // G_brk (SPEC A.3)
+  p.motor_drive_torque_max_Nm = model.motor.drive_torque_max_Nm.view();
+  p.motor_drive_loss_W = model.motor.drive_loss_W.view();
+  p.motor_gen_loss_W = model.motor.gen_loss_W.view();
+  p.battery_voc_V = pack.voc_V.view();
+  p.battery_r_dis_ohm = pack.r_dis_ohm.view();
+  p.battery_r_chg_ohm = pack.r_chg_ohm.view();
+  p.battery_capacity_Ah = pack.capacity_Ah;
+  p.battery_coulombic_eff = pack.coulombic_eff;
+  p.battery_voltage_min_V = pack.voltage_min_V;
+  p.battery_discharge_current_max_A = pack.discharge_current_max_A;
+  p.battery_connection_resistance_ohm = pack.connection_resistance_ohm;
+  p.battery_temperature_C = pack.temperature_C;
+  return p;
+}
 
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& opt) {
   const RunPack rp = run_pack(model, opt);

@@ -125,6 +125,11 @@ double top_speed_mps(const EvModel& model);
 // UserError naming `where` (e.g. "--cycle") if the cycle is faster than top_speed_mps.
 void check_cycle_reachable(const EvModel& model, const Cycle& cycle, const std::string& where);
 
+// The plant of a run as the shared loop (plant_ev_sim.h) reads it: views of
+// the model's arrays and of `pack`'s (the fixed pack, or the config's, whose
+// limits and R_conn every temperature column shares), which must outlive it.
+plant_ev ev_plant_view(const EvModel& model, const BatteryPack& pack);
+
 // Runs the cycle. `limit` is the regen table both strategies are limited by
 // (SPEC A.6: F_reg <= F_reg,max(V, SOC)). Throws UserError on a bad dt.
 SimResult simulate_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cycle, const SimOptions& options);
