@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "plant_cycle.h"
 
 namespace cf {
 namespace fs = std::filesystem;
@@ -22,7 +23,7 @@ constexpr double kKmhPerMps = 3.6;
 constexpr std::size_t kMaxListedProblems = 20;
 // Guards resampled()/repeated() against requests that would exhaust memory
 // (1e8 samples ≈ 2.4 GB of vectors); real uses stay far below.
-constexpr double kMaxSamples = 1e8;
+constexpr double kMaxSamples = PLANT_CYCLE_MAX_SAMPLES;
 constexpr std::string_view kHeaderRule = "expected time_s,speed_kmh[,grade_pct]";
 constexpr std::array<std::string_view, 3> kColumns = {"time_s", "speed_kmh", "grade_pct"};
 
@@ -281,36 +282,20 @@ Cycle resampled(const Cycle& cycle, double dt_s) {
   }
   const std::size_t n = cycle.size();
   if (n < 2) return cycle;
-  const double t0 = cycle.time_s.front(), t_end = cycle.time_s.back();
-  const double q = (t_end - t0) / dt_s;
-  check_sample_count(q + 1.0, "resample step dt_s = " + fmt(dt_s) + " over " + fmt(t_end - t0) + " s");
-  const double snap = 1e-9 * dt_s;
-  auto k_max = static_cast<std::size_t>(std::floor(q));
-  if (t0 + static_cast<double>(k_max + 1) * dt_s <= t_end + snap) ++k_max;
-
+  // The one resampler of calforge and calforge-rt (plant_cycle.h).
+  const plant_cycle pc{cycle.time_s.data(), cycle.speed_mps.data(), cycle.grade_rad.data(), n};
+  plant_resampler r;
+  double count = 0;
+  if (plant_resampler_init(&r, &pc, 1, dt_s, &count) != 0)
+    check_sample_count(count, "resample step dt_s = " + fmt(dt_s) + " over " +
+                                  fmt(cycle.time_s.back() - cycle.time_s.front()) + " s");
   Cycle out;
   out.name = cycle.name;
-  out.time_s.reserve(k_max + 1);
-  out.speed_mps.reserve(k_max + 1);
-  out.grade_rad.reserve(k_max + 1);
-  std::size_t j = 0;  // segment [j, j+1] holding t
-  for (std::size_t k = 0; k <= k_max; ++k) {
-    const double t = std::min(t0 + static_cast<double>(k) * dt_s, t_end);
-    while (j + 2 < n && cycle.time_s[j + 1] <= t) ++j;
-    std::size_t exact = n;
-    if (std::fabs(t - cycle.time_s[j]) <= snap) exact = j;
-    else if (std::fabs(t - cycle.time_s[j + 1]) <= snap) exact = j + 1;
-    if (exact < n) {
-      out.time_s.push_back(cycle.time_s[exact]);
-      out.speed_mps.push_back(cycle.speed_mps[exact]);
-      out.grade_rad.push_back(cycle.grade_rad[exact]);
-      continue;
-    }
-    const double w = (t - cycle.time_s[j]) / (cycle.time_s[j + 1] - cycle.time_s[j]);
-    out.time_s.push_back(t);
-    out.speed_mps.push_back(cycle.speed_mps[j] + w * (cycle.speed_mps[j + 1] - cycle.speed_mps[j]));
-    out.grade_rad.push_back(cycle.grade_rad[j] + w * (cycle.grade_rad[j + 1] - cycle.grade_rad[j]));
-  }
+  out.time_s.resize(r.k_max + 1);
+  out.speed_mps.resize(r.k_max + 1);
+  out.grade_rad.resize(r.k_max + 1);
+  for (std::size_t k = 0; k <= r.k_max; ++k)
+    plant_resampler_at(&r, k, &out.time_s[k], &out.speed_mps[k], &out.grade_rad[k]);
   return out;
 }
 

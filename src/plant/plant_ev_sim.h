@@ -36,6 +36,7 @@
 #include "cf_status.h"
 #include "plant_battery.h"
 #include "plant_battery_thermal.h"
+#include "plant_cycle.h"
 #include "plant_driver.h"
 #include "plant_ev.h"
 #include "plant_ev_ledger.h"
@@ -55,14 +56,7 @@
 /* The most steps a run may take (a step's sums stay exact far beyond). */
 #define PLANT_EV_SIM_MAX_STEPS 100000000.0
 
-/* ---- the cycle ---- */
-
-typedef struct {
-  const double *time_s;    /* n, strictly increasing */
-  const double *speed_mps; /* n, >= 0 */
-  const double *grade_rad; /* n */
-  size_t n;
-} plant_cycle;
+/* ---- the cycle's stops ---- */
 
 /* One stop of the reference: its final strictly decreasing run of samples
  * down to standstill, [t_start, t_end], and what the car did over it. */
@@ -91,53 +85,6 @@ static inline size_t plant_ev_find_stops(const plant_cycle *c, plant_ev_stop *bu
     ++count;
   }
   return count;
-}
-
-/* Linear interpolation in the cycle's samples at non-decreasing times. The
- * current segment's ends are kept, so a step inside it costs one comparison:
- * for t in [t_j, t_j+1) the fraction (t - t_j) / (t_j+1 - t_j) is exactly
- * what the full form (0 at t <= t_j, 1 at t >= t_j+1) gives, as t = t_j
- * makes it +0. A cycle without grade (every sample 0) skips the grade's
- * interpolation: it is 0. */
-typedef struct {
-  const plant_cycle *c;
-  size_t j;
-  double f, inv, tj, tn, vj, vn, gj, gn;
-  int flat;
-} plant_cycle_cursor;
-
-static inline void plant_cursor_seek_segment(plant_cycle_cursor *k, double t) {
-  const plant_cycle *c = k->c;
-  const int first = k->tn == -HUGE_VAL;
-  const size_t j0 = k->j;
-  while (k->j + 2 < c->n && c->time_s[k->j + 1] <= t) ++k->j;
-  if (first || k->j != j0) {
-    k->tj = c->time_s[k->j];
-    k->tn = c->time_s[k->j + 1];
-    k->inv = 1.0 / (k->tn - k->tj); /* one division per segment, not per step */
-    k->vj = c->speed_mps[k->j];
-    k->vn = c->speed_mps[k->j + 1];
-    k->gj = c->grade_rad[k->j];
-    k->gn = c->grade_rad[k->j + 1];
-  }
-  k->f = t <= k->tj ? 0.0 : (t >= k->tn ? 1.0 : (t - k->tj) * k->inv);
-}
-static inline void plant_cursor_init(plant_cycle_cursor *k, const plant_cycle *c) {
-  size_t i;
-  memset(k, 0, sizeof *k);
-  k->c = c;
-  k->flat = 1;
-  for (i = 0; i < c->n; ++i)
-    if (c->grade_rad[i] != 0.0) k->flat = 0;
-  k->tn = -HUGE_VAL; /* the first seek loads segment 0 */
-}
-static PLANT_ALWAYS_INLINE void plant_cursor_seek(plant_cycle_cursor *k, double t) {
-  if (t < k->tn) k->f = (t - k->tj) * k->inv;
-  else plant_cursor_seek_segment(k, t);
-}
-static inline double plant_cursor_speed(const plant_cycle_cursor *k) { return plant_lerp(k->vj, k->vn, k->f); }
-static inline double plant_cursor_grade(const plant_cycle_cursor *k) {
-  return k->flat ? 0.0 : plant_lerp(k->gj, k->gn, k->f);
 }
 
 /* The first step k (of n) whose start t0 + k dt is at or after t - snap:

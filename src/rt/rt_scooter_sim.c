@@ -13,10 +13,8 @@
 #include <string.h>
 
 #include "cf_status.h"
+#include "plant_cycle.h"
 #include "plant_scooter_bus.h"
-
-/* The largest run the profile builds (as core/cycle.cpp kMaxSamples). */
-#define RT_SCOOTER_MAX_SAMPLES 1e8
 
 /* The plant's motor envelope as the kernels take it. */
 static plant_scooter_motor rt_motor(const rt_scooter_plant *p) {
@@ -29,87 +27,18 @@ static plant_scooter_motor rt_motor(const rt_scooter_plant *p) {
 }
 
 /* The repeated cycle resampled at dt, sample by sample and without a copy
- * (core/cycle.cpp resampled(repeated(c, n), dt), the same doubles): sample
- * index q of the repeated cycle is copy r = (q - 1) / (n0 - 1), point
- * q - r (n0 - 1) of the cycle, at its time + r x the cycle's duration. The
- * grade is one constant, so only time and speed are resampled. */
-typedef struct {
-  const rt_cycle *c;
-  size_t n0, n, j, k_max;
-  double dur, t0, t_end, dt, snap;
-  double tj, tn, vj, vn; /* segment j's ends: times and speeds */
-} rt_resampler;
-
-/* Copy of repeated sample q, and (in *i) its point of the cycle. */
-static size_t rt_rep_copy(const rt_resampler *r, size_t q, size_t *i) {
-  const size_t copy = q < r->n0 ? 0 : (q - 1) / (r->n0 - 1);
-  *i = q - copy * (r->n0 - 1);
-  return copy;
-}
-static double rt_rep_time(const rt_resampler *r, size_t q) {
-  size_t i;
-  const size_t copy = rt_rep_copy(r, q, &i);
-  return copy == 0 ? r->c->time_s[i] : r->c->time_s[i] + (double)copy * r->dur;
-}
-static double rt_rep_speed(const rt_resampler *r, size_t q) {
-  size_t i;
-  rt_rep_copy(r, q, &i);
-  return r->c->speed_mps[i];
-}
-
-/* 0, or -1 with err if the run has more samples than RT_SCOOTER_MAX_SAMPLES. */
-static int rt_resampler_init(rt_resampler *r, const rt_cycle *c, int repeat, double dt, char *err, size_t errlen) {
-  const double total = (double)c->n + (double)(repeat - 1) * (double)(c->n - 1);
-  double q;
-  memset(r, 0, sizeof *r);
-  if (total > RT_SCOOTER_MAX_SAMPLES) {
-    snprintf(err, errlen, "--repeat %d: %.0f samples, more than %.0f", repeat, total, RT_SCOOTER_MAX_SAMPLES);
-    return -1;
-  }
-  r->c = c;
-  r->n0 = c->n;
-  r->n = (size_t)total;
-  r->dur = c->time_s[c->n - 1] - c->time_s[0];
-  r->dt = dt;
-  r->t0 = rt_rep_time(r, 0);
-  r->t_end = rt_rep_time(r, r->n - 1);
-  q = (r->t_end - r->t0) / dt;
-  if (q + 1.0 > RT_SCOOTER_MAX_SAMPLES) {
-    snprintf(err, errlen, "--dt = %g s: %.0f samples over %g s, more than %.0f", dt, q + 1.0, r->t_end - r->t0,
-             RT_SCOOTER_MAX_SAMPLES);
-    return -1;
-  }
-  r->snap = 1e-9 * dt;
-  r->tj = r->t0;
-  r->tn = rt_rep_time(r, 1);
-  r->vj = rt_rep_speed(r, 0);
-  r->vn = rt_rep_speed(r, 1);
-  r->k_max = (size_t)floor(q);
-  if (r->t0 + (double)(r->k_max + 1) * dt <= r->t_end + r->snap) ++r->k_max;
-  return 0;
-}
-
-/* Sample k (0 .. k_max, in increasing order: the segment only moves on). */
-static void rt_resampler_at(rt_resampler *r, size_t k, double *t_out, double *v_out) {
-  double t = r->t0 + (double)k * r->dt;
-  if (t > r->t_end) t = r->t_end;
-  if (r->tn <= t && r->j + 2 < r->n) {
-    while (r->j + 2 < r->n && rt_rep_time(r, r->j + 1) <= t) ++r->j;
-    r->tj = rt_rep_time(r, r->j);
-    r->tn = rt_rep_time(r, r->j + 1);
-    r->vj = rt_rep_speed(r, r->j);
-    r->vn = rt_rep_speed(r, r->j + 1);
-  }
-  if (fabs(t - r->tj) <= r->snap) {
-    *t_out = r->tj;
-    *v_out = r->vj;
-  } else if (fabs(t - r->tn) <= r->snap) {
-    *t_out = r->tn;
-    *v_out = r->vn;
-  } else {
-    *t_out = t;
-    *v_out = r->vj + (t - r->tj) / (r->tn - r->tj) * (r->vn - r->vj);
-  }
+ * (plant_cycle.h, the resampler core/cycle.cpp's resampled() runs too).
+ * 0, or -1 with err if the run has more than PLANT_CYCLE_MAX_SAMPLES. */
+static int rt_resampler_init(plant_resampler *r, const plant_cycle *c, int repeat, double dt, char *err,
+                             size_t errlen) {
+  double count;
+  const int rc = plant_resampler_init(r, c, repeat, dt, &count);
+  if (rc == 1)
+    snprintf(err, errlen, "--repeat %d: %.0f samples, more than %.0f", repeat, count, PLANT_CYCLE_MAX_SAMPLES);
+  else if (rc == 2)
+    snprintf(err, errlen, "--dt = %g s: %.0f samples over %g s, more than %.0f", dt, count, r->t_end - r->t0,
+             PLANT_CYCLE_MAX_SAMPLES);
+  return rc == 0 ? 0 : -1;
 }
 
 /* A sample beyond the top speed: err set, 1. */
@@ -136,9 +65,10 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
   plant_scooter_losses losses;
   size_t k, n;
-  double t0, v0, t1 = 0, v1 = 0, *block;
+  double t0, v0, g0, t1 = 0, v1 = 0, g1 = 0, *block;
   int envelope_failed = 0; /* reported after the whole trace passed the top-speed check, as the C++ orders them */
-  rt_resampler rs;
+  const plant_cycle pc = {c->time_s, c->speed_mps, c->grade_rad, c->n};
+  plant_resampler rs;
   memset(p, 0, sizeof *p);
   memset(&losses, 0, sizeof losses);
   losses.drive_loss_W = &pl->motor_drive_loss_W;
@@ -150,7 +80,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
              (unsigned long)c->n, repeat, dt, grade_pct);
     return -1;
   }
-  if (rt_resampler_init(&rs, c, repeat, dt, err, errlen) != 0) return -1;
+  if (rt_resampler_init(&rs, &pc, repeat, dt, err, errlen) != 0) return -1;
   n = rs.k_max;
   block = (double *)malloc((n ? n : 1) * 7 * sizeof(double));
   if (block == NULL) {
@@ -166,7 +96,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   p->shaft_brake_W = block + 4 * n;
   p->transmission_loss_W = block + 5 * n;
   p->motor_drive_loss_W = block + 6 * n;
-  rt_resampler_at(&rs, 0, &t0, &v0);
+  plant_resampler_at(&rs, 0, &t0, &v0, &g0);
   if (rt_beyond_top_speed(pl, c, t0, v0, vmax, err, errlen)) goto fail;
   p->t0_s = t0;
   {
@@ -174,7 +104,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
     for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
       plant_scooter_need need;
       plant_scooter_demand d;
-      rt_resampler_at(&rs, k + 1, &t1, &v1);
+      plant_resampler_at(&rs, k + 1, &t1, &v1, &g1); /* the grade is the run's one constant */
       if (rt_beyond_top_speed(pl, c, t1, v1, vmax, err, errlen)) goto fail;
       if (envelope_failed) continue; /* only the top speed is still checked */
       need = plant_scooter_need_at(&body, &drive, &env, v0, v1, dt, sin_a, cos_a);
