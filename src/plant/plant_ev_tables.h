@@ -1,7 +1,7 @@
 /* The EV plant tables (ev/plant_tables.hpp: the set <name>_plant), declared
  * once. PLANT_EV_SCALARS(X) lists the scalars as
  *   X(kind, field, id, unit, min, min_open, max, description)
- * with `field` the member of calforge-rt's plant_ev (rt/rt_model.h), `id`
+ * with `field` the member of the EV plant struct plant_ev (plant_ev.h), `id`
  * the table name without its "plant_" prefix (also the identifier the
  * emitted C header uses: <set>_plant_plant_<id>), and the bounds: where the
  * value comes straight from a config key they are the config schema's

@@ -1,7 +1,8 @@
 /* calforge-rt, scooter mode: the range-extender scooter of SPEC Part B run
  * through the runtime's fuzzy energy manager (cf_fuzzy_map, the ECU's code)
- * over a backward (quasi-static) plant, the C port of the C++ simulator
- * (src/ems/simulator.hpp) formula for formula, so that both give the same
+ * over a backward (quasi-static) plant: the kernels the C++ simulator
+ * (src/ems/simulator.hpp) runs (plant_cycle.h's resampler, plant_scooter.h's
+ * demand step, plant_scooter_bus.h's bus step), so that both give the same
  * fuel and SOC:
  *
  *   demand profile (once per run, independent of the strategy): the cycle
