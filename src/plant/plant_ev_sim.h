@@ -151,9 +151,11 @@ static inline void plant_ev_stop_cursor_init(plant_ev_stop_cursor *e, plant_ev_s
 /* The events at step k (an end and the next stop's begin may share a step:
  * the end first); v the car's speed at the step's start, m_eq its
  * equivalent mass, now the run's sums before the step. A stop whose end
- * step is past the run stays open (plant_ev_stop_cursor_close). */
+ * step is past the run stays open (plant_ev_stop_cursor_close). Out of
+ * line: inlined, its few lines cost the step 7 % of its instructions in
+ * registers (callgrind, calforge-rt on FTP-75). */
 #if defined(__GNUC__)
-__attribute__((noinline))
+__attribute__((noinline, unused)) /* unused: a file may include the loop without running it */
 #endif
 static void plant_ev_stop_events(plant_ev_stop_cursor *e, size_t k, double v, double m_eq, const plant_ev_sums *now) {
   while (k == e->k) {
