@@ -25,6 +25,7 @@
 
 #include "cf_fuzzy_map.h"
 #include "cf_fuzzy_state.h"
+#include "plant_scooter_ledger.h"
 #include "rt_cycle.h"
 #include "rt_model.h"
 
@@ -91,20 +92,15 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
                              rt_scooter_profile *p, char *err, size_t errlen);
 void rt_scooter_profile_free(rt_scooter_profile *p);
 
-/* The run's result, as ems/simulator.hpp EmsResult (J, W, fractions). */
+/* The run's result, as ems/simulator.hpp EmsResult (J, W, fractions): the
+ * bus's ledger and its summary (plant_scooter_ledger.h), the run's span and
+ * the fuel corrected for the SOC it moved. */
 typedef struct {
   double dt_s, duration_s, distance_m;
-  double fuel_g, fuel_start_g, fuel_soc_corrected_g;
-  double soc_start, soc_end, soc_mean, soc_std, soc_min, soc_max;
-  double battery_current_min_A, battery_current_max_A, battery_current_rms_A, battery_power_max_W;
-  double genset_power_std_W, genset_power_rate_mean_W_per_s, genset_on_time_s, bsfc_mean_g_per_kWh;
-  size_t genset_starts, unmet_steps, curtailed_steps, regen_cut_steps;
-  double time_outside_window_s;
-  /* energy account (J) */
-  double wheel_traction_J, wheel_braking_J, transmission_loss_J, motor_loss_J, brake_J;
-  double motor_drive_J, motor_regen_J, regen_cut_J;
-  double battery_chemical_J, battery_terminal_J, battery_loss_J;
-  double genset_electrical_J, genset_curtailed_J, genset_shaft_J, unmet_J;
+  double soc_start, soc_end;
+  double fuel_soc_corrected_g;
+  plant_scooter_ledger ledger;
+  plant_scooter_summary summary;
 } rt_scooter_result;
 
 /* Runs the energy manager `mgr` over the profile from SOC soc0 (fraction,

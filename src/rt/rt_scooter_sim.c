@@ -191,54 +191,19 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
   const plant_scooter_battery bat = {b->battery_r_ohm, b->battery_capacity_As, b->battery_charge_current_max_A,
                                      b->battery_discharge_current_max_A, b->battery_soc_min, b->battery_soc_max};
   plant_scooter_run run;
-  plant_scooter_summary s;
-  const plant_scooter_ledger *l = &run.ledger;
   memset(r, 0, sizeof *r);
   if (!(soc0 >= b->battery_soc_min && soc0 <= b->battery_soc_max)) return CF_ERR_BADPARAM;
   if (mgr == RT_MANAGER_FUZZY_STATE && !m->has_state) return CF_ERR_BADPARAM;
   plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
   rt_scooter_steps(m, prof, mgr, &run);
-  s = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
+  r->summary = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
+  r->ledger = run.ledger;
   r->dt_s = prof->dt_s;
   r->duration_s = prof->dt_s * (double)prof->n;
   r->distance_m = prof->distance_m;
   r->soc_start = soc0;
-  r->fuel_g = s.fuel_g;
-  r->fuel_start_g = l->fuel_start_g;
-  r->fuel_soc_corrected_g =
-      r->fuel_g + rt_scooter_battery_energy_between_J(b, soc0, run.soc) * b->genset_best_fuel_per_elec_g_per_J;
   r->soc_end = run.soc;
-  r->soc_mean = s.soc_mean;
-  r->soc_std = s.soc_std;
-  r->soc_min = l->soc_min;
-  r->soc_max = l->soc_max;
-  r->battery_current_min_A = l->current_min_A;
-  r->battery_current_max_A = l->current_max_A;
-  r->battery_current_rms_A = s.current_rms_A;
-  r->battery_power_max_W = l->battery_power_max_W;
-  r->genset_power_std_W = s.genset_power_std_W;
-  r->genset_power_rate_mean_W_per_s = s.genset_power_rate_mean_W_per_s;
-  r->genset_on_time_s = l->genset_on_time_s;
-  r->bsfc_mean_g_per_kWh = s.bsfc_mean_g_per_kWh;
-  r->genset_starts = l->genset_starts;
-  r->unmet_steps = l->unmet_steps;
-  r->curtailed_steps = l->curtailed_steps;
-  r->regen_cut_steps = l->regen_cut_steps;
-  r->time_outside_window_s = l->time_outside_window_s;
-  r->wheel_traction_J = l->wheel_traction_J;
-  r->wheel_braking_J = l->wheel_braking_J;
-  r->transmission_loss_J = l->transmission_loss_J;
-  r->motor_loss_J = l->motor_loss_J;
-  r->brake_J = l->brake_J;
-  r->motor_drive_J = l->motor_drive_J;
-  r->motor_regen_J = l->motor_regen_J;
-  r->regen_cut_J = l->regen_cut_J;
-  r->battery_chemical_J = l->battery_chemical_J;
-  r->battery_terminal_J = l->battery_terminal_J;
-  r->battery_loss_J = l->battery_loss_J;
-  r->genset_electrical_J = l->genset_electrical_J;
-  r->genset_curtailed_J = l->genset_curtailed_J;
-  r->genset_shaft_J = l->genset_shaft_J;
-  r->unmet_J = l->unmet_J;
+  r->fuel_soc_corrected_g = r->summary.fuel_g + rt_scooter_battery_energy_between_J(b, soc0, run.soc) *
+                                                    b->genset_best_fuel_per_elec_g_per_J;
   return CF_OK;
 }

@@ -133,17 +133,17 @@ TEST(RtScooterSim, RunIsTheCppsThroughTheSameFuzzyMap) {
       rt_scooter_result r;
       ASSERT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, soc0, RT_MANAGER_FUZZY, &r), CF_OK);
       rt_scooter_profile_free(&p);
-      EXPECT_EQ(r.fuel_g, e.fuel_g);
+      EXPECT_EQ(r.summary.fuel_g, e.fuel_g);
       EXPECT_EQ(r.fuel_soc_corrected_g, e.fuel_soc_corrected_g);
       EXPECT_EQ(r.soc_end, e.soc_end);
-      EXPECT_EQ(r.soc_std, e.soc_std);
-      EXPECT_EQ(r.genset_starts, static_cast<std::size_t>(e.genset_starts));
-      EXPECT_EQ(r.battery_current_rms_A, e.battery_current_rms_A);
-      EXPECT_EQ(r.genset_shaft_J, e.energy.genset_shaft_J);
-      EXPECT_EQ(r.regen_cut_J, e.energy.regen_cut_J);
-      EXPECT_EQ(r.genset_curtailed_J, e.energy.genset_curtailed_J);
-      EXPECT_EQ(r.unmet_J, e.energy.unmet_J);
-      EXPECT_GT(r.fuel_g, 0.0);
+      EXPECT_EQ(r.summary.soc_std, e.soc_std);
+      EXPECT_EQ(r.ledger.genset_starts, static_cast<std::size_t>(e.genset_starts));
+      EXPECT_EQ(r.summary.current_rms_A, e.battery_current_rms_A);
+      EXPECT_EQ(r.ledger.genset_shaft_J, e.energy.genset_shaft_J);
+      EXPECT_EQ(r.ledger.regen_cut_J, e.energy.regen_cut_J);
+      EXPECT_EQ(r.ledger.genset_curtailed_J, e.energy.genset_curtailed_J);
+      EXPECT_EQ(r.ledger.unmet_J, e.energy.unmet_J);
+      EXPECT_GT(r.summary.fuel_g, 0.0);
     }
     rt_scooter_result bad;
     rt_scooter_profile p{};
