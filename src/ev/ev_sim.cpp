@@ -16,19 +16,16 @@ namespace {
 
 constexpr double kKmh = 3.6;
 
-}  // namespace
-
-double thermal_balance_rel_error(const BatteryThermalResult& t) {
-  return plant_pack_thermal_balance_rel_error(t.heat_joule_J, t.heat_stored_J, t.heat_out_J);
-}
-
-namespace {
-
+// The cycle as the kernels read it (plant_cycle.h), pointing into c.
 plant_cycle cycle_view(const Cycle& c) {
   return plant_cycle{c.time_s.data(), c.speed_mps.data(), c.grade_rad.data(), c.size()};
 }
 
 }  // namespace
+
+double thermal_balance_rel_error(const BatteryThermalResult& t) {
+  return plant_pack_thermal_balance_rel_error(t.heat_joule_J, t.heat_stored_J, t.heat_out_J);
+}
 
 std::vector<StopRecord> find_stops(const Cycle& c) {
   const plant_cycle pc = cycle_view(c);
@@ -52,7 +49,6 @@ void check_cycle_reachable(const EvModel& m, const Cycle& c, const std::string& 
                                num(m.config.drivetrain.gear_ratio) + " and wheel_radius_m " +
                                num(m.config.vehicle.wheel_radius_m) + " (" + m.provenance.config_name + ")");
 }
-
 
 namespace {
 
@@ -157,12 +153,9 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
   const plant_pack_columns columns = model.pack_columns.columns();
   LimitContext lc{&limit, {}};
   SimResult r;
-  std::vector<plant_ev_stop> stops;
-  {
-    const plant_cycle pc = cycle_view(cycle);
-    stops.resize(plant_ev_find_stops(&pc, nullptr, 0));
-    plant_ev_find_stops(&pc, stops.data(), stops.size());
-  }
+  const plant_cycle pc = cycle_view(cycle);
+  std::vector<plant_ev_stop> stops(plant_ev_find_stops(&pc, nullptr, 0));
+  plant_ev_find_stops(&pc, stops.data(), stops.size());
   if (opt.trace)
     for (auto* c : {&r.trace.time_s, &r.trace.speed_ref_kmh, &r.trace.speed_kmh, &r.trace.motor_torque_Nm,
                     &r.trace.motor_speed_rpm, &r.trace.regen_force_N, &r.trace.friction_force_N,
@@ -172,7 +165,7 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
 
   plant_ev_run_in in{};
   in.plant = &plant;
-  in.cycle = cycle_view(cycle);
+  in.cycle = pc;
   in.blend = make_blend_params(cfg.brake, cfg.blending, cfg.vehicle, cfg.drivetrain, opt.braking,
                                model.provenance.config_name);
   in.dt_s = dt;
