@@ -1,14 +1,13 @@
 #include "rt_model.h"
 #include "plant_interp.h"
 #include "rt_scooter.h"
+#include "plant_ev_sim.h"
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"
 
 #include <math.h>
 #include <string.h>
 
-/* Clamped lookups by binary search (plant_interp.h: the toolchain's
- * Axis::locate_clamped and Lut1/Lut2 values, same arithmetic). */
 static int rt_finite(double x) { return isfinite(x) ? 1 : 0; }
 
 static int rt_axis_ok(const plant_axis *a) {
@@ -74,13 +73,10 @@ const char *rt_plant_problem(const plant_ev *p, char *buf, size_t len) {
       !rt_positive_values(p->battery_r_dis_ohm.v, p->battery_r_dis_ohm.x.n) ||
       !rt_positive_values(p->battery_r_chg_ohm.v, p->battery_r_chg_ohm.x.n))
     return "battery voltage and resistances must be > 0";
-  /* The simulator's lookups take the next breakpoint as +1: 2 points an axis. */
-  if (p->motor_drive_torque_max_Nm.x.n < 2 || p->motor_drive_loss_W.y.n < 2 || p->motor_gen_loss_W.x.n < 2 ||
-      p->motor_gen_loss_W.y.n < 2 || p->motor_drive_loss_W.x.n < 2 || p->battery_voc_V.x.n < 2)
-    return "motor and battery tables need at least 2 breakpoints on every axis";
-  if (!rt_same_axis(&p->battery_r_dis_ohm.x, &p->battery_voc_V.x) ||
-      !rt_same_axis(&p->battery_r_chg_ohm.x, &p->battery_voc_V.x))
-    return "battery tables must share one SOC axis"; /* the simulator locates SOC once for all three */
+  { /* what the shared loop indexes without bounds tests (2 points an axis, one SOC axis) */
+    const char *why = plant_ev_sim_problem(p);
+    if (why != NULL) return why;
+  }
   if (p->battery_voc_by_temperature_V.x.n > 0) { /* a pack that warms (absent in the embedded build) */
     const plant_map *m[3] = {&p->battery_voc_by_temperature_V, &p->battery_r_dis_by_temperature_ohm,
                           &p->battery_r_chg_by_temperature_ohm};
