@@ -112,20 +112,21 @@ double limit_3d(void* ctx, double soc, double w_rad_s, double battery_C) {
 }
 
 void record_trace(void* ctx, const plant_ev_trace_row* r) {
-  SimTrace& t = *static_cast<SimTrace*>(ctx);
-  t.time_s.push_back(r->t_s);
-  t.speed_ref_kmh.push_back(r->speed_ref_mps * kKmh);
-  t.speed_kmh.push_back(r->speed_mps * kKmh);
-  t.motor_torque_Nm.push_back(r->motor_torque_Nm);
-  t.motor_speed_rpm.push_back(r->motor_speed_rad_s / config::kRpmToRadPerS);
-  t.regen_force_N.push_back(r->regen_force_N);
-  t.friction_force_N.push_back(r->friction_force_N);
-  t.regen_limit_Nm.push_back(r->regen_limit_Nm);
-  t.battery_power_W.push_back(r->battery_power_W);
-  t.battery_current_A.push_back(r->battery_current_A);
-  t.battery_voltage_V.push_back(r->battery_voltage_V);
-  t.soc_pct.push_back(r->soc * 100.0);
-  t.battery_temperature_C.push_back(r->battery_temperature_C);
+  const double row[SimTrace::kColumns] = {r->t_s,
+                                          r->speed_ref_mps * kKmh,
+                                          r->speed_mps * kKmh,
+                                          r->motor_torque_Nm,
+                                          r->motor_speed_rad_s / config::kRpmToRadPerS,
+                                          r->regen_force_N,
+                                          r->friction_force_N,
+                                          r->regen_limit_Nm,
+                                          r->battery_power_W,
+                                          r->battery_current_A,
+                                          r->battery_voltage_V,
+                                          r->soc * 100.0,
+                                          r->battery_temperature_C};
+  const auto columns = static_cast<SimTrace*>(ctx)->columns();
+  for (std::size_t i = 0; i < SimTrace::kColumns; ++i) columns[i]->push_back(row[i]);
 }
 
 // The shared loop's two instantiations (plant_ev_sim.h), both observed (the
@@ -157,11 +158,7 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
   std::vector<plant_ev_stop> stops(plant_ev_find_stops(&pc, nullptr, 0));
   plant_ev_find_stops(&pc, stops.data(), stops.size());
   if (opt.trace)
-    for (auto* c : {&r.trace.time_s, &r.trace.speed_ref_kmh, &r.trace.speed_kmh, &r.trace.motor_torque_Nm,
-                    &r.trace.motor_speed_rpm, &r.trace.regen_force_N, &r.trace.friction_force_N,
-                    &r.trace.regen_limit_Nm, &r.trace.battery_power_W, &r.trace.battery_current_A,
-                    &r.trace.battery_voltage_V, &r.trace.soc_pct, &r.trace.battery_temperature_C})
-      c->reserve(static_cast<std::size_t>(std::floor(span / dt + 1e-9)));
+    for (auto* c : r.trace.columns()) c->reserve(static_cast<std::size_t>(std::floor(span / dt + 1e-9)));
 
   plant_ev_run_in in{};
   in.plant = &plant;
@@ -202,22 +199,8 @@ SimResult run_ev(const EvModel& model, const RegenLimit& limit, const Cycle& cyc
   r.speed_error_max_mps = out.speed_error_max_mps;
   r.stops.assign(stops.begin(), stops.end());
   r.e_kin_stops_J = out.e_kin_stops_J;
-  r.battery.charge_current_max_A = out.battery.charge_current_max_A;
-  r.battery.terminal_voltage_max_V = out.battery.terminal_voltage_max_V;
-  r.battery.over_charge_current_s = out.battery.over_charge_current_s;
-  r.battery.over_voltage_s = out.battery.over_voltage_s;
-  const plant_ev_thermal_result& t = out.thermal;
-  r.thermal.enabled = t.enabled != 0;
-  r.thermal.ambient_C = t.ambient_C;
-  r.thermal.temperature_start_C = t.temperature_start_C;
-  r.thermal.temperature_end_C = t.temperature_end_C;
-  r.thermal.temperature_max_C = t.temperature_max_C;
-  r.thermal.heat_capacity_J_per_K = t.heat_capacity_J_per_K;
-  r.thermal.heat_joule_J = t.heat_joule_J;
-  r.thermal.heat_stored_J = t.heat_stored_J;
-  r.thermal.heat_out_J = t.heat_out_J;
-  r.thermal.fan_on_s = t.fan_on_s;
-  r.thermal.outside_data_s = t.outside_data_s;
+  r.battery = BatteryExtremes(out.battery);
+  r.thermal = BatteryThermalResult(out.thermal);
   return r;
 }
 

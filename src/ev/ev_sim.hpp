@@ -20,6 +20,7 @@
 //      P_e = P_dis - P_reg -> SOC_{k+1}
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,16 +51,15 @@ struct SimOptions {
 // The pack's temperature over a run (issue 21, models/battery_thermal.hpp).
 // Heat balance: heat_joule_J = heat_stored_J + heat_out_J, with heat_stored_J
 // = C (T_end - T_start).
-struct BatteryThermalResult {
-  bool enabled = false;             // the thermal model ran (else the pack sat at temperature_start_C)
-  double ambient_C = 0;
-  double temperature_start_C = 0, temperature_end_C = 0, temperature_max_C = 0;
-  double heat_capacity_J_per_K = 0;  // C of the pack (0 without the model)
-  double heat_joule_J = 0;    // the cells' I^2 R_b over the run
-  double heat_stored_J = 0;   // C (T_end - T_start)
-  double heat_out_J = 0;      // to the ambient air (sum of the steps')
-  double fan_on_s = 0;        // time the cooling fan ran
-  double outside_data_s = 0;  // time the pack spent outside the cell data's temperatures (held at the end column)
+// The fields (plant_ev_thermal_result): enabled (1: the thermal model ran,
+// else the pack sat at temperature_start_C), ambient_C, temperature_start_C,
+// temperature_end_C, temperature_max_C, heat_capacity_J_per_K (C; 0 without
+// the model), heat_joule_J (the cells' I^2 R_b over the run), heat_stored_J,
+// heat_out_J (to the ambient air), fan_on_s, outside_data_s (time outside the
+// cell data's temperatures, held at the end column).
+struct BatteryThermalResult : plant_ev_thermal_result {
+  BatteryThermalResult() : plant_ev_thermal_result{} {}
+  explicit BatteryThermalResult(const plant_ev_thermal_result& t) : plant_ev_thermal_result(t) {}
 };
 
 // One stop of the reference: its final strictly decreasing run of samples
@@ -80,6 +80,13 @@ struct SimTrace {
   std::vector<double> time_s, speed_ref_kmh, speed_kmh, motor_torque_Nm, motor_speed_rpm, regen_force_N,
       friction_force_N, regen_limit_Nm, battery_power_W, battery_current_A, battery_voltage_V, soc_pct,
       battery_temperature_C;
+  // The columns in the order above: a row is pushed and reserved through them.
+  static constexpr std::size_t kColumns = 13;
+  std::array<std::vector<double>*, kColumns> columns() {
+    return {&time_s,          &speed_ref_kmh,     &speed_kmh,         &motor_torque_Nm, &motor_speed_rpm,
+            &regen_force_N,   &friction_force_N,  &regen_limit_Nm,    &battery_power_W, &battery_current_A,
+            &battery_voltage_V, &soc_pct,         &battery_temperature_C};
+  }
 };
 
 // The battery's extremes over a run and the time it spends above its charge
@@ -90,11 +97,12 @@ struct SimTrace {
 // exactly (its cells sit on it to 1e-12) is not counted for the round-off of
 // a step's mean speed.
 inline constexpr double kBatteryLimitTolerance = 1e-3;
-struct BatteryExtremes {
-  double charge_current_max_A = 0;    // largest charge current (magnitude, >= 0), A
-  double terminal_voltage_max_V = 0;  // highest terminal voltage, V
-  double over_charge_current_s = 0;   // time above charge_current_max_A, s
-  double over_voltage_s = 0;          // time above voltage_max_V, s
+// The fields (plant_ev_extremes): charge_current_max_A (largest charge
+// current, magnitude >= 0), terminal_voltage_max_V, over_charge_current_s
+// and over_voltage_s (time above charge_current_max_A / voltage_max_V).
+struct BatteryExtremes : plant_ev_extremes {
+  BatteryExtremes() : plant_ev_extremes{} {}
+  explicit BatteryExtremes(const plant_ev_extremes& e) : plant_ev_extremes(e) {}
 };
 
 // |heat_joule - heat_stored - heat_out| / the largest of the three (0 when all are 0).

@@ -12,15 +12,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "plant_inline.h"
 #include "plant_interp.h"
-
-/* The cursor's one-comparison step is inlined into each instantiation of a
- * simulation loop. */
-#if defined(__GNUC__)
-#define PLANT_CYCLE_INLINE inline __attribute__((always_inline))
-#else
-#define PLANT_CYCLE_INLINE inline
-#endif
 
 typedef struct {
   const double *time_s;    /* n, strictly increasing */
@@ -67,7 +60,9 @@ static inline void plant_cursor_init(plant_cycle_cursor *k, const plant_cycle *c
     if (c->grade_rad[i] != 0.0) k->flat = 0;
   k->tn = -HUGE_VAL; /* the first seek loads segment 0 */
 }
-static PLANT_CYCLE_INLINE void plant_cursor_seek(plant_cycle_cursor *k, double t) {
+/* Inlined into each loop: the common case (t inside the current segment) is
+ * one comparison. */
+static PLANT_ALWAYS_INLINE void plant_cursor_seek(plant_cycle_cursor *k, double t) {
   if (t < k->tn) k->f = (t - k->tj) * k->inv;
   else plant_cursor_seek_segment(k, t);
 }

@@ -40,18 +40,10 @@
 #include "plant_driver.h"
 #include "plant_ev.h"
 #include "plant_ev_ledger.h"
+#include "plant_inline.h"
 #include "plant_interp.h"
 #include "plant_motor.h"
 #include "plant_road.h"
-
-/* The loop and its small helpers are inlined into each instantiation (a
- * fixed pack, a pack that warms): GCC's own heuristics stop inlining them
- * once the loop is inlined twice. */
-#if defined(__GNUC__)
-#define PLANT_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define PLANT_ALWAYS_INLINE inline
-#endif
 
 /* The most steps a run may take (a step's sums stay exact far beyond). */
 #define PLANT_EV_SIM_MAX_STEPS 100000000.0
@@ -154,10 +146,7 @@ static inline void plant_ev_stop_cursor_init(plant_ev_stop_cursor *e, plant_ev_s
  * step is past the run stays open (plant_ev_stop_cursor_close). Out of
  * line: inlined, its few lines cost the step 7 % of its instructions in
  * registers (callgrind, calforge-rt on FTP-75). */
-#if defined(__GNUC__)
-__attribute__((noinline, unused)) /* unused: a file may include the loop without running it */
-#endif
-static void plant_ev_stop_events(plant_ev_stop_cursor *e, size_t k, double v, double m_eq, const plant_ev_sums *now) {
+static PLANT_NOINLINE PLANT_MAYBE_UNUSED void plant_ev_stop_events(plant_ev_stop_cursor *e, size_t k, double v, double m_eq, const plant_ev_sums *now) {
   while (k == e->k) {
     if (e->open) {
       plant_ev_close_stop(&e->stops[e->i], &e->at_start, now, e->dt);
@@ -272,15 +261,21 @@ static inline double plant_ev_discharge_power_limit(const plant_ev *p, double so
   return plant_ev_power_limit(p, plant_curve_value(p->battery_voc_V.v, 1, c),
                               plant_curve_value(p->battery_r_dis_ohm.v, 1, c));
 }
-/* No discharge limit can bind below this inverter power: interpolated values
- * stay within the breakpoints', and the limit falls with lower V_oc and
- * higher R, so the worst pair bounds it from below. */
+/* No discharge limit can bind below this inverter power: the pack at its
+ * one temperature as a single column of plant_pack_discharge_power_floor_W. */
 static inline double plant_ev_discharge_power_floor(const plant_ev *p) {
-  size_t i;
-  double voc_min = p->battery_voc_V.v[0], r_max = p->battery_r_dis_ohm.v[0];
-  for (i = 1; i < p->battery_voc_V.x.n; ++i) voc_min = voc_min < p->battery_voc_V.v[i] ? voc_min : p->battery_voc_V.v[i];
-  for (i = 1; i < p->battery_r_dis_ohm.x.n; ++i) r_max = r_max > p->battery_r_dis_ohm.v[i] ? r_max : p->battery_r_dis_ohm.v[i];
-  return plant_ev_power_limit(p, voc_min, r_max);
+  plant_pack_columns one;
+  one.t_C = &p->battery_temperature_C;
+  one.nt = 1;
+  one.soc = p->battery_voc_V.x.x;
+  one.ns = p->battery_voc_V.x.n;
+  one.voc_V = p->battery_voc_V.v;
+  one.r_dis_ohm = p->battery_r_dis_ohm.v;
+  one.r_chg_ohm = p->battery_r_chg_ohm.v;
+  one.capacity_Ah = &p->battery_capacity_Ah;
+  one.coulombic_eff = &p->battery_coulombic_eff;
+  return plant_pack_discharge_power_floor_W(&one, p->battery_connection_resistance_ohm, p->battery_voltage_min_V,
+                                            p->battery_discharge_current_max_A);
 }
 /* The battery step at the pack's fixed temperature: one SOC locate for V_oc
  * and R_b. */

@@ -27,6 +27,7 @@
 #include <math.h>
 
 #include "plant_genset.h"
+#include "plant_inline.h"
 #include "plant_rint.h"
 #include "plant_scooter.h"
 #include "plant_scooter_ledger.h"
@@ -36,11 +37,7 @@
  * function that holds the loop, GCC (12, -O3) scalarises the ledger's sums
  * and still stores every one of them back into the struct at each step: about
  * 30 instructions a step more (callgrind, bench_runtime / bench_ems). */
-#if defined(__GNUC__)
-#define PLANT_NOINLINE __attribute__((noinline))
-#else
-#define PLANT_NOINLINE
-#endif
+/* (PLANT_NOINLINE: plant_inline.h) */
 
 /* The Rint battery of the scooter, with the step's constants. */
 typedef struct {

@@ -1,11 +1,14 @@
 // The EV run loop both simulators share (src/plant/plant_ev_sim.h), run
 // directly on the thesis car: the stops it finds, a stop that spans the run
-// (its energies are the ledger's, exactly), and its instantiations (observed
-// or not, traced or not), which must give the same physics bit for bit.
+// (its energies are the ledger's, exactly), its instantiations (observed or
+// not, traced or not), which must give the same physics bit for bit, and its
+// battery step and discharge limit (SOC integration with coulombic
+// efficiency, P_max flagged and never NaN, the limit on current or voltage).
 #include "plant_ev_sim.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -134,6 +137,55 @@ TEST(PlantEvSim, ObservedTracedAndPlainRunsHaveTheSamePhysics) {
   // A traced run records every step (it takes the full step while standing).
   EXPECT_EQ(rows, traced.steps);
   EXPECT_EQ(limit_max, r.limit_Nm);
+}
+
+TEST(PlantEvSim, SocIntegratesCurrentWithCoulombicEfficiencyOnCharge) {
+  const BatteryPack& p = model().pack;
+  const plant_ev pv = ev_plant_view(model(), p);
+  plant_ev_hints h{};
+  const double soc = 0.7, dt = 1.0;
+  const plant_battery_step d = plant_ev_battery(&pv, soc, 20000.0, dt, &h);
+  EXPECT_GT(d.current_A, 0.0);
+  CF_EXPECT_CLOSE(d.soc_end, soc - d.current_A * dt / (3600.0 * p.capacity_Ah), 1e-15);
+  CF_EXPECT_CLOSE_REL(d.p_bus_W, 20000.0, 1e-12);
+  // Power identities of the step: EMF = terminal + I^2 R_b; terminal = bus + I^2 R_conn.
+  CF_EXPECT_CLOSE_REL(d.p_chemical_W, d.p_terminal_W + d.loss_internal_W, 1e-12);
+  CF_EXPECT_CLOSE_REL(d.p_terminal_W, d.p_bus_W + d.loss_connection_W, 1e-12);
+  EXPECT_EQ(d.r_ohm, p.r_dis_ohm.clamped(soc));
+  const plant_battery_step c = plant_ev_battery(&pv, soc, -20000.0, dt, &h);
+  EXPECT_LT(c.current_A, 0.0);
+  EXPECT_EQ(c.r_ohm, p.r_chg_ohm.clamped(soc));
+  CF_EXPECT_CLOSE(c.soc_end, soc - c.current_A * p.coulombic_eff * dt / (3600.0 * p.capacity_Ah), 1e-15);
+  CF_EXPECT_CLOSE_REL(c.p_stored_W, -c.voc_V * c.current_A * p.coulombic_eff, 1e-15);
+}
+
+TEST(PlantEvSim, BeyondPmaxDeliversPmaxFlaggedNeverNan) {
+  const BatteryPack& p = model().pack;
+  const plant_ev pv = ev_plant_view(model(), p);
+  plant_ev_hints h{};
+  const plant_battery_step b = plant_ev_battery(&pv, 0.5, 1e9, 0.01, &h);
+  EXPECT_TRUE(b.power_limited);
+  const double r = b.r_ohm + p.connection_resistance_ohm;
+  CF_EXPECT_CLOSE_REL(b.p_bus_W, b.voc_V * b.voc_V / (4 * r), 1e-12);
+  EXPECT_TRUE(std::isfinite(b.current_A) && std::isfinite(b.terminal_V) && std::isfinite(b.soc_end));
+}
+
+TEST(PlantEvSim, DischargeLimitHonoursCurrentAndVoltage) {
+  const BatteryPack& p = model().pack;
+  const plant_ev pv = ev_plant_view(model(), p);
+  plant_ev_hints h{};
+  for (double soc : {0.05, 0.5, 0.95}) {
+    const double lim = plant_ev_discharge_power_limit(&pv, soc, &h);
+    const plant_battery_step b = plant_ev_battery(&pv, soc, lim, 0.01, &h);
+    EXPECT_FALSE(b.power_limited);
+    EXPECT_LE(b.current_A, p.discharge_current_max_A * (1 + 1e-12)) << soc;
+    EXPECT_GE(b.terminal_V, p.voltage_min_V * (1 - 1e-12)) << soc;
+    // On one of the limits (not below both).
+    const bool on_current = std::fabs(b.current_A - p.discharge_current_max_A) < 1e-6;
+    const bool on_voltage = std::fabs(b.terminal_V - p.voltage_min_V) < 1e-6;
+    EXPECT_TRUE(on_current || on_voltage) << soc;
+    EXPECT_GE(lim, plant_ev_discharge_power_floor(&pv));
+  }
 }
 
 TEST(PlantEvSim, RefusesWhatItCannotRun) {
