@@ -27,6 +27,17 @@ double round_to(double v, double per) { return std::round(v * per) / per; }
 double r_J(double v) { return round_to(v, 1e3); }
 double r_pct(double v) { return round_to(v, 1e6); }
 
+// A row's battery extremes (SPEC A.11 item 4), each with its limit beside it
+// when `e` is given.
+void put_battery(nlohmann::ordered_json& row, const BatteryExtremes& b, const EvExperiments* e) {
+  row["charge_current_max_A"] = round_to(b.charge_current_max_A, 1e6);
+  if (e) row["charge_current_limit_A"] = e->charge_current_limit_A;
+  row["terminal_voltage_max_V"] = round_to(b.terminal_voltage_max_V, 1e6);
+  if (e) row["voltage_limit_V"] = e->voltage_limit_V;
+  row["over_charge_current_s"] = round_to(b.over_charge_current_s, 1e6);
+  row["over_voltage_s"] = round_to(b.over_voltage_s, 1e6);
+}
+
 // Right-aligned cell of width w.
 std::string cell(const std::string& s, std::size_t w) { return s.size() >= w ? s : std::string(w - s.size(), ' ') + s; }
 std::string kj(double J) { return fixed(J / 1000.0, 2) + " kJ"; }
@@ -219,12 +230,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
       row["limit"] = r == &tv.table ? "regen_table" : "generating_curve";
       row["e_reg_J"] = r_J(r->ledger.e_reg_J);
       row["err_pct"] = r_pct(r->ledger.err_pct());
-      row["charge_current_max_A"] = round_to(r->battery.charge_current_max_A, 1e6);
-      row["charge_current_limit_A"] = e.charge_current_limit_A;
-      row["terminal_voltage_max_V"] = round_to(r->battery.terminal_voltage_max_V, 1e6);
-      row["voltage_limit_V"] = e.voltage_limit_V;
-      row["over_charge_current_s"] = round_to(r->battery.over_charge_current_s, 1e6);
-      row["over_voltage_s"] = round_to(r->battery.over_voltage_s, 1e6);
+      put_battery(row, r->battery, &e);
       row["speed_error_max_kmh"] = r_pct(r->speed_error_max_mps * kKmh);
       j["table_value"].push_back(row);
     }
@@ -245,10 +251,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
     row["e_battery_in_J"] = r_J(r.ledger.e_battery_in_J);
     row["e_battery_i2r_loss_J"] = r_J(r.ledger.e_i2r_loss_J);
     row["soc_end_pct"] = round_to(r.soc_end * 100.0, 1e9);
-    row["charge_current_max_A"] = round_to(r.battery.charge_current_max_A, 1e6);
-    row["terminal_voltage_max_V"] = round_to(r.battery.terminal_voltage_max_V, 1e6);
-    row["over_charge_current_s"] = round_to(r.battery.over_charge_current_s, 1e6);
-    row["over_voltage_s"] = round_to(r.battery.over_voltage_s, 1e6);
+    put_battery(row, r.battery, nullptr);
     row["battery_temperature_start_C"] = round_to(r.thermal.temperature_start_C, 1e9);
     row["battery_temperature_end_C"] = round_to(r.thermal.temperature_end_C, 1e9);
     row["battery_temperature_max_C"] = round_to(r.thermal.temperature_max_C, 1e9);
@@ -271,12 +274,7 @@ nlohmann::ordered_json ev_experiments_json(const EvExperiments& e) {
       row["limit"] = r == &tv.table ? "3-D table" : "plane at " + num(e.table_temperature_C) + " C";
       row["e_reg_J"] = r_J(r->ledger.e_reg_J);
       row["e_battery_in_J"] = r_J(r->ledger.e_battery_in_J);
-      row["charge_current_max_A"] = round_to(r->battery.charge_current_max_A, 1e6);
-      row["charge_current_limit_A"] = e.charge_current_limit_A;
-      row["terminal_voltage_max_V"] = round_to(r->battery.terminal_voltage_max_V, 1e6);
-      row["voltage_limit_V"] = e.voltage_limit_V;
-      row["over_charge_current_s"] = round_to(r->battery.over_charge_current_s, 1e6);
-      row["over_voltage_s"] = round_to(r->battery.over_voltage_s, 1e6);
+      put_battery(row, r->battery, &e);
       row["battery_temperature_end_C"] = round_to(r->thermal.temperature_end_C, 1e9);
       j["temperature_axis_value"].push_back(row);
     }
