@@ -10,20 +10,35 @@
 # of the modules it links. An upward include (models including ev/..., regen
 # including export/...) therefore fails to compile: "No such file".
 
+# cf_c99_library(<folder>): the static library cf_<folder> from src/<folder>/*.c,
+# strict C99, its headers reached by their plain names ("cf_lut.h").
+function(cf_c99_library folder)
+  file(GLOB _s CONFIGURE_DEPENDS ${folder}/*.c)
+  add_library(cf_${folder} STATIC ${_s})
+  target_include_directories(cf_${folder} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+  target_compile_options(cf_${folder} PRIVATE -Wall -Wextra -Werror -pedantic)
+  set_target_properties(cf_${folder} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_link_libraries(cf_${folder} PUBLIC m)
+endfunction()
+
 # ---- C99 runtime: the ECU-side logic, no C++ ---------------------------------
-file(GLOB CF_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.c)
-add_library(cf_runtime STATIC ${CF_RUNTIME_SOURCES})
-target_include_directories(cf_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/runtime)
-target_compile_options(cf_runtime PRIVATE -Wall -Wextra -Werror -pedantic)
-set_target_properties(cf_runtime PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_runtime PUBLIC m)
+cf_c99_library(runtime)
+# The simulators' build (runtime/cf_real.h): calforge and calforge-rt compute
+# in double. An ECU compiles the same sources without it (float); the checks
+# under tests/runtime_checks and tests/fuzz build that float runtime.
+target_compile_definitions(cf_runtime PUBLIC CF_REAL_DOUBLE)
 
 # ---- plant kernels: C99 static inline headers, the one home of each equation --
 # (src/plant/README.md). Header only; the C++ models and calforge-rt include
 # them as "plant_<name>.h".
 add_library(cf_plant INTERFACE)
 target_include_directories(cf_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/plant)
-target_link_libraries(cf_plant INTERFACE m)
+target_link_libraries(cf_plant INTERFACE cf_runtime m)  # plant_ev.h holds the runtime's blend params
+
+# ---- formats: calforge's own file formats in C99, read once for calforge and
+# calforge-rt (src/formats/README.md). Below core, over the plant kernels.
+cf_c99_library(formats)
+target_link_libraries(cf_formats PUBLIC cf_plant)  # the grade's conversion (plant_road.h)
 
 # ---- the C++ toolchain: one static library per module ------------------------
 set(CF_MODULE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/module_include)
@@ -48,7 +63,7 @@ endfunction()
 # core: lookups, units, errors, config reader, cycles, TableSet, HDF5 io,
 # provenance, progress, the RAII NLopt problem. The generated version header
 # and HDF5 are its own.
-cf_module(core DEPS cf_plant cf_runtime ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
+cf_module(core DEPS cf_plant cf_runtime cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
           tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads NLopt::nlopt)
 target_include_directories(cf_core PUBLIC ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_core PUBLIC ${HDF5_DEFINITIONS})
@@ -61,7 +76,7 @@ cf_module(ems DEPS cf_models NLopt::nlopt nlohmann_json::nlohmann_json)
 cf_module(export DEPS cf_core LibXml2::LibXml2 PkgConfig::LIBELF)
 # The runtime files a generated C header needs, embedded in calforge so that
 # every C export writes them beside the header (export/c_runtime_files.hpp).
-set(CF_EMITTED_RUNTIME cf_lut.h cf_lut.c)
+set(CF_EMITTED_RUNTIME cf_real.h cf_lut.h cf_lut.c)
 set(_cf_rt_inc ${CMAKE_BINARY_DIR}/generated/export/c_runtime_files.inc)
 list(TRANSFORM CF_EMITTED_RUNTIME PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/runtime/ OUTPUT_VARIABLE _cf_rt_deps)
 string(REPLACE ";" "," _cf_rt_files "${CF_EMITTED_RUNTIME}")

@@ -1,6 +1,6 @@
 /* calforge-rt: the data of one runtime run — the ECU's regen table (as the
  * ECU holds it: single-precision floats, bound through the runtime's
- * cf_table2) and the plant (SPEC A.1-A.6: car, driver, friction brake,
+ * cf_table2 and interpolated in its cf_real) and the plant (SPEC A.1-A.6: car, driver, friction brake,
  * motor, Rint battery) in double precision, the numbers of the C++ models.
  *
  * Plain C99. The structs only point at arrays; whoever loads the model

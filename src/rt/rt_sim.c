@@ -7,7 +7,7 @@
 
 /* The run is the shared loop (src/plant/plant_ev_sim.h), not observed (the
  * plant tables carry no charge limits, and the runtime prints no trace); this
- * file gives it the ECU's view: the regen limit from the flashed float
+ * file gives it the ECU's view: the regen limit from the flashed float32
  * table, and the plant as the table file or the compiled-in headers hold it. */
 
 static plant_cycle rt_plant_cycle(const rt_cycle *c) {
@@ -29,16 +29,17 @@ double rt_top_speed_mps(const plant_ev *p) {
   return plant_vehicle_speed_mps(w->x[w->n - 1], p->gear_ratio, p->wheel_radius_m);
 }
 
-/* The ECU's lookups: float table, float query, as flashed. */
+/* The ECU's lookups over the flashed float32 table, in the runtime's cf_real
+ * (double in this, the simulators' build: runtime/cf_real.h). */
 static double rt_limit_2d(void *ctx, double soc, double w, double battery_C) {
-  const float lim = cf_table2_lookup((const cf_table2 *)ctx, (float)(soc * 100.0), (float)(w * (1.0 / RT_RPM_TO_RAD_PER_S)));
+  const cf_real lim = cf_table2_lookup((const cf_table2 *)ctx, soc * 100.0, w * (1.0 / RT_RPM_TO_RAD_PER_S));
   (void)battery_C;
-  return lim > 0.0f ? (double)lim : 0.0;
+  return lim > 0.0 ? lim : 0.0;
 }
 static double rt_limit_3d(void *ctx, double soc, double w, double battery_C) {
-  const float lim = cf_table3_lookup((const cf_table3 *)ctx, (float)battery_C, (float)(soc * 100.0),
-                                     (float)(w * (1.0 / RT_RPM_TO_RAD_PER_S)));
-  return lim > 0.0f ? (double)lim : 0.0;
+  const cf_real lim =
+      cf_table3_lookup((const cf_table3 *)ctx, battery_C, soc * 100.0, w * (1.0 / RT_RPM_TO_RAD_PER_S));
+  return lim > 0.0 ? lim : 0.0;
 }
 
 /* The pack over temperature: the columns of the plant tables (plant_battery.h). */

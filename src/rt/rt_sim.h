@@ -1,7 +1,7 @@
 /* calforge-rt: the EV forward simulation (SPEC A.2-A.7) over the runtime:
  * the loop of src/plant/plant_ev_sim.h, the one the C++ simulator runs,
- * with the regen limit looked up in the ECU's float table (cf_table2 /
- * cf_table3) and the brakes blended by cf_regen_blend, the code an ECU runs.
+ * with the regen limit looked up in the ECU's float32 table (cf_table2 /
+ * cf_table3, computing in the runtime's cf_real) and the brakes blended by cf_regen_blend, the code an ECU runs.
  *
  * No heap: the caller passes a buffer for the cycle's stops.
  */

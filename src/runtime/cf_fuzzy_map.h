@@ -17,8 +17,10 @@
  * the battery power P_ba in kW (> 0: the battery discharges). The generator
  * is then commanded P_re = P_m - P_ba (see calforge's docs/physics.md).
  *
- * Precision: double throughout (the offline simulator and the rule/map
- * equivalence test need 1e-12; an ECU port to float loses ~1e-7 relative).
+ * Precision: cf_real throughout (cf_real.h), the peaks and the map included:
+ * float on an ECU (~1e-7 relative against double), double in calforge's
+ * simulators, whose rule/map equivalence test asks 1e-12 and whose tuner
+ * compares runs that differ in the 7th digit.
  *
  * Layout: map_kW[s * CF_FUZZY_PM_SETS + p] is the consequent at
  * (soc_peaks_pct[s], pm_peaks_kW[p]): the SECOND axis varies fastest, as in
@@ -27,6 +29,7 @@
 #ifndef CF_FUZZY_MAP_H
 #define CF_FUZZY_MAP_H
 
+#include "cf_real.h"
 #include "cf_status.h"
 
 #ifdef __cplusplus
@@ -38,12 +41,12 @@ extern "C" {
 #define CF_FUZZY_MAP_SIZE (CF_FUZZY_SOC_SETS * CF_FUZZY_PM_SETS)
 
 typedef struct {
-  double soc_peaks_pct[CF_FUZZY_SOC_SETS];
-  double pm_peaks_kW[CF_FUZZY_PM_SETS];
-  double map_kW[CF_FUZZY_MAP_SIZE];
+  cf_real soc_peaks_pct[CF_FUZZY_SOC_SETS];
+  cf_real pm_peaks_kW[CF_FUZZY_PM_SETS];
+  cf_real map_kW[CF_FUZZY_MAP_SIZE];
   /* 1 / (peak[i+1] - peak[i]), filled by bind. */
-  double soc_inv_width[CF_FUZZY_SOC_SETS - 1];
-  double pm_inv_width[CF_FUZZY_PM_SETS - 1];
+  cf_real soc_inv_width[CF_FUZZY_SOC_SETS - 1];
+  cf_real pm_inv_width[CF_FUZZY_PM_SETS - 1];
 } cf_fuzzy_map;
 
 /* Checks and copies the 7 SOC peaks (%), the 6 P_m peaks (kW) and the 42 map
@@ -51,12 +54,12 @@ typedef struct {
  * problem (cf_status.h, named by cf_strerror): CF_ERR_NULL, CF_ERR_AXIS_NONFINITE
  * or CF_ERR_AXIS_ORDER (SOC peaks checked before P_m peaks),
  * CF_ERR_VALUE_NONFINITE (a map value); on error *m is left unchanged. */
-int cf_fuzzy_map_bind(cf_fuzzy_map *m, const double *soc_peaks_pct, const double *pm_peaks_kW,
-                      const double *map_kW);
+int cf_fuzzy_map_bind(cf_fuzzy_map *m, const cf_real *soc_peaks_pct, const cf_real *pm_peaks_kW,
+                      const cf_real *map_kW);
 
 /* P_ba (kW) at (soc_pct, pm_kW); both inputs clamped to the end peaks first
  * (the end sets are shoulders). A NaN input returns NaN. m must be bound. */
-double cf_fuzzy_map_eval(const cf_fuzzy_map *m, double soc_pct, double pm_kW);
+cf_real cf_fuzzy_map_eval(const cf_fuzzy_map *m, cf_real soc_pct, cf_real pm_kW);
 
 #ifdef __cplusplus
 }

@@ -26,8 +26,7 @@
  * output the manager asks for), times in s. The caller clamps the request
  * into the generator's range [P_min, P_max] while it is on.
  *
- * Precision: double throughout, as cf_fuzzy_map (the rule/map equivalence
- * test needs 1e-12).
+ * Precision: cf_real throughout, as cf_fuzzy_map (cf_real.h).
  */
 #ifndef CF_FUZZY_STATE_H
 #define CF_FUZZY_STATE_H
@@ -42,14 +41,14 @@ extern "C" {
 typedef struct {
   cf_fuzzy_map off; /* P_ba (kW) used while the generator is off */
   cf_fuzzy_map on;  /* P_ba (kW) used while it runs */
-  double p_start_kW;    /* start when the off-map asks for P_re >= this */
-  double p_stop_kW;     /* stop when the on-map asks for P_re < this ... */
-  double min_on_time_s; /* ... and the generator has run at least this long (>= 0) */
+  cf_real p_start_kW;    /* start when the off-map asks for P_re >= this */
+  cf_real p_stop_kW;     /* stop when the on-map asks for P_re < this ... */
+  cf_real min_on_time_s; /* ... and the generator has run at least this long (>= 0) */
 } cf_fuzzy_state;
 
 typedef struct {
   int on;           /* 1: the manager holds the generator on */
-  double on_time_s; /* time it has held it on since the start, s */
+  cf_real on_time_s; /* time it has held it on since the start, s */
 } cf_fuzzy_state_mem;
 
 /* Checks and copies the 7 SOC peaks (%), the 6 P_m peaks (kW), the two maps
@@ -58,9 +57,9 @@ typedef struct {
  * of cf_fuzzy_map_bind (off map checked first); CF_ERR_BADPARAM when a
  * threshold is not finite or min_on_time_s is not finite and >= 0. On error
  * *s is left unchanged. */
-int cf_fuzzy_state_bind(cf_fuzzy_state *s, const double *soc_peaks_pct, const double *pm_peaks_kW,
-                        const double *off_map_kW, const double *on_map_kW, double p_start_kW, double p_stop_kW,
-                        double min_on_time_s);
+int cf_fuzzy_state_bind(cf_fuzzy_state *s, const cf_real *soc_peaks_pct, const cf_real *pm_peaks_kW,
+                        const cf_real *off_map_kW, const cf_real *on_map_kW, cf_real p_start_kW, cf_real p_stop_kW,
+                        cf_real min_on_time_s);
 
 /* The state machine alone, what cf_fuzzy_state_step does after its map
  * lookup: p_re_kW is the request the map of the present state (g->on) asks
@@ -70,8 +69,8 @@ int cf_fuzzy_state_bind(cf_fuzzy_state *s, const double *soc_peaks_pct, const do
  * decision is off). No checks: *g valid, the numbers finite, dt_s > 0.
  * calforge's rule-form reference (ems/fuzzy_state.hpp) calls it too, so the
  * state machine is written once. */
-double cf_fuzzy_state_advance(double p_start_kW, double p_stop_kW, double min_on_time_s, cf_fuzzy_state_mem *g,
-                              double p_re_kW, double dt_s);
+cf_real cf_fuzzy_state_advance(cf_real p_start_kW, cf_real p_stop_kW, cf_real min_on_time_s, cf_fuzzy_state_mem *g,
+                              cf_real p_re_kW, cf_real dt_s);
 
 /* The state at the start of a run: on (1) or off (0), on for no time yet. */
 void cf_fuzzy_state_reset(cf_fuzzy_state_mem *g, int on);
@@ -81,8 +80,8 @@ void cf_fuzzy_state_reset(cf_fuzzy_state_mem *g, int on);
  * the decision is off) to *p_re_kW. Returns CF_OK; CF_ERR_NULL; or
  * CF_ERR_BADINPUT when an input is not finite or dt_s is not > 0, in which
  * case *g is unchanged and *p_re_kW is 0. */
-int cf_fuzzy_state_step(const cf_fuzzy_state *s, cf_fuzzy_state_mem *g, double soc_pct, double pm_kW, double dt_s,
-                        double *p_re_kW);
+int cf_fuzzy_state_step(const cf_fuzzy_state *s, cf_fuzzy_state_mem *g, cf_real soc_pct, cf_real pm_kW, cf_real dt_s,
+                        cf_real *p_re_kW);
 
 #ifdef __cplusplus
 }

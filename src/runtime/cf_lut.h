@@ -21,33 +21,39 @@
  * implicitly) and the const volatile calibration records of a _calib.h
  * (read as volatile, every call, with no cast that drops the qualifier:
  * MISRA C:2012 rule 11.8). Each element is read once per call.
+ *
+ * Precision (cf_real.h): the arrays are float32 in every build (calibration
+ * memory); queries, interpolation and results are cf_real (float on an ECU,
+ * double in calforge's simulators).
  */
 #ifndef CF_LUT_H
 #define CF_LUT_H
 
 #include <stddef.h>
 
+#include "cf_real.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* Linear interpolation of y over breakpoints x (n >= 1), clamped at the ends. */
-float cf_lut1(const volatile float *x, size_t n, const volatile float *y, float xq);
+cf_real cf_lut1(const volatile float *x, size_t n, const volatile float *y, cf_real xq);
 
 /* Bilinear interpolation of z over (x, y), clamped at the edges. */
-float cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
-              const volatile float *z, float xq, float yq);
+cf_real cf_lut2(const volatile float *x, size_t nx, const volatile float *y, size_t ny,
+                const volatile float *z, cf_real xq, cf_real yq);
 
 /* Trilinear interpolation of w over (x, y, z), clamped at the edges: the
  * bilinear lookups (cf_lut2) of the planes x[ix] and x[ix+1], blended in x,
  * so on an x breakpoint it is cf_lut2 of that plane bit for bit. */
-float cf_lut3(const volatile float *x, size_t nx, const volatile float *y, size_t ny, const volatile float *z,
-              size_t nz, const volatile float *w, float xq, float yq, float zq);
+cf_real cf_lut3(const volatile float *x, size_t nx, const volatile float *y, size_t ny, const volatile float *z,
+                size_t nz, const volatile float *w, cf_real xq, cf_real yq, cf_real zq);
 
 /* Index i of the interval [x[i], x[i+1]] holding xq (0 <= i <= n-2, clamped),
  * and the fraction f in [0, 1] of xq within it. For n <= 1 or x == NULL:
  * i = 0, f = 0. f may be NULL. */
-size_t cf_lut_locate(const volatile float *x, size_t n, float xq, float *f);
+size_t cf_lut_locate(const volatile float *x, size_t n, cf_real xq, cf_real *f);
 
 #ifdef __cplusplus
 }

@@ -5,6 +5,9 @@
  * structs. The offline simulator (src/ev/) calls exactly this code, so an
  * offline result is a runtime result.
  *
+ * Precision: cf_real (cf_real.h): float on an ECU, double in calforge's
+ * simulators.
+ *
  * Units: forces in N at the wheels (whole car), torques in N*m at the motor
  * shaft, as MAGNITUDES (>= 0, braking), times in s, pedal as a fraction in
  * [0, 1].
@@ -37,6 +40,7 @@
 
 #include <stddef.h>
 
+#include "cf_real.h"
 #include "cf_status.h"
 
 #ifdef __cplusplus
@@ -63,44 +67,44 @@ typedef enum { CF_PASSIVE_SHARE = 0, CF_PASSIVE_CURVE = 1 } cf_passive_model_t;
  * (P_shaft = eta * P_wheel), so a motor braking torque tau (magnitude) holds
  * the car back with F = tau * n / (R_w * eta). Returns n / (R_w * eta), the
  * wheel force per N*m of regen torque (N per N*m); 0 for invalid arguments. */
-double cf_regen_force_per_torque(double gear_ratio, double wheel_radius_m, double efficiency);
+cf_real cf_regen_force_per_torque(cf_real gear_ratio, cf_real wheel_radius_m, cf_real efficiency);
 
 typedef struct {
   cf_braking_t strategy;
   cf_passive_model_t passive_model; /* passive only: share or curve */
-  double passive_regen_share;       /* BPR_p in [0, 1] (passive share model) */
+  cf_real passive_regen_share;       /* BPR_p in [0, 1] (passive share model) */
   /* Pedal -> friction force curve, already scaled (friction_scale applied):
    * n points, pedal strictly increasing in [0, 1], forces >= 0 N. Linear
    * between points, clamped at the ends. Used by the passive curve model
    * only; always checked. */
   size_t curve_n;
-  double curve_pedal[CF_BLEND_CURVE_MAX];
-  double curve_force_N[CF_BLEND_CURVE_MAX];
-  double friction_capacity_N;   /* > 0: most force the friction brake gives */
-  double sample_time_s;         /* > 0: regen command sample period (0.2 s) */
-  double torque_rate_limit_Nm;  /* > 0: most change of the command per sample */
-  double force_per_torque;      /* > 0: cf_regen_force_per_torque() of the car */
+  cf_real curve_pedal[CF_BLEND_CURVE_MAX];
+  cf_real curve_force_N[CF_BLEND_CURVE_MAX];
+  cf_real friction_capacity_N;   /* > 0: most force the friction brake gives */
+  cf_real sample_time_s;         /* > 0: regen command sample period (0.2 s) */
+  cf_real torque_rate_limit_Nm;  /* > 0: most change of the command per sample */
+  cf_real force_per_torque;      /* > 0: cf_regen_force_per_torque() of the car */
 } cf_blend_params;
 
 typedef struct {
-  double since_sample_s; /* time since the last sample */
-  double held_Nm;        /* the held command tau(k) */
-  double applied_Nm;     /* the torque applied at the last call */
+  cf_real since_sample_s; /* time since the last sample */
+  cf_real held_Nm;        /* the held command tau(k) */
+  cf_real applied_Nm;     /* the torque applied at the last call */
   int sampled;           /* 0 until the first sample */
 } cf_blend_state;
 
 typedef struct {
-  double pedal;                /* brake pedal, [0, 1] */
-  double brake_force_cmd_N;    /* total braking-force demand F_cmd >= 0 */
-  double regen_torque_max_Nm;  /* table limit tau*(SOC, speed) >= 0 */
-  double dt_s;                 /* time since the previous call, > 0 */
+  cf_real pedal;                /* brake pedal, [0, 1] */
+  cf_real brake_force_cmd_N;    /* total braking-force demand F_cmd >= 0 */
+  cf_real regen_torque_max_Nm;  /* table limit tau*(SOC, speed) >= 0 */
+  cf_real dt_s;                 /* time since the previous call, > 0 */
 } cf_blend_input;
 
 typedef struct {
-  double regen_torque_Nm;   /* applied regen torque (magnitude) */
-  double regen_force_N;     /* regen_torque_Nm * force_per_torque */
-  double friction_force_N;  /* friction brake force */
-  double request_Nm;        /* what demand and table allow now, min(F_reg,cmd / k, tau*) */
+  cf_real regen_torque_Nm;   /* applied regen torque (magnitude) */
+  cf_real regen_force_N;     /* regen_torque_Nm * force_per_torque */
+  cf_real friction_force_N;  /* friction brake force */
+  cf_real request_Nm;        /* what demand and table allow now, min(F_reg,cmd / k, tau*) */
   int sampled_now;          /* 1 if this call took a sample */
 } cf_blend_output;
 
@@ -113,7 +117,7 @@ void cf_blend_reset(cf_blend_state *s);
 /* Friction force of the (scaled) curve at a pedal position, clamped to the
  * capacity. 0 for a NULL or malformed (curve_n outside 1..CF_BLEND_CURVE_MAX)
  * parameter struct: never reads outside the curve arrays. */
-double cf_blend_friction_force(const cf_blend_params *p, double pedal);
+cf_real cf_blend_friction_force(const cf_blend_params *p, cf_real pedal);
 
 /* One call per control step. The first call samples. On an error code the
  * state is left unchanged and *out is zeroed. */

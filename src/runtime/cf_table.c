@@ -13,13 +13,10 @@
 /* C99's isfinite: a classification macro (no libm call). */
 static int cf_finite_f(float x) { return isfinite(x) ? 1 : 0; }
 
-/* The two-weight interpolation of cf_lut.c (exact at f = 0 and 1). */
-static float cf_lerp2(float a, float b, float f) { return ((1.0f - f) * a) + (f * b); }
-
 static void cf_axis_clear(cf_table_axis *a) {
   a->x = NULL;
   a->n = 0u;
-  a->inv_step = 0.0f;
+  a->inv_step = CF_REAL_C(0.0);
 }
 
 /* A checked axis: notes whether its steps are equal to within 1e-4 of a step
@@ -28,18 +25,19 @@ static void cf_axis_set(cf_table_axis *a, const float *x, size_t n) {
   int uniform = (n >= 2u) ? 1 : 0;
   a->x = x;
   a->n = n;
-  a->inv_step = 0.0f;
+  a->inv_step = CF_REAL_C(0.0);
   if (uniform != 0) {
-    const float step = (x[n - 1u] - x[0]) / (float)(n - 1u);
+    const cf_real step = ((cf_real)x[n - 1u] - (cf_real)x[0]) / (cf_real)(n - 1u);
     size_t i;
     for (i = 1u; (i < n) && (uniform != 0); ++i) {
-      const float d = (x[i] - x[i - 1u]) - step;
-      if (((d > 0.0f) ? d : -d) > (1e-4f * step)) {
+      const cf_real d = ((cf_real)x[i] - (cf_real)x[i - 1u]) - step;
+      if (((d > CF_REAL_C(0.0)) ? d : -d) > (CF_REAL_C(1e-4) * step)) {
         uniform = 0;
       }
     }
-    if ((uniform != 0) && (step > 0.0f) && ((1.0f / step) > 0.0f) && isfinite(1.0f / step)) {
-      a->inv_step = 1.0f / step;
+    if ((uniform != 0) && (step > CF_REAL_C(0.0)) && ((CF_REAL_C(1.0) / step) > CF_REAL_C(0.0)) &&
+        isfinite(CF_REAL_C(1.0) / step)) {
+      a->inv_step = CF_REAL_C(1.0) / step;
     }
   }
 }
@@ -48,22 +46,22 @@ static void cf_axis_set(cf_table_axis *a, const float *x, size_t n) {
  * guess (xq - x0) * inv_step is within one interval of the answer; the two
  * loops move it onto the interval with x[i] <= xq < x[i+1] against the stored
  * breakpoints, which is exactly what the binary search finds. */
-static inline size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) {
+static inline size_t cf_axis_locate(const cf_table_axis *a, cf_real xq, cf_real *f) {
   const float *x = a->x;
   const size_t n = a->n;
   size_t i = 0u;
-  float frac = 0.0f;
+  cf_real frac = CF_REAL_C(0.0);
   if ((n < 2u) || !(xq > x[0])) {
     /* first point (also NaN) */
   } else if (xq >= x[n - 1u]) {
     i = n - 2u;
-    frac = 1.0f;
-  } else if (a->inv_step > 0.0f) {
+    frac = CF_REAL_C(1.0);
+  } else if (a->inv_step > CF_REAL_C(0.0)) {
     /* g is in [0, n-1] up to rounding; n <= CF_TABLE_AXIS_MAX fits a long,
      * and the conversions go through the signed type because unsigned
      * <-> float conversions cost a dozen instructions on x86-64. */
-    const float g = (xq - x[0]) * a->inv_step;
-    const float last = (float)(long)(n - 2u);
+    const cf_real g = (xq - (cf_real)x[0]) * a->inv_step;
+    const cf_real last = (cf_real)(long)(n - 2u);
     i = (g < last) ? (size_t)(long)g : (n - 2u);
     while ((i > 0u) && (xq < x[i])) {
       --i;
@@ -71,7 +69,10 @@ static inline size_t cf_axis_locate(const cf_table_axis *a, float xq, float *f) 
     while ((i < (n - 2u)) && (xq >= x[i + 1u])) {
       ++i;
     }
-    frac = (xq - x[i]) / (x[i + 1u] - x[i]);
+    {
+      const cf_real x0 = x[i]; /* as cf_lut_locate forms it */
+      frac = (xq - x0) / ((cf_real)x[i + 1u] - x0);
+    }
   } else {
     i = cf_lut_locate(x, n, xq, &frac);
   }
@@ -203,31 +204,31 @@ int cf_table2_check(const cf_table2 *t) {
   return rc;
 }
 
-float cf_table1_lookup(const cf_table1 *t, float xq) {
-  float r = 0.0f;
+cf_real cf_table1_lookup(const cf_table1 *t, cf_real xq) {
+  cf_real r = CF_REAL_C(0.0);
   if (cf_table1_check(t) == CF_OK) {
-    float f;
+    cf_real f;
     const size_t i = cf_axis_locate(&t->x, xq, &f);
-    r = (t->x.n < 2u) ? t->v[0] : cf_lerp2(t->v[i], t->v[i + 1u], f);
+    r = (t->x.n < 2u) ? t->v[0] : cf_lerp(t->v[i], t->v[i + 1u], f);
   }
   return r;
 }
 
 /* The bilinear lookup of the plane starting at z (ny * nz values, z
  * fastest) at the located (iy, fy), (iz, fz). */
-static float cf_plane_lookup(const float *p, size_t ny, size_t nz, size_t iy, float fy, size_t iz, float fz) {
+static cf_real cf_plane_lookup(const float *p, size_t ny, size_t nz, size_t iy, cf_real fy, size_t iz, cf_real fz) {
   const size_t iy1 = ((ny > 1u) ? (iy + 1u) : iy);
   const size_t iz1 = ((nz > 1u) ? (iz + 1u) : iz);
   const size_t row0 = iy * nz;
   const size_t row1 = iy1 * nz;
-  return cf_lerp2(cf_lerp2(p[row0 + iz], p[row0 + iz1], fz), cf_lerp2(p[row1 + iz], p[row1 + iz1], fz), fy);
+  return cf_lerp(cf_lerp(p[row0 + iz], p[row0 + iz1], fz), cf_lerp(p[row1 + iz], p[row1 + iz1], fz), fy);
 }
 
-float cf_table2_lookup(const cf_table2 *t, float xq, float yq) {
-  float r = 0.0f;
+cf_real cf_table2_lookup(const cf_table2 *t, cf_real xq, cf_real yq) {
+  cf_real r = CF_REAL_C(0.0);
   if (cf_table2_check(t) == CF_OK) {
-    float fx;
-    float fy;
+    cf_real fx;
+    cf_real fy;
     const size_t ix = cf_axis_locate(&t->x, xq, &fx);
     const size_t iy = cf_axis_locate(&t->y, yq, &fy);
     r = cf_plane_lookup(t->z, t->x.n, t->y.n, ix, fx, iy, fy);
@@ -296,12 +297,12 @@ int cf_table3_check(const cf_table3 *t) {
  * with the two-weight lerp; at fx = 0 the blend returns the first plane's
  * value exactly, so on an x breakpoint this is cf_table2_lookup of that
  * plane bit for bit. */
-float cf_table3_lookup(const cf_table3 *t, float xq, float yq, float zq) {
-  float r = 0.0f;
+cf_real cf_table3_lookup(const cf_table3 *t, cf_real xq, cf_real yq, cf_real zq) {
+  cf_real r = CF_REAL_C(0.0);
   if (cf_table3_check(t) == CF_OK) {
-    float fx;
-    float fy;
-    float fz;
+    cf_real fx;
+    cf_real fy;
+    cf_real fz;
     const size_t ny = t->y.n;
     const size_t nz = t->z.n;
     const size_t ix = cf_axis_locate(&t->x, xq, &fx);
@@ -310,7 +311,7 @@ float cf_table3_lookup(const cf_table3 *t, float xq, float yq, float zq) {
     const size_t ix1 = ((t->x.n > 1u) ? (ix + 1u) : ix);
     const float *p0 = &t->w[ix * ny * nz];
     const float *p1 = &t->w[ix1 * ny * nz];
-    r = cf_lerp2(cf_plane_lookup(p0, ny, nz, iy, fy, iz, fz), cf_plane_lookup(p1, ny, nz, iy, fy, iz, fz), fx);
+    r = cf_lerp(cf_plane_lookup(p0, ny, nz, iy, fy, iz, fz), cf_plane_lookup(p1, ny, nz, iy, fy, iz, fz), fx);
   }
   return r;
 }

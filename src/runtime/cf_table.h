@@ -21,12 +21,16 @@
  * x speed). The 3-D lookup is trilinear: the bilinear lookups of the two
  * neighbouring x planes, blended in x, so on an x breakpoint it is the 2-D
  * lookup of that plane bit for bit.
+ *
+ * Precision (cf_real.h): the bound arrays are float32 (calibration memory, as
+ * flashed) in every build; queries, interpolation and results are cf_real.
  */
 #ifndef CF_TABLE_H
 #define CF_TABLE_H
 
 #include <stddef.h>
 
+#include "cf_real.h"
 #include "cf_status.h"
 
 #ifdef __cplusplus
@@ -44,7 +48,7 @@ extern "C" {
 typedef struct {
   const float *x; /* n breakpoints */
   size_t n;
-  float inv_step; /* (n - 1) / (x[n-1] - x[0]) on a uniform axis, else 0 */
+  cf_real inv_step; /* (n - 1) / (x[n-1] - x[0]) on a uniform axis, else 0 */
 } cf_table_axis;
 
 typedef struct {
@@ -83,9 +87,9 @@ int cf_table3_check(const cf_table3 *t);
 
 /* Clamped linear / bilinear / trilinear lookup; 0 on a table that is not
  * bound. */
-float cf_table1_lookup(const cf_table1 *t, float xq);
-float cf_table2_lookup(const cf_table2 *t, float xq, float yq);
-float cf_table3_lookup(const cf_table3 *t, float xq, float yq, float zq);
+cf_real cf_table1_lookup(const cf_table1 *t, cf_real xq);
+cf_real cf_table2_lookup(const cf_table2 *t, cf_real xq, cf_real yq);
+cf_real cf_table3_lookup(const cf_table3 *t, cf_real xq, cf_real yq, cf_real zq);
 
 /* Checks one axis (finite, strictly increasing, 1 .. CF_TABLE_AXIS_MAX
  * points): CF_OK or the code of the first problem; *bad_index (if not NULL)

@@ -101,6 +101,7 @@ void compile_alone(const fs::path& dir) {
 TEST(CExportSelfContained, ShippedTablesFolderCompilesAlone) {
   test::TempDir dir;
   copy_sources(test::source_dir() / "tables", dir.path());
+  ASSERT_TRUE(fs::exists(dir / "cf_real.h"));
   ASSERT_TRUE(fs::exists(dir / "cf_lut.h"));
   ASSERT_TRUE(fs::exists(dir / "cf_lut.c"));
   compile_alone(dir.path());
@@ -125,7 +126,7 @@ TEST(CExportSelfContained, ExportFolderCompilesAlone) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   // The export wrote the runtime files the headers include beside them, as in src/runtime.
-  for (const char* f : {"cf_lut.h", "cf_lut.c"}) {
+  for (const char* f : {"cf_real.h", "cf_lut.h", "cf_lut.c"}) {
     ASSERT_TRUE(fs::exists(work / "out" / f)) << f;
     EXPECT_EQ(test::read_text(work / "out" / f), test::read_text(test::source_dir() / "src/runtime" / f)) << f;
   }

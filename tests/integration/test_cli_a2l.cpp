@@ -49,7 +49,7 @@ class A2lUpdate : public ::testing::Test {
       GTEST_FAIL() << "arm-none-eabi-gcc / -nm not installed (scripts/install-deps.sh)";
     }
     const fs::path tables = test::source_dir() / "tables";
-    for (const char* f : {"ev_thesis_calib.h", "cf_lut.h", "cf_lut.c"}) fs::copy_file(tables / f, dir_ / f);
+    for (const char* f : {"ev_thesis_calib.h", "cf_real.h", "cf_lut.h", "cf_lut.c"}) fs::copy_file(tables / f, dir_ / f);
     test::write_text(dir_ / "calib.c", "#define EV_THESIS_CALIB_DEFINE\n#include \"ev_thesis_calib.h\"\n");
     test::write_text(dir_ / "main.c",
                      "#include \"ev_thesis_calib.h\"\nint main(void);\n"

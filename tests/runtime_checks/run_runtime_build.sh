@@ -17,7 +17,7 @@ rm -rf "$work"
 mkdir -p "$work"
 strict="-std=c99 -Wall -Wextra -Werror -pedantic"
 srcs="$rt/cf_lut.c $rt/cf_status.c $rt/cf_table.c $rt/cf_regen_blend.c"
-[ -f "$rt/cf_fuzzy_map.c" ] && srcs="$srcs $rt/cf_fuzzy_map.c"
+srcs="$srcs $rt/cf_fuzzy_map.c $rt/cf_fuzzy_state.c"
 main="$root/tests/runtime_checks/runtime_with_header.c"
 case "$mode" in
   gcc | clang)

@@ -69,7 +69,7 @@ TEST(EcuExports, EachFileHoldsItsFormatsDefaultSelection) {
   const EcuExports e = ecu_exports(s);
   V names;
   for (const auto& f : e.files) names.push_back(f.first);
-  EXPECT_EQ(names, (V{"demo.dcm", "demo.a2l", "demo.cdfx", "demo_calib.h", "demo.csv", "cf_lut.h", "cf_lut.c"}));
+  EXPECT_EQ(names, (V{"demo.dcm", "demo.a2l", "demo.cdfx", "demo_calib.h", "demo.csv", "cf_real.h", "cf_lut.h", "cf_lut.c"}));
   // The runtime files the headers include: exactly the tree's src/runtime copies.
   for (std::size_t k = 5; k < e.files.size(); ++k) {
     EXPECT_EQ(e.files[k].second, test::read_text(test::source_dir() / "src/runtime" / e.files[k].first)) << e.files[k].first;

@@ -1,5 +1,7 @@
-// The C runtime (float) must evaluate a table the way the C++ toolchain
-// (double) does, to float precision: the same clamping, layout and intervals.
+// The C runtime must evaluate a table the way the C++ toolchain does, to
+// float precision (the tables are float32): the same clamping, layout and
+// intervals. The runtime linked here is the simulators' build (cf_real =
+// double, runtime/cf_real.h); tests/runtime_checks builds the float one.
 #include "cf_lut.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,21 @@
 #include "support/test_support.hpp"
 
 namespace {
+
+// calforge links the runtime built for the simulators: every runtime header
+// it includes must see the same cf_real as the library (the structs' layout
+// depends on it), and the tuner needs double.
+TEST(CfReal, TheSimulatorsRuntimeIsDouble) {
+  EXPECT_EQ(sizeof(cf_real), sizeof(double));
+  EXPECT_EQ(CF_REAL_MAX, std::numeric_limits<double>::max());
+  // The one lerp: exact at both ends, however far apart the ends are.
+  for (const cf_real a : {-1e300, -3.5, 0.0, 1e-300, 7.25})
+    for (const cf_real b : {-2.0, 0.1, 1e300}) {
+      EXPECT_EQ(cf_lerp(a, b, 0.0), a);
+      EXPECT_EQ(cf_lerp(a, b, 1.0), b);
+    }
+  EXPECT_EQ(cf_lerp(2.0, 4.0, 0.25), 2.5);
+}
 
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInff = std::numeric_limits<float>::infinity();
@@ -117,7 +134,7 @@ TEST(CfLutLocate, MatchesAxisLocate) {
   const Table2 t = small_table();
   const cf::Axis ax(std::vector<double>(t.y.begin(), t.y.end()));
   for (float q : {-1.0f, 0.0f, 150.0f, 300.0f, 301.0f, 4000.0f, 8499.0f, 8500.0f, 9000.0f, kNaNf}) {
-    float f = -1.0f;
+    cf_real f = -1.0;
     const std::size_t i = cf_lut_locate(t.y.data(), t.y.size(), q, &f);
     const cf::Axis::Cell c = ax.locate_clamped(q);
     EXPECT_EQ(i, c.i) << q;

@@ -33,7 +33,7 @@ TEST(CfTable, BindsAValidMapAndLooksUpLikeTheRawLut) {
   std::uniform_real_distribution<float> qx(-30.0f, 60.0f), qy(-1000.0f, 9000.0f);
   for (int k = 0; k < 2000; ++k) {
     const float a = qx(rng), b = qy(rng);
-    const float raw = cf_lut2(kX.data(), kX.size(), kY.data(), kY.size(), kZ.data(), a, b);
+    const cf_real raw = cf_lut2(kX.data(), kX.size(), kY.data(), kY.size(), kZ.data(), a, b);
     EXPECT_EQ(cf_table2_lookup(&t, a, b), raw) << a << ", " << b;
   }
   // Breakpoints hit stored values exactly; outside clamps to the edge.
@@ -116,7 +116,7 @@ TEST(CfTable, RawLookupsGuardNullAndEmpty) {
   EXPECT_EQ(cf_lut1(nullptr, 3, kZ.data(), 1.0f), 0.0f);
   EXPECT_EQ(cf_lut1(kX.data(), 0, kZ.data(), 1.0f), 0.0f);
   EXPECT_EQ(cf_lut2(kX.data(), 3, kY.data(), 0, kZ.data(), 1.0f, 1.0f), 0.0f);
-  float f = -1.0f;
+  cf_real f = -1.0;
   EXPECT_EQ(cf_lut_locate(nullptr, 5, 1.0f, &f), 0u);
   EXPECT_EQ(f, 0.0f);
   EXPECT_EQ(cf_lut_locate(kY.data(), kY.size(), 400.0f, nullptr), 1u);
