@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/sha256.hpp"
+#include "table_hash_form.h"
 
 namespace cf {
 
@@ -91,27 +92,6 @@ std::string index_text(const Table& t, std::size_t k) {
     return "(" + std::to_string(k / n1) + ", " + std::to_string(k % n1) + ")";
   }
   return "[" + std::to_string(k) + "]";
-}
-
-// Length-prefixed so that no two different sets render to the same text.
-void put(std::string& s, std::string_view key, std::string_view value) {
-  s += key;
-  s += ' ';
-  s += std::to_string(value.size());
-  s += ':';
-  s += value;
-  s += '\n';
-}
-
-void put_numbers(std::string& s, std::string_view key, const std::vector<double>& v) {
-  s += key;
-  s += ' ';
-  s += std::to_string(v.size());
-  for (double x : v) {
-    s += ' ';
-    s += g17(x);
-  }
-  s += '\n';
 }
 
 }  // namespace
@@ -234,28 +214,26 @@ const Table* TableSet::find(const std::string& table_name) const {
 
 // Canonical form, version 1. Provenance is left out on purpose: the hash
 // identifies the tables, not how or where they were built.
+// The canonical form is formats/table_hash_form.h's, the one calforge-rt
+// checks the files against.
 std::string TableSet::content_sha256() const {
-  std::string s = "calforge table set content v1\n";
-  put(s, "set", name);
-  put(s, "description", description);
-  s += "tables " + std::to_string(tables.size()) + "\n";
+  std::string s;
+  const cf_hash_feed feed = [](void* ctx, const char* bytes, std::size_t n) {
+    static_cast<std::string*>(ctx)->append(bytes, n);
+  };
+  cf_hash_form_set(feed, &s, name.c_str(), description.c_str(), tables.size());
+  std::vector<cf_hash_axis> axes;
+  std::vector<cf_hash_attribute> attributes;
   for (const Table& t : tables) {
-    put(s, "table", t.name);
-    put(s, "unit", t.unit);
-    put(s, "description", t.description);
-    s += "axes " + std::to_string(t.axes.size()) + "\n";
+    axes.clear();
     for (const TableAxis& a : t.axes) {
-      put(s, "axis", a.name);
-      put(s, "unit", a.unit);
-      put(s, "description", a.description);
-      put_numbers(s, "breakpoints", a.breakpoints);
+      axes.push_back({a.name.c_str(), a.unit.c_str(), a.description.c_str(), a.breakpoints.data(), a.breakpoints.size()});
     }
-    put_numbers(s, "values", t.values);
-    s += "attributes " + std::to_string(t.attributes.size()) + "\n";
-    for (const auto& [k, v] : t.attributes) {
-      put(s, "key", k);
-      put(s, "value", v);
-    }
+    attributes.clear();
+    for (const auto& [k, v] : t.attributes) attributes.push_back({k.c_str(), v.c_str()});  // std::map: key order
+    const cf_hash_table view{t.name.c_str(), t.unit.c_str(), t.description.c_str(), axes.data(), axes.size(),
+                             t.values.data(), t.values.size(), attributes.data(), attributes.size()};
+    cf_hash_form_table(feed, &s, &view);
   }
   return sha256_hex(s);
 }

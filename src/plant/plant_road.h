@@ -60,6 +60,10 @@ static inline plant_road_coeffs plant_road_coeffs_of(double mass_kg, double grav
   return k;
 }
 
+/* The road angle (rad) of a grade in % (rise over run x 100): the one
+ * conversion, for the cycle files' grade_pct column and a constant grade. */
+static inline double plant_grade_rad(double grade_pct) { return atan(grade_pct / 100.0); }
+
 /* cos and sin of a road angle (rad); exactly 1 and 0 on the flat without libm. */
 typedef struct {
   double cos_g, sin_g;

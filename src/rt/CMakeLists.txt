@@ -1,7 +1,7 @@
 # calforge-rt: the lightweight runtime simulator, plain C99 over the runtime
 # library (src/runtime/). Kept out of the calforge_lib glob: it links nothing
-# but the runtime, libc, libm and (the file-reading build) the HDF5 C library
-# and libcrypto.
+# but the runtime, the plant kernels, calforge's C readers (src/formats/),
+# libc, libm and (the file-reading build) the HDF5 C library and libcrypto.
 set(CF_RT_STRICT -Wall -Wextra -Werror -pedantic)
 
 # The simulation core: plant, simulation, cycle reader, reports. No HDF5.
@@ -9,7 +9,7 @@ add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt
 target_include_directories(cf_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime m)
+target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime cf_formats m)
 
 # The table-file loader (HDF5 C library + its high-level dimension scales;
 # libcrypto's SHA-256 for the content hash, rt_h5_hash.c).
@@ -18,7 +18,7 @@ target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE $
 target_compile_definitions(cf_rt_h5 PRIVATE ${HDF5_DEFINITIONS})
 target_compile_options(cf_rt_h5 PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
+target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
 
 add_executable(calforge-rt rt_main.c)
 target_compile_options(calforge-rt PRIVATE ${CF_RT_STRICT})

@@ -1,43 +1,13 @@
 #include "rt_cycle.h"
 
 #include <errno.h>
-#include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define RT_KMH_PER_MPS 3.6
-#define RT_MAX_SAMPLES 100000000u /* as calforge's limit: 1e8 samples */
-
-static int rt_blank(char c) { return c == ' ' || c == '\t'; }
-
-/* Trims blanks and a trailing CR in place: [*b, *e). */
-static void rt_trim(const char **b, const char **e) {
-  while (*b < *e && rt_blank(**b)) ++*b;
-  while (*e > *b && (rt_blank((*e)[-1]) || (*e)[-1] == '\r')) --*e;
-}
-
-/* Full-consumption parse of [b, e); a leading '+' accepted; hex, inf, nan
- * and trailing text are not. 0 on success. */
-static int rt_parse_number(const char *b, const char *e, double *out) {
-  char buf[128];
-  char *end = NULL;
-  size_t n = (size_t)(e - b);
-  size_t i;
-  double v;
-  if (n == 0 || n >= sizeof buf) return -1;
-  memcpy(buf, b, n);
-  buf[n] = '\0';
-  for (i = 0; i < n; ++i) {  /* digits, sign, point, exponent only: no hex/inf/nan */
-    const char c = buf[i];
-    if (!((c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E')) return -1;
-  }
-  errno = 0;
-  v = strtod(buf, &end);
-  if (end != buf + n || errno == ERANGE || !isfinite(v)) return -1;
-  *out = v + 0.0; /* -0 -> +0 */
-  return 0;
-}
+#include "cycle_csv.h"
+#include "plant_cycle.h"
 
 static void rt_stem(const char *path, char *name, size_t len) {
   const char *s = strrchr(path, '/');
@@ -59,148 +29,142 @@ void rt_cycle_free(rt_cycle *c) {
   c->n = 0;
 }
 
-static int rt_grow(rt_cycle *c, size_t *cap) {
-  size_t nc = *cap ? *cap * 2 : 1024;
-  double *t, *v, *g;
-  if (nc > RT_MAX_SAMPLES) return -1;
-  t = (double *)realloc(c->time_s, nc * sizeof *t);
-  if (t) c->time_s = t;
-  v = (double *)realloc(c->speed_mps, nc * sizeof *v);
-  if (v) c->speed_mps = v;
-  g = (double *)realloc(c->grade_rad, nc * sizeof *g);
-  if (g) c->grade_rad = g;
-  if (!t || !v || !g) return -1;
-  *cap = nc;
+/* The parse's sink: the samples into the cycle's arrays, the problems as
+ * lines "file:line:col: what" into the caller's buffer. */
+typedef struct {
+  rt_cycle *c;
+  size_t cap;
+  const char *path;
+  char *err;
+  size_t errlen;
+  size_t used;
+  size_t used_at_limit; /* s->used after the first CF_CYCLE_CSV_LISTED_PROBLEMS */
+  long listed;
+  int full; /* a line did not fit: nothing more is appended */
+  int too_many;
+} rt_cycle_sink;
+
+/* Appends one line (the separating '\n' before it); a line that does not fit
+ * whole is left out, and so is every line after it. */
+static void rt_appendf(rt_cycle_sink *s, const char *fmt, ...) {
+  va_list ap;
+  int n;
+  const size_t sep = s->used > 0 ? 1 : 0;
+  if (s->full || s->used + sep >= s->errlen) {
+    s->full = 1;
+    return;
+  }
+  if (sep) s->err[s->used] = '\n';
+  va_start(ap, fmt);
+  n = vsnprintf(s->err + s->used + sep, s->errlen - s->used - sep, fmt, ap);
+  va_end(ap);
+  if (n < 0 || (size_t)n >= s->errlen - s->used - sep) {
+    s->err[s->used] = '\0';
+    s->full = 1;
+    return;
+  }
+  s->used += sep + (size_t)n;
+}
+
+static void rt_on_problem(void *ctx, long line, long column, const char *message) {
+  rt_cycle_sink *s = (rt_cycle_sink *)ctx;
+  if (s->listed == CF_CYCLE_CSV_LISTED_PROBLEMS) s->used_at_limit = s->used;
+  if (s->listed++ > CF_CYCLE_CSV_LISTED_PROBLEMS) return;
+  rt_appendf(s, "%s:%ld:%ld: %s", s->path, line, column, message);
+}
+
+static int rt_on_sample(void *ctx, double t, double v, double g) {
+  rt_cycle_sink *s = (rt_cycle_sink *)ctx;
+  rt_cycle *c = s->c;
+  if (c->n == s->cap) {
+    const size_t nc = s->cap ? s->cap * 2 : 1024;
+    double *a;
+    if (nc > (size_t)PLANT_CYCLE_MAX_SAMPLES) {
+      s->too_many = 1;
+      return 1;
+    }
+    if ((a = (double *)realloc(c->time_s, nc * sizeof *a)) == NULL) return 1;
+    c->time_s = a;
+    if ((a = (double *)realloc(c->speed_mps, nc * sizeof *a)) == NULL) return 1;
+    c->speed_mps = a;
+    if ((a = (double *)realloc(c->grade_rad, nc * sizeof *a)) == NULL) return 1;
+    c->grade_rad = a;
+    s->cap = nc;
+  }
+  c->time_s[c->n] = t;
+  c->speed_mps[c->n] = v;
+  c->grade_rad[c->n] = g;
+  ++c->n;
   return 0;
 }
 
-int rt_cycle_load(const char *path, rt_cycle *c, char *err, size_t errlen) {
-  FILE *f;
-  char line[4096];
-  long lineno = 0;
-  int ncols = 0;
-  size_t cap = 0;
-  long blank_at = 0; /* first blank line seen after data (0: none) */
-  memset(c, 0, sizeof *c);
-  rt_stem(path, c->name, sizeof c->name);
-  f = fopen(path, "rb");
+/* The whole file into a heap buffer; NULL (and err) on failure. */
+static char *rt_read_file(const char *path, size_t *len, char *err, size_t errlen) {
+  FILE *f = fopen(path, "rb");
+  char *buf = NULL;
+  size_t cap = 0, n = 0;
   if (f == NULL) {
     snprintf(err, errlen, "%s: cannot open the cycle file: %s", path, strerror(errno));
-    return -1;
+    return NULL;
   }
-  while (fgets(line, sizeof line, f) != NULL) {
-    const char *b = line, *e;
-    size_t len = strlen(line);
-    ++lineno;
-    if (len == sizeof line - 1 && line[len - 1] != '\n') {
-      snprintf(err, errlen, "%s:%ld:1: line longer than %u characters", path, lineno, (unsigned)(sizeof line - 2));
-      goto fail;
+  for (;;) {
+    size_t got;
+    if (n == cap) {
+      char *b = (char *)realloc(buf, cap = cap ? cap * 2 : 65536);
+      if (b == NULL) {
+        snprintf(err, errlen, "%s: out of memory reading the cycle file", path);
+        break;
+      }
+      buf = b;
     }
-    if (len > 0 && line[len - 1] == '\n') line[--len] = '\0';
-    if (lineno == 1 && len >= 3 && (unsigned char)line[0] == 0xEF && (unsigned char)line[1] == 0xBB &&
-        (unsigned char)line[2] == 0xBF)
-      b += 3;
-    e = line + len;
-    {
-      const char *tb = b, *te = e;
-      rt_trim(&tb, &te);
-      if (tb == te) { /* blank */
-        if (lineno == 1) {
-          snprintf(err, errlen, "%s:1:1: missing header: expected time_s,speed_kmh[,grade_pct]", path);
-          goto fail;
-        }
-        if (blank_at == 0) blank_at = lineno;
-        continue;
+    got = fread(buf + n, 1, cap - n, f);
+    n += got;
+    if (got == 0) {
+      if (ferror(f)) {
+        snprintf(err, errlen, "%s: read error", path);
+        break;
       }
+      fclose(f);
+      *len = n;
+      return buf;
     }
-    if (blank_at != 0) {
-      snprintf(err, errlen, "%s:%ld:1: blank line between rows (truncated or pasted-together file?)", path, blank_at);
-      goto fail;
-    }
-    {
-      /* split into at most 4 cells */
-      const char *cb[4], *ce[4];
-      int n = 0;
-      const char *p = b;
-      while (1) {
-        const char *comma = memchr(p, ',', (size_t)(e - p));
-        const char *end = comma ? comma : e;
-        if (n < 4) {
-          cb[n] = p;
-          ce[n] = end;
-          rt_trim(&cb[n], &ce[n]);
-        }
-        ++n;
-        if (!comma) break;
-        p = comma + 1;
-      }
-      if (lineno == 1) {
-        static const char *const cols[3] = {"time_s", "speed_kmh", "grade_pct"};
-        int k, ok = (n == 2 || n == 3);
-        for (k = 0; ok && k < n; ++k)
-          ok = (size_t)(ce[k] - cb[k]) == strlen(cols[k]) && memcmp(cb[k], cols[k], strlen(cols[k])) == 0;
-        if (!ok) {
-          snprintf(err, errlen, "%s:1:1: header is not a cycle header: expected time_s,speed_kmh[,grade_pct]", path);
-          goto fail;
-        }
-        ncols = n;
-        continue;
-      }
-      if (n != ncols) {
-        snprintf(err, errlen, "%s:%ld:1: row has %d cells: expected %d (%s)", path, lineno, n, ncols,
-                 ncols == 3 ? "time_s,speed_kmh,grade_pct" : "time_s,speed_kmh");
-        goto fail;
-      }
-      {
-        double v[3] = {0.0, 0.0, 0.0};
-        int k;
-        static const char *const cols[3] = {"time_s", "speed_kmh", "grade_pct"};
-        for (k = 0; k < n; ++k) {
-          if (rt_parse_number(cb[k], ce[k], &v[k]) != 0) {
-            snprintf(err, errlen, "%s:%ld:%ld: %s = \"%.*s\": not a finite number", path, lineno,
-                     (long)(cb[k] - line) + 1, cols[k], (int)(ce[k] - cb[k]), cb[k]);
-            goto fail;
-          }
-        }
-        if (c->n > 0 && !(v[0] > c->time_s[c->n - 1])) {
-          snprintf(err, errlen, "%s:%ld:%ld: time_s = %.17g: must be greater than the previous time %.17g", path,
-                   lineno, (long)(cb[0] - line) + 1, v[0], c->time_s[c->n - 1]);
-          goto fail;
-        }
-        if (v[1] < 0.0) {
-          snprintf(err, errlen, "%s:%ld:%ld: speed_kmh = %.17g: must be >= 0", path, lineno,
-                   (long)(cb[1] - line) + 1, v[1]);
-          goto fail;
-        }
-        if (c->n == cap && rt_grow(c, &cap) != 0) {
-          snprintf(err, errlen, "%s:%ld:1: too many samples (out of memory or above 1e8)", path, lineno);
-          goto fail;
-        }
-        c->time_s[c->n] = v[0];
-        c->speed_mps[c->n] = v[1] / RT_KMH_PER_MPS;
-        c->grade_rad[c->n] = ncols == 3 ? atan(v[2] / 100.0) : 0.0;
-        ++c->n;
-      }
-    }
-  }
-  if (ferror(f)) {
-    snprintf(err, errlen, "%s: read error", path);
-    goto fail;
   }
   fclose(f);
-  if (lineno == 0) {
-    snprintf(err, errlen, "%s:1:1: missing header: expected time_s,speed_kmh[,grade_pct]", path);
-    rt_cycle_free(c);
-    return -1;
+  free(buf);
+  return NULL;
+}
+
+int rt_cycle_load(const char *path, rt_cycle *c, char *err, size_t errlen) {
+  rt_cycle_sink s;
+  cf_cycle_csv_sink sink;
+  size_t len = 0;
+  long problems;
+  char *text;
+  memset(c, 0, sizeof *c);
+  rt_stem(path, c->name, sizeof c->name);
+  text = rt_read_file(path, &len, err, errlen);
+  if (text == NULL) return -1;
+  memset(&s, 0, sizeof s);
+  s.c = c;
+  s.path = path;
+  s.err = err;
+  s.errlen = errlen;
+  if (errlen > 0) err[0] = '\0';
+  sink.ctx = &s;
+  sink.problem = rt_on_problem;
+  sink.sample = rt_on_sample;
+  problems = cf_cycle_csv_parse(text, len, &sink);
+  free(text);
+  if (problems == 0) return 0;
+  if (problems < 0) {
+    snprintf(err, errlen, "%s: %s", path,
+             s.too_many ? "too many samples: more than the limit of 1e8" : "out of memory reading the cycle file");
+  } else if (problems > CF_CYCLE_CSV_LISTED_PROBLEMS + 1) {
+    s.used = s.used_at_limit; /* the 21st goes: the count says it */
+    if (errlen > 0) err[s.used] = '\0';
+    s.full = 0;
+    rt_appendf(&s, "%s: ... and %ld more problems", path, problems - CF_CYCLE_CSV_LISTED_PROBLEMS);
   }
-  if (c->n < 2) {
-    snprintf(err, errlen, "%s: a cycle needs at least 2 samples, the file has %lu", path, (unsigned long)c->n);
-    rt_cycle_free(c);
-    return -1;
-  }
-  return 0;
-fail:
-  fclose(f);
   rt_cycle_free(c);
   return -1;
 }

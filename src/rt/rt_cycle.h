@@ -1,8 +1,6 @@
-/* calforge-rt: drive cycles (SPEC Part D) in the CSV format of calforge
- * (core/cycle.hpp): header `time_s,speed_kmh` or `time_s,speed_kmh,grade_pct`,
- * then one row per sample; strictly increasing finite time, finite speed
- * >= 0 km/h, finite grade in %. Tolerated: a UTF-8 BOM, CRLF, spaces/tabs
- * around a cell, blank lines at the end. SI inside: m/s and rad.
+/* calforge-rt: drive cycles (SPEC Part D) in the CSV format of calforge,
+ * read by calforge's own parser (src/formats/cycle_csv.h: the format, and
+ * every problem it names). SI inside: m/s and rad.
  */
 #ifndef RT_CYCLE_H
 #define RT_CYCLE_H
@@ -21,8 +19,9 @@ typedef struct {
   size_t n;
 } rt_cycle;
 
-/* Reads `path`. 0 on success; on failure -1 and `err` (size errlen) holds one
- * line "file:line:col: what: rule". The cycle owns heap arrays: rt_cycle_free. */
+/* Reads `path`. 0 on success; on failure -1 and `err` (size errlen) holds
+ * the problems, one line each ("file:line:col: what: rule"; the first 20 and
+ * how many more, as much as fits). The cycle owns heap arrays: rt_cycle_free. */
 int rt_cycle_load(const char *path, rt_cycle *c, char *err, size_t errlen);
 void rt_cycle_free(rt_cycle *c);
 

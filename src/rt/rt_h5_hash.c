@@ -1,14 +1,9 @@
-/* calforge-rt: the content hash check (rt_h5_hash.h). The canonical form is
- * fed to SHA-256 as it is produced, field by field:
- *   "calforge table set content v1\n"
- *   put(set, name) put(description, set's)   -- put(k, v) = "k <bytes>:v\n"
- *   "tables <n>\n", then per table (link creation order, axes skipped):
- *     put(table) put(unit) put(description) "axes <n>\n"
- *     per axis: put(axis) put(unit) put(description) numbers(breakpoints)
- *     numbers(values)                        -- "k <n> v1 v2 ...\n", %.17g
- *     "attributes <n>\n", per "attr:<key>" attribute (name order):
- *       put(key, <key>) put(value)
- * Missing unit/description attributes read as "" (as read_h5 does). */
+/* calforge-rt: the content hash check (rt_h5_hash.h): each table of the set
+ * read from the file into a view and fed to SHA-256 in calforge's canonical
+ * form (src/formats/table_hash_form.h, the form calforge hashed when it wrote
+ * the file). Tables in link creation order, dimension scales skipped; the
+ * "attr:<key>" attributes in name order; missing unit/description attributes
+ * read as "" (as read_h5 does). */
 #include "rt_h5_hash.h"
 
 #include <hdf5_hl.h>
@@ -16,6 +11,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "table_hash_form.h"
 
 #define RT_HASH_NAME_MAX 256
 #define RT_HASH_TEXT_MAX 4096
@@ -25,37 +22,7 @@ typedef struct {
   int failed; /* an HDF5 read failed */
 } rt_hasher;
 
-static void rt_feed(rt_hasher *h, const char *s, size_t n) { (void)EVP_DigestUpdate(h->md, s, n); }
-
-static void rt_feed_str(rt_hasher *h, const char *s) { rt_feed(h, s, strlen(s)); }
-
-static void rt_put(rt_hasher *h, const char *key, const char *value) {
-  char head[64];
-  snprintf(head, sizeof head, " %lu:", (unsigned long)strlen(value));
-  rt_feed_str(h, key);
-  rt_feed_str(h, head);
-  rt_feed_str(h, value);
-  rt_feed(h, "\n", 1);
-}
-
-static void rt_put_count(rt_hasher *h, const char *key, size_t n) {
-  char line[64];
-  snprintf(line, sizeof line, "%s %lu\n", key, (unsigned long)n);
-  rt_feed_str(h, line);
-}
-
-static void rt_put_numbers(rt_hasher *h, const char *key, const double *v, size_t n) {
-  char num[40];
-  size_t i;
-  char head[64];
-  snprintf(head, sizeof head, "%s %lu", key, (unsigned long)n);
-  rt_feed_str(h, head);
-  for (i = 0; i < n; ++i) {
-    snprintf(num, sizeof num, " %.17g", v[i]);
-    rt_feed_str(h, num);
-  }
-  rt_feed(h, "\n", 1);
-}
+static void rt_feed(void *ctx, const char *s, size_t n) { (void)EVP_DigestUpdate(((rt_hasher *)ctx)->md, s, n); }
 
 /* A string attribute (fixed or variable length) into buf; "" if absent.
  * Returns 0, or -1 if it exists but cannot be read as one string. */
@@ -110,12 +77,10 @@ static double *rt_values(hid_t ds, size_t *n) {
   return v;
 }
 
-static void rt_put_attr_strings(rt_hasher *h, hid_t obj) {
-  char unit[RT_HASH_TEXT_MAX], desc[RT_HASH_TEXT_MAX];
-  if (rt_str_attr(obj, "unit", unit, sizeof unit) != 0 || rt_str_attr(obj, "description", desc, sizeof desc) != 0)
+/* The unit and description attributes of a table or an axis ("" if absent). */
+static void rt_read_labels(rt_hasher *h, hid_t obj, char *unit, char *desc) {
+  if (rt_str_attr(obj, "unit", unit, RT_HASH_TEXT_MAX) != 0 || rt_str_attr(obj, "description", desc, RT_HASH_TEXT_MAX) != 0)
     h->failed = 1;
-  rt_put(h, "unit", unit);
-  rt_put(h, "description", desc);
 }
 
 static herr_t rt_scale_cb(hid_t did, unsigned dim, hid_t dsid, void *data) {
@@ -126,72 +91,113 @@ static herr_t rt_scale_cb(hid_t did, unsigned dim, hid_t dsid, void *data) {
   return 1;
 }
 
+/* One axis or attribute as read, owning its text. */
+typedef struct {
+  char name[RT_HASH_NAME_MAX];
+  char unit[RT_HASH_TEXT_MAX];
+  char desc[RT_HASH_TEXT_MAX];
+  double *v;
+  size_t n;
+} rt_axis_read;
+
+typedef struct {
+  char key[RT_HASH_NAME_MAX];
+  char value[RT_HASH_TEXT_MAX];
+} rt_attr_read;
+
+/* The "attr:<key>" attributes of a table, read in one pass (name order). */
 typedef struct {
   rt_hasher *h;
-  int count_only;
-  size_t n;
   hid_t ds;
+  rt_attr_read *out;
+  size_t n, cap;
 } rt_attr_walk;
 
 static herr_t rt_attr_cb(hid_t loc, const char *name, const H5A_info_t *info, void *data) {
   rt_attr_walk *w = (rt_attr_walk *)data;
-  char value[RT_HASH_TEXT_MAX];
+  rt_attr_read *a;
   (void)loc;
   (void)info;
   if (strncmp(name, "attr:", 5) != 0) return 0;
-  ++w->n;
-  if (w->count_only) return 0;
-  if (rt_str_attr(w->ds, name, value, sizeof value) != 0) w->h->failed = 1;
-  rt_put(w->h, "key", name + 5);
-  rt_put(w->h, "value", value);
+  if (w->n == w->cap) {
+    const size_t cap = w->cap ? 2 * w->cap : 8;
+    rt_attr_read *grown = (rt_attr_read *)realloc(w->out, cap * sizeof *grown);
+    if (grown == NULL) return -1;
+    w->out = grown;
+    w->cap = cap;
+  }
+  a = &w->out[w->n++];
+  snprintf(a->key, sizeof a->key, "%s", name + 5);
+  if (strlen(name + 5) >= sizeof a->key || rt_str_attr(w->ds, name, a->value, sizeof a->value) != 0) w->h->failed = 1;
   return 0;
 }
 
 static void rt_hash_table(rt_hasher *h, hid_t ds, const char *name) {
   hid_t space = H5Dget_space(ds);
-  int rank = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
-  unsigned d;
-  size_t n = 0;
-  double *v;
+  const int rank = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
+  char unit[RT_HASH_TEXT_MAX], desc[RT_HASH_TEXT_MAX];
+  rt_axis_read *axes = NULL;
+  cf_hash_axis *av = NULL;
+  cf_hash_attribute *atv = NULL;
+  cf_hash_table t;
   rt_attr_walk w;
+  size_t d, k;
   if (space >= 0) H5Sclose(space);
-  if (rank < 0) {
-    h->failed = 1;
-    return;
-  }
-  rt_put(h, "table", name);
-  rt_put_attr_strings(h, ds);
-  rt_put_count(h, "axes", (size_t)rank);
-  for (d = 0; d < (unsigned)rank; ++d) {
-    hid_t scale = -1;
-    char aname[RT_HASH_NAME_MAX];
-    ssize_t len;
-    if (H5DSiterate_scales(ds, d, NULL, rt_scale_cb, &scale) < 0 || scale < 0) {
-      h->failed = 1;
-      return;
-    }
-    len = H5DSget_scale_name(scale, aname, sizeof aname);
-    if (len < 0 || (size_t)len >= sizeof aname) aname[0] = '\0', h->failed = 1;
-    rt_put(h, "axis", aname);
-    rt_put_attr_strings(h, scale);
-    v = rt_values(scale, &n);
-    if (v == NULL) h->failed = 1;
-    else rt_put_numbers(h, "breakpoints", v, n);
-    free(v);
-    H5Dclose(scale);
-  }
-  v = rt_values(ds, &n);
-  if (v == NULL) h->failed = 1;
-  else rt_put_numbers(h, "values", v, n);
-  free(v);
   memset(&w, 0, sizeof w);
   w.h = h;
   w.ds = ds;
-  w.count_only = 1;
-  if (H5Aiterate2(ds, H5_INDEX_NAME, H5_ITER_INC, NULL, rt_attr_cb, &w) < 0) h->failed = 1;
-  rt_put_count(h, "attributes", w.n);
-  w.count_only = 0;
-  if (H5Aiterate2(ds, H5_INDEX_NAME, H5_ITER_INC, NULL, rt_attr_cb, &w) < 0) h->failed = 1;
+  if (rank < 0 || H5Aiterate2(ds, H5_INDEX_NAME, H5_ITER_INC, NULL, rt_attr_cb, &w) < 0) {
+    free(w.out);
+    h->failed = 1;
+    return;
+  }
+  axes = (rt_axis_read *)calloc((size_t)rank + 1, sizeof *axes);
+  av = (cf_hash_axis *)calloc((size_t)rank + 1, sizeof *av);
+  atv = (cf_hash_attribute *)calloc(w.n + 1, sizeof *atv);
+  if (axes == NULL || av == NULL || atv == NULL) h->failed = 1;
+  rt_read_labels(h, ds, unit, desc);
+  memset(&t, 0, sizeof t);
+  if (!h->failed) {
+    for (d = 0; d < (size_t)rank && !h->failed; ++d) {
+      rt_axis_read *a = &axes[d];
+      hid_t scale = -1;
+      ssize_t len;
+      if (H5DSiterate_scales(ds, (unsigned)d, NULL, rt_scale_cb, &scale) < 0 || scale < 0) {
+        h->failed = 1;
+        break;
+      }
+      len = H5DSget_scale_name(scale, a->name, sizeof a->name);
+      if (len < 0 || (size_t)len >= sizeof a->name) a->name[0] = '\0', h->failed = 1;
+      rt_read_labels(h, scale, a->unit, a->desc);
+      if ((a->v = rt_values(scale, &a->n)) == NULL) h->failed = 1;
+      H5Dclose(scale);
+      av[d].name = a->name;
+      av[d].unit = a->unit;
+      av[d].description = a->desc;
+      av[d].breakpoints = a->v;
+      av[d].n = a->n;
+    }
+    for (k = 0; k < w.n; ++k) {
+      atv[k].key = w.out[k].key;
+      atv[k].value = w.out[k].value;
+    }
+    t.name = name;
+    t.unit = unit;
+    t.description = desc;
+    t.axes = av;
+    t.naxes = (size_t)rank;
+    t.attributes = atv;
+    t.nattributes = w.n;
+    if ((t.values = rt_values(ds, &t.nvalues)) == NULL) h->failed = 1;
+    if (!h->failed) cf_hash_form_table(rt_feed, h, &t);
+  }
+  free((void *)t.values);
+  if (axes != NULL)
+    for (d = 0; d < (size_t)rank; ++d) free(axes[d].v);
+  free(axes);
+  free(av);
+  free(w.out);
+  free(atv);
 }
 
 /* Walks the set's tables (datasets that are not dimension scales) in link
@@ -251,10 +257,7 @@ int rt_h5_hash_check(const char *path, hid_t group, const char *set, int allow_u
     snprintf(err, errlen, "%s: cannot compute SHA-256 (libcrypto)", path);
     return -1;
   }
-  rt_feed_str(&h, "calforge table set content v1\n");
-  rt_put(&h, "set", set);
-  rt_put(&h, "description", desc);
-  rt_put_count(&h, "tables", (size_t)tables);
+  cf_hash_form_set(rt_feed, &h, set, desc, (size_t)tables);
   if (rt_walk_tables(group, &h) < 0) h.failed = 1;
   (void)EVP_DigestFinal_ex(h.md, digest, &dlen);
   EVP_MD_CTX_free(h.md);

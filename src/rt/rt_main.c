@@ -37,7 +37,13 @@ static int rt_usage(FILE *out) {
   return out == stdout ? 0 : 1;
 }
 
+/* One line per problem: a message of several lines gets the prefix on each. */
 static int rt_die(const char *msg) {
+  const char *nl;
+  while ((nl = strchr(msg, '\n')) != NULL) {
+    fprintf(stderr, "calforge-rt: %.*s\n", (int)(nl - msg), msg);
+    msg = nl + 1;
+  }
   fprintf(stderr, "calforge-rt: %s\n", msg);
   return 1;
 }
@@ -258,9 +264,12 @@ int main(int argc, char **argv) {
     rt_loaded_free(&model);
     return rt_die(err);
   }
-  if (rt_cycle_load(cycle_path, &cycle, err, sizeof err) != 0) {
-    rt_loaded_free(&model);
-    return rt_die(err);
+  {
+    static char cycle_err[32768]; /* up to 21 problem lines, each naming the file */
+    if (rt_cycle_load(cycle_path, &cycle, cycle_err, sizeof cycle_err) != 0) {
+      rt_loaded_free(&model);
+      return rt_die(cycle_err);
+    }
   }
   /* The step: --dt, or the one the table file's plant was made for. */
   if (dt == 0.0) dt = model.kind == RT_KIND_SCOOTER ? model.scooter.plant.dt_s : model.model.plant.dt_s;

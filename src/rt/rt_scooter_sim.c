@@ -14,6 +14,7 @@
 
 #include "cf_status.h"
 #include "plant_cycle.h"
+#include "plant_road.h"
 #include "plant_scooter_bus.h"
 
 /* The plant's motor envelope as the kernels take it. */
@@ -61,7 +62,7 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const plant_scooter_body body = {pl->mass_kg, pl->road_load_A_N, pl->road_load_B_N_per_kmh2, pl->gravity_mps2};
   const plant_scooter_drivetrain drive = {pl->gear_ratio, pl->drivetrain_efficiency, pl->wheel_radius_m};
   const plant_scooter_motor env = rt_motor(pl);
-  const double alpha = atan(grade_pct / 100.0); /* the mean of two equal samples is the sample */
+  const double alpha = plant_grade_rad(grade_pct); /* the mean of two equal samples is the sample */
   const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
   plant_scooter_losses losses;
   size_t k, n;

@@ -22,6 +22,7 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -372,6 +373,45 @@ TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {
   const auto r = run_rt("--tables " + shell_quote(t.string()) + " --cycle " + shell_quote(cycle_file("udds")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
+// One parser (src/formats/cycle_csv.h) for both programs: a cycle file with
+// problems of every kind gets the same lines from calforge-rt as from calforge,
+// in the same order, and both list 21 problems at most (the first 20 and a
+// count of the rest).
+TEST_F(CalforgeRtBadTables, BadCycleGetsCalforgesProblemLines) {
+  const auto lines_after = [](const std::string& text, const std::string& prefix) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) {
+      if (l.rfind(prefix, 0) == 0) out.push_back(l.substr(prefix.size()));
+    }
+    return out;
+  };
+  const auto compare = [&](const std::string& name, const std::string& csv, std::size_t expected) {
+    const fs::path f = tmp_ / name;
+    cf::test::write_text(f, csv);
+    const auto cpp = run_calforge("ev simulate --braking active --config " +
+                                  shell_quote((cf::test::calib_dir() / "ev_thesis.toml").string()) + " --cycle " +
+                                  shell_quote(f.string()));
+    const auto rt = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " + shell_quote(f.string()));
+    EXPECT_EQ(cpp.exit_code, 1);
+    EXPECT_EQ(rt.exit_code, 1);
+    const auto a = lines_after(cpp.err, "error: ");
+    const auto b = lines_after(rt.err, "calforge-rt: ");
+    EXPECT_EQ(a.size(), expected) << cpp.err;
+    EXPECT_EQ(a, b) << cpp.err << "\n---\n" << rt.err;
+  };
+  compare("mixed.csv", "\xEF\xBB\xBFtime_s,speed_kmh,grade_pct\r\n0,0,0\n1,-3,0\n\n\n1,abc,nan\n3,0\n4,1e999,+2\n5,7 kmh,0\n", 9);
+  compare("header.csv", "time_s,speed_mph,slope\n0,0,0\n", 2);
+  std::string many = "time_s,speed_kmh\n";
+  for (int k = 0; k < 21; ++k) many += std::to_string(k) + ",-1\n";
+  compare("twentyone.csv", many, 21);  // 21: every one listed
+  many += "21,-1\n";
+  compare("twentytwo.csv", many, 21);  // 22: 20 and "... and 2 more problems"
+  const auto rt = run_rt("--tables " + shell_quote(tables().string()) + " --cycle " +
+                         shell_quote((tmp_ / "twentytwo.csv").string()));
+  EXPECT_NE(rt.err.find("twentytwo.csv: ... and 2 more problems"), std::string::npos) << rt.err;
 }
 
 TEST_F(CalforgeRtBadTables, BadCycleAndOptions) {

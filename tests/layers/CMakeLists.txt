@@ -7,6 +7,7 @@
 #
 #   lower module | header it must not reach
 set(CF_LAYER_PROBES
+  "formats|core/cycle.hpp"
   "core|components/motor_map.hpp"
   "components|models/battery.hpp"
   "models|regen/grid_sweep.hpp"
