@@ -39,6 +39,14 @@ target_link_libraries(cf_plant INTERFACE cf_runtime m)  # plant_ev.h holds the r
 # calforge-rt (src/formats/README.md). Below core, over the plant kernels.
 cf_c99_library(formats)
 target_link_libraries(cf_formats PUBLIC cf_plant)  # the grade's conversion (plant_road.h)
+# formats/h5: the table file's reader, over the HDF5 C library and libcrypto;
+# its own target so that calforge-rt's embedded build (no HDF5) links cf_formats alone.
+add_library(cf_formats_h5 STATIC formats/h5/table_set_h5.c)
+target_include_directories(cf_formats_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/formats/h5 PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(cf_formats_h5 PRIVATE ${HDF5_DEFINITIONS})
+target_compile_options(cf_formats_h5 PRIVATE -Wall -Wextra -Werror -pedantic)
+set_target_properties(cf_formats_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_link_libraries(cf_formats_h5 PUBLIC cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
 
 # ---- the C++ toolchain: one static library per module ------------------------
 set(CF_MODULE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/module_include)
@@ -63,7 +71,7 @@ endfunction()
 # core: lookups, units, errors, config reader, cycles, TableSet, HDF5 io,
 # provenance, progress, the RAII NLopt problem. The generated version header
 # and HDF5 are its own.
-cf_module(core DEPS cf_plant cf_runtime cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
+cf_module(core DEPS cf_plant cf_runtime cf_formats cf_formats_h5 ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES}
           tomlplusplus::tomlplusplus OpenSSL::Crypto Threads::Threads NLopt::nlopt)
 target_include_directories(cf_core PUBLIC ${CMAKE_BINARY_DIR}/generated ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(cf_core PUBLIC ${HDF5_DEFINITIONS})

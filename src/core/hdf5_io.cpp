@@ -16,6 +16,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "table_set_h5.h"
 
 namespace cf {
 namespace fs = std::filesystem;
@@ -76,35 +77,16 @@ herr_t collect_error(unsigned, const H5E_error2_t* e, void* data) {
   return 0;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// Error reporting for one file. fail() must run right after the failing call:
-// any further HDF5 call (closing a handle, too) clears the error stack.
+// Error reporting for writing one file. fail() must run right after the
+// failing call: any further HDF5 call (closing a handle, too) clears the error
+// stack. (Reading diagnoses damage to the file: formats/h5/table_set_h5.c.)
 class Ctx {
  public:
-  // `reading`: failures are diagnosed as damage to the file (checksum, truncation).
-  Ctx(const fs::path& file, bool reading) : file_(file.generic_string()), reading_(reading) {}
+  explicit Ctx(const fs::path& file) : file_(file.generic_string()) {}
 
-  [[noreturn]] void fail(const std::string& what, const std::string& object = "") const {
+  [[noreturn]] void fail(const std::string& what) const {
     std::vector<std::string> stack;  // outermost call first
     H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &stack);
-    std::string all;
-    if (reading_) {
-      for (const auto& s : stack) all += lower(s) + "\n";
-    }
-    if (all.find("checksum") != std::string::npos) {
-      throw UserError(file_, "checksum mismatch" + (object.empty() ? "" : " in " + object) +
-                                 " (file corrupted)");
-    }
-    if (all.find("truncated") != std::string::npos) {
-      throw UserError(file_, "not an HDF5 file or truncated (file ends before its stored size)");
-    }
-    if (all.find("signature") != std::string::npos) {
-      throw UserError(file_, "not an HDF5 file or truncated (no HDF5 signature found)");
-    }
     const std::string key = "error message = '";
     for (const auto& s : stack) {  // a system call failed: its strerror text says it best
       if (auto p = s.find(key); p != std::string::npos) {
@@ -117,24 +99,15 @@ class Ctx {
     throw UserError(file_, what + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
   }
 
-  // Plain failure of our own (no HDF5 error stack involved).
-  [[noreturn]] void bad(const std::string& message) const { throw UserError(file_, message); }
-
   template <class T>
-  T check(T result, const std::string& what, const std::string& object = "") const {
-    if (result < 0) fail(what, object);
+  T check(T result, const std::string& what) const {
+    if (result < 0) fail(what);
     return result;
   }
-  Hid hold(hid_t id, Hid::Closer closer, const std::string& what,
-           const std::string& object = "") const {
-    return Hid(check(id, what, object), closer);
-  }
-
-  const std::string& file() const { return file_; }
+  Hid hold(hid_t id, Hid::Closer closer, const std::string& what) const { return Hid(check(id, what), closer); }
 
  private:
   std::string file_;
-  bool reading_;
 };
 
 // ---- writing ---------------------------------------------------------------------
@@ -289,216 +262,55 @@ void write_set(const Ctx& c, hid_t file, const TableSet& set) {
   }
 }
 
-// ---- reading ---------------------------------------------------------------------
+// ---- reading: formats/h5/table_set_h5.h reads the file (for calforge-rt too) --
 
-std::string read_string_attr(const Ctx& c, hid_t obj, const std::string& object,
-                             const std::string& name) {
-  const std::string self = "attribute " + name + " of " + object;
-  const std::string what = "cannot read " + self;
-  Hid attr = c.hold(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, what, self);
-  Hid ftype = c.hold(H5Aget_type(attr), H5Tclose, what, self);
-  Hid space = c.hold(H5Aget_space(attr), H5Sclose, what, self);
-  if (H5Tget_class(ftype) != H5T_STRING || H5Sget_simple_extent_npoints(space) != 1) {
-    c.bad(self + " is not a single string");
-  }
-  if (c.check(H5Tis_variable_str(ftype), what) > 0) {  // e.g. written by h5py
-    Hid mtype = c.hold(H5Tcopy(H5T_C_S1), H5Tclose, what);
-    c.check(H5Tset_size(mtype, H5T_VARIABLE), what);
-    c.check(H5Tset_cset(mtype, H5Tget_cset(ftype)), what);
-    char* p = nullptr;
-    c.check(H5Aread(attr, mtype, &p), what, self);
-    std::string s = p ? p : "";
-    H5free_memory(p);
-    return s;
-  }
-  const std::size_t n = H5Tget_size(ftype);
-  std::string buf(n + 1, '\0');
-  c.check(H5Aread(attr, ftype, buf.data()), what, self);
-  buf.resize(std::strlen(buf.c_str()));
-  return buf;
-}
+std::string text(const char* s) { return s != nullptr ? s : ""; }
 
-// Attribute names of an object, in name order.
-std::vector<std::string> attr_names(const Ctx& c, hid_t obj, const std::string& object) {
-  std::vector<std::string> names;
-  auto cb = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
-    try {
-      static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-    } catch (...) {
-      return -1;
-    }
-    return 0;
-  };
-  c.check(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names),
-          "cannot list attributes of " + object, object);
-  return names;
-}
-
-bool has_attr(const Ctx& c, hid_t obj, const std::string& object, const std::string& name) {
-  return c.check(H5Aexists(obj, name.c_str()), "cannot read attributes of " + object, object) > 0;
-}
-
-std::string optional_string_attr(const Ctx& c, hid_t obj, const std::string& object,
-                                 const std::string& name) {
-  return has_attr(c, obj, object, name) ? read_string_attr(c, obj, object, name) : std::string();
-}
-
-// Link names of a group, in creation order when it is tracked (calforge files),
-// in name order otherwise.
-std::vector<std::string> link_names(const Ctx& c, hid_t group, const std::string& object) {
-  const std::string what = "cannot list the contents of " + object;
-  Hid gcpl = c.hold(H5Gget_create_plist(group), H5Pclose, what, object);
-  unsigned flags = 0;
-  c.check(H5Pget_link_creation_order(gcpl, &flags), what, object);
-  const H5_index_t index = (flags & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
-  H5G_info_t info;
-  c.check(H5Gget_info(group, &info), what, object);
-  std::vector<std::string> names;
-  for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t len = c.check(
-        H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT), what, object);
-    std::string name(static_cast<std::size_t>(len) + 1, '\0');
-    c.check(H5Lget_name_by_idx(group, ".", index, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT),
-            what, object);
-    name.resize(static_cast<std::size_t>(len));
-    names.push_back(std::move(name));
-  }
-  return names;
-}
-
-std::vector<double> read_doubles(const Ctx& c, hid_t ds, const std::string& object,
-                                 std::vector<hsize_t>& dims) {
-  const std::string self = "dataset " + object;
-  const std::string what = "cannot read " + self;
-  Hid type = c.hold(H5Dget_type(ds), H5Tclose, what, self);
-  const H5T_class_t cls = H5Tget_class(type);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) c.bad(self + " is not numeric");
-  Hid space = c.hold(H5Dget_space(ds), H5Sclose, what, self);
-  const int rank = c.check(H5Sget_simple_extent_ndims(space), what, self);
-  if (rank > 3) c.bad(self + " has rank " + std::to_string(rank) + " (at most 3)");
-  dims.assign(static_cast<std::size_t>(rank), 0);
-  if (rank > 0) c.check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), what, self);
-  const hssize_t n = c.check(H5Sget_simple_extent_npoints(space), what, self);
-  std::vector<double> v(static_cast<std::size_t>(n));
-  if (n > 0) c.check(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), what, self);
-  return v;
-}
-
-// The dimension scale attached to dimension `dim` of `ds` (exactly one is expected).
-Hid attached_scale(const Ctx& c, hid_t ds, unsigned dim, const std::string& object) {
-  const std::string what = "cannot read the axis of dimension " + std::to_string(dim) + " of " + object;
-  const int n = c.check(H5DSget_num_scales(ds, dim), what, object);
-  if (n != 1) {
-    c.bad("dimension " + std::to_string(dim) + " of dataset " + object + " has " + std::to_string(n) +
-          " dimension scales attached (expected exactly one axis)");
-  }
-  hid_t scale = -1;
-  auto cb = [](hid_t, unsigned, hid_t s, void* data) -> herr_t {
-    // Keep the scale open past the iteration, which closes its own reference.
-    if (H5Iinc_ref(s) < 0) return -1;
-    *static_cast<hid_t*>(data) = s;
-    return 1;
-  };
-  c.check(H5DSiterate_scales(ds, dim, nullptr, cb, &scale), what, object);
-  if (scale < 0) c.bad(what);
-  return Hid(scale, H5Dclose);
-}
-
-TableAxis read_axis(const Ctx& c, hid_t scale, const std::string& set_name, hsize_t expected,
-                    const std::string& table_object, unsigned dim) {
-  TableAxis a;
-  const std::string what = "cannot read the axis of dimension " + std::to_string(dim) + " of " + table_object;
-  const ssize_t len = c.check(H5DSget_scale_name(scale, nullptr, 0), what, table_object);
-  std::string name(static_cast<std::size_t>(len) + 1, '\0');
-  if (len > 0) c.check(H5DSget_scale_name(scale, name.data(), name.size()), what, table_object);
-  name.resize(std::strlen(name.c_str()));
-  if (name.empty()) c.bad("the axis of dimension " + std::to_string(dim) + " of " + table_object + " has no name");
-  a.name = name;
-  const std::string object = set_name + "/" + a.name;
-  std::vector<hsize_t> dims;
-  a.breakpoints = read_doubles(c, scale, object, dims);
-  if (dims.size() != 1 || dims[0] != expected) {
-    c.bad("axis " + object + " has " + std::to_string(a.breakpoints.size()) + " breakpoints but dimension " +
-          std::to_string(dim) + " of " + table_object + " has " + std::to_string(expected) + " points");
-  }
-  a.unit = optional_string_attr(c, scale, object, "unit");
-  a.description = optional_string_attr(c, scale, object, "description");
-  return a;
-}
-
-Table read_table(const Ctx& c, hid_t ds, const std::string& set_name, const std::string& name) {
-  Table t;
-  t.name = name;
-  const std::string object = set_name + "/" + name;
-  std::vector<hsize_t> dims;
-  t.values = read_doubles(c, ds, object, dims);
-  for (unsigned d = 0; d < dims.size(); ++d) {
-    Hid scale = attached_scale(c, ds, d, object);
-    t.axes.push_back(read_axis(c, scale, set_name, dims[d], object, d));
-  }
-  t.unit = optional_string_attr(c, ds, object, "unit");
-  t.description = optional_string_attr(c, ds, object, "description");
-  const std::string prefix = kAttrPrefix;
-  for (const auto& an : attr_names(c, ds, object)) {
-    if (an.compare(0, prefix.size(), prefix) == 0) {
-      t.attributes[an.substr(prefix.size())] = read_string_attr(c, ds, object, an);
-    }
-  }
+TableAxis to_axis(const cf_h5_axis& a) {
+  TableAxis t;
+  t.name = a.name;
+  t.unit = a.unit;
+  t.description = a.description;
+  t.breakpoints.assign(a.values, a.values + a.n);
   return t;
 }
 
-TableSet read_set(const Ctx& c, hid_t file, const std::string& name, const ReadH5Options& options) {
+Table to_table(const cf_h5_table& r) {
+  Table t;
+  t.name = r.name;
+  t.unit = r.unit;
+  t.description = r.description;
+  for (int d = 0; d < r.rank; ++d) t.axes.push_back(to_axis(r.axes[d]));
+  t.values.assign(r.values, r.values + r.nvalues);
+  for (std::size_t k = 0; k < r.nattrs; ++k) t.attributes[r.attrs[k].key] = r.attrs[k].value;
+  return t;
+}
+
+TableSet to_table_set(const cf_h5_set& r) {
   TableSet set;
-  set.name = name;
-  Hid g = c.hold(H5Gopen2(file, name.c_str(), H5P_DEFAULT), H5Gclose, "cannot open group " + name, "group " + name);
-  set.description = optional_string_attr(c, g, name, "description");
+  set.name = r.name;
+  auto attr = [&](const char* key) { return text(cf_h5_attr_get(r.attrs, r.nattrs, key)); };
+  set.description = attr("description");
   Provenance& p = set.provenance;
-  p.tool = optional_string_attr(c, g, name, "tool");
-  p.tool_version = optional_string_attr(c, g, name, "tool_version");
-  p.git_commit = optional_string_attr(c, g, name, "git_commit");
-  p.config_name = optional_string_attr(c, g, name, "config_name");
-  p.inputs_sha256 = optional_string_attr(c, g, name, "inputs_sha256");
-  const bool hashed = has_attr(c, g, name, "content_sha256");
-  const std::string stored_hash = hashed ? read_string_attr(c, g, name, "content_sha256") : std::string();
-  const std::string prefix = kInputPrefix;
-  for (const auto& an : attr_names(c, g, name)) {
-    if (an.compare(0, prefix.size(), prefix) == 0) {
-      p.inputs[an.substr(prefix.size())] = read_string_attr(c, g, name, an);
-    }
-    const std::string sprefix = kSettingPrefix;
-    if (an.compare(0, sprefix.size(), sprefix) == 0) p.settings[an.substr(sprefix.size())] = read_string_attr(c, g, name, an);
+  p.tool = attr("tool");
+  p.tool_version = attr("tool_version");
+  p.git_commit = attr("git_commit");
+  p.config_name = attr("config_name");
+  p.inputs_sha256 = attr("inputs_sha256");
+  for (std::size_t k = 0; k < r.nattrs; ++k) {
+    const std::string key = r.attrs[k].key;
+    if (key.rfind(kInputPrefix, 0) == 0) p.inputs[key.substr(std::strlen(kInputPrefix))] = r.attrs[k].value;
+    if (key.rfind(kSettingPrefix, 0) == 0) p.settings[key.substr(std::strlen(kSettingPrefix))] = r.attrs[k].value;
   }
-
-  for (const auto& link : link_names(c, g, name)) {
-    const std::string object = name + "/" + link;
-    Hid obj = c.hold(H5Oopen(g, link.c_str(), H5P_DEFAULT), H5Oclose, "cannot open " + object, object);
-    if (H5Iget_type(obj) != H5I_DATASET) c.bad(object + " is not a dataset (expected tables and axes only)");
-    if (c.check(H5DSis_scale(obj), "cannot read " + object, object) > 0) continue;  // an axis
-    set.tables.push_back(read_table(c, obj, name, link));
-  }
-
-  try {
-    set.validate();
-  } catch (const UserError& e) {
-    std::vector<Problem> ps;
-    for (const auto& pr : e.problems()) ps.push_back({c.file(), pr.str()});
-    throw UserError(ps);
-  }
-  // After the layout and validity checks, so that their more precise messages come first.
-  if (!hashed && !options.allow_unhashed) {
-    c.bad("table set " + name + " has no content_sha256 attribute: not a calforge table file, or its hash was "
-          "removed (--allow-unhashed reads a foreign file unchecked)");
-  }
-  if (hashed && stored_hash != set.content_sha256()) {
-    c.bad("table set " + name + ": content_sha256 " + stored_hash +
-          " does not match the tables read (file edited or corrupted)");
-  }
-  if (!hashed) {
-    std::cerr << c.file() << ": table set " << name << " has no content_sha256: read unchecked (--allow-unhashed)"
-              << std::endl;
-  }
+  for (std::size_t i = 0; i < r.ntables; ++i) set.tables.push_back(to_table(r.tables[i]));
   return set;
 }
+
+// The file as read by the C reader, freed on every path.
+struct ReadFile {
+  cf_h5_file f{};
+  ~ReadFile() { cf_h5_file_free(&f); }
+};
 
 }  // namespace
 
@@ -530,7 +342,7 @@ void write_h5(const fs::path& file, const std::vector<TableSet>& sets) {
   {
     std::lock_guard lock(g_h5_mutex);
     quiet_errors();
-    const Ctx c(file, false);
+    const Ctx c(file);
     const std::string what = "cannot create file";
     Hid fcpl = c.hold(H5Pcreate(H5P_FILE_CREATE), H5Pclose, what);
     set_common_ocpl(c, fcpl, what);  // the root group is created with the FCPL
@@ -555,23 +367,30 @@ void write_h5(const fs::path& file, const TableSet& set) { write_h5(file, std::v
 
 std::vector<TableSet> read_h5(const fs::path& file, const ReadH5Options& options) {
   check_input_file(file, "an HDF5 file");
-
-  std::lock_guard lock(g_h5_mutex);
-  quiet_errors();
-  const Ctx c(file, true);
-  Hid fapl = c.hold(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot open file");
-#if H5_VERSION_GE(1, 10, 7)
-  c.check(H5Pset_file_locking(fapl, 0, 1), "cannot open file");
-#endif
-  Hid f = c.hold(H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl), H5Fclose, "cannot open file");
-  Hid root = c.hold(H5Gopen2(f, "/", H5P_DEFAULT), H5Gclose, "cannot open the root group", "/");
-  std::vector<TableSet> sets;
-  for (const auto& name : link_names(c, root, "/")) {
-    Hid obj = c.hold(H5Oopen(root, name.c_str(), H5P_DEFAULT), H5Oclose, "cannot open " + name, name);
-    if (H5Iget_type(obj) != H5I_GROUP) continue;  // not a table set: tolerated
-    sets.push_back(read_set(c, f, name, options));
+  const std::string name = file.generic_string();
+  ReadFile read;
+  char msg[2048];
+  {
+    std::lock_guard lock(g_h5_mutex);
+    if (cf_h5_read(file.c_str(), &read.f, msg, sizeof msg) != 0) throw UserError(name, msg);
   }
-  if (sets.empty()) c.bad("no table sets in file (expected one group per table set)");
+  std::vector<TableSet> sets;
+  for (std::size_t i = 0; i < read.f.nsets; ++i) {
+    const cf_h5_set& r = read.f.sets[i];
+    TableSet set = to_table_set(r);
+    try {
+      set.validate();
+    } catch (const UserError& e) {
+      std::vector<Problem> ps;
+      for (const auto& pr : e.problems()) ps.push_back({name, pr.str()});
+      throw UserError(ps);
+    }
+    // After the layout and validity checks, so that their more precise messages come first.
+    const int hash = cf_h5_set_check_hash(&r, options.allow_unhashed ? 1 : 0, msg, sizeof msg);
+    if (hash < 0) throw UserError(name, msg);
+    if (hash > 0) std::cerr << name << ": " << msg << std::endl;
+    sets.push_back(std::move(set));
+  }
   return sets;
 }
 

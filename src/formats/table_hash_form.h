@@ -1,8 +1,9 @@
 /* The canonical form of a table set's content: the text whose SHA-256 is the
  * set's content_sha256 attribute in a calforge table file. Written once:
  * calforge (core/table_set.cpp, TableSet::content_sha256) forms it from the
- * set in memory when it writes the file, calforge-rt (rt/rt_h5_hash.c) from
- * the file it reads to check it. A change here changes every hash.
+ * set in memory when it writes the file, the table file's reader
+ * (h5/table_set_h5.c, for read_h5 and calforge-rt) from the file it reads to
+ * check it. A change here changes every hash.
  *
  * The form, fed as it is produced:
  *   "calforge table set content v1\n"

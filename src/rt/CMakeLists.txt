@@ -11,14 +11,13 @@ target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime cf_formats m)
 
-# The table-file loader (HDF5 C library + its high-level dimension scales;
-# libcrypto's SHA-256 for the content hash, rt_h5_hash.c).
-add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c rt_h5_hash.c)
-target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(cf_rt_h5 PRIVATE ${HDF5_DEFINITIONS})
+# The table-file loader: the file read by calforge's own reader
+# (formats/h5: the HDF5 C library, libcrypto's SHA-256 for the content hash).
+add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c)
+target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_h5 PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
+target_link_libraries(cf_rt_h5 PUBLIC cf_rt_core cf_formats_h5)
 
 add_executable(calforge-rt rt_main.c)
 target_compile_options(calforge-rt PRIVATE ${CF_RT_STRICT})

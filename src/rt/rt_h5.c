@@ -2,12 +2,10 @@
  * plant tables: ev/plant_tables.hpp, or ems/scooter_plant_tables.hpp for the
  * scooter, whose set rt_h5_scooter.c reads). Every dataset is checked for presence,
  * shape, unit, finiteness and (axes) strict increase, and the axes must be
- * the dimension scales the file itself attaches to each table. A Fletcher-32
- * checksum failure is reported as such. */
-#include <hdf5.h>
-#include <hdf5_hl.h>
-
-#include <ctype.h>
+ * the dimension scales the file itself attaches to each table. The file is
+ * read, its layout, checksums and content hash checked, by calforge's own
+ * reader (formats/h5/table_set_h5.h); this file checks what the runtime
+ * needs of the values. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +13,6 @@
 #include <string.h>
 
 #include "rt_h5_read.h"
-#include "rt_h5_hash.h"
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"
 
@@ -23,28 +20,6 @@
 #define RT_NU(id) PLANT_EV_NAME_UNIT(id)
 
 int rt_load_reads_files(void) { return 1; }
-
-static herr_t rt_err_walk(unsigned n, const H5E_error2_t *e, void *data) {
-  int *checksum = (int *)data;
-  const char *d = e->desc ? e->desc : "";
-  size_t i, len = strlen(d);
-  (void)n;
-  for (i = 0; i + 8 <= len; ++i) {
-    char w[9];
-    size_t k;
-    for (k = 0; k < 8; ++k) w[k] = (char)tolower((unsigned char)d[i + k]);
-    w[8] = '\0';
-    if (strcmp(w, "checksum") == 0) *checksum = 1;
-  }
-  return 0;
-}
-
-/* Right after a failed HDF5 call: was it a checksum failure? */
-static int rt_checksum_failed(void) {
-  int checksum = 0;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, rt_err_walk, &checksum);
-  return checksum;
-}
 
 static void *rt_own(rt_ctx *c, size_t bytes) {
   void *p;
@@ -59,106 +34,58 @@ int rt_fail(rt_ctx *c, const char *what) {
   return -1;
 }
 
-/* The string attribute `unit` of a dataset into buf ("" if absent). */
-static void rt_unit(hid_t ds, char *buf, size_t len) {
-  hid_t a, t;
-  buf[0] = '\0';
-  if (H5Aexists(ds, "unit") <= 0) return;
-  a = H5Aopen(ds, "unit", H5P_DEFAULT);
-  if (a < 0) return;
-  t = H5Aget_type(a);
-  if (t >= 0 && H5Tget_class(t) == H5T_STRING && H5Tis_variable_str(t) == 0) {
-    size_t n = H5Tget_size(t);
-    char *tmp = (char *)malloc(n + 1);
-    if (tmp != NULL) {
-      if (H5Aread(a, t, tmp) >= 0) {
-        tmp[n] = '\0';
-        snprintf(buf, len, "%s", tmp);
-      }
-      free(tmp);
-    }
-  }
-  if (t >= 0) H5Tclose(t);
-  H5Aclose(a);
+/* The set's table or dimension scale `name`, NULL if it has none. */
+static const cf_h5_table *rt_dataset(const rt_ctx *c, const char *name) {
+  const cf_h5_table *t = cf_h5_table_get(c->h5, name);
+  return t != NULL ? t : cf_h5_scale_get(c->h5, name);
 }
 
-/* Reads dataset `name` (rank `rank`, unit `unit`) as doubles; dims out.
- * Checks: present, numeric, rank, unit, readable (checksum), finite. */
-int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[3], double **values) {
-  char msg[512], got[64];
-  hid_t ds, space, type;
-  int r;
-  hssize_t npts;
+int rt_has(const rt_ctx *c, const char *name) { return rt_dataset(c, name) != NULL; }
+
+/* Dataset `name` (rank `rank`, unit `unit`) as the file holds it, copied
+ * into the model's memory; dims out. Checks: present, rank, unit, size,
+ * finite (the file's layout and checksums: the reader, table_set_h5.h). */
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, size_t dims[3], double **values) {
+  char msg[512];
+  const cf_h5_table *t = rt_dataset(c, name);
   size_t i;
-  H5T_class_t cls;
   double *v;
-  if (H5Lexists(c->group, name, H5P_DEFAULT) <= 0) {
+  if (t == NULL) {
     snprintf(msg, sizeof msg, "missing dataset %s/%s: calforge-rt needs it (rebuild the file with calforge run or calforge regen build)", c->set, name);
     return rt_fail(c, msg);
   }
-  ds = H5Dopen2(c->group, name, H5P_DEFAULT);
-  if (ds < 0) {
-    snprintf(msg, sizeof msg, "%s/%s is not a readable dataset%s", c->set, name,
-             rt_checksum_failed() ? ": checksum mismatch (file corrupted)" : "");
-    return rt_fail(c, msg);
-  }
-  type = H5Dget_type(ds);
-  cls = type >= 0 ? H5Tget_class(type) : H5T_NO_CLASS;
-  if (type >= 0) H5Tclose(type);
-  space = H5Dget_space(ds);
-  r = space >= 0 ? H5Sget_simple_extent_ndims(space) : -1;
-  dims[0] = dims[1] = dims[2] = 0;
-  if (r >= 1 && r <= 3) H5Sget_simple_extent_dims(space, dims, NULL);
-  npts = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
-  if (space >= 0) H5Sclose(space);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) {
-    H5Dclose(ds);
-    snprintf(msg, sizeof msg, "dataset %s/%s is not numeric", c->set, name);
-    return rt_fail(c, msg);
-  }
-  if (r != rank) {
-    H5Dclose(ds);
-    snprintf(msg, sizeof msg, "dataset %s/%s has rank %d: expected rank %d (%s)", c->set, name, r, rank,
+  if (t->rank != rank) {
+    snprintf(msg, sizeof msg, "dataset %s/%s has rank %d: expected rank %d (%s)", c->set, name, t->rank, rank,
              rank == 0 ? "a scalar" : (rank == 1 ? "a curve" : (rank == 2 ? "a map" : "a 3-D table")));
     return rt_fail(c, msg);
   }
-  rt_unit(ds, got, sizeof got);
-  if (strcmp(got, unit) != 0) {
-    H5Dclose(ds);
-    snprintf(msg, sizeof msg, "dataset %s/%s has unit \"%s\": calforge-rt expects \"%s\"", c->set, name, got, unit);
+  if (strcmp(t->unit, unit) != 0) {
+    snprintf(msg, sizeof msg, "dataset %s/%s has unit \"%s\": calforge-rt expects \"%s\"", c->set, name, t->unit, unit);
     return rt_fail(c, msg);
   }
-  if (npts < 1 || npts > 16777216) {
-    H5Dclose(ds);
-    snprintf(msg, sizeof msg, "dataset %s/%s has %ld values: expected 1 .. 16777216", c->set, name, (long)npts);
+  if (t->nvalues < 1 || t->nvalues > 16777216) {
+    snprintf(msg, sizeof msg, "dataset %s/%s has %lu values: expected 1 .. 16777216", c->set, name,
+             (unsigned long)t->nvalues);
     return rt_fail(c, msg);
   }
-  v = (double *)rt_own(c, (size_t)npts * sizeof *v);
-  if (v == NULL) {
-    H5Dclose(ds);
-    return rt_fail(c, "out of memory");
-  }
-  if (H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) < 0) {
-    const int cs = rt_checksum_failed();
-    H5Dclose(ds);
-    snprintf(msg, sizeof msg, "cannot read dataset %s/%s%s", c->set, name,
-             cs ? ": checksum mismatch (file corrupted)" : "");
-    return rt_fail(c, msg);
-  }
-  H5Dclose(ds);
-  for (i = 0; i < (size_t)npts; ++i) {
-    if (!isfinite(v[i])) {
-      snprintf(msg, sizeof msg, "dataset %s/%s holds %g at index %lu: every value must be finite", c->set, name, v[i],
-               (unsigned long)i);
+  for (i = 0; i < t->nvalues; ++i) {
+    if (!isfinite(t->values[i])) {
+      snprintf(msg, sizeof msg, "dataset %s/%s holds %g at index %lu: every value must be finite", c->set, name,
+               t->values[i], (unsigned long)i);
       return rt_fail(c, msg);
     }
   }
+  v = (double *)rt_own(c, t->nvalues * sizeof *v);
+  if (v == NULL) return rt_fail(c, "out of memory");
+  memcpy(v, t->values, t->nvalues * sizeof *v);
+  dims[0] = dims[1] = dims[2] = 0;
+  for (i = 0; i < (size_t)t->rank; ++i) dims[i] = t->dims[i];
   *values = v;
   return 0;
 }
 
 int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
-  hsize_t dims[3];
+  size_t dims[3];
   double *v;
   if (rt_read(c, name, 0, unit, dims, &v) != 0) return -1;
   *out = v[0];
@@ -168,7 +95,7 @@ int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
 /* An axis: rank 1, strictly increasing. */
 int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a) {
   char msg[512];
-  hsize_t dims[3];
+  size_t dims[3];
   double *v;
   size_t i;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
@@ -186,9 +113,9 @@ int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a) {
 }
 
 /* The table's dimension d has as many points as its axis. */
-int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want) {
   char msg[512];
-  if (got != (hsize_t)want) {
+  if (got != want) {
     snprintf(msg, sizeof msg, "dataset %s/%s has %lu points in dimension %u: its axis %s has %lu", c->set, table,
              (unsigned long)got, d, axis, (unsigned long)want);
     return rt_fail(c, msg);
@@ -196,18 +123,12 @@ int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hs
   return 0;
 }
 
-/* The table's dimension d must have axis `axis` attached (H5DS). */
-int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want) {
+/* The table's dimension d must have axis `axis` attached (the reader names it). */
+int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want) {
   char msg[512];
-  hid_t ds, sc;
-  htri_t att = -1;
+  const cf_h5_table *t = cf_h5_table_get(c->h5, table);
   if (rt_check_size(c, table, d, axis, got, want) != 0) return -1;
-  ds = H5Dopen2(c->group, table, H5P_DEFAULT);
-  sc = H5Dopen2(c->group, axis, H5P_DEFAULT);
-  if (ds >= 0 && sc >= 0) att = H5DSis_attached(ds, sc, d);
-  if (sc >= 0) H5Dclose(sc);
-  if (ds >= 0) H5Dclose(ds);
-  if (att <= 0) {
+  if (t == NULL || (int)d >= t->rank || strcmp(t->axes[d].name, axis) != 0) {
     snprintf(msg, sizeof msg, "dimension %u of dataset %s/%s is not the axis %s (no such dimension scale attached)", d,
              c->set, table, axis);
     return rt_fail(c, msg);
@@ -216,7 +137,7 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsi
 }
 
 int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out) {
-  hsize_t dims[3];
+  size_t dims[3];
   double *v;
   if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
   if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
@@ -226,7 +147,7 @@ int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axi
 }
 
 int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, const plant_axis *y, plant_map *out) {
-  hsize_t dims[3];
+  size_t dims[3];
   double *v;
   if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
   if (rt_check_size(c, name, 0, x->name, dims[0], x->n) || rt_check_size(c, name, 1, y->name, dims[1], y->n)) return -1;
@@ -253,7 +174,7 @@ static int rt_load_ev(rt_ctx *c) {
   plant_ev *p = &c->out->model.plant;
   char msg[512];
   plant_axis soc, rpm, w, bsoc, pedal, temp;
-  hsize_t dims[3];
+  size_t dims[3];
   double *tau;
   float *fsoc, *frpm, *ftemp = NULL, *ftau;
   size_t i, n, nt = 1;
@@ -261,7 +182,7 @@ static int rt_load_ev(rt_ctx *c) {
   int rc, three;
   /* The ECU's regen table: 2-D over (SOC, speed), or 3-D with a first axis
    * battery_temperature_C (issue 21, regen/regen_temperature.hpp). */
-  three = H5Lexists(c->group, "battery_temperature_C", H5P_DEFAULT) > 0;
+  three = rt_has(c, "battery_temperature_C");
   if (rt_axis_read(c, "soc_pct", "%", &soc) || rt_axis_read(c, "motor_speed_rpm", "rpm", &rpm)) return -1;
   if (three && rt_axis_read(c, "battery_temperature_C", "degC", &temp)) return -1;
   if (rt_read(c, "regen_torque_opt_Nm", three ? 3 : 2, "N*m", dims, &tau)) return -1;
@@ -370,11 +291,10 @@ static int rt_load_ev(rt_ctx *c) {
 }
 
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
+  char msg[2048];
   rt_ctx c;
   FILE *probe;
-  hid_t file;
-  H5G_info_t info;
-  ssize_t len;
+  cf_h5_file file;
   int rc;
   memset(out, 0, sizeof *out);
   memset(&c, 0, sizeof c);
@@ -382,43 +302,30 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
   c.out = out;
   c.err = err;
   c.errlen = errlen;
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* we report errors ourselves */
   probe = fopen(path, "rb");
   if (probe == NULL) {
     snprintf(err, errlen, "%s: cannot open the table file: %s", path, strerror(errno));
     return -1;
   }
   fclose(probe);
-  file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file < 0) {
-    snprintf(err, errlen, "%s: not an HDF5 file or truncated%s", path,
-             rt_checksum_failed() ? " (checksum mismatch: file corrupted)" : "");
+  if (cf_h5_read(path, &file, msg, sizeof msg) != 0) {
+    snprintf(err, errlen, "%s: %s", path, msg);
     return -1;
   }
-  if (H5Gget_info(file, &info) < 0 || info.nlinks != 1) {
-    H5Fclose(file);
-    snprintf(err, errlen, "%s: expected exactly one table set (group) in the file", path);
+  if (file.nsets != 1 || strlen(file.sets[0].name) >= sizeof out->model.name) {
+    snprintf(err, errlen, file.nsets != 1 ? "%s: expected exactly one table set (group) in the file"
+                                          : "%s: the table set's name is longer than 63 characters", path);
+    cf_h5_file_free(&file);
     return -1;
   }
-  len = H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, 0, c.set, sizeof c.set, H5P_DEFAULT);
-  if (len < 0 || (size_t)len >= sizeof c.set) {
-    H5Fclose(file);
-    snprintf(err, errlen, "%s: cannot read the table set's name (or longer than 63 characters)", path);
-    return -1;
-  }
-  c.group = H5Gopen2(file, c.set, H5P_DEFAULT);
-  if (c.group < 0) {
-    H5Fclose(file);
-    snprintf(err, errlen, "%s: %s is not a readable group%s", path, c.set,
-             rt_checksum_failed() ? " (checksum mismatch: file corrupted)" : "");
-    return -1;
-  }
+  c.h5 = &file.sets[0];
+  c.set = c.h5->name;
   /* The scooter's set is told by its plant (ems/scooter_plant_tables.hpp). */
-  if (H5Lexists(c.group, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name, H5P_DEFAULT) > 0) {
+  if (rt_has(&c, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name)) {
     out->kind = RT_KIND_SCOOTER;
     snprintf(out->scooter.name, sizeof out->scooter.name, "%s", c.set);
     rc = rt_load_scooter(&c);
-  } else if (H5Lexists(c.group, "fuzzy_battery_power_kW", H5P_DEFAULT) > 0) {
+  } else if (rt_has(&c, "fuzzy_battery_power_kW")) {
     snprintf(err, errlen, "%s: %s is a fuzzy energy manager without the scooter's plant_* tables: calforge-rt needs "
              "them (write the file with calforge ems tune or calforge run)", path, c.set);
     rc = -1;
@@ -427,10 +334,16 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
     snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
     rc = rt_load_ev(&c);
   }
-  if (rc == 0 && rt_h5_hash_check(path, c.group, c.set, opt != NULL && opt->allow_unhashed, err, errlen) != 0)
-    rc = -1; /* rt_h5_hash.h */
-  H5Gclose(c.group);
-  H5Fclose(file);
+  if (rc == 0) { /* the content hash, as calforge checks it */
+    const int hash = cf_h5_set_check_hash(c.h5, opt != NULL && opt->allow_unhashed, msg, sizeof msg);
+    if (hash < 0) {
+      snprintf(err, errlen, "%s: %s", path, msg);
+      rc = -1;
+    } else if (hash > 0) {
+      fprintf(stderr, "calforge-rt: note: %s: %s\n", path, msg);
+    }
+  }
+  cf_h5_file_free(&file);
   if (rc != 0) rt_loaded_free(out);
   return rc;
 }

@@ -6,14 +6,14 @@
 #ifndef RT_H5_READ_H
 #define RT_H5_READ_H
 
-#include <hdf5.h>
+#include "table_set_h5.h"
 
 #include "rt_load.h"
 
 typedef struct {
   const char *file;
-  char set[64];
-  hid_t group;
+  const char *set;         /* the set's name */
+  const cf_h5_set *h5;     /* the set as read (formats/h5/table_set_h5.h) */
   rt_loaded *out;
   char *err;
   size_t errlen;
@@ -21,16 +21,18 @@ typedef struct {
 
 /* err = "<file>: <what>"; returns -1. */
 int rt_fail(rt_ctx *c, const char *what);
+/* 1 if the set has a table or axis `name`. */
+int rt_has(const rt_ctx *c, const char *name);
 /* Dataset `name` of rank `rank` (0 scalar, 1 curve, 2 map) with unit
- * `unit`: present, numeric, readable (checksum), finite; dims out. */
-int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, hsize_t dims[3], double **values);
+ * `unit`: present, of that rank and unit, finite; dims out. */
+int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, size_t dims[3], double **values);
 int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out);
 /* An axis: rank 1, strictly increasing. */
 int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a);
 /* Dimension d of `table` has as many points as its axis (`rt_check_dim`:
  * and that axis is attached to it as its dimension scale). */
-int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
-int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, hsize_t got, size_t want);
+int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want);
+int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want);
 /* A curve over axis x / a map over axes x, y (as rt_axis_read returned them,
  * names set): the sizes match and the file attaches those axes. */
 int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out);

@@ -45,7 +45,7 @@ static int rt_load_fuzzy_state(rt_ctx *c) {
   double p_start, p_stop, min_on;
   int rc;
   c->out->scooter.has_state = 0;
-  if (H5Lexists(c->group, "fuzzy_state_off_battery_power_kW", H5P_DEFAULT) <= 0) return 0;
+  if (!rt_has(c, "fuzzy_state_off_battery_power_kW")) return 0;
   if (rt_axis_read(c, "fuzzy_state_soc_pct", "%", &soc) || rt_axis_read(c, "fuzzy_state_motor_power_kW", "kW", &pm))
     return -1;
   if (soc.n != CF_FUZZY_SOC_SETS || pm.n != CF_FUZZY_PM_SETS) {

@@ -1,6 +1,6 @@
 /* calforge-rt: loading a model (rt_model.h). Two loaders implement this:
- *   rt_h5.c        from a table file written by calforge, with the HDF5 C
- *                  library: <name>.h5 of an EV (the regen tables and the
+ *   rt_h5.c        from a table file written by calforge, read by calforge's
+ *                  own reader (formats/h5/table_set_h5.h): <name>.h5 of an EV (the regen tables and the
  *                  plant_* tables, ev/plant_tables.hpp) or <name>_fuzzy.h5 of
  *                  the scooter (the tuned fuzzy system and its plant_*
  *                  tables, ems/scooter_plant_tables.hpp; rt_h5_scooter.c);

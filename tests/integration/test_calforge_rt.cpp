@@ -269,13 +269,23 @@ TEST_F(CalforgeRtBadTables, MissingDataset) {
   expect_rejected(g, "missing dataset ev_thesis/regen_torque_opt_Nm");
 }
 
+// The layout is checked by calforge's reader (formats/h5/table_set_h5.h), in
+// calforge's words; the rank the runtime needs, by calforge-rt.
 TEST_F(CalforgeRtBadTables, WrongDims) {
   const fs::path f = copy("dims");
-  H5Edit(f).replace("regen_torque_opt_Nm", {21, 170});
-  expect_rejected(f, "regen_torque_opt_Nm has 170 points in dimension 1: its axis motor_speed_rpm has 171");
+  H5Edit(f).replace("regen_torque_opt_Nm", {21, 170}, {"soc_pct", "motor_speed_rpm"});
+  expect_rejected(f, "axis ev_thesis/motor_speed_rpm has 171 breakpoints but dimension 1 of "
+                     "ev_thesis/regen_torque_opt_Nm has 170 points");
   const fs::path g = copy("rank");
-  H5Edit(g).replace("regen_torque_opt_Nm", {21 * 171});
-  expect_rejected(g, "has rank 1: expected rank 2");
+  H5Edit(g).replace("regen_torque_opt_Nm", {171}, {"motor_speed_rpm"});
+  expect_rejected(g, "dataset ev_thesis/regen_torque_opt_Nm has rank 1: expected rank 2");
+  const fs::path h = copy("no_axes");
+  H5Edit(h).replace("regen_torque_opt_Nm", {21, 171});
+  expect_rejected(h, "dimension 0 of dataset ev_thesis/regen_torque_opt_Nm has 0 dimension scales attached "
+                     "(expected exactly one axis)");
+  const fs::path k = copy("other_axis");
+  H5Edit(k).replace("regen_torque_opt_Nm", {21, 21}, {"soc_pct", "soc_pct"});
+  expect_rejected(k, "regen_torque_opt_Nm has 21 points in dimension 1: its axis motor_speed_rpm has 171");
 }
 
 TEST_F(CalforgeRtBadTables, NaNInATableOrTheRegenMap) {
@@ -322,7 +332,7 @@ TEST_F(CalforgeRtBadTables, FailedChecksum) {
     io.seekp(static_cast<std::streamoff>(addr + 1000));
     io.write(&c, 1);
   }
-  expect_rejected(f, "cannot read dataset ev_thesis/regen_torque_opt_Nm: checksum mismatch (file corrupted)");
+  expect_rejected(f, "checksum mismatch in dataset ev_thesis/regen_torque_opt_Nm (file corrupted)");
 }
 
 TEST_F(CalforgeRtBadTables, AxisNotIncreasing) {

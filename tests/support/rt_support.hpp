@@ -4,6 +4,7 @@
 #pragma once
 
 #include <hdf5.h>
+#include <hdf5_hl.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -56,8 +57,9 @@ class H5Edit {
     EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
     H5Dclose(ds);
   }
-  // Replaces `name` by a plain dataset of other dims (no axes attached).
-  void replace(const char* name, std::vector<hsize_t> dims) {
+  // Replaces `name` by a plain dataset of other dims, with the set's axes
+  // `axes` (by name) attached to its first dimensions (none: no axes).
+  void replace(const char* name, std::vector<hsize_t> dims, const std::vector<std::string>& axes = {}) {
     remove(name);
     hsize_t n = 1;
     for (hsize_t d : dims) n *= d;
@@ -65,6 +67,11 @@ class H5Edit {
     hid_t sp = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
     hid_t ds = H5Dcreate2(g_, name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     EXPECT_GE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    for (unsigned d = 0; d < axes.size(); ++d) {
+      hid_t scale = H5Dopen2(g_, axes[d].c_str(), H5P_DEFAULT);
+      EXPECT_GE(H5DSattach_scale(ds, scale, d), 0) << axes[d];
+      H5Dclose(scale);
+    }
     set_unit(ds, "N*m");
     H5Dclose(ds);
     H5Sclose(sp);
