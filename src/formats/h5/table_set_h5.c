@@ -611,17 +611,45 @@ const cf_h5_table *cf_h5_scale_get(const cf_h5_set *s, const char *name) { retur
 
 /* ---- the content hash --------------------------------------------------------- */
 
-static void h5r_feed(void *ctx, const char *bytes, size_t n) { (void)EVP_DigestUpdate((EVP_MD_CTX *)ctx, bytes, n); }
+/* The form's many small pieces, gathered and fed to the digest in blocks. */
+typedef struct {
+  EVP_MD_CTX *md;
+  size_t used;
+  int failed;
+  char buf[65536];
+} h5r_digest;
+
+static void h5r_flush(h5r_digest *d) {
+  if (d->used > 0 && EVP_DigestUpdate(d->md, d->buf, d->used) != 1) d->failed = 1;
+  d->used = 0;
+}
+
+static void h5r_feed(void *ctx, const char *bytes, size_t n) {
+  h5r_digest *d = (h5r_digest *)ctx;
+  if (d->used + n > sizeof d->buf) h5r_flush(d);
+  if (n > sizeof d->buf) {
+    if (EVP_DigestUpdate(d->md, bytes, n) != 1) d->failed = 1;
+    return;
+  }
+  memcpy(d->buf + d->used, bytes, n);
+  d->used += n;
+}
 
 /* The SHA-256 (lower-case hex) of the set's canonical form; -1 on failure. */
 static int h5r_content_sha256(const cf_h5_set *s, char hex[2 * EVP_MAX_MD_SIZE + 1]) {
   const char *desc = cf_h5_attr_get(s->attrs, s->nattrs, "description");
+  h5r_digest *dg = (h5r_digest *)malloc(sizeof *dg);
   EVP_MD_CTX *md = EVP_MD_CTX_new();
   unsigned char digest[EVP_MAX_MD_SIZE];
   unsigned int dlen = 0, k;
   size_t i, j;
-  int ok = md != NULL && EVP_DigestInit_ex(md, EVP_sha256(), NULL) == 1;
-  if (ok) cf_hash_form_set(h5r_feed, md, s->name, desc != NULL ? desc : "", s->ntables);
+  int ok = dg != NULL && md != NULL && EVP_DigestInit_ex(md, EVP_sha256(), NULL) == 1;
+  if (ok) {
+    dg->md = md;
+    dg->used = 0;
+    dg->failed = 0;
+    cf_hash_form_set(h5r_feed, dg, s->name, desc != NULL ? desc : "", s->ntables);
+  }
   for (i = 0; i < s->ntables && ok; ++i) {
     const cf_h5_table *t = &s->tables[i];
     cf_hash_axis axes[CF_H5_MAX_RANK];
@@ -652,11 +680,13 @@ static int h5r_content_sha256(const cf_h5_set *s, char hex[2 * EVP_MAX_MD_SIZE +
     view.nvalues = t->nvalues;
     view.attributes = attrs;
     view.nattributes = t->nattrs;
-    cf_hash_form_table(h5r_feed, md, &view);
+    cf_hash_form_table(h5r_feed, dg, &view);
     free(attrs);
   }
-  ok = ok && EVP_DigestFinal_ex(md, digest, &dlen) == 1;
+  if (ok) h5r_flush(dg);
+  ok = ok && !dg->failed && EVP_DigestFinal_ex(md, digest, &dlen) == 1;
   EVP_MD_CTX_free(md);
+  free(dg);
   for (k = 0; k < dlen && ok; ++k) snprintf(hex + 2 * k, 3, "%02x", digest[k]);
   if (ok) hex[2 * dlen] = '\0';
   return ok ? 0 : -1;
