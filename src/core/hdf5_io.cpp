@@ -266,7 +266,7 @@ void write_set(const Ctx& c, hid_t file, const TableSet& set) {
 
 std::string text(const char* s) { return s != nullptr ? s : ""; }
 
-TableAxis to_axis(const cf_h5_axis& a) {
+TableAxis to_axis(const cf_ts_axis& a) {
   TableAxis t;
   t.name = a.name;
   t.unit = a.unit;
@@ -275,7 +275,7 @@ TableAxis to_axis(const cf_h5_axis& a) {
   return t;
 }
 
-Table to_table(const cf_h5_table& r) {
+Table to_table(const cf_ts_table& r) {
   Table t;
   t.name = r.name;
   t.unit = r.unit;
@@ -286,10 +286,10 @@ Table to_table(const cf_h5_table& r) {
   return t;
 }
 
-TableSet to_table_set(const cf_h5_set& r) {
+TableSet to_table_set(const cf_ts_set& r) {
   TableSet set;
   set.name = r.name;
-  auto attr = [&](const char* key) { return text(cf_h5_attr_get(r.attrs, r.nattrs, key)); };
+  auto attr = [&](const char* key) { return text(cf_ts_attr_get(r.attrs, r.nattrs, key)); };
   set.description = attr("description");
   Provenance& p = set.provenance;
   p.tool = attr("tool");
@@ -308,8 +308,8 @@ TableSet to_table_set(const cf_h5_set& r) {
 
 // The file as read by the C reader, freed on every path.
 struct ReadFile {
-  cf_h5_file f{};
-  ~ReadFile() { cf_h5_file_free(&f); }
+  cf_ts_file f{};
+  ~ReadFile() { cf_ts_file_free(&f); }
 };
 
 }  // namespace
@@ -376,7 +376,7 @@ std::vector<TableSet> read_h5(const fs::path& file, const ReadH5Options& options
   }
   std::vector<TableSet> sets;
   for (std::size_t i = 0; i < read.f.nsets; ++i) {
-    const cf_h5_set& r = read.f.sets[i];
+    const cf_ts_set& r = read.f.sets[i];
     TableSet set = to_table_set(r);
     try {
       set.validate();

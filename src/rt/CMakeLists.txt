@@ -4,8 +4,10 @@
 # libc, libm and (the file-reading build) the HDF5 C library and libcrypto.
 set(CF_RT_STRICT -Wall -Wextra -Werror -pedantic)
 
-# The simulation core: plant, simulation, cycle reader, reports. No HDF5.
-add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt_report.c)
+# The simulation core: plant, simulation, cycle reader, reports, and the
+# model from a table set in memory (rt_load_set*.c). No HDF5.
+add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt_report.c rt_load_set.c
+            rt_load_set_scooter.c)
 target_include_directories(cf_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
@@ -13,7 +15,7 @@ target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime cf_formats m)
 
 # The table-file loader: the file read by calforge's own reader
 # (formats/h5: the HDF5 C library, libcrypto's SHA-256 for the content hash).
-add_library(cf_rt_h5 STATIC rt_h5.c rt_h5_scooter.c)
+add_library(cf_rt_h5 STATIC rt_h5.c)
 target_include_directories(cf_rt_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_h5 PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)

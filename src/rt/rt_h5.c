@@ -1,307 +1,25 @@
 /* calforge-rt: the model from a calforge table file (layout: core/hdf5_io.hpp;
  * plant tables: ev/plant_tables.hpp, or ems/scooter_plant_tables.hpp for the
- * scooter, whose set rt_h5_scooter.c reads). Every dataset is checked for presence,
- * shape, unit, finiteness and (axes) strict increase, and the axes must be
- * the dimension scales the file itself attaches to each table. The file is
- * read, its layout, checksums and content hash checked, by calforge's own
- * reader (formats/h5/table_set_h5.h); this file checks what the runtime
- * needs of the values. */
+ * scooter). The file is read by calforge's own reader
+ * (formats/h5/table_set_h5.h: the layout, the checksums, a damaged file named
+ * in calforge's words), its one set loaded and checked by rt_load_set.c, and
+ * its content hash checked as calforge checks it. */
 #include <errno.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "rt_h5_read.h"
-#include "plant_ev_tables.h"
-#include "plant_scooter_tables.h"
-
-/* Name and unit of plant table <id> (the list), as two arguments. */
-#define RT_NU(id) PLANT_EV_NAME_UNIT(id)
+#include "rt_load.h"
+#include "rt_load_set.h"
+#include "table_set_h5.h"
 
 int rt_load_reads_files(void) { return 1; }
 
-static void *rt_own(rt_ctx *c, size_t bytes) {
-  void *p;
-  if (c->out->n_owned >= RT_LOAD_MAX_OWNED) return NULL;
-  p = malloc(bytes > 0 ? bytes : 1);
-  if (p != NULL) c->out->owned[c->out->n_owned++] = p;
-  return p;
-}
-
-int rt_fail(rt_ctx *c, const char *what) {
-  snprintf(c->err, c->errlen, "%s: %s", c->file, what);
-  return -1;
-}
-
-/* The set's table or dimension scale `name`, NULL if it has none. */
-static const cf_h5_table *rt_dataset(const rt_ctx *c, const char *name) {
-  const cf_h5_table *t = cf_h5_table_get(c->h5, name);
-  return t != NULL ? t : cf_h5_scale_get(c->h5, name);
-}
-
-int rt_has(const rt_ctx *c, const char *name) { return rt_dataset(c, name) != NULL; }
-
-/* Dataset `name` (rank `rank`, unit `unit`) as the file holds it, copied
- * into the model's memory; dims out. Checks: present, rank, unit, size,
- * finite (the file's layout and checksums: the reader, table_set_h5.h). */
-int rt_read(rt_ctx *c, const char *name, int rank, const char *unit, size_t dims[3], double **values) {
-  char msg[512];
-  const cf_h5_table *t = rt_dataset(c, name);
-  size_t i;
-  double *v;
-  if (t == NULL) {
-    snprintf(msg, sizeof msg, "missing dataset %s/%s: calforge-rt needs it (rebuild the file with calforge run or calforge regen build)", c->set, name);
-    return rt_fail(c, msg);
-  }
-  if (t->rank != rank) {
-    snprintf(msg, sizeof msg, "dataset %s/%s has rank %d: expected rank %d (%s)", c->set, name, t->rank, rank,
-             rank == 0 ? "a scalar" : (rank == 1 ? "a curve" : (rank == 2 ? "a map" : "a 3-D table")));
-    return rt_fail(c, msg);
-  }
-  if (strcmp(t->unit, unit) != 0) {
-    snprintf(msg, sizeof msg, "dataset %s/%s has unit \"%s\": calforge-rt expects \"%s\"", c->set, name, t->unit, unit);
-    return rt_fail(c, msg);
-  }
-  if (t->nvalues < 1 || t->nvalues > 16777216) {
-    snprintf(msg, sizeof msg, "dataset %s/%s has %lu values: expected 1 .. 16777216", c->set, name,
-             (unsigned long)t->nvalues);
-    return rt_fail(c, msg);
-  }
-  for (i = 0; i < t->nvalues; ++i) {
-    if (!isfinite(t->values[i])) {
-      snprintf(msg, sizeof msg, "dataset %s/%s holds %g at index %lu: every value must be finite", c->set, name,
-               t->values[i], (unsigned long)i);
-      return rt_fail(c, msg);
-    }
-  }
-  v = (double *)rt_own(c, t->nvalues * sizeof *v);
-  if (v == NULL) return rt_fail(c, "out of memory");
-  memcpy(v, t->values, t->nvalues * sizeof *v);
-  dims[0] = dims[1] = dims[2] = 0;
-  for (i = 0; i < (size_t)t->rank; ++i) dims[i] = t->dims[i];
-  *values = v;
-  return 0;
-}
-
-int rt_scalar(rt_ctx *c, const char *name, const char *unit, double *out) {
-  size_t dims[3];
-  double *v;
-  if (rt_read(c, name, 0, unit, dims, &v) != 0) return -1;
-  *out = v[0];
-  return 0;
-}
-
-/* An axis: rank 1, strictly increasing. */
-int rt_axis_read(rt_ctx *c, const char *name, const char *unit, plant_axis *a) {
-  char msg[512];
-  size_t dims[3];
-  double *v;
-  size_t i;
-  if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
-  for (i = 1; i < (size_t)dims[0]; ++i) {
-    if (!(v[i] > v[i - 1])) {
-      snprintf(msg, sizeof msg, "axis %s/%s is not strictly increasing: [%lu] = %.17g after %.17g", c->set, name,
-               (unsigned long)i, v[i], v[i - 1]);
-      return rt_fail(c, msg);
-    }
-  }
-  a->x = v;
-  a->n = (size_t)dims[0];
-  a->name = name;
-  return 0;
-}
-
-/* The table's dimension d has as many points as its axis. */
-int rt_check_size(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want) {
-  char msg[512];
-  if (got != want) {
-    snprintf(msg, sizeof msg, "dataset %s/%s has %lu points in dimension %u: its axis %s has %lu", c->set, table,
-             (unsigned long)got, d, axis, (unsigned long)want);
-    return rt_fail(c, msg);
-  }
-  return 0;
-}
-
-/* The table's dimension d must have axis `axis` attached (the reader names it). */
-int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, size_t got, size_t want) {
-  char msg[512];
-  const cf_h5_table *t = cf_h5_table_get(c->h5, table);
-  if (rt_check_size(c, table, d, axis, got, want) != 0) return -1;
-  if (t == NULL || (int)d >= t->rank || strcmp(t->axes[d].name, axis) != 0) {
-    snprintf(msg, sizeof msg, "dimension %u of dataset %s/%s is not the axis %s (no such dimension scale attached)", d,
-             c->set, table, axis);
-    return rt_fail(c, msg);
-  }
-  return 0;
-}
-
-int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out) {
-  size_t dims[3];
-  double *v;
-  if (rt_read(c, name, 1, unit, dims, &v) != 0) return -1;
-  if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
-  out->x = *x;
-  out->v = v;
-  return 0;
-}
-
-int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, const plant_axis *y, plant_map *out) {
-  size_t dims[3];
-  double *v;
-  if (rt_read(c, name, 2, unit, dims, &v) != 0) return -1;
-  if (rt_check_size(c, name, 0, x->name, dims[0], x->n) || rt_check_size(c, name, 1, y->name, dims[1], y->n)) return -1;
-  if (rt_check_dim(c, name, 0, x->name, dims[0], x->n) != 0) return -1;
-  if (rt_check_dim(c, name, 1, y->name, dims[1], y->n) != 0) return -1;
-  out->x = *x;
-  out->y = *y;
-  out->z = v;
-  return 0;
-}
-
-int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen) {
-  plant_axis td, tg;
-  return rt_axis_read(c, RT_NU(motor_speed_rad_s), w) || rt_axis_read(c, RT_NU(motor_drive_torque_Nm), &td) ||
-                 rt_axis_read(c, RT_NU(motor_gen_torque_Nm), &tg) ||
-                 rt_map_read(c, RT_NU(motor_drive_loss_W), w, &td, drive) ||
-                 rt_map_read(c, RT_NU(motor_gen_loss_W), w, &tg, gen)
-             ? -1
-             : 0;
-}
-
-/* The EV set: the ECU's regen table and the EV plant (ev/plant_tables.hpp). */
-static int rt_load_ev(rt_ctx *c) {
-  plant_ev *p = &c->out->model.plant;
-  char msg[512];
-  plant_axis soc, rpm, w, bsoc, pedal, temp;
-  size_t dims[3];
-  double *tau;
-  float *fsoc, *frpm, *ftemp = NULL, *ftau;
-  size_t i, n, nt = 1;
-  unsigned k;
-  int rc, three;
-  /* The ECU's regen table: 2-D over (SOC, speed), or 3-D with a first axis
-   * battery_temperature_C (issue 21, regen/regen_temperature.hpp). */
-  three = rt_has(c, "battery_temperature_C");
-  if (rt_axis_read(c, "soc_pct", "%", &soc) || rt_axis_read(c, "motor_speed_rpm", "rpm", &rpm)) return -1;
-  if (three && rt_axis_read(c, "battery_temperature_C", "degC", &temp)) return -1;
-  if (rt_read(c, "regen_torque_opt_Nm", three ? 3 : 2, "N*m", dims, &tau)) return -1;
-  k = three ? 1u : 0u;
-  if (three) {
-    if (rt_check_dim(c, "regen_torque_opt_Nm", 0, "battery_temperature_C", dims[0], temp.n)) return -1;
-    nt = temp.n;
-  }
-  if (rt_check_size(c, "regen_torque_opt_Nm", k, "soc_pct", dims[k], soc.n) ||
-      rt_check_size(c, "regen_torque_opt_Nm", k + 1, "motor_speed_rpm", dims[k + 1], rpm.n))
-    return -1;
-  if (rt_check_dim(c, "regen_torque_opt_Nm", k, "soc_pct", dims[k], soc.n) ||
-      rt_check_dim(c, "regen_torque_opt_Nm", k + 1, "motor_speed_rpm", dims[k + 1], rpm.n))
-    return -1;
-  n = nt * soc.n * rpm.n;
-  for (i = 0; i < n; ++i) {
-    if (!(tau[i] >= 0.0) || tau[i] > 3.0e38) {
-      snprintf(msg, sizeof msg, "dataset %s/regen_torque_opt_Nm holds %.17g at index %lu: a regen torque magnitude must be in 0 .. 3e38 N*m", c->set, tau[i], (unsigned long)i);
-      return rt_fail(c, msg);
-    }
-  }
-  /* As flashed: single precision (the generated header's float arrays). */
-  fsoc = (float *)rt_own(c, soc.n * sizeof(float));
-  frpm = (float *)rt_own(c, rpm.n * sizeof(float));
-  ftau = (float *)rt_own(c, n * sizeof(float));
-  if (three) ftemp = (float *)rt_own(c, nt * sizeof(float));
-  if (!fsoc || !frpm || !ftau || (three && !ftemp)) return rt_fail(c, "out of memory");
-  for (i = 0; i < soc.n; ++i) fsoc[i] = (float)soc.x[i];
-  for (i = 0; i < rpm.n; ++i) frpm[i] = (float)rpm.x[i];
-  for (i = 0; i < n; ++i) ftau[i] = (float)tau[i];
-  if (three) {
-    for (i = 0; i < nt; ++i) ftemp[i] = (float)temp.x[i];
-    rc = cf_table3_bind(&c->out->model.regen3, ftemp, nt, fsoc, soc.n, frpm, rpm.n, ftau, n);
-  } else {
-    rc = cf_table2_bind(&c->out->model.regen, fsoc, soc.n, frpm, rpm.n, ftau, n);
-  }
-  c->out->model.regen_3d = three;
-  if (rc != CF_OK) {
-    snprintf(msg, sizeof msg, "table %s/regen_torque_opt_Nm rejected by the runtime (in single precision): %s", c->set,
-             cf_strerror(rc));
-    return rt_fail(c, msg);
-  }
-  /* The plant (ev/plant_tables.cpp). */
-  /* every scalar of the list (plant_ev_tables.h); their bounds: rt_plant.c */
-#define RT_EV_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) \
-  rt_scalar(c, plant_ev_table(PLANT_EV_##id)->name, unit, &p->field) ||
-  if (PLANT_EV_SCALARS(RT_EV_SCALAR) 0) return -1;
-#undef RT_EV_SCALAR
-  /* The pack's temperature must lie on the 3-D table's axis: no silent clamp
-   * (the toolchain refuses it too, regen_tables_at_temperature). */
-  if (three && !(p->battery_temperature_C >= temp.x[0] && p->battery_temperature_C <= temp.x[temp.n - 1])) {
-    snprintf(msg, sizeof msg, "plant of %s: plant_battery_temperature_C = %.17g lies outside the regen table's battery_temperature_C axis %.17g .. %.17g C",
-             c->set, p->battery_temperature_C, temp.x[0], temp.x[temp.n - 1]);
-    return rt_fail(c, msg);
-  }
-  {
-    plant_curve brake;
-    if (rt_axis_read(c, RT_NU(brake_pedal_frac), &pedal) || rt_curve_read(c, RT_NU(brake_force_N), &pedal, &brake))
-      return -1;
-    if (pedal.n < 2 || pedal.n > CF_BLEND_CURVE_MAX) {
-      snprintf(msg, sizeof msg, "axis %s/plant_brake_pedal_frac has %lu points: the runtime takes 2 .. %d", c->set,
-               (unsigned long)pedal.n, CF_BLEND_CURVE_MAX);
-      return rt_fail(c, msg);
-    }
-    p->brake_n = pedal.n;
-    for (i = 0; i < pedal.n; ++i) {
-      p->brake_pedal[i] = pedal.x[i];
-      p->brake_force_N[i] = brake.v[i];
-    }
-  }
-  if (rt_motor_maps_read(c, &w, &p->motor_drive_loss_W, &p->motor_gen_loss_W) ||
-      rt_curve_read(c, RT_NU(motor_drive_torque_max_Nm), &w, &p->motor_drive_torque_max_Nm) ||
-      rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
-      rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||
-      rt_curve_read(c, RT_NU(battery_r_dis_ohm), &bsoc, &p->battery_r_dis_ohm) ||
-      rt_curve_read(c, RT_NU(battery_r_chg_ohm), &bsoc, &p->battery_r_chg_ohm))
-    return -1;
-  {
-    plant_axis tcol;
-    if (rt_axis_read(c, RT_NU(battery_data_temperature_C), &tcol) ||
-        rt_map_read(c, RT_NU(battery_voc_by_temperature_V), &tcol, &bsoc, &p->battery_voc_by_temperature_V) ||
-        rt_map_read(c, RT_NU(battery_r_dis_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_dis_by_temperature_ohm) ||
-        rt_map_read(c, RT_NU(battery_r_chg_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_chg_by_temperature_ohm) ||
-        rt_curve_read(c, RT_NU(battery_capacity_by_temperature_Ah), &tcol, &p->battery_capacity_by_temperature_Ah) ||
-        rt_curve_read(c, RT_NU(battery_coulombic_eff_by_temperature), &tcol,
-                      &p->battery_coulombic_eff_by_temperature))
-      return -1;
-  }
-  {
-    char why[256];
-    const char *problem = rt_plant_problem(p, why, sizeof why);
-    cf_blend_params bp;
-    if (problem != NULL) {
-      snprintf(msg, sizeof msg, "plant of %s: %s", c->set, problem);
-      return rt_fail(c, msg);
-    }
-    rt_blend_params_of(p, CF_BRAKING_ACTIVE, &bp);
-    rc = cf_blend_check_params(&bp);
-    if (rc != CF_OK) {
-      snprintf(msg, sizeof msg, "brake/blending tables of %s rejected by cf_blend_check_params: %s", c->set,
-               cf_strerror(rc));
-      return rt_fail(c, msg);
-    }
-  }
-  return 0;
-}
-
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
   char msg[2048];
-  rt_ctx c;
   FILE *probe;
-  cf_h5_file file;
+  cf_ts_file file;
   int rc;
   memset(out, 0, sizeof *out);
-  memset(&c, 0, sizeof c);
-  c.file = path;
-  c.out = out;
-  c.err = err;
-  c.errlen = errlen;
   probe = fopen(path, "rb");
   if (probe == NULL) {
     snprintf(err, errlen, "%s: cannot open the table file: %s", path, strerror(errno));
@@ -312,44 +30,22 @@ int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *
     snprintf(err, errlen, "%s: %s", path, msg);
     return -1;
   }
-  if (file.nsets != 1 || strlen(file.sets[0].name) >= sizeof out->model.name) {
-    snprintf(err, errlen, file.nsets != 1 ? "%s: expected exactly one table set (group) in the file"
-                                          : "%s: the table set's name is longer than 63 characters", path);
-    cf_h5_file_free(&file);
+  if (file.nsets != 1) {
+    snprintf(err, errlen, "%s: expected exactly one table set (group) in the file", path);
+    cf_ts_file_free(&file);
     return -1;
   }
-  c.h5 = &file.sets[0];
-  c.set = c.h5->name;
-  /* The scooter's set is told by its plant (ems/scooter_plant_tables.hpp). */
-  if (rt_has(&c, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name)) {
-    out->kind = RT_KIND_SCOOTER;
-    snprintf(out->scooter.name, sizeof out->scooter.name, "%s", c.set);
-    rc = rt_load_scooter(&c);
-  } else if (rt_has(&c, "fuzzy_battery_power_kW")) {
-    snprintf(err, errlen, "%s: %s is a fuzzy energy manager without the scooter's plant_* tables: calforge-rt needs "
-             "them (write the file with calforge ems tune or calforge run)", path, c.set);
-    rc = -1;
-  } else {
-    out->kind = RT_KIND_EV;
-    snprintf(out->model.name, sizeof out->model.name, "%s", c.set);
-    rc = rt_load_ev(&c);
-  }
+  rc = rt_load_set(path, &file.sets[0], out, err, errlen);
   if (rc == 0) { /* the content hash, as calforge checks it */
-    const int hash = cf_h5_set_check_hash(c.h5, opt != NULL && opt->allow_unhashed, msg, sizeof msg);
+    const int hash = cf_h5_set_check_hash(&file.sets[0], opt != NULL && opt->allow_unhashed, msg, sizeof msg);
     if (hash < 0) {
       snprintf(err, errlen, "%s: %s", path, msg);
+      rt_loaded_free(out);
       rc = -1;
     } else if (hash > 0) {
       fprintf(stderr, "calforge-rt: note: %s: %s\n", path, msg);
     }
   }
-  cf_h5_file_free(&file);
-  if (rc != 0) rt_loaded_free(out);
+  cf_ts_file_free(&file);
   return rc;
-}
-
-void rt_loaded_free(rt_loaded *l) {
-  size_t i;
-  for (i = 0; i < l->n_owned; ++i) free(l->owned[i]);
-  l->n_owned = 0;
 }

@@ -209,8 +209,8 @@ static int h5r_attr_names(h5r *r, hid_t obj, const char *object, h5r_names *out)
   return 0;
 }
 
-static int h5r_push_attr(h5r *r, cf_h5_attr **list, size_t *n, char *key, char *value) {
-  cf_h5_attr *grown = (cf_h5_attr *)realloc(*list, (*n + 1) * sizeof *grown);
+static int h5r_push_attr(h5r *r, cf_ts_attr **list, size_t *n, char *key, char *value) {
+  cf_ts_attr *grown = (cf_ts_attr *)realloc(*list, (*n + 1) * sizeof *grown);
   if (key == NULL || grown == NULL) {
     free(key);
     free(value);
@@ -227,7 +227,7 @@ static int h5r_push_attr(h5r *r, cf_h5_attr **list, size_t *n, char *key, char *
 /* Every attribute of obj whose name starts with `prefix`, in name order,
  * into the list (key with the prefix when keep_prefix, else without). */
 static int h5r_prefixed_attrs(h5r *r, hid_t obj, const char *object, const char *const *prefixes, int keep_prefix,
-                              cf_h5_attr **list, size_t *n) {
+                              cf_ts_attr **list, size_t *n) {
   h5r_names names;
   size_t i, p;
   int rc = 0;
@@ -292,9 +292,9 @@ static int h5r_link_names(h5r *r, hid_t group, const char *object, h5r_names *ou
 }
 
 /* The values of dataset `ds` (called `object`), rank and dims into t. */
-static int h5r_values(h5r *r, hid_t ds, const char *object, cf_h5_table *t) {
+static int h5r_values(h5r *r, hid_t ds, const char *object, cf_ts_table *t) {
   char self[H5R_TEXT], what[H5R_TEXT + 16];
-  hsize_t dims[CF_H5_MAX_RANK];
+  hsize_t dims[CF_TS_MAX_RANK];
   hid_t type, space;
   H5T_class_t cls;
   hssize_t n;
@@ -314,9 +314,9 @@ static int h5r_values(h5r *r, hid_t ds, const char *object, cf_h5_table *t) {
     H5Sclose(space);
     return -1;
   }
-  if (rank > CF_H5_MAX_RANK) {
+  if (rank > CF_TS_MAX_RANK) {
     H5Sclose(space);
-    return h5r_bad(r, "%s has rank %d (at most %d)", self, rank, CF_H5_MAX_RANK);
+    return h5r_bad(r, "%s has rank %d (at most %d)", self, rank, CF_TS_MAX_RANK);
   }
   if (rank > 0 && H5Sget_simple_extent_dims(space, dims, NULL) < 0) {
     h5r_fail(r, what, self);
@@ -350,9 +350,9 @@ static herr_t h5r_scale_cb(hid_t did, unsigned dim, hid_t dsid, void *data) {
 
 /* The axis attached to dimension `dim` of table `object` (exactly one). */
 static int h5r_axis(h5r *r, hid_t ds, const char *set, const char *object, unsigned dim, size_t expected,
-                    cf_h5_axis *a) {
+                    cf_ts_axis *a) {
   char what[H5R_TEXT + 64], axis_object[H5R_TEXT];
-  cf_h5_table v;
+  cf_ts_table v;
   hid_t scale = -1;
   ssize_t len;
   int n, rc;
@@ -400,7 +400,7 @@ static int h5r_axis(h5r *r, hid_t ds, const char *set, const char *object, unsig
 
 static const char *const h5r_table_prefixes[] = {"attr:", NULL};
 
-static int h5r_table(h5r *r, hid_t ds, const char *set, const char *name, int is_scale, cf_h5_table *t) {
+static int h5r_table(h5r *r, hid_t ds, const char *set, const char *name, int is_scale, cf_ts_table *t) {
   char object[H5R_TEXT];
   int d;
   snprintf(object, sizeof object, "%s/%s", set, name);
@@ -420,8 +420,8 @@ static const char *const h5r_set_named[] = {"description", "tool",          "too
                                             "config_name", "inputs_sha256", "content_sha256", NULL};
 static const char *const h5r_set_prefixes[] = {"input_sha256:", "setting:", NULL};
 
-static cf_h5_table *h5r_grow(h5r *r, cf_h5_table **list, size_t *n) {
-  cf_h5_table *grown = (cf_h5_table *)realloc(*list, (*n + 1) * sizeof *grown);
+static cf_ts_table *h5r_grow(h5r *r, cf_ts_table **list, size_t *n) {
+  cf_ts_table *grown = (cf_ts_table *)realloc(*list, (*n + 1) * sizeof *grown);
   if (grown == NULL) {
     h5r_bad(r, "out of memory");
     return NULL;
@@ -431,7 +431,7 @@ static cf_h5_table *h5r_grow(h5r *r, cf_h5_table **list, size_t *n) {
   return &grown[(*n)++];
 }
 
-static int h5r_set(h5r *r, hid_t file, const char *name, cf_h5_set *s) {
+static int h5r_set(h5r *r, hid_t file, const char *name, cf_ts_set *s) {
   char what[H5R_TEXT + 32], self[H5R_TEXT + 16];
   h5r_names links;
   hid_t g;
@@ -457,7 +457,7 @@ static int h5r_set(h5r *r, hid_t file, const char *name, cf_h5_set *s) {
   if (rc == 0) rc = h5r_link_names(r, g, name, &links);
   for (i = 0; i < links.n && rc == 0; ++i) {
     char object[H5R_TEXT], open_what[H5R_TEXT + 16];
-    cf_h5_table *t;
+    cf_ts_table *t;
     hid_t obj;
     htri_t scale;
     snprintf(object, sizeof object, "%s/%s", name, links.v[i]);
@@ -483,7 +483,7 @@ static int h5r_set(h5r *r, hid_t file, const char *name, cf_h5_set *s) {
   return rc;
 }
 
-int cf_h5_read(const char *path, cf_h5_file *out, char *msg, size_t msglen) {
+int cf_h5_read(const char *path, cf_ts_file *out, char *msg, size_t msglen) {
   h5r r;
   h5r_names names;
   hid_t fapl, file, root;
@@ -534,7 +534,7 @@ int cf_h5_read(const char *path, cf_h5_file *out, char *msg, size_t msglen) {
     H5Oclose(obj);
     if (type != H5I_GROUP) continue; /* not a table set: tolerated */
     {
-      cf_h5_set *grown = (cf_h5_set *)realloc(out->sets, (out->nsets + 1) * sizeof *grown);
+      cf_ts_set *grown = (cf_ts_set *)realloc(out->sets, (out->nsets + 1) * sizeof *grown);
       if (grown == NULL) {
         rc = h5r_bad(&r, "out of memory");
         break;
@@ -548,66 +548,9 @@ int cf_h5_read(const char *path, cf_h5_file *out, char *msg, size_t msglen) {
   H5Gclose(root);
   H5Fclose(file);
   if (rc == 0 && out->nsets == 0) rc = h5r_bad(&r, "no table sets in file (expected one group per table set)");
-  if (rc != 0) cf_h5_file_free(out);
+  if (rc != 0) cf_ts_file_free(out);
   return rc;
 }
-
-static void h5r_attrs_free(cf_h5_attr *a, size_t n) {
-  size_t i;
-  for (i = 0; i < n; ++i) {
-    free(a[i].key);
-    free(a[i].value);
-  }
-  free(a);
-}
-
-static void h5r_tables_free(cf_h5_table *t, size_t n) {
-  size_t i;
-  int d;
-  for (i = 0; i < n; ++i) {
-    free(t[i].name);
-    free(t[i].unit);
-    free(t[i].description);
-    free(t[i].values);
-    for (d = 0; d < CF_H5_MAX_RANK; ++d) {
-      free(t[i].axes[d].name);
-      free(t[i].axes[d].unit);
-      free(t[i].axes[d].description);
-      free(t[i].axes[d].values);
-    }
-    h5r_attrs_free(t[i].attrs, t[i].nattrs);
-  }
-  free(t);
-}
-
-void cf_h5_file_free(cf_h5_file *f) {
-  size_t i;
-  for (i = 0; i < f->nsets; ++i) {
-    free(f->sets[i].name);
-    h5r_attrs_free(f->sets[i].attrs, f->sets[i].nattrs);
-    h5r_tables_free(f->sets[i].tables, f->sets[i].ntables);
-    h5r_tables_free(f->sets[i].scales, f->sets[i].nscales);
-  }
-  free(f->sets);
-  memset(f, 0, sizeof *f);
-}
-
-const char *cf_h5_attr_get(const cf_h5_attr *a, size_t n, const char *key) {
-  size_t i;
-  for (i = 0; i < n; ++i)
-    if (strcmp(a[i].key, key) == 0) return a[i].value;
-  return NULL;
-}
-
-static const cf_h5_table *h5r_find(const cf_h5_table *t, size_t n, const char *name) {
-  size_t i;
-  for (i = 0; i < n; ++i)
-    if (strcmp(t[i].name, name) == 0) return &t[i];
-  return NULL;
-}
-
-const cf_h5_table *cf_h5_table_get(const cf_h5_set *s, const char *name) { return h5r_find(s->tables, s->ntables, name); }
-const cf_h5_table *cf_h5_scale_get(const cf_h5_set *s, const char *name) { return h5r_find(s->scales, s->nscales, name); }
 
 /* ---- the content hash --------------------------------------------------------- */
 
@@ -636,8 +579,8 @@ static void h5r_feed(void *ctx, const char *bytes, size_t n) {
 }
 
 /* The SHA-256 (lower-case hex) of the set's canonical form; -1 on failure. */
-static int h5r_content_sha256(const cf_h5_set *s, char hex[2 * EVP_MAX_MD_SIZE + 1]) {
-  const char *desc = cf_h5_attr_get(s->attrs, s->nattrs, "description");
+static int h5r_content_sha256(const cf_ts_set *s, char hex[2 * EVP_MAX_MD_SIZE + 1]) {
+  const char *desc = cf_ts_attr_get(s->attrs, s->nattrs, "description");
   h5r_digest *dg = (h5r_digest *)malloc(sizeof *dg);
   EVP_MD_CTX *md = EVP_MD_CTX_new();
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -651,8 +594,8 @@ static int h5r_content_sha256(const cf_h5_set *s, char hex[2 * EVP_MAX_MD_SIZE +
     cf_hash_form_set(h5r_feed, dg, s->name, desc != NULL ? desc : "", s->ntables);
   }
   for (i = 0; i < s->ntables && ok; ++i) {
-    const cf_h5_table *t = &s->tables[i];
-    cf_hash_axis axes[CF_H5_MAX_RANK];
+    const cf_ts_table *t = &s->tables[i];
+    cf_hash_axis axes[CF_TS_MAX_RANK];
     cf_hash_attribute *attrs = (cf_hash_attribute *)malloc((t->nattrs + 1) * sizeof *attrs);
     cf_hash_table view;
     int d;
@@ -692,8 +635,8 @@ static int h5r_content_sha256(const cf_h5_set *s, char hex[2 * EVP_MAX_MD_SIZE +
   return ok ? 0 : -1;
 }
 
-int cf_h5_set_check_hash(const cf_h5_set *s, int allow_unhashed, char *msg, size_t msglen) {
-  const char *stored = cf_h5_attr_get(s->attrs, s->nattrs, "content_sha256");
+int cf_h5_set_check_hash(const cf_ts_set *s, int allow_unhashed, char *msg, size_t msglen) {
+  const char *stored = cf_ts_attr_get(s->attrs, s->nattrs, "content_sha256");
   char hex[2 * EVP_MAX_MD_SIZE + 1];
   if (msglen > 0) msg[0] = '\0';
   if (stored == NULL && allow_unhashed) {

@@ -33,11 +33,11 @@ cf::TableSet demo() {
 }
 
 struct Read {
-  cf_h5_file f{};
+  cf_ts_file f{};
   char msg[1024] = {0};
   int rc;
   explicit Read(const fs::path& p) : rc(cf_h5_read(p.c_str(), &f, msg, sizeof msg)) {}
-  ~Read() { cf_h5_file_free(&f); }
+  ~Read() { cf_ts_file_free(&f); }
 };
 
 TEST(TableSetH5, ReadsTheSetAsWritten) {
@@ -47,19 +47,19 @@ TEST(TableSetH5, ReadsTheSetAsWritten) {
   Read r(p);
   ASSERT_EQ(r.rc, 0) << r.msg;
   ASSERT_EQ(r.f.nsets, 1u);
-  const cf_h5_set& s = r.f.sets[0];
+  const cf_ts_set& s = r.f.sets[0];
   EXPECT_STREQ(s.name, "demo");
-  EXPECT_STREQ(cf_h5_attr_get(s.attrs, s.nattrs, "description"), "two words");
-  EXPECT_STREQ(cf_h5_attr_get(s.attrs, s.nattrs, "tool"), "calforge");
-  EXPECT_STREQ(cf_h5_attr_get(s.attrs, s.nattrs, "setting:regen.method"), "grid");
-  EXPECT_STREQ(cf_h5_attr_get(s.attrs, s.nattrs, "input_sha256:a.toml"), std::string(64, 'b').c_str());
-  EXPECT_EQ(cf_h5_attr_get(s.attrs, s.nattrs, "absent"), nullptr);
+  EXPECT_STREQ(cf_ts_attr_get(s.attrs, s.nattrs, "description"), "two words");
+  EXPECT_STREQ(cf_ts_attr_get(s.attrs, s.nattrs, "tool"), "calforge");
+  EXPECT_STREQ(cf_ts_attr_get(s.attrs, s.nattrs, "setting:regen.method"), "grid");
+  EXPECT_STREQ(cf_ts_attr_get(s.attrs, s.nattrs, "input_sha256:a.toml"), std::string(64, 'b').c_str());
+  EXPECT_EQ(cf_ts_attr_get(s.attrs, s.nattrs, "absent"), nullptr);
   // Tables in the order written; the axes are the set's dimension scales.
   ASSERT_EQ(s.ntables, 2u);
   EXPECT_STREQ(s.tables[0].name, "tau_Nm");
   EXPECT_STREQ(s.tables[1].name, "limit_kW");
   ASSERT_EQ(s.nscales, 2u);
-  const cf_h5_table* tau = cf_h5_table_get(&s, "tau_Nm");
+  const cf_ts_table* tau = cf_ts_table_get(&s, "tau_Nm");
   ASSERT_NE(tau, nullptr);
   EXPECT_EQ(tau->rank, 2);
   EXPECT_EQ(tau->dims[0], 3u);
@@ -75,13 +75,13 @@ TEST(TableSetH5, ReadsTheSetAsWritten) {
   ASSERT_EQ(tau->nattrs, 2u);  // "attr:" removed, in key order
   EXPECT_STREQ(tau->attrs[0].key, "ecu");
   EXPECT_STREQ(tau->attrs[1].key, "note");
-  const cf_h5_table* lim = cf_h5_table_get(&s, "limit_kW");
+  const cf_ts_table* lim = cf_ts_table_get(&s, "limit_kW");
   ASSERT_NE(lim, nullptr);
   EXPECT_EQ(lim->rank, 0);
   EXPECT_EQ(lim->values[0], 60.5);
-  EXPECT_EQ(cf_h5_table_get(&s, "soc_pct"), nullptr);  // an axis, not a table
-  ASSERT_NE(cf_h5_scale_get(&s, "soc_pct"), nullptr);
-  EXPECT_STREQ(cf_h5_scale_get(&s, "soc_pct")->unit, "%");
+  EXPECT_EQ(cf_ts_table_get(&s, "soc_pct"), nullptr);  // an axis, not a table
+  ASSERT_NE(cf_ts_scale_get(&s, "soc_pct"), nullptr);
+  EXPECT_STREQ(cf_ts_scale_get(&s, "soc_pct")->unit, "%");
 }
 
 // The content hash: matching (0), absent and allowed (1, the note), absent

@@ -1,19 +1,26 @@
-/* calforge-rt: the checked dataset readers of the table-file loader, shared by
- * rt_h5.c (the file, the EV set) and rt_h5_scooter.c (the scooter set).
- * Internal to the HDF5 build. Each returns 0, or -1 with one line in the
- * context's err naming the file, the set/dataset and the rule broken; the
- * arrays they return belong to the rt_loaded being filled. */
-#ifndef RT_H5_READ_H
-#define RT_H5_READ_H
+/* calforge-rt: the model from a table set in memory (formats/table_set.h),
+ * whether read from a table file (rt_h5.c) or made of the compiled-in
+ * headers (rt_embedded.c): rt_load_set, and the checked dataset readers it
+ * and rt_load_set_scooter.c (the scooter set) share. Each reader returns 0,
+ * or -1 with one line in the context's err naming the source, the
+ * set/dataset and the rule broken; the arrays they return are copies owned
+ * by the rt_loaded being filled. */
+#ifndef RT_LOAD_SET_H
+#define RT_LOAD_SET_H
 
-#include "table_set_h5.h"
+#include "table_set.h"
 
 #include "rt_load.h"
 
+/* Loads and checks the model from `set`; `source` names it in messages (the
+ * table file's path, or what the embedded build holds). 0, or -1 with one
+ * line in err (and *out freed). */
+int rt_load_set(const char *source, const cf_ts_set *set, rt_loaded *out, char *err, size_t errlen);
+
 typedef struct {
-  const char *file;
+  const char *file;        /* the source, first in every message */
   const char *set;         /* the set's name */
-  const cf_h5_set *h5;     /* the set as read (formats/h5/table_set_h5.h) */
+  const cf_ts_set *h5;     /* the set */
   rt_loaded *out;
   char *err;
   size_t errlen;
@@ -43,7 +50,7 @@ int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis 
  * their own torque axes. */
 int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen);
 
-/* The scooter set into c->out->scooter (rt_h5_scooter.c). */
+/* The scooter set into c->out->scooter (rt_load_set_scooter.c). */
 int rt_load_scooter(rt_ctx *c);
 
-#endif /* RT_H5_READ_H */
+#endif /* RT_LOAD_SET_H */

@@ -2,10 +2,10 @@
  * energy manager as its exact 7 x 6 map on the set peaks (ems/fuzzy_io.hpp
  * fuzzy_table_set), bound through the runtime's cf_fuzzy_map, and the plant
  * (ems/scooter_plant_tables.hpp). Every dataset is checked as the EV's are
- * (rt_h5_read.h). */
+ * (rt_load_set.h). */
 #include <stdio.h>
 
-#include "rt_h5_read.h"
+#include "rt_load_set.h"
 #include "plant_scooter_tables.h"
 
 /* Name and unit of plant table <id> (the list), as two arguments. */
