@@ -2,15 +2,19 @@
  * in — tables/<set>.h (the ECU's tables, as flashed) and tables/<set>_plant.h
  * (the plant, written by calforge beside it). No HDF5, no file. CF_RT_SET /
  * CF_RT_SET_UC name the set (lower / upper case), CF_RT_TABLES_HEADER /
- * CF_RT_PLANT_HEADER the two header files. An EV's set (the regen table)
+ * CF_RT_PLANT_HEADER the two header files. An EV's set (the 2-D regen table)
  * by default; with CF_RT_SCOOTER defined, a scooter's (<name>_fuzzy: the
- * tuned fuzzy map, and the tuned stateful manager's two maps and scalars for
- * --manager fuzzy_state).
+ * tuned fuzzy map, and the tuned stateful manager's two maps and scalars).
  *
- * The headers hold single-precision floats: the plant (and the fuzzy map,
- * which the ECU evaluates in double) are widened back to double here, so
- * they carry float rounding (~6e-8 relative); the regen table is exactly the
- * flashed one either way.
+ * The headers' arrays become a table set in memory (formats/table_set.h),
+ * named, with units and axes, as the table file holds them, and the file
+ * build's loader (rt_load_set.c) checks and binds it: one loader, the same
+ * checks, whichever way the tables arrive.
+ *
+ * The headers hold single-precision floats: they are widened back to double
+ * here, so the plant (and the fuzzy map, which the ECU evaluates in cf_real)
+ * carry float rounding (~6e-8 relative); the regen table is exactly the
+ * flashed one either way (the loader narrows it back to the same floats).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +23,7 @@
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"
 #include "rt_load.h"
+#include "rt_load_set.h"
 
 #define RT_STR_(a) #a
 #define RT_STR(a) RT_STR_(a)
@@ -30,8 +35,6 @@
 #include CF_RT_PLANT_HEADER
 
 int rt_load_reads_files(void) { return 0; }
-
-void rt_loaded_free(rt_loaded *l) { l->n_owned = 0; }
 
 /* A float of the header back to double: the shortest decimal that reads back
  * as this float, then parsed as a double. The header's floats are doubles
@@ -50,176 +53,169 @@ static double rt_widen1(float f) {
   return (double)f;
 }
 
-static void rt_widen(double *d, const float *f, size_t n) {
+/* The set being made; failed: out of memory. */
+typedef struct {
+  cf_ts_set *s;
+  int failed;
+} rt_emb;
+
+static char *rt_dup(rt_emb *e, const char *s) {
+  char *d = cf_ts_strdup(s);
+  if (d == NULL) e->failed = 1;
+  return d;
+}
+
+static double *rt_widened(rt_emb *e, const float *f, size_t n) {
+  double *d = (double *)malloc((n ? n : 1) * sizeof *d);
   size_t i;
+  if (d == NULL) {
+    e->failed = 1;
+    return NULL;
+  }
   for (i = 0; i < n; ++i) d[i] = rt_widen1(f[i]);
+  return d;
 }
 
-/* ECU table: <set>_<name>, macro <SET>_<NAME>_N. */
+static cf_ts_table *rt_grow(rt_emb *e, cf_ts_table **list, size_t *n) {
+  cf_ts_table *t = cf_ts_append(list, n);
+  if (t == NULL) e->failed = 1;
+  return t;
+}
+
+/* An axis (a dimension scale of the set): n breakpoints. */
+static void rt_axis(rt_emb *e, const char *name, const char *unit, const float *v, size_t n) {
+  cf_ts_table *t = e->failed ? NULL : rt_grow(e, &e->s->scales, &e->s->nscales);
+  if (t == NULL) return;
+  t->name = rt_dup(e, name);
+  t->unit = rt_dup(e, unit);
+  t->description = rt_dup(e, "");
+  t->rank = 1;
+  t->dims[0] = t->nvalues = n;
+  t->values = rt_widened(e, v, n);
+}
+
+/* A table over the set's axes x (and y; NULL for a curve, both NULL for a
+ * scalar), its n values row-major. An axis the set lacks is left out of the
+ * table's axes, for the loader to report. */
+static void rt_table(rt_emb *e, const char *name, const char *unit, const float *v, size_t n, const char *x,
+                     const char *y) {
+  const char *axes[2];
+  cf_ts_table *t = e->failed ? NULL : rt_grow(e, &e->s->tables, &e->s->ntables);
+  int d;
+  if (t == NULL) return;
+  axes[0] = x;
+  axes[1] = y;
+  t->name = rt_dup(e, name);
+  t->unit = rt_dup(e, unit);
+  t->description = rt_dup(e, "");
+  t->nvalues = n;
+  t->values = rt_widened(e, v, n);
+  for (d = 0; d < 2 && axes[d] != NULL; ++d) {
+    const cf_ts_table *a = cf_ts_scale_get(e->s, axes[d]);
+    cf_ts_axis *ax = &t->axes[t->rank];
+    if (a == NULL) continue;
+    ax->name = rt_dup(e, a->name);
+    ax->unit = rt_dup(e, a->unit);
+    ax->description = rt_dup(e, "");
+    ax->n = a->nvalues;
+    ax->values = (double *)malloc(a->nvalues * sizeof *ax->values);
+    if (ax->values == NULL) e->failed = 1;
+    else memcpy(ax->values, a->values, a->nvalues * sizeof *ax->values);
+    t->dims[t->rank++] = a->nvalues;
+  }
+}
+
+static void rt_scalar_table(rt_emb *e, const char *name, const char *unit, float v) {
+  rt_table(e, name, unit, &v, 1, NULL, NULL);
+}
+
+#define RT_COUNT(a) (sizeof(a) / sizeof((a)[0]))
+/* ECU table <set>_<name>; plant table plant_<id> of the set <set>_plant. */
 #define RT_T(name) RT_CAT(CF_RT_SET, RT_CAT(_, name))
-#define RT_TN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_, RT_CAT(NAME, _N)))
-/* Plant: set <set>_plant, tables plant_<name>: <set>_plant_plant_<name>. */
-#define RT_P(name) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, name))
-#define RT_PN(NAME) RT_CAT(CF_RT_SET_UC, RT_CAT(_PLANT_PLANT_, RT_CAT(NAME, _N)))
-/* Every scalar of the plant's list (plant_ev_tables.h, plant_scooter_tables.h):
- * p->field = the header's plant_<id>, widened. */
-#define RT_WIDEN_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) p->field = rt_widen1(RT_P(id));
-
-/* Both plants' headers hold the motor loss maps (speed axis shared by the
- * drive and generating maps) and V_oc over SOC under the same names. */
-#define RT_NW RT_PN(MOTOR_SPEED_RAD_S)
-#define RT_NTD RT_PN(MOTOR_DRIVE_TORQUE_NM)
-#define RT_NTG RT_PN(MOTOR_GEN_TORQUE_NM)
-#define RT_NSOC RT_PN(BATTERY_SOC_FRAC)
-
-static double rt_w[RT_NW], rt_td[RT_NTD], rt_tg[RT_NTG], rt_bsoc[RT_NSOC];
-static double rt_loss_d[RT_NW * RT_NTD], rt_loss_g[RT_NW * RT_NTG], rt_voc[RT_NSOC];
-
-/* Widens the common tables and points the plant's maps and curve at them. */
-static void rt_motor_maps_and_voc(plant_map *drive, plant_map *gen, plant_curve *voc) {
-  rt_widen(rt_w, RT_P(motor_speed_rad_s), RT_NW);
-  rt_widen(rt_td, RT_P(motor_drive_torque_Nm), RT_NTD);
-  rt_widen(rt_tg, RT_P(motor_gen_torque_Nm), RT_NTG);
-  rt_widen(rt_loss_d, RT_P(motor_drive_loss_W), RT_NW * RT_NTD);
-  rt_widen(rt_loss_g, RT_P(motor_gen_loss_W), RT_NW * RT_NTG);
-  rt_widen(rt_bsoc, RT_P(battery_soc_frac), RT_NSOC);
-  rt_widen(rt_voc, RT_P(battery_voc_V), RT_NSOC);
-  drive->x.x = rt_w;
-  drive->x.n = RT_NW;
-  drive->y.x = rt_td;
-  drive->y.n = RT_NTD;
-  drive->z = rt_loss_d;
-  gen->x = drive->x;
-  gen->y.x = rt_tg;
-  gen->y.n = RT_NTG;
-  gen->z = rt_loss_g;
-  voc->x.x = rt_bsoc;
-  voc->x.n = RT_NSOC;
-  voc->v = rt_voc;
-}
+#define RT_P(id) RT_CAT(CF_RT_SET, RT_CAT(_plant_plant_, id))
 
 #ifndef CF_RT_SCOOTER
+#define RT_LIST(id) plant_ev_table(PLANT_EV_##id)
+#define RT_SCALARS PLANT_EV_SCALARS
+#else
+#define RT_LIST(id) plant_scooter_table(PLANT_SCOOTER_##id)
+#define RT_SCALARS PLANT_SCOOTER_SCALARS
+#endif
+/* Plant tables by their id in the list (name and unit from it). */
+#define RT_PLANT_AXIS(id) rt_axis(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)))
+#define RT_PLANT_CURVE(id, x) \
+  rt_table(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)), RT_LIST(x)->name, NULL)
+#define RT_PLANT_MAP(id, x, y)                                                                         \
+  rt_table(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)), RT_LIST(x)->name, \
+           RT_LIST(y)->name)
+#define RT_PLANT_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) rt_scalar_table(e, RT_LIST(id)->name, unit, RT_P(id));
 
-#define RT_NPEDAL RT_PN(BRAKE_PEDAL_FRAC)
-
-static double rt_tmax[RT_NW], rt_rdis[RT_NSOC], rt_rchg[RT_NSOC];
+/* The compiled-in set, as the table file of the same set holds what the
+ * runtime takes of it. */
+static void rt_make_set(rt_emb *e) {
+  RT_SCALARS(RT_PLANT_SCALAR)
+  RT_PLANT_AXIS(motor_speed_rad_s);
+  RT_PLANT_AXIS(motor_drive_torque_Nm);
+  RT_PLANT_AXIS(motor_gen_torque_Nm);
+  RT_PLANT_MAP(motor_drive_loss_W, motor_speed_rad_s, motor_drive_torque_Nm);
+  RT_PLANT_MAP(motor_gen_loss_W, motor_speed_rad_s, motor_gen_torque_Nm);
+  RT_PLANT_AXIS(battery_soc_frac);
+  RT_PLANT_CURVE(battery_voc_V, battery_soc_frac);
+#ifndef CF_RT_SCOOTER
+  rt_axis(e, "soc_pct", "%", RT_T(soc_pct), RT_COUNT(RT_T(soc_pct)));
+  rt_axis(e, "motor_speed_rpm", "rpm", RT_T(motor_speed_rpm), RT_COUNT(RT_T(motor_speed_rpm)));
+  rt_table(e, "regen_torque_opt_Nm", "N*m", RT_T(regen_torque_opt_Nm), RT_COUNT(RT_T(regen_torque_opt_Nm)), "soc_pct",
+           "motor_speed_rpm");
+  RT_PLANT_AXIS(brake_pedal_frac);
+  RT_PLANT_CURVE(brake_force_N, brake_pedal_frac);
+  RT_PLANT_CURVE(motor_drive_torque_max_Nm, motor_speed_rad_s);
+  RT_PLANT_CURVE(battery_r_dis_ohm, battery_soc_frac);
+  RT_PLANT_CURVE(battery_r_chg_ohm, battery_soc_frac);
+  RT_PLANT_AXIS(battery_data_temperature_C);
+  RT_PLANT_MAP(battery_voc_by_temperature_V, battery_data_temperature_C, battery_soc_frac);
+  RT_PLANT_MAP(battery_r_dis_by_temperature_ohm, battery_data_temperature_C, battery_soc_frac);
+  RT_PLANT_MAP(battery_r_chg_by_temperature_ohm, battery_data_temperature_C, battery_soc_frac);
+  RT_PLANT_CURVE(battery_capacity_by_temperature_Ah, battery_data_temperature_C);
+  RT_PLANT_CURVE(battery_coulombic_eff_by_temperature, battery_data_temperature_C);
+#else
+  RT_PLANT_AXIS(genset_power_W);
+  RT_PLANT_CURVE(genset_fuel_rate_g_per_s, genset_power_W);
+  rt_axis(e, "fuzzy_soc_pct", "%", RT_T(fuzzy_soc_pct), RT_COUNT(RT_T(fuzzy_soc_pct)));
+  rt_axis(e, "fuzzy_motor_power_kW", "kW", RT_T(fuzzy_motor_power_kW), RT_COUNT(RT_T(fuzzy_motor_power_kW)));
+  rt_table(e, "fuzzy_battery_power_kW", "kW", RT_T(fuzzy_battery_power_kW), RT_COUNT(RT_T(fuzzy_battery_power_kW)),
+           "fuzzy_soc_pct", "fuzzy_motor_power_kW");
+  rt_axis(e, "fuzzy_state_soc_pct", "%", RT_T(fuzzy_state_soc_pct), RT_COUNT(RT_T(fuzzy_state_soc_pct)));
+  rt_axis(e, "fuzzy_state_motor_power_kW", "kW", RT_T(fuzzy_state_motor_power_kW),
+          RT_COUNT(RT_T(fuzzy_state_motor_power_kW)));
+  rt_table(e, "fuzzy_state_off_battery_power_kW", "kW", RT_T(fuzzy_state_off_battery_power_kW),
+           RT_COUNT(RT_T(fuzzy_state_off_battery_power_kW)), "fuzzy_state_soc_pct", "fuzzy_state_motor_power_kW");
+  rt_table(e, "fuzzy_state_on_battery_power_kW", "kW", RT_T(fuzzy_state_on_battery_power_kW),
+           RT_COUNT(RT_T(fuzzy_state_on_battery_power_kW)), "fuzzy_state_soc_pct", "fuzzy_state_motor_power_kW");
+  rt_scalar_table(e, "fuzzy_state_p_start_kW", "kW", RT_T(fuzzy_state_p_start_kW));
+  rt_scalar_table(e, "fuzzy_state_p_stop_kW", "kW", RT_T(fuzzy_state_p_stop_kW));
+  rt_scalar_table(e, "fuzzy_state_min_on_time_s", "s", RT_T(fuzzy_state_min_on_time_s));
+#endif
+}
 
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
-  plant_ev *p = &out->model.plant;
-  char why[256];
-  const char *problem;
-  size_t i;
-  int rc;
+  cf_ts_file file;
+  rt_emb e;
+  int rc = -1;
   (void)path;
   (void)opt;
   memset(out, 0, sizeof *out);
-  snprintf(out->model.name, sizeof out->model.name, "%s", RT_STR(CF_RT_SET));
-  rc = cf_table2_bind(&out->model.regen, RT_T(soc_pct), RT_TN(SOC_PCT), RT_T(motor_speed_rpm),
-                      RT_TN(MOTOR_SPEED_RPM), RT_T(regen_torque_opt_Nm), RT_TN(SOC_PCT) * RT_TN(MOTOR_SPEED_RPM));
-  if (rc != CF_OK) {
-    snprintf(err, errlen, "compiled-in table %s_regen_torque_opt_Nm rejected by the runtime: %s", RT_STR(CF_RT_SET),
-             cf_strerror(rc));
-    return -1;
+  file.nsets = 1;
+  file.sets = (cf_ts_set *)calloc(1, sizeof *file.sets);
+  e.s = file.sets;
+  e.failed = file.sets == NULL;
+  if (!e.failed) {
+    file.sets->name = rt_dup(&e, RT_STR(CF_RT_SET));
+    rt_make_set(&e);
   }
-  PLANT_EV_SCALARS(RT_WIDEN_SCALAR)
-  if (RT_NPEDAL > CF_BLEND_CURVE_MAX) {
-    snprintf(err, errlen, "compiled-in brake curve has more than %d points", CF_BLEND_CURVE_MAX);
-    return -1;
-  }
-  p->brake_n = RT_NPEDAL;
-  for (i = 0; i < (size_t)RT_NPEDAL; ++i) {
-    p->brake_pedal[i] = rt_widen1(RT_P(brake_pedal_frac)[i]);
-    p->brake_force_N[i] = rt_widen1(RT_P(brake_force_N)[i]);
-  }
-  rt_motor_maps_and_voc(&p->motor_drive_loss_W, &p->motor_gen_loss_W, &p->battery_voc_V);
-  rt_widen(rt_tmax, RT_P(motor_drive_torque_max_Nm), RT_NW);
-  rt_widen(rt_rdis, RT_P(battery_r_dis_ohm), RT_NSOC);
-  rt_widen(rt_rchg, RT_P(battery_r_chg_ohm), RT_NSOC);
-  p->motor_drive_torque_max_Nm.x = p->motor_drive_loss_W.x;
-  p->motor_drive_torque_max_Nm.v = rt_tmax;
-  p->battery_r_dis_ohm.x = p->battery_voc_V.x;
-  p->battery_r_dis_ohm.v = rt_rdis;
-  p->battery_r_chg_ohm.x = p->battery_voc_V.x;
-  p->battery_r_chg_ohm.v = rt_rchg;
-  problem = rt_plant_problem(p, why, sizeof why);
-  if (problem != NULL) {
-    snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
-    return -1;
-  }
-  return 0;
+  if (e.failed)
+    snprintf(err, errlen, "compiled-in tables of %s: out of memory", RT_STR(CF_RT_SET));
+  else
+    rc = rt_load_set("compiled-in tables", file.sets, out, err, errlen);
+  if (file.sets != NULL) cf_ts_file_free(&file);
+  return rc;
 }
-
-#else /* CF_RT_SCOOTER: the scooter's set <name>_fuzzy and its plant */
-
-#define RT_NGP RT_PN(GENSET_POWER_W)
-
-/* The stateful manager of the set (SPEC C.2: fuzzy_state_* tables of the
- * tuned file, the tuned_state system), widened like the map and bound
- * through cf_fuzzy_state_bind (which checks and copies). */
-static int rt_bind_fuzzy_state(rt_scooter_model *m, char *err, size_t errlen) {
-  double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], off[CF_FUZZY_MAP_SIZE], on[CF_FUZZY_MAP_SIZE];
-  int rc;
-  if (RT_TN(FUZZY_STATE_SOC_PCT) != CF_FUZZY_SOC_SETS || RT_TN(FUZZY_STATE_MOTOR_POWER_KW) != CF_FUZZY_PM_SETS) {
-    snprintf(err, errlen, "compiled-in stateful maps of %s are not %d x %d", RT_STR(CF_RT_SET), CF_FUZZY_SOC_SETS,
-             CF_FUZZY_PM_SETS);
-    return -1;
-  }
-  rt_widen(soc, RT_T(fuzzy_state_soc_pct), CF_FUZZY_SOC_SETS);
-  rt_widen(pm, RT_T(fuzzy_state_motor_power_kW), CF_FUZZY_PM_SETS);
-  rt_widen(off, RT_T(fuzzy_state_off_battery_power_kW), CF_FUZZY_MAP_SIZE);
-  rt_widen(on, RT_T(fuzzy_state_on_battery_power_kW), CF_FUZZY_MAP_SIZE);
-  rc = cf_fuzzy_state_bind(&m->fuzzy_state, soc, pm, off, on, rt_widen1(RT_T(fuzzy_state_p_start_kW)),
-                           rt_widen1(RT_T(fuzzy_state_p_stop_kW)), rt_widen1(RT_T(fuzzy_state_min_on_time_s)));
-  if (rc != CF_OK) {
-    snprintf(err, errlen, "compiled-in stateful manager of %s rejected by the runtime: %s", RT_STR(CF_RT_SET),
-             cf_strerror(rc));
-    return -1;
-  }
-  m->has_state = 1;
-  return 0;
-}
-
-static double rt_gp[RT_NGP], rt_fuel[RT_NGP];
-
-int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen) {
-  rt_scooter_plant *p = &out->scooter.plant;
-  double soc[CF_FUZZY_SOC_SETS], pm[CF_FUZZY_PM_SETS], map[CF_FUZZY_MAP_SIZE];
-  char why[256];
-  const char *problem;
-  int rc;
-  (void)path;
-  (void)opt;
-  memset(out, 0, sizeof *out);
-  out->kind = RT_KIND_SCOOTER;
-  snprintf(out->scooter.name, sizeof out->scooter.name, "%s", RT_STR(CF_RT_SET));
-  if (RT_TN(FUZZY_SOC_PCT) != CF_FUZZY_SOC_SETS || RT_TN(FUZZY_MOTOR_POWER_KW) != CF_FUZZY_PM_SETS) {
-    snprintf(err, errlen, "compiled-in fuzzy map of %s is not %d x %d", RT_STR(CF_RT_SET), CF_FUZZY_SOC_SETS,
-             CF_FUZZY_PM_SETS);
-    return -1;
-  }
-  rt_widen(soc, RT_T(fuzzy_soc_pct), CF_FUZZY_SOC_SETS);
-  rt_widen(pm, RT_T(fuzzy_motor_power_kW), CF_FUZZY_PM_SETS);
-  rt_widen(map, RT_T(fuzzy_battery_power_kW), CF_FUZZY_MAP_SIZE);
-  rc = cf_fuzzy_map_bind(&out->scooter.fuzzy, soc, pm, map);
-  if (rc != CF_OK) {
-    snprintf(err, errlen, "compiled-in map %s_fuzzy_battery_power_kW rejected by the runtime: %s", RT_STR(CF_RT_SET),
-             cf_strerror(rc));
-    return -1;
-  }
-  if (rt_bind_fuzzy_state(&out->scooter, err, errlen) != 0) return -1;
-  PLANT_SCOOTER_SCALARS(RT_WIDEN_SCALAR)
-  rt_motor_maps_and_voc(&p->motor_drive_loss_W, &p->motor_gen_loss_W, &p->battery_voc_V);
-  rt_widen(rt_gp, RT_P(genset_power_W), RT_NGP);
-  rt_widen(rt_fuel, RT_P(genset_fuel_rate_g_per_s), RT_NGP);
-  p->genset_fuel_rate_g_per_s.x.x = rt_gp;
-  p->genset_fuel_rate_g_per_s.x.n = RT_NGP;
-  p->genset_fuel_rate_g_per_s.v = rt_fuel;
-  problem = rt_scooter_plant_problem(p, why, sizeof why);
-  if (problem != NULL) {
-    snprintf(err, errlen, "compiled-in plant of %s: %s", RT_STR(CF_RT_SET), problem);
-    return -1;
-  }
-  return 0;
-}
-
-#endif /* CF_RT_SCOOTER */

@@ -1,11 +1,14 @@
-/* calforge-rt: loading a model (rt_model.h). Two loaders implement this:
+/* calforge-rt: loading a model (rt_model.h). Two loaders implement rt_load,
+ * both over one loader of a table set in memory (rt_load_set.h, which checks
+ * and binds what the runtime takes):
  *   rt_h5.c        from a table file written by calforge, read by calforge's
- *                  own reader (formats/h5/table_set_h5.h): <name>.h5 of an EV (the regen tables and the
- *                  plant_* tables, ev/plant_tables.hpp) or <name>_fuzzy.h5 of
- *                  the scooter (the tuned fuzzy system and its plant_*
- *                  tables, ems/scooter_plant_tables.hpp; rt_h5_scooter.c);
+ *                  own reader (formats/h5/table_set_h5.h): <name>.h5 of an EV
+ *                  (the regen tables and the plant_* tables,
+ *                  ev/plant_tables.hpp) or <name>_fuzzy.h5 of the scooter
+ *                  (the tuned fuzzy system and its plant_* tables,
+ *                  ems/scooter_plant_tables.hpp);
  *   rt_embedded.c  from the emitted headers compiled in (<name>.h and
- *                  <name>_plant.h of an EV), no HDF5 and no file at all.
+ *                  <name>_plant.h), made into the same set; no HDF5, no file.
  * Loading is the only place that allocates; the run itself does not.
  */
 #ifndef RT_LOAD_H

@@ -91,9 +91,8 @@ static int rt_run_ev(const rt_loaded *model, const rt_cycle *cycle, const char *
   }
   if (thermal) {
     const plant_axis *tc = &p->battery_voc_by_temperature_V.x;
-    if (tc->n == 0 || !(p->thermal_heat_capacity_J_per_K > 0.0))
-      return rt_die(tc->n == 0 ? "--thermal on: this build carries no battery tables over temperature"
-                               : "--thermal on: the table file's plant has no thermal model (cell data without [thermal])");
+    if (!(p->thermal_heat_capacity_J_per_K > 0.0)) /* the tables over temperature: rt_load_set.c requires them */
+      return rt_die("--thermal on: the table file's plant has no thermal model (cell data without [thermal])");
     th.ambient_C = to->have_ambient ? to->ambient_C : p->thermal_ambient_C;
     th.temperature_start_C = to->have_start ? to->start_C : (to->have_ambient ? to->ambient_C : p->battery_temperature_C);
     if (!(th.temperature_start_C >= tc->x[0] && th.temperature_start_C <= tc->x[tc->n - 1])) {

@@ -243,6 +243,19 @@ TEST_F(CalforgeRt, EmbeddedBuildAgreesWithTheTableFile) {
     for (const char* key : {"e_reg_J", "e_dis_J", "err_pct", "soc_end_pct"})
       EXPECT_TRUE(cf::test::IsClose(emb[key].get<double>(), file[key].get<double>(), 1e-9 * scale, 1e-3)) << key;
   }
+  // The embedded build's tables go through the file build's loader
+  // (rt_load_set.c), so it carries the pack over temperature too: its warming
+  // run agrees with the file's.
+  const std::string warm = " --cycle " + shell_quote(cycle_file("ftp75")) + " --braking active --thermal on --json";
+  const auto file = parse(run_rt("--tables " + shell_quote(tables().string()) + warm));
+  const auto emb = parse(run_rt(warm, CF_CALFORGE_RT_EMBEDDED_EXE));
+  ASSERT_TRUE(emb.contains("battery_thermal"));
+  EXPECT_GT(file["battery_thermal"]["temperature_end_C"].get<double>(),
+            file["battery_thermal"]["temperature_start_C"].get<double>());
+  EXPECT_NEAR(emb["battery_thermal"]["temperature_end_C"].get<double>(),
+              file["battery_thermal"]["temperature_end_C"].get<double>(), 1e-4);
+  EXPECT_TRUE(cf::test::IsClose(emb["e_reg_J"].get<double>(), file["e_reg_J"].get<double>(),
+                                1e-9 * file["e_dis_J"].get<double>(), 1e-3));
   const auto r = run_rt("--tables x.h5 --cycle " + shell_quote(cycle_file("ftp75")), CF_CALFORGE_RT_EMBEDDED_EXE);
   EXPECT_EQ(r.exit_code, 1);
 }
