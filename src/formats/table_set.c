@@ -61,3 +61,18 @@ static const cf_ts_table *ts_find(const cf_ts_table *t, size_t n, const char *na
 const cf_ts_table *cf_ts_table_get(const cf_ts_set *s, const char *name) { return ts_find(s->tables, s->ntables, name); }
 const cf_ts_table *cf_ts_scale_get(const cf_ts_set *s, const char *name) { return ts_find(s->scales, s->nscales, name); }
 
+
+cf_ts_table *cf_ts_append(cf_ts_table **list, size_t *n) {
+  cf_ts_table *grown = (cf_ts_table *)realloc(*list, (*n + 1) * sizeof *grown);
+  if (grown == NULL) return NULL;
+  *list = grown;
+  memset(&grown[*n], 0, sizeof grown[*n]);
+  return &grown[(*n)++];
+}
+
+char *cf_ts_strdup(const char *s) {
+  const size_t n = strlen(s) + 1;
+  char *d = (char *)malloc(n);
+  if (d != NULL) memcpy(d, s, n);
+  return d;
+}

@@ -62,6 +62,12 @@ typedef struct {
 
 void cf_ts_file_free(cf_ts_file *f);
 
+/* For whoever builds a set: a table appended to list[0..n), zeroed (NULL if
+ * out of memory, the list unchanged), and a heap copy of a string (NULL if
+ * out of memory). */
+cf_ts_table *cf_ts_append(cf_ts_table **list, size_t *n);
+char *cf_ts_strdup(const char *s);
+
 /* The value of attribute `key` among a[0..n), NULL if absent. */
 const char *cf_ts_attr_get(const cf_ts_attr *a, size_t n, const char *key);
 /* Table or scale `name` of the set, NULL if the set has none. */

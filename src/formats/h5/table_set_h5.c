@@ -86,13 +86,6 @@ static int h5r_fail(h5r *r, const char *what, const char *object) {
   return h5r_bad(r, "%s", what);
 }
 
-static char *h5r_dup(const char *s) {
-  const size_t n = strlen(s) + 1;
-  char *d = (char *)malloc(n);
-  if (d != NULL) memcpy(d, s, n);
-  return d;
-}
-
 /* ---- attributes ------------------------------------------------------------ */
 
 /* Attribute `name` of `obj` (called `object` in messages) as one string. */
@@ -127,7 +120,7 @@ static int h5r_string_attr(h5r *r, hid_t obj, const char *object, const char *na
       } else if (H5Aread(attr, mtype, &p) < 0) {
         h5r_fail(r, what, self);
       } else {
-        *out = h5r_dup(p != NULL ? p : "");
+        *out = cf_ts_strdup(p != NULL ? p : "");
         H5free_memory(p);
         rc = *out != NULL ? 0 : h5r_bad(r, "out of memory");
       }
@@ -161,7 +154,7 @@ static int h5r_optional_attr(h5r *r, hid_t obj, const char *object, const char *
     return h5r_fail(r, what, object);
   }
   if (has > 0) return h5r_string_attr(r, obj, object, name, out);
-  *out = h5r_dup("");
+  *out = cf_ts_strdup("");
   return *out != NULL ? 0 : h5r_bad(r, "out of memory");
 }
 
@@ -180,7 +173,7 @@ static int h5r_names_add(h5r_names *l, const char *s) {
     l->v = grown;
     l->cap = cap;
   }
-  if ((l->v[l->n] = h5r_dup(s)) == NULL) return l->oom = 1, -1;
+  if ((l->v[l->n] = cf_ts_strdup(s)) == NULL) return l->oom = 1, -1;
   ++l->n;
   return 0;
 }
@@ -242,7 +235,7 @@ static int h5r_prefixed_attrs(h5r *r, hid_t obj, const char *object, const char 
       char *value = NULL;
       if (strncmp(names.v[i], prefixes[p], plen) != 0) continue;
       rc = h5r_string_attr(r, obj, object, names.v[i], &value);
-      if (rc == 0) rc = h5r_push_attr(r, list, n, h5r_dup(names.v[i] + (keep_prefix ? 0 : plen)), value);
+      if (rc == 0) rc = h5r_push_attr(r, list, n, cf_ts_strdup(names.v[i] + (keep_prefix ? 0 : plen)), value);
       break;
     }
   }
@@ -404,7 +397,7 @@ static int h5r_table(h5r *r, hid_t ds, const char *set, const char *name, int is
   char object[H5R_TEXT];
   int d;
   snprintf(object, sizeof object, "%s/%s", set, name);
-  if ((t->name = h5r_dup(name)) == NULL) return h5r_bad(r, "out of memory");
+  if ((t->name = cf_ts_strdup(name)) == NULL) return h5r_bad(r, "out of memory");
   if (h5r_values(r, ds, object, t) != 0) return -1;
   for (d = 0; d < t->rank && !is_scale; ++d)
     if (h5r_axis(r, ds, set, object, (unsigned)d, t->dims[d], &t->axes[d]) != 0) return -1;
@@ -421,14 +414,9 @@ static const char *const h5r_set_named[] = {"description", "tool",          "too
 static const char *const h5r_set_prefixes[] = {"input_sha256:", "setting:", NULL};
 
 static cf_ts_table *h5r_grow(h5r *r, cf_ts_table **list, size_t *n) {
-  cf_ts_table *grown = (cf_ts_table *)realloc(*list, (*n + 1) * sizeof *grown);
-  if (grown == NULL) {
-    h5r_bad(r, "out of memory");
-    return NULL;
-  }
-  *list = grown;
-  memset(&grown[*n], 0, sizeof grown[*n]);
-  return &grown[(*n)++];
+  cf_ts_table *t = cf_ts_append(list, n);
+  if (t == NULL) h5r_bad(r, "out of memory");
+  return t;
 }
 
 static int h5r_set(h5r *r, hid_t file, const char *name, cf_ts_set *s) {
@@ -437,7 +425,7 @@ static int h5r_set(h5r *r, hid_t file, const char *name, cf_ts_set *s) {
   hid_t g;
   size_t i;
   int rc = 0;
-  if ((s->name = h5r_dup(name)) == NULL) return h5r_bad(r, "out of memory");
+  if ((s->name = cf_ts_strdup(name)) == NULL) return h5r_bad(r, "out of memory");
   snprintf(what, sizeof what, "cannot open group %s", name);
   snprintf(self, sizeof self, "group %s", name);
   g = H5Gopen2(file, name, H5P_DEFAULT);
@@ -449,7 +437,7 @@ static int h5r_set(h5r *r, hid_t file, const char *name, cf_ts_set *s) {
       snprintf(what, sizeof what, "cannot read attributes of %s", name);
       rc = h5r_fail(r, what, name);
     } else if (has > 0 && (rc = h5r_string_attr(r, g, name, h5r_set_named[i], &value)) == 0) {
-      rc = h5r_push_attr(r, &s->attrs, &s->nattrs, h5r_dup(h5r_set_named[i]), value);
+      rc = h5r_push_attr(r, &s->attrs, &s->nattrs, cf_ts_strdup(h5r_set_named[i]), value);
     }
   }
   if (rc == 0) rc = h5r_prefixed_attrs(r, g, name, h5r_set_prefixes, 1, &s->attrs, &s->nattrs);
