@@ -41,7 +41,7 @@ class Axis {
   double back() const { return v_.back(); }
   const std::vector<double>& values() const { return v_; }
   // The axis as the C kernels read it (plant_interp.h), pointing into this.
-  plant_axis view() const { return plant_axis{v_.data(), v_.size(), nullptr}; }
+  ::plant_axis view() const { return ::plant_axis{v_.data(), v_.size(), nullptr}; }
   const std::string& what() const { return what_; }
 
   // All steps equal to within 1e-12 of the span (true for 1 or 2 breakpoints).

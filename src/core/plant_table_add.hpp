@@ -4,6 +4,7 @@
 // plant writers (ev/plant_tables.cpp, ems/scooter_plant_tables.cpp).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +22,16 @@ inline TableAxis plant_axis(const plant_table_spec* t, std::vector<double> break
   return TableAxis{t->name, t->unit, t->description, std::move(breakpoints)};
 }
 
+// A curve or map of the list over `axes`, which must be the list's axes of
+// it (plant_table_spec::axes, in order): a writer that puts a table over other
+// axes is a programming error (std::logic_error), since calforge-rt reads it
+// over the listed ones.
 inline Table& add_plant_table(TableSet& set, const plant_table_spec* t, std::vector<TableAxis> axes,
                               std::vector<double> values) {
+  const int rank = plant_table_rank(t);
+  bool same = static_cast<int>(axes.size()) == rank;
+  for (int d = 0; same && d < rank; ++d) same = axes[static_cast<std::size_t>(d)].name == t->axes[d];
+  if (!same) throw std::logic_error(std::string("add_plant_table: ") + t->name + " is not over the axes its list gives");
   return set.add(t->name, t->unit, t->description, std::move(axes), std::move(values));
 }
 

@@ -8,8 +8,12 @@
  * (models/vehicle.cpp, models/brake_blend.cpp, ev/sim_params.cpp; the test
  * tests/unit/plant/test_plant_tables.cpp holds them together), elsewhere the
  * least the simulator needs (> 0 where it divides). PLANT_EV_ARRAYS(Y) lists
- * the axes, curves and maps as Y(id, unit, description); their checks are
- * structural (rt/rt_plant.c).
+ * the axes, curves and maps as Y(id, unit, axis0, axis1, description), the
+ * axes by table name (NULL past the rank; both NULL: an axis), an axis
+ * before the tables over it; their checks are structural (rt/rt_plant.c).
+ * The writer must put each array over the axes listed (add_plant_table
+ * checks), calforge-rt reads it over them (rt_load_set.c) and the embedded
+ * build rebuilds the set from them (rt_embedded.c).
  *
  * The order here is not the file's: the writer (ev/plant_tables.cpp) adds the
  * tables in its own order. Plain C99, valid C++. */
@@ -72,34 +76,34 @@
   X(PLANT_REAL, thermal_ambient_C, thermal_ambient_C, "degC", -40.0, 0, 60.0, "ambient air ([battery.thermal])")
 
 #define PLANT_EV_ARRAYS(Y)                                                                                            \
-  Y(brake_pedal_frac, "-", "brake pedal position (0 .. 1)")                                                           \
-  Y(brake_force_N, "N", "friction force on the whole car at a pedal position (friction_scale applied)")               \
-  Y(motor_speed_rad_s, "rad/s", "motor speed")                                                                        \
-  Y(motor_drive_torque_Nm, "N*m", "motoring torque")                                                                  \
-  Y(motor_gen_torque_Nm, "N*m", "generating torque (magnitude)")                                                      \
-  Y(motor_drive_torque_max_Nm, "N*m", "motoring torque limit over speed")                                             \
-  Y(motor_drive_loss_W, "W", "electrical loss while motoring (P_dis = tau w + loss)")                                 \
-  Y(motor_gen_loss_W, "W", "electrical loss while generating (P_reg = tau w - loss)")                                 \
-  Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
-  Y(battery_voc_V, "V", "pack open-circuit voltage")                                                                  \
-  Y(battery_r_dis_ohm, "ohm", "pack resistance while discharging")                                                    \
-  Y(battery_r_chg_ohm, "ohm", "pack resistance while charging")                                                     \
-  Y(battery_data_temperature_C, "degC", "temperatures of the cell data's columns (a pack that warms)")               \
-  Y(battery_voc_by_temperature_V, "V", "pack open-circuit voltage over (data temperature, SOC)")                     \
-  Y(battery_r_dis_by_temperature_ohm, "ohm", "pack resistance while discharging over (data temperature, SOC)")       \
-  Y(battery_r_chg_by_temperature_ohm, "ohm", "pack resistance while charging over (data temperature, SOC)")          \
-  Y(battery_capacity_by_temperature_Ah, "A*h", "pack capacity over data temperature")                                \
-  Y(battery_coulombic_eff_by_temperature, "-", "coulombic efficiency (on charge) over data temperature")
+  Y(brake_pedal_frac, "-", NULL, NULL, "brake pedal position (0 .. 1)") \
+  Y(brake_force_N, "N", "plant_brake_pedal_frac", NULL, "friction force on the whole car at a pedal position (friction_scale applied)") \
+  Y(motor_speed_rad_s, "rad/s", NULL, NULL, "motor speed") \
+  Y(motor_drive_torque_Nm, "N*m", NULL, NULL, "motoring torque") \
+  Y(motor_gen_torque_Nm, "N*m", NULL, NULL, "generating torque (magnitude)") \
+  Y(motor_drive_torque_max_Nm, "N*m", "plant_motor_speed_rad_s", NULL, "motoring torque limit over speed") \
+  Y(motor_drive_loss_W, "W", "plant_motor_speed_rad_s", "plant_motor_drive_torque_Nm", "electrical loss while motoring (P_dis = tau w + loss)") \
+  Y(motor_gen_loss_W, "W", "plant_motor_speed_rad_s", "plant_motor_gen_torque_Nm", "electrical loss while generating (P_reg = tau w - loss)") \
+  Y(battery_soc_frac, "-", NULL, NULL, "battery state of charge (fraction)") \
+  Y(battery_voc_V, "V", "plant_battery_soc_frac", NULL, "pack open-circuit voltage") \
+  Y(battery_r_dis_ohm, "ohm", "plant_battery_soc_frac", NULL, "pack resistance while discharging") \
+  Y(battery_r_chg_ohm, "ohm", "plant_battery_soc_frac", NULL, "pack resistance while charging") \
+  Y(battery_data_temperature_C, "degC", NULL, NULL, "temperatures of the cell data's columns (a pack that warms)") \
+  Y(battery_voc_by_temperature_V, "V", "plant_battery_data_temperature_C", "plant_battery_soc_frac", "pack open-circuit voltage over (data temperature, SOC)") \
+  Y(battery_r_dis_by_temperature_ohm, "ohm", "plant_battery_data_temperature_C", "plant_battery_soc_frac", "pack resistance while discharging over (data temperature, SOC)") \
+  Y(battery_r_chg_by_temperature_ohm, "ohm", "plant_battery_data_temperature_C", "plant_battery_soc_frac", "pack resistance while charging over (data temperature, SOC)") \
+  Y(battery_capacity_by_temperature_Ah, "A*h", "plant_battery_data_temperature_C", NULL, "pack capacity over data temperature") \
+  Y(battery_coulombic_eff_by_temperature, "-", "plant_battery_data_temperature_C", NULL, "coulombic efficiency (on charge) over data temperature")
 
 /* PLANT_EV_<id>: the index of each table in plant_ev_table(). */
 #define PLANT_EV_ENUM_X_(kind, field, id, unit, lo, lo_open, hi, desc) PLANT_EV_##id,
-#define PLANT_EV_ENUM_Y_(id, unit, desc) PLANT_EV_##id,
+#define PLANT_EV_ENUM_Y_(id, unit, x, y, desc) PLANT_EV_##id,
 enum { PLANT_EV_SCALARS(PLANT_EV_ENUM_X_) PLANT_EV_ARRAYS(PLANT_EV_ENUM_Y_) PLANT_EV_TABLE_COUNT };
 
 /* The spec of table `i` (0 <= i < PLANT_EV_TABLE_COUNT). */
 static inline const plant_table_spec *plant_ev_table(int i) {
-#define PLANT_EV_SPEC_X_(kind, field, id, unit, lo, lo_open, hi, desc) {"plant_" #id, unit, desc, kind, lo, lo_open, hi},
-#define PLANT_EV_SPEC_Y_(id, unit, desc) {"plant_" #id, unit, desc, PLANT_REAL, 0.0, 0, 0.0},
+#define PLANT_EV_SPEC_X_(kind, field, id, unit, lo, lo_open, hi, desc) {"plant_" #id, unit, desc, kind, lo, lo_open, hi, {NULL, NULL}},
+#define PLANT_EV_SPEC_Y_(id, unit, x, y, desc) {"plant_" #id, unit, desc, PLANT_REAL, 0.0, 0, 0.0, {x, y}},
   static const plant_table_spec specs[] = {PLANT_EV_SCALARS(PLANT_EV_SPEC_X_) PLANT_EV_ARRAYS(PLANT_EV_SPEC_Y_)};
 #undef PLANT_EV_SPEC_X_
 #undef PLANT_EV_SPEC_Y_

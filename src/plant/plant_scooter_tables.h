@@ -2,7 +2,8 @@
  * <name>_fuzzy_plant), declared once, as plant_ev_tables.h does for the EV:
  * PLANT_SCOOTER_SCALARS(X) as X(kind, field, id, unit, min, min_open, max,
  * description) with `field` the member of rt_scooter_plant (rt/rt_scooter.h),
- * and PLANT_SCOOTER_ARRAYS(Y) as Y(id, unit, description). Bounds: the config
+ * and PLANT_SCOOTER_ARRAYS(Y) as Y(id, unit, axis0, axis1, description)
+ * (the axes as in plant_ev_tables.h). Bounds: the config
  * schema's where the value is a config key's (models/scooter_vehicle.cpp,
  * models/scooter_battery.cpp, models/genset.cpp, ems/scooter_config.cpp),
  * elsewhere the least the simulator needs. The rules between two tables
@@ -57,26 +58,26 @@
   X(PLANT_REAL, initial_soc, sim_initial_soc_frac, "-", 0.0, 0, 1.0, "battery SOC at the start of a run (fraction)")
 
 #define PLANT_SCOOTER_ARRAYS(Y)                                                                                       \
-  Y(motor_speed_rad_s, "rad/s", "motor speed")                                                                        \
-  Y(motor_drive_torque_Nm, "N*m", "motoring torque")                                                                  \
-  Y(motor_gen_torque_Nm, "N*m", "generating torque (magnitude)")                                                      \
-  Y(motor_drive_loss_W, "W", "electrical loss while motoring (P_dis = tau w + loss)")                                 \
-  Y(motor_gen_loss_W, "W", "electrical loss while generating (P_reg = tau w - loss)")                                 \
-  Y(battery_soc_frac, "-", "battery state of charge (fraction)")                                                      \
-  Y(battery_voc_V, "V", "open-circuit voltage (one point: constant)")                                                 \
-  Y(genset_power_W, "W", "electrical output")                                                                         \
-  Y(genset_fuel_rate_g_per_s, "g/s", "fuel rate along the operating line (or the measured curve)")
+  Y(motor_speed_rad_s, "rad/s", NULL, NULL, "motor speed") \
+  Y(motor_drive_torque_Nm, "N*m", NULL, NULL, "motoring torque") \
+  Y(motor_gen_torque_Nm, "N*m", NULL, NULL, "generating torque (magnitude)") \
+  Y(motor_drive_loss_W, "W", "plant_motor_speed_rad_s", "plant_motor_drive_torque_Nm", "electrical loss while motoring (P_dis = tau w + loss)") \
+  Y(motor_gen_loss_W, "W", "plant_motor_speed_rad_s", "plant_motor_gen_torque_Nm", "electrical loss while generating (P_reg = tau w - loss)") \
+  Y(battery_soc_frac, "-", NULL, NULL, "battery state of charge (fraction)") \
+  Y(battery_voc_V, "V", "plant_battery_soc_frac", NULL, "open-circuit voltage (one point: constant)") \
+  Y(genset_power_W, "W", NULL, NULL, "electrical output") \
+  Y(genset_fuel_rate_g_per_s, "g/s", "plant_genset_power_W", NULL, "fuel rate along the operating line (or the measured curve)")
 
 /* PLANT_SCOOTER_<id>: the index of each table in plant_scooter_table(). */
 #define PLANT_SCOOTER_ENUM_X_(kind, field, id, unit, lo, lo_open, hi, desc) PLANT_SCOOTER_##id,
-#define PLANT_SCOOTER_ENUM_Y_(id, unit, desc) PLANT_SCOOTER_##id,
+#define PLANT_SCOOTER_ENUM_Y_(id, unit, x, y, desc) PLANT_SCOOTER_##id,
 enum { PLANT_SCOOTER_SCALARS(PLANT_SCOOTER_ENUM_X_) PLANT_SCOOTER_ARRAYS(PLANT_SCOOTER_ENUM_Y_) PLANT_SCOOTER_TABLE_COUNT };
 
 /* The spec of table `i` (0 <= i < PLANT_SCOOTER_TABLE_COUNT). */
 static inline const plant_table_spec *plant_scooter_table(int i) {
 #define PLANT_SCOOTER_SPEC_X_(kind, field, id, unit, lo, lo_open, hi, desc) \
-  {"plant_" #id, unit, desc, kind, lo, lo_open, hi},
-#define PLANT_SCOOTER_SPEC_Y_(id, unit, desc) {"plant_" #id, unit, desc, PLANT_REAL, 0.0, 0, 0.0},
+  {"plant_" #id, unit, desc, kind, lo, lo_open, hi, {NULL, NULL}},
+#define PLANT_SCOOTER_SPEC_Y_(id, unit, x, y, desc) {"plant_" #id, unit, desc, PLANT_REAL, 0.0, 0, 0.0, {x, y}},
   static const plant_table_spec specs[] = {PLANT_SCOOTER_SCALARS(PLANT_SCOOTER_SPEC_X_)
                                                PLANT_SCOOTER_ARRAYS(PLANT_SCOOTER_SPEC_Y_)};
 #undef PLANT_SCOOTER_SPEC_X_

@@ -1,5 +1,6 @@
 /* The plant tables' common shape: one table of a plant set (name, unit,
- * description and, for a scalar, the bounds its value must lie in), and the
+ * description and, for a scalar, the bounds its value must lie in; for an
+ * array, the axes it lies over), and the
  * one bound check both vehicles' problem checks use. The lists themselves are
  * plant_ev_tables.h and plant_scooter_tables.h (X-macros: the writers in
  * ev/plant_tables.cpp and ems/scooter_plant_tables.cpp, calforge-rt's HDF5
@@ -26,7 +27,14 @@ typedef struct {
   double min;              /* scalars: min <= v (min < v if min_open) */
   int min_open;
   double max;              /* scalars: v <= max (PLANT_NO_MAX: none) */
+  /* Arrays: the names of the axes of dimensions 0 and 1 (NULL past the
+   * table's rank; both NULL: the array is itself an axis, a dimension scale
+   * of the set). Scalars: both NULL. */
+  const char *axes[2];
 } plant_table_spec;
+
+/* The rank of array `t` over its axes (0: an axis or a scalar). */
+static inline int plant_table_rank(const plant_table_spec *t) { return t->axes[0] == NULL ? 0 : (t->axes[1] == NULL ? 1 : 2); }
 
 /* NULL if scalar `v` keeps the rule of `t`, else `buf` holding
  * "<name> = <v>: must be ..." (one line, the rule with its unit). */

@@ -137,49 +137,35 @@ static void rt_scalar_table(rt_emb *e, const char *name, const char *unit, float
 #ifndef CF_RT_SCOOTER
 #define RT_LIST(id) plant_ev_table(PLANT_EV_##id)
 #define RT_SCALARS PLANT_EV_SCALARS
+#define RT_ARRAYS PLANT_EV_ARRAYS
 #else
 #define RT_LIST(id) plant_scooter_table(PLANT_SCOOTER_##id)
 #define RT_SCALARS PLANT_SCOOTER_SCALARS
+#define RT_ARRAYS PLANT_SCOOTER_ARRAYS
 #endif
-/* Plant tables by their id in the list (name and unit from it). */
-#define RT_PLANT_AXIS(id) rt_axis(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)))
-#define RT_PLANT_CURVE(id, x) \
-  rt_table(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)), RT_LIST(x)->name, NULL)
-#define RT_PLANT_MAP(id, x, y)                                                                         \
-  rt_table(e, RT_LIST(id)->name, RT_LIST(id)->unit, RT_P(id), RT_COUNT(RT_P(id)), RT_LIST(x)->name, \
-           RT_LIST(y)->name)
+
+/* Plant array `t` of the list: an axis, or a table over the axes the list
+ * names (added before it: the list puts an axis first). */
+static void rt_plant_array(rt_emb *e, const plant_table_spec *t, const float *v, size_t n) {
+  if (plant_table_rank(t) == 0) rt_axis(e, t->name, t->unit, v, n);
+  else rt_table(e, t->name, t->unit, v, n, t->axes[0], t->axes[1]);
+}
+
+/* Every table of the plant's list, from the header's plant_<id>. */
 #define RT_PLANT_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) rt_scalar_table(e, RT_LIST(id)->name, unit, RT_P(id));
+#define RT_PLANT_ARRAY(id, unit, x, y, desc) rt_plant_array(e, RT_LIST(id), RT_P(id), RT_COUNT(RT_P(id)));
 
 /* The compiled-in set, as the table file of the same set holds what the
- * runtime takes of it. */
+ * runtime takes of it: the plant's list, then the ECU's tables. */
 static void rt_make_set(rt_emb *e) {
   RT_SCALARS(RT_PLANT_SCALAR)
-  RT_PLANT_AXIS(motor_speed_rad_s);
-  RT_PLANT_AXIS(motor_drive_torque_Nm);
-  RT_PLANT_AXIS(motor_gen_torque_Nm);
-  RT_PLANT_MAP(motor_drive_loss_W, motor_speed_rad_s, motor_drive_torque_Nm);
-  RT_PLANT_MAP(motor_gen_loss_W, motor_speed_rad_s, motor_gen_torque_Nm);
-  RT_PLANT_AXIS(battery_soc_frac);
-  RT_PLANT_CURVE(battery_voc_V, battery_soc_frac);
+  RT_ARRAYS(RT_PLANT_ARRAY)
 #ifndef CF_RT_SCOOTER
   rt_axis(e, "soc_pct", "%", RT_T(soc_pct), RT_COUNT(RT_T(soc_pct)));
   rt_axis(e, "motor_speed_rpm", "rpm", RT_T(motor_speed_rpm), RT_COUNT(RT_T(motor_speed_rpm)));
   rt_table(e, "regen_torque_opt_Nm", "N*m", RT_T(regen_torque_opt_Nm), RT_COUNT(RT_T(regen_torque_opt_Nm)), "soc_pct",
            "motor_speed_rpm");
-  RT_PLANT_AXIS(brake_pedal_frac);
-  RT_PLANT_CURVE(brake_force_N, brake_pedal_frac);
-  RT_PLANT_CURVE(motor_drive_torque_max_Nm, motor_speed_rad_s);
-  RT_PLANT_CURVE(battery_r_dis_ohm, battery_soc_frac);
-  RT_PLANT_CURVE(battery_r_chg_ohm, battery_soc_frac);
-  RT_PLANT_AXIS(battery_data_temperature_C);
-  RT_PLANT_MAP(battery_voc_by_temperature_V, battery_data_temperature_C, battery_soc_frac);
-  RT_PLANT_MAP(battery_r_dis_by_temperature_ohm, battery_data_temperature_C, battery_soc_frac);
-  RT_PLANT_MAP(battery_r_chg_by_temperature_ohm, battery_data_temperature_C, battery_soc_frac);
-  RT_PLANT_CURVE(battery_capacity_by_temperature_Ah, battery_data_temperature_C);
-  RT_PLANT_CURVE(battery_coulombic_eff_by_temperature, battery_data_temperature_C);
 #else
-  RT_PLANT_AXIS(genset_power_W);
-  RT_PLANT_CURVE(genset_fuel_rate_g_per_s, genset_power_W);
   rt_axis(e, "fuzzy_soc_pct", "%", RT_T(fuzzy_soc_pct), RT_COUNT(RT_T(fuzzy_soc_pct)));
   rt_axis(e, "fuzzy_motor_power_kW", "kW", RT_T(fuzzy_motor_power_kW), RT_COUNT(RT_T(fuzzy_motor_power_kW)));
   rt_table(e, "fuzzy_battery_power_kW", "kW", RT_T(fuzzy_battery_power_kW), RT_COUNT(RT_T(fuzzy_battery_power_kW)),

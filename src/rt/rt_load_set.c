@@ -14,8 +14,8 @@
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"
 
-/* Name and unit of plant table <id> (the list), as two arguments. */
-#define RT_NU(id) PLANT_EV_NAME_UNIT(id)
+/* Plant table <id> of the EV's list. */
+#define RT_EV(id) plant_ev_table(PLANT_EV_##id)
 
 static void *rt_own(rt_ctx *c, size_t bytes) {
   void *p;
@@ -157,12 +157,36 @@ int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis 
   return 0;
 }
 
-int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen) {
-  plant_axis td, tg;
-  return rt_axis_read(c, RT_NU(motor_speed_rad_s), w) || rt_axis_read(c, RT_NU(motor_drive_torque_Nm), &td) ||
-                 rt_axis_read(c, RT_NU(motor_gen_torque_Nm), &tg) ||
-                 rt_map_read(c, RT_NU(motor_drive_loss_W), w, &td, drive) ||
-                 rt_map_read(c, RT_NU(motor_gen_loss_W), w, &tg, gen)
+/* The list's axis `name`, read once. */
+static int rt_list_axis(rt_ctx *c, const char *name, plant_axis *out) {
+  char msg[512];
+  size_t k;
+  int i;
+  for (k = 0; k < c->naxes; ++k)
+    if (strcmp(c->axes[k].name, name) == 0) return *out = c->axes[k].axis, 0;
+  for (i = 0; i < c->list_count; ++i) {
+    const plant_table_spec *a = c->list(i);
+    if (strcmp(a->name, name) != 0) continue;
+    if (rt_axis_read(c, a->name, a->unit, out) != 0) return -1;
+    if (c->naxes < RT_LIST_AXES_MAX) {
+      c->axes[c->naxes].name = a->name;
+      c->axes[c->naxes++].axis = *out;
+    }
+    return 0;
+  }
+  snprintf(msg, sizeof msg, "axis %s is not in the plant's list (plant/plant_*_tables.h)", name);
+  return rt_fail(c, msg);
+}
+
+int rt_plant_curve(rt_ctx *c, const plant_table_spec *t, plant_curve *out) {
+  plant_axis x;
+  return rt_list_axis(c, t->axes[0], &x) || rt_curve_read(c, t->name, t->unit, &x, out) ? -1 : 0;
+}
+
+int rt_plant_map(rt_ctx *c, const plant_table_spec *t, plant_map *out) {
+  plant_axis x, y;
+  return rt_list_axis(c, t->axes[0], &x) || rt_list_axis(c, t->axes[1], &y) ||
+                 rt_map_read(c, t->name, t->unit, &x, &y, out)
              ? -1
              : 0;
 }
@@ -170,8 +194,10 @@ int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *ge
 /* The EV set: the ECU's regen table and the EV plant (ev/plant_tables.hpp). */
 static int rt_load_ev(rt_ctx *c) {
   plant_ev *p = &c->out->model.plant;
+  c->list = plant_ev_table;
+  c->list_count = PLANT_EV_TABLE_COUNT;
   char msg[512];
-  plant_axis soc, rpm, w, bsoc, pedal, temp;
+  plant_axis soc, rpm, temp;
   size_t dims[3];
   double *tau;
   float *fsoc, *frpm, *ftemp = NULL, *ftau;
@@ -238,37 +264,30 @@ static int rt_load_ev(rt_ctx *c) {
   }
   {
     plant_curve brake;
-    if (rt_axis_read(c, RT_NU(brake_pedal_frac), &pedal) || rt_curve_read(c, RT_NU(brake_force_N), &pedal, &brake))
-      return -1;
-    if (pedal.n < 2 || pedal.n > CF_BLEND_CURVE_MAX) {
+    if (rt_plant_curve(c, RT_EV(brake_force_N), &brake)) return -1;
+    if (brake.x.n < 2 || brake.x.n > CF_BLEND_CURVE_MAX) {
       snprintf(msg, sizeof msg, "axis %s/plant_brake_pedal_frac has %lu points: the runtime takes 2 .. %d", c->set,
-               (unsigned long)pedal.n, CF_BLEND_CURVE_MAX);
+               (unsigned long)brake.x.n, CF_BLEND_CURVE_MAX);
       return rt_fail(c, msg);
     }
-    p->brake_n = pedal.n;
-    for (i = 0; i < pedal.n; ++i) {
-      p->brake_pedal[i] = pedal.x[i];
+    p->brake_n = brake.x.n;
+    for (i = 0; i < brake.x.n; ++i) {
+      p->brake_pedal[i] = brake.x.x[i];
       p->brake_force_N[i] = brake.v[i];
     }
   }
-  if (rt_motor_maps_read(c, &w, &p->motor_drive_loss_W, &p->motor_gen_loss_W) ||
-      rt_curve_read(c, RT_NU(motor_drive_torque_max_Nm), &w, &p->motor_drive_torque_max_Nm) ||
-      rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
-      rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||
-      rt_curve_read(c, RT_NU(battery_r_dis_ohm), &bsoc, &p->battery_r_dis_ohm) ||
-      rt_curve_read(c, RT_NU(battery_r_chg_ohm), &bsoc, &p->battery_r_chg_ohm))
+  if (rt_plant_map(c, RT_EV(motor_drive_loss_W), &p->motor_drive_loss_W) ||
+      rt_plant_map(c, RT_EV(motor_gen_loss_W), &p->motor_gen_loss_W) ||
+      rt_plant_curve(c, RT_EV(motor_drive_torque_max_Nm), &p->motor_drive_torque_max_Nm) ||
+      rt_plant_curve(c, RT_EV(battery_voc_V), &p->battery_voc_V) ||
+      rt_plant_curve(c, RT_EV(battery_r_dis_ohm), &p->battery_r_dis_ohm) ||
+      rt_plant_curve(c, RT_EV(battery_r_chg_ohm), &p->battery_r_chg_ohm) ||
+      rt_plant_map(c, RT_EV(battery_voc_by_temperature_V), &p->battery_voc_by_temperature_V) ||
+      rt_plant_map(c, RT_EV(battery_r_dis_by_temperature_ohm), &p->battery_r_dis_by_temperature_ohm) ||
+      rt_plant_map(c, RT_EV(battery_r_chg_by_temperature_ohm), &p->battery_r_chg_by_temperature_ohm) ||
+      rt_plant_curve(c, RT_EV(battery_capacity_by_temperature_Ah), &p->battery_capacity_by_temperature_Ah) ||
+      rt_plant_curve(c, RT_EV(battery_coulombic_eff_by_temperature), &p->battery_coulombic_eff_by_temperature))
     return -1;
-  {
-    plant_axis tcol;
-    if (rt_axis_read(c, RT_NU(battery_data_temperature_C), &tcol) ||
-        rt_map_read(c, RT_NU(battery_voc_by_temperature_V), &tcol, &bsoc, &p->battery_voc_by_temperature_V) ||
-        rt_map_read(c, RT_NU(battery_r_dis_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_dis_by_temperature_ohm) ||
-        rt_map_read(c, RT_NU(battery_r_chg_by_temperature_ohm), &tcol, &bsoc, &p->battery_r_chg_by_temperature_ohm) ||
-        rt_curve_read(c, RT_NU(battery_capacity_by_temperature_Ah), &tcol, &p->battery_capacity_by_temperature_Ah) ||
-        rt_curve_read(c, RT_NU(battery_coulombic_eff_by_temperature), &tcol,
-                      &p->battery_coulombic_eff_by_temperature))
-      return -1;
-  }
   {
     char why[256];
     const char *problem = rt_plant_problem(p, why, sizeof why);

@@ -10,6 +10,7 @@
 
 #include "table_set.h"
 
+#include "plant_tables.h"
 #include "rt_load.h"
 
 /* Loads and checks the model from `set`; `source` names it in messages (the
@@ -17,10 +18,21 @@
  * line in err (and *out freed). */
 int rt_load_set(const char *source, const cf_ts_set *set, rt_loaded *out, char *err, size_t errlen);
 
+#define RT_LIST_AXES_MAX 16
+
 typedef struct {
   const char *file;        /* the source, first in every message */
   const char *set;         /* the set's name */
   const cf_ts_set *h5;     /* the set */
+  /* The plant's list (plant_ev_table / plant_scooter_table) and the axes of
+   * it read so far, each once (the tables over it share its breakpoints). */
+  const plant_table_spec *(*list)(int);
+  int list_count;
+  struct {
+    const char *name;
+    plant_axis axis;
+  } axes[RT_LIST_AXES_MAX];
+  size_t naxes;
   rt_loaded *out;
   char *err;
   size_t errlen;
@@ -45,10 +57,10 @@ int rt_check_dim(rt_ctx *c, const char *table, unsigned d, const char *axis, siz
 int rt_curve_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, plant_curve *out);
 int rt_map_read(rt_ctx *c, const char *name, const char *unit, const plant_axis *x, const plant_axis *y, plant_map *out);
 
-/* The motor's loss maps, as both plants store them: the shared speed
- * axis plant_motor_speed_rad_s (out in w), the drive and generating maps on
- * their own torque axes. */
-int rt_motor_maps_read(rt_ctx *c, plant_axis *w, plant_map *drive, plant_map *gen);
+/* Plant array `t` of the ctx's list, a curve or a map, over the axes the
+ * list names (plant_table_spec::axes), each read as rt_axis_read does. */
+int rt_plant_curve(rt_ctx *c, const plant_table_spec *t, plant_curve *out);
+int rt_plant_map(rt_ctx *c, const plant_table_spec *t, plant_map *out);
 
 /* The scooter set into c->out->scooter (rt_load_set_scooter.c). */
 int rt_load_scooter(rt_ctx *c);

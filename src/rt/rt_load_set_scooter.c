@@ -8,8 +8,8 @@
 #include "rt_load_set.h"
 #include "plant_scooter_tables.h"
 
-/* Name and unit of plant table <id> (the list), as two arguments. */
-#define RT_NU(id) PLANT_SCOOTER_NAME_UNIT(id)
+/* Plant table <id> of the scooter's list. */
+#define RT_SC(id) plant_scooter_table(PLANT_SCOOTER_##id)
 
 static int rt_load_fuzzy(rt_ctx *c) {
   char msg[512];
@@ -71,20 +71,20 @@ static int rt_load_fuzzy_state(rt_ctx *c) {
 int rt_load_scooter(rt_ctx *c) {
   rt_scooter_plant *p = &c->out->scooter.plant;
   char msg[512];
-  plant_axis w, bsoc, gp;
   char why[256];
   const char *problem;
+  c->list = plant_scooter_table;
+  c->list_count = PLANT_SCOOTER_TABLE_COUNT;
   if (rt_load_fuzzy(c) || rt_load_fuzzy_state(c)) return -1;
   /* every scalar of the list (plant_scooter_tables.h); their bounds: rt_plant.c */
 #define RT_SCOOTER_SCALAR(kind, field, id, unit, lo, lo_open, hi, desc) \
   rt_scalar(c, plant_scooter_table(PLANT_SCOOTER_##id)->name, unit, &p->field) ||
   if (PLANT_SCOOTER_SCALARS(RT_SCOOTER_SCALAR) 0) return -1;
 #undef RT_SCOOTER_SCALAR
-  if (rt_motor_maps_read(c, &w, &p->motor_drive_loss_W, &p->motor_gen_loss_W) ||
-      rt_axis_read(c, RT_NU(battery_soc_frac), &bsoc) ||
-      rt_curve_read(c, RT_NU(battery_voc_V), &bsoc, &p->battery_voc_V) ||
-      rt_axis_read(c, RT_NU(genset_power_W), &gp) ||
-      rt_curve_read(c, RT_NU(genset_fuel_rate_g_per_s), &gp, &p->genset_fuel_rate_g_per_s))
+  if (rt_plant_map(c, RT_SC(motor_drive_loss_W), &p->motor_drive_loss_W) ||
+      rt_plant_map(c, RT_SC(motor_gen_loss_W), &p->motor_gen_loss_W) ||
+      rt_plant_curve(c, RT_SC(battery_voc_V), &p->battery_voc_V) ||
+      rt_plant_curve(c, RT_SC(genset_fuel_rate_g_per_s), &p->genset_fuel_rate_g_per_s))
     return -1;
   problem = rt_scooter_plant_problem(p, why, sizeof why);
   if (problem != NULL) {

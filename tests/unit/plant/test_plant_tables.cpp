@@ -9,11 +9,13 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/plant_table_add.hpp"
 #include "ems/scooter_config.hpp"
 #include "ems/scooter_plant_tables.hpp"
 #include "ev/ev_config.hpp"
@@ -48,6 +50,32 @@ void expect_set_is_the_list(const TableSet& set, SpecOf spec, int count) {
     for (const TableAxis& a : t.axes) check(a.name, a.unit, a.description);
   }
   EXPECT_EQ(written, listed);
+  // Every array over the axes the list names, in order; an axis of the list
+  // (axes NULL) is written as an axis, a scalar as a scalar.
+  std::set<std::string> axes_written;
+  for (const Table& t : set.tables)
+    for (const TableAxis& a : t.axes) axes_written.insert(a.name);
+  for (int i = 0; i < count; ++i) {
+    const plant_table_spec* s = spec(i);
+    const Table* t = set.find(s->name);
+    if (t == nullptr) {
+      EXPECT_EQ(plant_table_rank(s), 0) << s->name << " is listed over axes but written as none";
+      EXPECT_TRUE(axes_written.count(s->name)) << s->name;
+      continue;
+    }
+    ASSERT_EQ(static_cast<int>(t->axes.size()), plant_table_rank(s)) << s->name;
+    for (int d = 0; d < plant_table_rank(s); ++d) EXPECT_EQ(t->axes[static_cast<std::size_t>(d)].name, s->axes[d]) << s->name;
+  }
+}
+
+TEST(PlantTables, AWriterCannotPutATableOverOtherAxes) {
+  TableSet set;
+  set.name = "x_plant";
+  const TableAxis w = plant_axis(plant_ev_table(PLANT_EV_motor_speed_rad_s), {0.0, 100.0});
+  const TableAxis soc = plant_axis(plant_ev_table(PLANT_EV_battery_soc_frac), {0.0, 1.0});
+  EXPECT_THROW(add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_V), {w}, {300.0, 400.0}), std::logic_error);
+  EXPECT_THROW(add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_V), {}, {300.0}), std::logic_error);
+  EXPECT_NO_THROW(add_plant_table(set, plant_ev_table(PLANT_EV_battery_voc_V), {soc}, {300.0, 400.0}));
 }
 
 TEST(PlantTables, EvWriterEmitsExactlyTheList) {
