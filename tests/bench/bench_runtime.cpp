@@ -2,8 +2,10 @@
 //   - the simulation core (rt_simulate) on FTP-75 at dt = 0.01 s
 //     (187,400 steps): <= 5 ms of compute per run; the file load (rt_load of
 //     the .h5, rt_cycle_load of the CSV) is measured separately;
-//   - runtime lookup (cf_table2_lookup on the bound 21 x 171 regen table, as
-//     an ECU calls it): >= 100 M lookups/s.
+//   - runtime lookup (cf_table2_lookup on the bound 21 x 171 regen table) in
+//     the simulators' double build of the runtime (cf_real.h), the lookup
+//     calforge-rt's run makes; the ECU's float build, against the target
+//     >= 100 M lookups/s, is ecu/bench_runtime_ecu.cpp.
 //   - scooter mode: 300 x ECE-15 on 5 % at dt = 1 s (58,500 steps; SPEC B.4
 //     experiment 2) through the tuned fuzzy map, the demand profile and the
 //     run measured apart (bench_ems.cpp has the C++ simulator on the same run).
