@@ -26,7 +26,7 @@ target_include_directories(cf_runtime_ecu PUBLIC ${CMAKE_SOURCE_DIR}/src/runtime
 set_target_properties(cf_runtime_ecu PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_runtime_ecu PUBLIC m)
 add_executable(bench_runtime_ecu ecu/bench_runtime_ecu.cpp)
-target_include_directories(bench_runtime_ecu PRIVATE ${CMAKE_SOURCE_DIR}/tables)
+target_include_directories(bench_runtime_ecu PRIVATE ${CMAKE_SOURCE_DIR}/tables ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_runtime_ecu PRIVATE cf_runtime_ecu benchmark::benchmark benchmark::benchmark_main)
 add_test(NAME bench_smoke.bench_runtime_ecu COMMAND bench_runtime_ecu --benchmark_min_time=0.01)
 set_tests_properties(bench_smoke.bench_runtime_ecu PROPERTIES LABELS bench-smoke ENVIRONMENT CF_BENCH_SMOKE=1)

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cf_table.h"
+#include "lookup_bench.hpp"
 #include "ems/fuzzy_io.hpp"
 #include "ems/scooter_plant_tables.hpp"
 #include "pipeline/regen_build.hpp"
@@ -102,57 +103,12 @@ void BM_RtLoadCycleCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_RtLoadCycleCsv)->Unit(benchmark::kMillisecond);
 
-// Random queries over (and a little beyond) the table: SOC -5..105 %, 0..9000 rpm.
-void BM_RuntimeLookupRegenTable(benchmark::State& state) {
-  const cf_table2& t = setup().model.model.regen;
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<float> soc(-5.0f, 105.0f), rpm(0.0f, 9000.0f);
-  constexpr std::size_t kN = 4096;
-  std::vector<float> qs(kN), qr(kN);
-  for (std::size_t i = 0; i < kN; ++i) {
-    qs[i] = soc(rng);
-    qr[i] = rpm(rng);
-  }
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(cf_table2_lookup(&t, qs[i], qr[i]));
-    i = (i + 1) & (kN - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+// Random queries over (and a little beyond) the table (lookup_bench.hpp).
+void BM_RuntimeLookupRegenTable(benchmark::State& state) { cf::bench::lookup_table2(state, setup().model.model.regen); }
 BENCHMARK(BM_RuntimeLookupRegenTable);
 
-// cf_table3 (issue 21, target >= 50 M lookups/s): the shipped 21 x 171 regen
-// table stacked over 3 battery temperatures (0, 25, 41 degC; each plane the
-// shipped one scaled, so the values differ), random queries as above and
-// -10 .. 50 degC.
-void BM_RuntimeLookupRegenTable3(benchmark::State& state) {
-  const cf_table2& t2 = setup().model.model.regen;
-  static const std::vector<float> temps = {0.0f, 25.0f, 41.0f};
-  static std::vector<float> w;
-  const std::size_t plane = t2.x.n * t2.y.n;
-  if (w.empty())
-    for (std::size_t k = 0; k < temps.size(); ++k)
-      for (std::size_t i = 0; i < plane; ++i) w.push_back(t2.z[i] * (0.6f + 0.2f * static_cast<float>(k)));
-  cf_table3 t;
-  if (cf_table3_bind(&t, temps.data(), temps.size(), t2.x.x, t2.x.n, t2.y.x, t2.y.n, w.data(), w.size()) != CF_OK)
-    state.SkipWithError("cf_table3_bind refused the stacked table");
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<float> temp(-10.0f, 50.0f), soc(-5.0f, 105.0f), rpm(0.0f, 9000.0f);
-  constexpr std::size_t kN = 4096;
-  std::vector<float> qt(kN), qs(kN), qr(kN);
-  for (std::size_t i = 0; i < kN; ++i) {
-    qt[i] = temp(rng);
-    qs[i] = soc(rng);
-    qr[i] = rpm(rng);
-  }
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(cf_table3_lookup(&t, qt[i], qs[i], qr[i]));
-    i = (i + 1) & (kN - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+// cf_table3 (issue 21): the regen table stacked over 3 battery temperatures.
+void BM_RuntimeLookupRegenTable3(benchmark::State& state) { cf::bench::lookup_table3(state, setup().model.model.regen); }
 BENCHMARK(BM_RuntimeLookupRegenTable3);
 
 // ---- scooter mode ----------------------------------------------------------
