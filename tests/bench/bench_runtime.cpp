@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "cf_table.h"
@@ -33,6 +34,15 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+// Removes a folder when the program ends (the setups' table files).
+struct RemoveAtExit {
+  fs::path dir;
+  ~RemoveAtExit() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
 
 struct Setup {
   fs::path dir, h5;
@@ -57,6 +67,7 @@ Setup& setup() {
     x.stops.resize(rt_find_stops(&x.cycle, nullptr, 0) + 1);
     return x;
   }();
+  static const RemoveAtExit cleanup{s.dir};
   return s;
 }
 
@@ -133,6 +144,7 @@ ScooterSetup& scooter_setup() {
     if (rt_cycle_load(csv.c_str(), &x.cycle, err, sizeof err) != 0) throw std::runtime_error(err);
     return x;
   }();
+  static const RemoveAtExit cleanup{s.dir};
   return s;
 }
 
