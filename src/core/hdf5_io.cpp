@@ -3,7 +3,6 @@
 #include <hdf5.h>
 #include <hdf5_hl.h>
 
-#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -68,35 +67,17 @@ class Hid {
 // after a failed read of a corrupted object header.
 void quiet_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-herr_t collect_error(unsigned, const H5E_error2_t* e, void* data) {
-  try {
-    static_cast<std::vector<std::string>*>(data)->push_back(e->desc ? e->desc : "");
-  } catch (...) {
-    return -1;
-  }
-  return 0;
-}
-
 // Error reporting for writing one file. fail() must run right after the
 // failing call: any further HDF5 call (closing a handle, too) clears the error
-// stack. (Reading diagnoses damage to the file: formats/h5/table_set_h5.c.)
+// stack. The words are the reader's (formats/h5/table_set_h5.h cf_h5_failure).
 class Ctx {
  public:
   explicit Ctx(const fs::path& file) : file_(file.generic_string()) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    std::vector<std::string> stack;  // outermost call first
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &stack);
-    const std::string key = "error message = '";
-    for (const auto& s : stack) {  // a system call failed: its strerror text says it best
-      if (auto p = s.find(key); p != std::string::npos) {
-        p += key.size();
-        throw UserError(file_, what + ": " + s.substr(p, s.find('\'', p) - p));
-      }
-    }
-    std::string detail;  // else the innermost HDF5 message
-    for (auto it = stack.rbegin(); it != stack.rend() && detail.empty(); ++it) detail = *it;
-    throw UserError(file_, what + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
+    char msg[2048];
+    cf_h5_failure(what.c_str(), "", 0, msg, sizeof msg);  // the reader's diagnosis, without file damage
+    throw UserError(file_, msg);
   }
 
   template <class T>

@@ -72,18 +72,36 @@ static herr_t h5r_walk(unsigned n, const H5E_error2_t *e, void *data) {
   return 0;
 }
 
-/* Right after a failed HDF5 call: `what` failed (on `object`, "" if none). */
-static int h5r_fail(h5r *r, const char *what, const char *object) {
+void cf_h5_failure(const char *what, const char *object, int reading, char *msg, size_t msglen) {
   h5r_stack s;
   memset(&s, 0, sizeof s);
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, h5r_walk, &s);
-  if (s.checksum)
-    return h5r_bad(r, "checksum mismatch%s%s (file corrupted)", object[0] != '\0' ? " in " : "", object);
-  if (s.truncated) return h5r_bad(r, "not an HDF5 file or truncated (file ends before its stored size)");
-  if (s.signature) return h5r_bad(r, "not an HDF5 file or truncated (no HDF5 signature found)");
-  if (s.have_errno) return h5r_bad(r, "%s: %s", what, s.errno_text);
-  if (s.innermost[0] != '\0') return h5r_bad(r, "%s (HDF5: %s)", what, s.innermost);
-  return h5r_bad(r, "%s", what);
+  if (reading && s.checksum)
+    snprintf(msg, msglen, "checksum mismatch%s%s (file corrupted)", object[0] != '\0' ? " in " : "", object);
+  else if (reading && s.truncated)
+    snprintf(msg, msglen, "not an HDF5 file or truncated (file ends before its stored size)");
+  else if (reading && s.signature)
+    snprintf(msg, msglen, "not an HDF5 file or truncated (no HDF5 signature found)");
+  else if (s.have_errno)
+    snprintf(msg, msglen, "%s: %s", what, s.errno_text);
+  else if (s.innermost[0] != '\0')
+    snprintf(msg, msglen, "%s (HDF5: %s)", what, s.innermost);
+  else
+    snprintf(msg, msglen, "%s", what);
+}
+
+/* Right after a failed HDF5 call: `what` failed (on `object`, "" if none). */
+static int h5r_fail(h5r *r, const char *what, const char *object) {
+  cf_h5_failure(what, object, 1, r->msg, r->len);
+  return -1;
+}
+
+/* h5r_fail, then `id` closed with `close` (in that order: closing clears the
+ * error stack the diagnosis reads). */
+static int h5r_fail_close(h5r *r, const char *what, const char *object, hid_t id, herr_t (*close)(hid_t)) {
+  h5r_fail(r, what, object);
+  close(id);
+  return -1;
 }
 
 /* ---- attributes ------------------------------------------------------------ */
@@ -98,11 +116,7 @@ static int h5r_string_attr(h5r *r, hid_t obj, const char *object, const char *na
   attr = H5Aopen(obj, name, H5P_DEFAULT);
   if (attr < 0) return h5r_fail(r, what, self);
   ftype = H5Aget_type(attr);
-  if (ftype < 0) {
-    h5r_fail(r, what, self);
-    H5Aclose(attr);
-    return -1;
-  }
+  if (ftype < 0) return h5r_fail_close(r, what, self, attr, H5Aclose);
   space = H5Aget_space(attr);
   if (space < 0) {
     h5r_fail(r, what, self);
@@ -165,16 +179,21 @@ typedef struct {
   int oom;
 } h5r_names;
 
-static int h5r_names_add(h5r_names *l, const char *s) {
-  if (l->n == l->cap) {
+/* Appends `owned` (a heap string, the list's from now on; freed on failure). */
+static int h5r_names_take(h5r_names *l, char *owned) {
+  if (owned != NULL && l->n == l->cap) {
     const size_t cap = l->cap != 0 ? 2 * l->cap : 16;
     char **grown = (char **)realloc(l->v, cap * sizeof *grown);
-    if (grown == NULL) return l->oom = 1, -1;
-    l->v = grown;
-    l->cap = cap;
+    if (grown == NULL) {
+      free(owned);
+      owned = NULL;
+    } else {
+      l->v = grown;
+      l->cap = cap;
+    }
   }
-  if ((l->v[l->n] = cf_ts_strdup(s)) == NULL) return l->oom = 1, -1;
-  ++l->n;
+  if (owned == NULL) return l->oom = 1, -1;
+  l->v[l->n++] = owned;
   return 0;
 }
 
@@ -188,7 +207,7 @@ static void h5r_names_free(h5r_names *l) {
 static herr_t h5r_attr_name_cb(hid_t loc, const char *name, const H5A_info_t *info, void *data) {
   (void)loc;
   (void)info;
-  return h5r_names_add((h5r_names *)data, name) == 0 ? 0 : -1;
+  return h5r_names_take((h5r_names *)data, cf_ts_strdup(name)) == 0 ? 0 : -1;
 }
 
 /* The attribute names of an object, in name order. */
@@ -257,11 +276,7 @@ static int h5r_link_names(h5r *r, hid_t group, const char *object, h5r_names *ou
   snprintf(what, sizeof what, "cannot list the contents of %s", object);
   gcpl = H5Gget_create_plist(group);
   if (gcpl < 0) return h5r_fail(r, what, object);
-  if (H5Pget_link_creation_order(gcpl, &flags) < 0) {
-    h5r_fail(r, what, object);
-    H5Pclose(gcpl);
-    return -1;
-  }
+  if (H5Pget_link_creation_order(gcpl, &flags) < 0) return h5r_fail_close(r, what, object, gcpl, H5Pclose);
   H5Pclose(gcpl);
   index = (flags & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
   if (H5Gget_info(group, &info) < 0) return h5r_fail(r, what, object);
@@ -275,11 +290,7 @@ static int h5r_link_names(h5r *r, hid_t group, const char *object, h5r_names *ou
       free(name);
       return h5r_fail(r, what, object);
     }
-    if (h5r_names_add(out, name) != 0) {
-      free(name);
-      return h5r_bad(r, "out of memory");
-    }
-    free(name);
+    if (h5r_names_take(out, name) != 0) return h5r_bad(r, "out of memory");
   }
   return 0;
 }
@@ -302,26 +313,15 @@ static int h5r_values(h5r *r, hid_t ds, const char *object, cf_ts_table *t) {
   space = H5Dget_space(ds);
   if (space < 0) return h5r_fail(r, what, self);
   rank = H5Sget_simple_extent_ndims(space);
-  if (rank < 0) {
-    h5r_fail(r, what, self);
-    H5Sclose(space);
-    return -1;
-  }
+  if (rank < 0) return h5r_fail_close(r, what, self, space, H5Sclose);
   if (rank > CF_TS_MAX_RANK) {
     H5Sclose(space);
     return h5r_bad(r, "%s has rank %d (at most %d)", self, rank, CF_TS_MAX_RANK);
   }
-  if (rank > 0 && H5Sget_simple_extent_dims(space, dims, NULL) < 0) {
-    h5r_fail(r, what, self);
-    H5Sclose(space);
-    return -1;
-  }
+  if (rank > 0 && H5Sget_simple_extent_dims(space, dims, NULL) < 0)
+    return h5r_fail_close(r, what, self, space, H5Sclose);
   n = H5Sget_simple_extent_npoints(space);
-  if (n < 0) {
-    h5r_fail(r, what, self);
-    H5Sclose(space);
-    return -1;
-  }
+  if (n < 0) return h5r_fail_close(r, what, self, space, H5Sclose);
   H5Sclose(space);
   t->rank = rank;
   for (d = 0; d < rank; ++d) t->dims[d] = (size_t)dims[d];
@@ -358,21 +358,14 @@ static int h5r_axis(h5r *r, hid_t ds, const char *set, const char *object, unsig
   if (H5DSiterate_scales(ds, dim, NULL, h5r_scale_cb, &scale) < 0) return h5r_fail(r, what, object);
   if (scale < 0) return h5r_bad(r, "%s", what);
   len = H5DSget_scale_name(scale, NULL, 0);
-  if (len < 0) {
-    h5r_fail(r, what, object);
-    H5Dclose(scale);
-    return -1;
-  }
+  if (len < 0) return h5r_fail_close(r, what, object, scale, H5Dclose);
   a->name = (char *)calloc((size_t)len + 1, 1);
   if (a->name == NULL) {
     H5Dclose(scale);
     return h5r_bad(r, "out of memory");
   }
-  if (len > 0 && H5DSget_scale_name(scale, a->name, (size_t)len + 1) < 0) {
-    h5r_fail(r, what, object);
-    H5Dclose(scale);
-    return -1;
-  }
+  if (len > 0 && H5DSget_scale_name(scale, a->name, (size_t)len + 1) < 0)
+    return h5r_fail_close(r, what, object, scale, H5Dclose);
   if (a->name[0] == '\0') {
     H5Dclose(scale);
     return h5r_bad(r, "the axis of dimension %u of %s has no name", dim, object);
@@ -488,25 +481,13 @@ int cf_h5_read(const char *path, cf_ts_file *out, char *msg, size_t msglen) {
   fapl = H5Pcreate(H5P_FILE_ACCESS);
   if (fapl < 0) return h5r_fail(&r, "cannot open file", "");
 #if H5_VERSION_GE(1, 10, 7)
-  if (H5Pset_file_locking(fapl, 0, 1) < 0) {
-    h5r_fail(&r, "cannot open file", "");
-    H5Pclose(fapl);
-    return -1;
-  }
+  if (H5Pset_file_locking(fapl, 0, 1) < 0) return h5r_fail_close(&r, "cannot open file", "", fapl, H5Pclose);
 #endif
   file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
-  if (file < 0) {
-    h5r_fail(&r, "cannot open file", "");
-    H5Pclose(fapl);
-    return -1;
-  }
+  if (file < 0) return h5r_fail_close(&r, "cannot open file", "", fapl, H5Pclose);
   H5Pclose(fapl);
   root = H5Gopen2(file, "/", H5P_DEFAULT);
-  if (root < 0) {
-    h5r_fail(&r, "cannot open the root group", "/");
-    H5Fclose(file);
-    return -1;
-  }
+  if (root < 0) return h5r_fail_close(&r, "cannot open the root group", "/", file, H5Fclose);
   memset(&names, 0, sizeof names);
   rc = h5r_link_names(&r, root, "/", &names);
   for (i = 0; i < names.n && rc == 0; ++i) {

@@ -35,6 +35,14 @@ extern "C" {
  * in msg (out left empty). A file without a table set is an error. */
 int cf_h5_read(const char *path, cf_ts_file *out, char *msg, size_t msglen);
 
+/* Right after a failed HDF5 call (any further call clears the library's error
+ * stack): one line into msg saying why `what` failed, from that stack. With
+ * `reading`, damage to the file is named first (a checksum on `object`, ""
+ * if none; a truncation; no HDF5 signature); then a system call's error text
+ * after `what`, else HDF5's innermost message in parentheses, else `what`.
+ * The reader's messages, and core/hdf5_io.cpp's writer's (reading 0). */
+void cf_h5_failure(const char *what, const char *object, int reading, char *msg, size_t msglen);
+
 /* The content check of a read set:
  *    0  its content_sha256 matches its tables (msg "");
  *    1  it has none and allow_unhashed: msg is the note to print
