@@ -7,7 +7,7 @@
 namespace cf {
 
 namespace {
-constexpr double kKmh = 3.6;
+constexpr double kKmh = PLANT_KMH_PER_MPS;
 
 std::string num_sci(double v) {
   char buf[64];
@@ -20,65 +20,28 @@ std::string fixed(double v, int decimals) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
+
+// The JSON value of one report field (plant_ev_report.h's kinds).
+double json_NUM(double v) { return v; }
+std::size_t json_COUNT(std::size_t v) { return v; }
+bool json_BOOL(int v) { return v != 0; }
 }  // namespace
 
 nlohmann::ordered_json sim_result_json(const SimResult& r) {
-  const EnergyLedger& L = r.ledger;
-  const auto wheel = L.wheel_balance();
-  const auto pt = L.powertrain_balance();
+  const plant_ev_ledger* L = &r.ledger;
   nlohmann::ordered_json j;
   j["cycle"] = r.cycle;
   j["braking"] = braking_name(r.braking);
-  j["dt_s"] = r.dt_s;
-  j["steps"] = r.steps;
-  j["duration_s"] = r.duration_s;
-  j["distance_km"] = r.distance_m / 1000.0;
-  j["e_dis_J"] = L.e_dis_J;
-  j["e_reg_J"] = L.e_reg_J;
-  j["err_pct"] = L.err_pct();
-  j["e_traction_J"] = L.e_traction_J;
-  j["e_kin_start_J"] = L.e_kin_start_J;
-  j["e_kin_end_J"] = L.e_kin_end_J;
-  j["e_kin_stops_J"] = r.e_kin_stops_J;
-  j["stops"] = r.stops.size();
-  j["e_aero_J"] = L.e_aero_J;
-  j["e_roll_J"] = L.e_roll_J;
-  j["e_grade_J"] = L.e_grade_J;
-  j["e_brake_friction_J"] = L.e_brake_friction_J;
-  j["e_brake_regen_wheel_J"] = L.e_brake_regen_wheel_J;
-  j["e_drivetrain_loss_J"] = L.e_drivetrain_loss_J;
-  j["e_motor_loss_J"] = L.e_motor_loss_J;
-  j["e_battery_out_J"] = L.e_battery_out_J;
-  j["e_battery_in_J"] = L.e_battery_in_J;
-  j["e_battery_i2r_loss_J"] = L.e_i2r_loss_J;
-  j["e_connection_loss_J"] = L.e_connection_loss_J;
-  j["e_battery_chemical_J"] = L.e_chemical_J;
-  j["e_coulombic_loss_J"] = L.e_coulombic_loss_J;
-  j["soc_start_pct"] = r.soc_start * 100.0;
-  j["soc_end_pct"] = r.soc_end * 100.0;
-  j["delta_soc_pct"] = (r.soc_end - r.soc_start) * 100.0;
-  j["speed_error_rms_kmh"] = r.speed_error_rms_mps * kKmh;
-  j["speed_error_max_kmh"] = r.speed_error_max_mps * kKmh;
-  j["tracking_ok"] = r.speed_error_rms_mps * kKmh <= kTrackingRmsLimit_kmh;
-  j["energy_balance_rel_error"] = wheel.rel_error;
-  j["powertrain_balance_rel_error"] = pt.rel_error;
-  j["flagged_steps"] = L.flagged_steps;
-  const BatteryThermalResult& th = r.thermal;
-  if (th.enabled) {  // issue 21: only with the thermal model, so a fixed-temperature run reads as before
+#define CF_JSON_FIELD(key, kind, value) j[key] = json_##kind(value);
+#define CF_JSON_FIELD_T(key, kind, value) t[key] = json_##kind(value);
+  PLANT_EV_REPORT_FIELDS(CF_JSON_FIELD, r, L, r.stops.size())
+  if (r.thermal.enabled) {  // issue 21: only with the thermal model, so a fixed-temperature run reads as before
     nlohmann::ordered_json t;
-    t["ambient_C"] = th.ambient_C;
-    t["temperature_start_C"] = th.temperature_start_C;
-    t["temperature_end_C"] = th.temperature_end_C;
-    t["temperature_max_C"] = th.temperature_max_C;
-    t["heat_capacity_J_per_K"] = th.heat_capacity_J_per_K;
-    t["heat_joule_J"] = th.heat_joule_J;
-    t["heat_stored_J"] = th.heat_stored_J;
-    t["heat_out_J"] = th.heat_out_J;
-    t["heat_balance_rel_error"] = thermal_balance_rel_error(th);
-    t["fan_on_s"] = th.fan_on_s;
-    t["outside_data_s"] = th.outside_data_s;
+    PLANT_EV_THERMAL_REPORT_FIELDS(CF_JSON_FIELD_T, r.thermal)
     j["battery_thermal"] = t;
   }
+#undef CF_JSON_FIELD_T
+#undef CF_JSON_FIELD
   return j;
 }
 

@@ -1,5 +1,6 @@
 // Reports of EV runs: the JSON object of `calforge ev simulate --json`
-// (snake_case keys, unit last) and the readable text, plus the trace as a
+// (snake_case keys, unit last; the fields are plant_ev_report.h's, which
+// calforge-rt prints too) and the readable text, plus the trace as a
 // TableSet for HDF5 (one curve per quantity over time_s).
 #pragma once
 
@@ -8,11 +9,13 @@
 
 #include "core/table_set.hpp"
 #include "ev/ev_sim.hpp"
+#include "plant_ev_report.h"
 
 namespace cf {
 
-// Above this RMS speed error (km/h) a result is not to be trusted (SPEC A.3).
-inline constexpr double kTrackingRmsLimit_kmh = 1.0;
+// Above this RMS speed error (km/h) a result is not to be trusted (SPEC A.3;
+// plant_ev_report.h, calforge-rt's too).
+inline constexpr double kTrackingRmsLimit_kmh = PLANT_EV_TRACKING_RMS_LIMIT_KMH;
 
 nlohmann::ordered_json sim_result_json(const SimResult& r);
 std::string sim_result_text(const SimResult& r, const std::string& config_name);

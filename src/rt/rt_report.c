@@ -1,8 +1,8 @@
 #include "rt_report.h"
 
-#include "plant_battery_thermal.h"
+#include "plant_ev_report.h"
 
-#define RT_KMH 3.6
+#define RT_KMH PLANT_KMH_PER_MPS
 
 /* JSON string of a plain name (cycle file stems): escapes " and \ and
  * control characters. */
@@ -17,6 +17,25 @@ static void rt_json_string(FILE *out, const char *s) {
   fputc('"', out);
 }
 
+/* One field of a report (plant_ev_report.h's kinds), after `sep` (what ends
+ * the line before it and indents this one); %.17g reads back as the same
+ * double. */
+static void rt_NUM(FILE *out, const char *sep, const char *key, double v) {
+  fprintf(out, "%s\"%s\": %.17g", sep, key, v);
+}
+static void rt_COUNT(FILE *out, const char *sep, const char *key, size_t v) {
+  fprintf(out, "%s\"%s\": %lu", sep, key, (unsigned long)v);
+}
+static void rt_BOOL(FILE *out, const char *sep, const char *key, int v) {
+  fprintf(out, "%s\"%s\": %s", sep, key, v ? "true" : "false");
+}
+#define RT_FIELD(key, kind, value) rt_##kind(out, ",\n  ", key, value);
+#define RT_FIELD_T(key, kind, value)                           \
+  {                                                            \
+    rt_##kind(out, first ? "\n    " : ",\n    ", key, value); \
+    first = 0;                                                 \
+  }
+
 /* %.17g: reads back as the same double. */
 static void rt_num(FILE *out, const char *key, double v, int last) {
   fprintf(out, "  \"%s\": %.17g%s\n", key, v, last ? "" : ",");
@@ -27,57 +46,15 @@ void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   const rt_ledger *L = &r->ledger;
   fprintf(out, "{\n  \"cycle\": ");
   rt_json_string(out, cycle);
-  fprintf(out, ",\n  \"braking\": \"%s\",\n", r->braking == CF_BRAKING_ACTIVE ? "active" : "passive");
-  rt_num(out, "dt_s", r->dt_s, 0);
-  rt_int(out, "steps", (unsigned long)r->steps);
-  rt_num(out, "duration_s", r->duration_s, 0);
-  rt_num(out, "distance_km", r->distance_m / 1000.0, 0);
-  rt_num(out, "e_dis_J", L->e_dis_J, 0);
-  rt_num(out, "e_reg_J", L->e_reg_J, 0);
-  rt_num(out, "err_pct", plant_ev_err_pct(L), 0);
-  rt_num(out, "e_traction_J", L->e_traction_J, 0);
-  rt_num(out, "e_kin_start_J", L->e_kin_start_J, 0);
-  rt_num(out, "e_kin_end_J", L->e_kin_end_J, 0);
-  rt_num(out, "e_kin_stops_J", r->e_kin_stops_J, 0);
-  rt_int(out, "stops", (unsigned long)r->stops);
-  rt_num(out, "e_aero_J", L->e_aero_J, 0);
-  rt_num(out, "e_roll_J", L->e_roll_J, 0);
-  rt_num(out, "e_grade_J", L->e_grade_J, 0);
-  rt_num(out, "e_brake_friction_J", L->e_brake_friction_J, 0);
-  rt_num(out, "e_brake_regen_wheel_J", L->e_brake_regen_wheel_J, 0);
-  rt_num(out, "e_drivetrain_loss_J", L->e_drivetrain_loss_J, 0);
-  rt_num(out, "e_motor_loss_J", L->e_motor_loss_J, 0);
-  rt_num(out, "e_battery_out_J", L->e_battery_out_J, 0);
-  rt_num(out, "e_battery_in_J", L->e_battery_in_J, 0);
-  rt_num(out, "e_battery_i2r_loss_J", L->e_i2r_loss_J, 0);
-  rt_num(out, "e_connection_loss_J", L->e_connection_loss_J, 0);
-  rt_num(out, "e_battery_chemical_J", L->e_chemical_J, 0);
-  rt_num(out, "e_coulombic_loss_J", L->e_coulombic_loss_J, 0);
-  rt_num(out, "soc_start_pct", r->soc_start * 100.0, 0);
-  rt_num(out, "soc_end_pct", r->soc_end * 100.0, 0);
-  rt_num(out, "delta_soc_pct", (r->soc_end - r->soc_start) * 100.0, 0);
-  rt_num(out, "speed_error_rms_kmh", r->speed_error_rms_mps * RT_KMH, 0);
-  rt_num(out, "speed_error_max_kmh", r->speed_error_max_mps * RT_KMH, 0);
-  fprintf(out, "  \"tracking_ok\": %s,\n",
-          r->speed_error_rms_mps * RT_KMH <= RT_TRACKING_RMS_LIMIT_KMH ? "true" : "false");
-  rt_num(out, "energy_balance_rel_error", plant_ev_wheel_balance(L).rel_error, 0);
-  rt_num(out, "powertrain_balance_rel_error", plant_ev_powertrain_balance(L).rel_error, 0);
-  fprintf(out, "  \"flagged_steps\": %lu%s\n", (unsigned long)L->flagged_steps, r->thermal.enabled ? "," : "");
+  fprintf(out, ",\n  \"braking\": \"%s\"", r->braking == CF_BRAKING_ACTIVE ? "active" : "passive");
+  PLANT_EV_REPORT_FIELDS(RT_FIELD, *r, L, r->stops)
   if (r->thermal.enabled) { /* as ev simulate: only with the thermal model */
-    const rt_thermal_result *t = &r->thermal;
-    fprintf(out, "  \"battery_thermal\": {\n");
-    fprintf(out, "    \"ambient_C\": %.17g,\n    \"temperature_start_C\": %.17g,\n", t->ambient_C,
-            t->temperature_start_C);
-    fprintf(out, "    \"temperature_end_C\": %.17g,\n    \"temperature_max_C\": %.17g,\n", t->temperature_end_C,
-            t->temperature_max_C);
-    fprintf(out, "    \"heat_capacity_J_per_K\": %.17g,\n    \"heat_joule_J\": %.17g,\n", t->heat_capacity_J_per_K,
-            t->heat_joule_J);
-    fprintf(out, "    \"heat_stored_J\": %.17g,\n    \"heat_out_J\": %.17g,\n", t->heat_stored_J, t->heat_out_J);
-    fprintf(out, "    \"heat_balance_rel_error\": %.17g,\n",
-            plant_pack_thermal_balance_rel_error(t->heat_joule_J, t->heat_stored_J, t->heat_out_J));
-    fprintf(out, "    \"fan_on_s\": %.17g,\n    \"outside_data_s\": %.17g\n  }\n", t->fan_on_s, t->outside_data_s);
+    int first = 1;
+    fprintf(out, ",\n  \"battery_thermal\": {");
+    PLANT_EV_THERMAL_REPORT_FIELDS(RT_FIELD_T, r->thermal)
+    fprintf(out, "\n  }");
   }
-  fprintf(out, "}\n");
+  fprintf(out, "\n}\n");
 }
 
 void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r) {
@@ -99,9 +76,9 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
             r->thermal.temperature_start_C, r->thermal.temperature_end_C, r->thermal.temperature_max_C,
             r->thermal.ambient_C, r->thermal.heat_joule_J / 1000.0, r->thermal.heat_stored_J / 1000.0,
             r->thermal.heat_out_J / 1000.0);
-  if (r->speed_error_rms_mps * RT_KMH > RT_TRACKING_RMS_LIMIT_KMH)
+  if (r->speed_error_rms_mps * RT_KMH > PLANT_EV_TRACKING_RMS_LIMIT_KMH)
     fprintf(out, "WARNING: speed-tracking RMS error above %.1f km/h: these energies are not to be trusted\n",
-            RT_TRACKING_RMS_LIMIT_KMH);
+            PLANT_EV_TRACKING_RMS_LIMIT_KMH);
 }
 
 void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, int repeat, double grade_pct,

@@ -1,5 +1,5 @@
-/* calforge-rt: the run's result as JSON (the keys and order of
- * `calforge ev simulate --json`, ev/ev_report.cpp; in scooter mode those of
+/* calforge-rt: the run's result as JSON (the fields of
+ * `calforge ev simulate --json`, plant/plant_ev_report.h; in scooter mode those of
  * `calforge ems simulate --json`, ems/report.cpp ems_run_json) or as text. */
 #ifndef RT_REPORT_H
 #define RT_REPORT_H
@@ -12,10 +12,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Speed-tracking RMS error above which a run is not to be trusted, km/h
- * (ev/ev_report.hpp kTrackingRmsLimit_kmh). */
-#define RT_TRACKING_RMS_LIMIT_KMH 1.0
 
 void rt_write_json(FILE *out, const char *cycle, const rt_result *r);
 void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r);
