@@ -9,44 +9,19 @@
 
 namespace cf {
 
+namespace {
+// The JSON value of one report field (plant_scooter_report.h's kinds).
+double json_NUM(double v) { return v; }
+int json_INT(int v) { return v; }
+}  // namespace
+
 nlohmann::ordered_json ems_run_json(const EmsResult& r) {
   nlohmann::ordered_json j;
   j["strategy"] = r.strategy;
   j["cycle"] = r.cycle;
-  j["repeat"] = r.repeat;
-  j["grade_pct"] = r.grade_pct;
-  j["dt_s"] = r.dt_s;
-  j["duration_s"] = r.duration_s;
-  j["distance_km"] = r.distance_m / 1000.0;
-  j["fuel_g"] = r.fuel_g;
-  j["fuel_start_g"] = r.fuel_start_g;
-  j["fuel_soc_corrected_g"] = r.fuel_soc_corrected_g;
-  j["soc_start_pct"] = 100 * r.soc_start;
-  j["soc_end_pct"] = 100 * r.soc_end;
-  j["soc_mean_pct"] = 100 * r.soc_mean;
-  j["soc_std_pct"] = 100 * r.soc_std;
-  j["soc_min_pct"] = 100 * r.soc_min;
-  j["soc_max_pct"] = 100 * r.soc_max;
-  j["soc_outside_window_s"] = r.time_outside_window_s;
-  j["battery_current_min_A"] = r.battery_current_min_A;
-  j["battery_current_max_A"] = r.battery_current_max_A;
-  j["battery_current_rms_A"] = r.battery_current_rms_A;
-  j["battery_power_max_kW"] = r.battery_power_max_W / 1000.0;
-  j["genset_energy_kWh"] = r.energy.genset_electrical_J / 3.6e6;
-  j["genset_power_std_kW"] = r.genset_power_std_W / 1000.0;
-  j["genset_power_rate_mean_kW_s"] = r.genset_power_rate_mean_W_per_s / 1000.0;
-  j["genset_starts"] = r.genset_starts;
-  j["genset_on_time_s"] = r.genset_on_time_s;
-  j["bsfc_mean_g_kWh"] = r.bsfc_mean_g_per_kWh;
-  j["traction_energy_kWh"] = r.energy.motor_drive_J / 3.6e6;
-  j["regen_energy_kWh"] = r.energy.motor_regen_J / 3.6e6;
-  j["unmet_energy_J"] = r.energy.unmet_J;
-  j["unmet_steps"] = r.unmet_steps;
-  j["envelope_capped_steps"] = r.envelope_capped_steps;
-  j["envelope_shortfall_J"] = r.energy.envelope_shortfall_J;
-  j["regen_cut_energy_J"] = r.energy.regen_cut_J;
-  j["curtailed_energy_J"] = r.energy.genset_curtailed_J;
-  j["curtailed_steps"] = r.curtailed_steps;
+#define CF_JSON_FIELD(key, kind, value) j[key] = json_##kind(value);
+  PLANT_SCOOTER_REPORT_FIELDS(CF_JSON_FIELD, r)
+#undef CF_JSON_FIELD
   return j;
 }
 

@@ -30,54 +30,15 @@ void record(EmsTrace& t, const EmsDemandProfile& prof, std::size_t k, const plan
 }
 
 EmsResult finish(const ScooterModel& m, const EmsDemandProfile& prof, double soc0, plant_scooter_run& run) {
-  plant_scooter_ledger& l = run.ledger;
-  const plant_scooter_summary s = plant_scooter_ledger_finish(&l, prof.dt_s);
   EmsResult r;
+  plant_scooter_report_finish(&r, &run.ledger, prof.dt_s, soc0, run.soc);
   r.cycle = prof.cycle;
   r.repeat = prof.repeat;
   r.grade_pct = prof.grade_pct;
-  r.dt_s = prof.dt_s;
   r.duration_s = prof.duration_s();
   r.distance_m = prof.distance_m;
-  r.soc_start = soc0;
   r.envelope_capped_steps = prof.envelope_capped_steps;
-  r.genset_starts = static_cast<int>(l.genset_starts);
-  r.fuel_start_g = l.fuel_start_g;
-  r.unmet_steps = static_cast<int>(l.unmet_steps);
-  r.curtailed_steps = static_cast<int>(l.curtailed_steps);
-  r.regen_cut_steps = static_cast<int>(l.regen_cut_steps);
-  r.time_outside_window_s = l.time_outside_window_s;
-  r.battery_power_max_W = l.battery_power_max_W;
-  r.genset_on_time_s = l.genset_on_time_s;
-  r.soc_end = run.soc;
-  r.soc_mean = s.soc_mean;
-  r.soc_std = s.soc_std;
-  r.soc_min = l.soc_min;
-  r.soc_max = l.soc_max;
-  r.battery_current_min_A = l.current_min_A;
-  r.battery_current_max_A = l.current_max_A;
-  r.battery_current_rms_A = s.current_rms_A;
-  r.genset_power_std_W = s.genset_power_std_W;
-  r.genset_power_rate_mean_W_per_s = s.genset_power_rate_mean_W_per_s;
-  EmsEnergyAccount& e = r.energy;
-  e.wheel_traction_J = l.wheel_traction_J;
-  e.wheel_braking_J = l.wheel_braking_J;
-  e.transmission_loss_J = l.transmission_loss_J;
-  e.motor_loss_J = l.motor_loss_J;
-  e.brake_J = l.brake_J;
-  e.motor_drive_J = l.motor_drive_J;
-  e.motor_regen_J = l.motor_regen_J;
-  e.regen_cut_J = l.regen_cut_J;
-  e.battery_chemical_J = l.battery_chemical_J;
-  e.battery_terminal_J = l.battery_terminal_J;
-  e.battery_loss_J = l.battery_loss_J;
-  e.genset_electrical_J = l.genset_electrical_J;
-  e.genset_curtailed_J = l.genset_curtailed_J;
-  e.genset_shaft_J = l.genset_shaft_J;
-  e.unmet_J = l.unmet_J;
-  e.envelope_shortfall_J = prof.envelope_shortfall_J;
-  r.fuel_g = s.fuel_g;
-  r.bsfc_mean_g_per_kWh = s.bsfc_mean_g_per_kWh;
+  r.energy.envelope_shortfall_J = prof.envelope_shortfall_J;
   r.fuel_soc_corrected_g =
       r.fuel_g + battery_energy_between_J(m.battery, soc0, run.soc) * m.genset.best_fuel_per_elec_g_per_J;
   return r;

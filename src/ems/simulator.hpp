@@ -24,6 +24,7 @@
 #include "ems/fuzzy_state.hpp"
 #include "ems/strategies.hpp"
 #include "plant_scooter_bus.h"
+#include "plant_scooter_report.h"
 
 namespace cf {
 
@@ -81,36 +82,18 @@ struct EmsTrace {
   void reserve(std::size_t n);
 };
 
-struct EmsEnergyAccount {  // J over the run
-  double wheel_traction_J = 0, wheel_braking_J = 0;  // positive / negative wheel work (magnitudes)
-  double transmission_loss_J = 0, motor_loss_J = 0, brake_J = 0;  // brake: mechanical brakes at the shaft
-  double motor_drive_J = 0, motor_regen_J = 0;  // electrical into / out of the drive (regen as used)
-  double regen_cut_J = 0;                       // regeneration cut by the battery's charge limit
-  double battery_chemical_J = 0;                // sum V_oc I dt (net out)
-  double battery_terminal_J = 0;                // sum V I dt
-  double battery_loss_J = 0;                    // sum I^2 R dt
-  double genset_electrical_J = 0;               // delivered to the bus
-  double genset_curtailed_J = 0;
-  double genset_shaft_J = 0;                    // engine output along the line
-  double unmet_J = 0;
-  double envelope_shortfall_J = 0;              // wheel work beyond the motor's envelope (capped profiles)
-};
+// The run's energy account, J (plant_scooter_report.h, calforge-rt's too).
+using EmsEnergyAccount = plant_scooter_energy;
 
-struct EmsResult {
+// A run's result: plant_scooter_report (what the run did, SI, SOC as a
+// fraction; the fields both simulators report) with the names of the
+// strategy and the cycle.
+struct EmsResult : plant_scooter_report {
   std::string strategy, cycle;
-  int repeat = 1;
-  double grade_pct = 0, dt_s = 1, duration_s = 0, distance_m = 0;
-  double fuel_g = 0, fuel_start_g = 0, fuel_soc_corrected_g = 0;
-  double soc_start = 0, soc_end = 0, soc_mean = 0, soc_std = 0, soc_min = 0, soc_max = 0;
-  double battery_current_min_A = 0, battery_current_max_A = 0, battery_current_rms_A = 0;
-  double battery_power_max_W = 0;
-  double genset_power_std_W = 0, genset_power_rate_mean_W_per_s = 0, genset_on_time_s = 0;
-  int genset_starts = 0;
-  double bsfc_mean_g_per_kWh = 0;  // running fuel / shaft energy (0 if it never ran)
-  int unmet_steps = 0, curtailed_steps = 0, regen_cut_steps = 0;
-  int envelope_capped_steps = 0;  // the profile's steps at the motor's envelope (the shortfall: energy.envelope_shortfall_J)
-  double time_outside_window_s = 0;  // SOC outside [soc_low, soc_high] at a step end
-  EmsEnergyAccount energy;
+  EmsResult() : plant_scooter_report{} {
+    repeat = 1;
+    dt_s = 1;
+  }
 };
 
 namespace detail {

@@ -151,9 +151,8 @@ static int rt_run_scooter(const rt_loaded *model, const rt_cycle *cycle, int rep
     return rt_die(err);
   }
   if (json)
-    rt_scooter_write_json(stdout, mgr == RT_MANAGER_FUZZY_STATE ? "tuned_state" : "tuned", cycle->name, repeat,
-                          grade_pct, &res);
-  else rt_scooter_write_text(stdout, m->name, cycle->name, repeat, grade_pct, &res);
+    rt_scooter_write_json(stdout, mgr == RT_MANAGER_FUZZY_STATE ? "tuned_state" : "tuned", cycle->name, &res);
+  else rt_scooter_write_text(stdout, m->name, cycle->name, &res);
   return 0;
 }
 

@@ -36,12 +36,6 @@ static void rt_BOOL(FILE *out, const char *sep, const char *key, int v) {
     first = 0;                                                 \
   }
 
-/* %.17g: reads back as the same double. */
-static void rt_num(FILE *out, const char *key, double v, int last) {
-  fprintf(out, "  \"%s\": %.17g%s\n", key, v, last ? "" : ",");
-}
-static void rt_int(FILE *out, const char *key, unsigned long v) { fprintf(out, "  \"%s\": %lu,\n", key, v); }
-
 void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   const rt_ledger *L = &r->ledger;
   fprintf(out, "{\n  \"cycle\": ");
@@ -81,63 +75,30 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
             PLANT_EV_TRACKING_RMS_LIMIT_KMH);
 }
 
-void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, int repeat, double grade_pct,
-                           const rt_scooter_result *r) {
+static void rt_INT(FILE *out, const char *sep, const char *key, int v) { fprintf(out, "%s\"%s\": %d", sep, key, v); }
+
+void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, const rt_scooter_result *r) {
   fprintf(out, "{\n  \"strategy\": ");
   rt_json_string(out, strategy);
   fprintf(out, ",\n  \"cycle\": ");
   rt_json_string(out, cycle);
-  fprintf(out, ",\n");
-  rt_int(out, "repeat", (unsigned long)repeat);
-  rt_num(out, "grade_pct", grade_pct, 0);
-  rt_num(out, "dt_s", r->dt_s, 0);
-  rt_num(out, "duration_s", r->duration_s, 0);
-  rt_num(out, "distance_km", r->distance_m / 1000.0, 0);
-  rt_num(out, "fuel_g", r->summary.fuel_g, 0);
-  rt_num(out, "fuel_start_g", r->ledger.fuel_start_g, 0);
-  rt_num(out, "fuel_soc_corrected_g", r->fuel_soc_corrected_g, 0);
-  rt_num(out, "soc_start_pct", 100 * r->soc_start, 0);
-  rt_num(out, "soc_end_pct", 100 * r->soc_end, 0);
-  rt_num(out, "soc_mean_pct", 100 * r->summary.soc_mean, 0);
-  rt_num(out, "soc_std_pct", 100 * r->summary.soc_std, 0);
-  rt_num(out, "soc_min_pct", 100 * r->ledger.soc_min, 0);
-  rt_num(out, "soc_max_pct", 100 * r->ledger.soc_max, 0);
-  rt_num(out, "soc_outside_window_s", r->ledger.time_outside_window_s, 0);
-  rt_num(out, "battery_current_min_A", r->ledger.current_min_A, 0);
-  rt_num(out, "battery_current_max_A", r->ledger.current_max_A, 0);
-  rt_num(out, "battery_current_rms_A", r->summary.current_rms_A, 0);
-  rt_num(out, "battery_power_max_kW", r->ledger.battery_power_max_W / 1000.0, 0);
-  rt_num(out, "genset_energy_kWh", r->ledger.genset_electrical_J / 3.6e6, 0);
-  rt_num(out, "genset_power_std_kW", r->summary.genset_power_std_W / 1000.0, 0);
-  rt_num(out, "genset_power_rate_mean_kW_s", r->summary.genset_power_rate_mean_W_per_s / 1000.0, 0);
-  rt_int(out, "genset_starts", (unsigned long)r->ledger.genset_starts);
-  rt_num(out, "genset_on_time_s", r->ledger.genset_on_time_s, 0);
-  rt_num(out, "bsfc_mean_g_kWh", r->summary.bsfc_mean_g_per_kWh, 0);
-  rt_num(out, "traction_energy_kWh", r->ledger.motor_drive_J / 3.6e6, 0);
-  rt_num(out, "regen_energy_kWh", r->ledger.motor_regen_J / 3.6e6, 0);
-  rt_num(out, "unmet_energy_J", r->ledger.unmet_J, 0);
-  rt_int(out, "unmet_steps", (unsigned long)r->ledger.unmet_steps);
-  /* The runtime follows the trace or refuses it: no steps at the envelope. */
-  rt_int(out, "envelope_capped_steps", 0UL);
-  rt_num(out, "envelope_shortfall_J", 0.0, 0);
-  rt_num(out, "regen_cut_energy_J", r->ledger.regen_cut_J, 0);
-  rt_num(out, "curtailed_energy_J", r->ledger.genset_curtailed_J, 0);
-  fprintf(out, "  \"curtailed_steps\": %lu\n}\n", (unsigned long)r->ledger.curtailed_steps);
+  PLANT_SCOOTER_REPORT_FIELDS(RT_FIELD, *r)
+  fprintf(out, "\n}\n");
 }
 
-void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, int repeat, double grade_pct,
-                           const rt_scooter_result *r) {
-  fprintf(out, "calforge-rt: %s, %d x %s, grade %g %%, SOC0 %g %%, dt %g s: %.3f km in %g s\n", set_name, repeat,
-          cycle, grade_pct, 100 * r->soc_start, r->dt_s, r->distance_m / 1000.0, r->duration_s);
-  fprintf(out, "fuel %.2f g (%lu starts, %.2f g of them), SOC-corrected %.2f g; mean BSFC %.1f g/kWh\n", r->summary.fuel_g,
-          (unsigned long)r->ledger.genset_starts, r->ledger.fuel_start_g, r->fuel_soc_corrected_g, r->summary.bsfc_mean_g_per_kWh);
+void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, const rt_scooter_result *r) {
+  const plant_scooter_energy *e = &r->energy;
+  fprintf(out, "calforge-rt: %s, %d x %s, grade %g %%, SOC0 %g %%, dt %g s: %.3f km in %g s\n", set_name, r->repeat,
+          cycle, r->grade_pct, 100 * r->soc_start, r->dt_s, r->distance_m / 1000.0, r->duration_s);
+  fprintf(out, "fuel %.2f g (%d starts, %.2f g of them), SOC-corrected %.2f g; mean BSFC %.1f g/kWh\n", r->fuel_g,
+          r->genset_starts, r->fuel_start_g, r->fuel_soc_corrected_g, r->bsfc_mean_g_per_kWh);
   fprintf(out, "SOC %.3f -> %.3f %% (mean %.3f, std %.3f, %.3f .. %.3f %%); %.0f s outside the window\n",
-          100 * r->soc_start, 100 * r->soc_end, 100 * r->summary.soc_mean, 100 * r->summary.soc_std, 100 * r->ledger.soc_min,
-          100 * r->ledger.soc_max, r->ledger.time_outside_window_s);
+          100 * r->soc_start, 100 * r->soc_end, 100 * r->soc_mean, 100 * r->soc_std, 100 * r->soc_min,
+          100 * r->soc_max, r->time_outside_window_s);
   fprintf(out, "genset %.3f kWh on the bus, on %.0f s; battery current %.1f .. %.1f A (RMS %.1f A), peak %.2f kW\n",
-          r->ledger.genset_electrical_J / 3.6e6, r->ledger.genset_on_time_s, r->ledger.current_min_A, r->ledger.current_max_A,
-          r->summary.current_rms_A, r->ledger.battery_power_max_W / 1000.0);
-  fprintf(out, "traction %.3f kWh, regenerated %.3f kWh; unmet %.0f J in %lu steps, regen cut %.0f J, curtailed %.0f J\n",
-          r->ledger.motor_drive_J / 3.6e6, r->ledger.motor_regen_J / 3.6e6, r->ledger.unmet_J, (unsigned long)r->ledger.unmet_steps,
-          r->ledger.regen_cut_J, r->ledger.genset_curtailed_J);
+          e->genset_electrical_J / 3.6e6, r->genset_on_time_s, r->battery_current_min_A, r->battery_current_max_A,
+          r->battery_current_rms_A, r->battery_power_max_W / 1000.0);
+  fprintf(out, "traction %.3f kWh, regenerated %.3f kWh; unmet %.0f J in %d steps, regen cut %.0f J, curtailed %.0f J\n",
+          e->motor_drive_J / 3.6e6, e->motor_regen_J / 3.6e6, e->unmet_J, r->unmet_steps, e->regen_cut_J,
+          e->genset_curtailed_J);
 }

@@ -16,14 +16,11 @@ extern "C" {
 void rt_write_json(FILE *out, const char *cycle, const rt_result *r);
 void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_result *r);
 
-/* Scooter mode: `repeat` copies of `cycle` on a grade of grade_pct %; the
- * strategy is named "tuned" (the file's tuned fuzzy system, as
- * `calforge ems simulate --strategy tuned --tables FILE`). */
-/* `strategy`: the manager's name as calforge ems simulate prints it ("tuned", "fuzzy_state"). */
-void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, int repeat, double grade_pct,
-                           const rt_scooter_result *r);
-void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, int repeat, double grade_pct,
-                           const rt_scooter_result *r);
+/* Scooter mode: the run of rt_scooter_simulate (its repeat and grade in r);
+ * `strategy` the manager's name as `calforge ems simulate --tables FILE`
+ * prints it ("tuned", "tuned_state"). */
+void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, const rt_scooter_result *r);
+void rt_scooter_write_text(FILE *out, const char *set_name, const char *cycle, const rt_scooter_result *r);
 
 #ifdef __cplusplus
 }

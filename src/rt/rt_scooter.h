@@ -25,7 +25,7 @@
 
 #include "cf_fuzzy_map.h"
 #include "cf_fuzzy_state.h"
-#include "plant_scooter_ledger.h"
+#include "plant_scooter_report.h"
 #include "rt_cycle.h"
 #include "rt_model.h"
 
@@ -79,6 +79,8 @@ const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_
 /* Per step of dt: the demand the strategy sees and what the ledger needs. */
 typedef struct {
   size_t n;
+  int repeat;        /* copies of the cycle */
+  double grade_pct; /* the run's constant grade, % */
   double dt_s, t0_s, distance_m;
   double *speed_mps, *wheel_W, *motor_W, *regen_mech_W, *shaft_brake_W, *transmission_loss_W, *motor_drive_loss_W;
 } rt_scooter_profile;
@@ -92,16 +94,10 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
                              rt_scooter_profile *p, char *err, size_t errlen);
 void rt_scooter_profile_free(rt_scooter_profile *p);
 
-/* The run's result, as ems/simulator.hpp EmsResult (J, W, fractions): the
- * bus's ledger and its summary (plant_scooter_ledger.h), the run's span and
- * the fuel corrected for the SOC it moved. */
-typedef struct {
-  double dt_s, duration_s, distance_m;
-  double soc_start, soc_end;
-  double fuel_soc_corrected_g;
-  plant_scooter_ledger ledger;
-  plant_scooter_summary summary;
-} rt_scooter_result;
+/* The run's result: plant_scooter_report.h's, the struct ems/simulator.hpp
+ * EmsResult is (without the names); the runtime follows the trace or
+ * refuses it, so no step is at the motor's envelope. */
+typedef plant_scooter_report rt_scooter_result;
 
 /* Runs the energy manager `mgr` over the profile from SOC soc0 (fraction,
  * inside the battery's range). No allocation. CF_OK, or CF_ERR_BADPARAM

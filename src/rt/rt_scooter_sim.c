@@ -89,6 +89,8 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
     return -1;
   }
   p->n = n;
+  p->repeat = repeat;
+  p->grade_pct = grade_pct;
   p->dt_s = dt;
   p->speed_mps = block;
   p->wheel_W = block + n;
@@ -197,14 +199,12 @@ int rt_scooter_simulate(const rt_scooter_model *m, const rt_scooter_profile *pro
   if (mgr == RT_MANAGER_FUZZY_STATE && !m->has_state) return CF_ERR_BADPARAM;
   plant_scooter_run_init(&run, &g, &bat, prof->dt_s, b->ems_soc_low, b->ems_soc_high, 0, soc0);
   rt_scooter_steps(m, prof, mgr, &run);
-  r->summary = plant_scooter_ledger_finish(&run.ledger, prof->dt_s);
-  r->ledger = run.ledger;
-  r->dt_s = prof->dt_s;
+  plant_scooter_report_finish(r, &run.ledger, prof->dt_s, soc0, run.soc);
+  r->repeat = prof->repeat;
+  r->grade_pct = prof->grade_pct;
   r->duration_s = prof->dt_s * (double)prof->n;
   r->distance_m = prof->distance_m;
-  r->soc_start = soc0;
-  r->soc_end = run.soc;
-  r->fuel_soc_corrected_g = r->summary.fuel_g + rt_scooter_battery_energy_between_J(b, soc0, run.soc) *
-                                                    b->genset_best_fuel_per_elec_g_per_J;
+  r->fuel_soc_corrected_g =
+      r->fuel_g + rt_scooter_battery_energy_between_J(b, soc0, run.soc) * b->genset_best_fuel_per_elec_g_per_J;
   return CF_OK;
 }

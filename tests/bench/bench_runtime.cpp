@@ -172,7 +172,7 @@ void BM_RtScooterSimulate300xEce15(benchmark::State& state) {
   rt_scooter_result r{};
   for (auto _ : state) {
     if (rt_scooter_simulate(&s.model.scooter, &p, 0.65, RT_MANAGER_FUZZY, &r) != CF_OK) state.SkipWithError("rt_scooter_simulate failed");
-    benchmark::DoNotOptimize(r.summary.fuel_g);
+    benchmark::DoNotOptimize(r.fuel_g);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(p.n));
   rt_scooter_profile_free(&p);

@@ -9,8 +9,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <tuple>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,15 @@ rt_cycle as_rt(Cycle& c) {
   return r;
 }
 
+// The report's fields (plant_scooter_report.h) as (key, value), in order.
+std::vector<std::pair<std::string, double>> report_fields(const plant_scooter_report& r) {
+  std::vector<std::pair<std::string, double>> f;
+#define CF_COLLECT(key, kind, value) f.emplace_back(key, static_cast<double>(value));
+  PLANT_SCOOTER_REPORT_FIELDS(CF_COLLECT, r)
+#undef CF_COLLECT
+  return f;
+}
+
 TEST(RtScooterSim, ProfileIsTheCppsStepForStep) {
   const ScooterModel m = model();
   Loaded l(m, m.fuzzy);
@@ -133,17 +144,13 @@ TEST(RtScooterSim, RunIsTheCppsThroughTheSameFuzzyMap) {
       rt_scooter_result r;
       ASSERT_EQ(rt_scooter_simulate(&l.rt.scooter, &p, soc0, RT_MANAGER_FUZZY, &r), CF_OK);
       rt_scooter_profile_free(&p);
-      EXPECT_EQ(r.summary.fuel_g, e.fuel_g);
-      EXPECT_EQ(r.fuel_soc_corrected_g, e.fuel_soc_corrected_g);
-      EXPECT_EQ(r.soc_end, e.soc_end);
-      EXPECT_EQ(r.summary.soc_std, e.soc_std);
-      EXPECT_EQ(r.ledger.genset_starts, static_cast<std::size_t>(e.genset_starts));
-      EXPECT_EQ(r.summary.current_rms_A, e.battery_current_rms_A);
-      EXPECT_EQ(r.ledger.genset_shaft_J, e.energy.genset_shaft_J);
-      EXPECT_EQ(r.ledger.regen_cut_J, e.energy.regen_cut_J);
-      EXPECT_EQ(r.ledger.genset_curtailed_J, e.energy.genset_curtailed_J);
-      EXPECT_EQ(r.ledger.unmet_J, e.energy.unmet_J);
-      EXPECT_GT(r.summary.fuel_g, 0.0);
+      // Every reported field, bit for bit, and the whole energy account.
+      const auto rf = report_fields(r), ef = report_fields(e);
+      ASSERT_EQ(rf.size(), ef.size());
+      for (std::size_t i = 0; i < rf.size(); ++i) EXPECT_EQ(rf[i].second, ef[i].second) << rf[i].first;
+      EXPECT_EQ(std::memcmp(&r.energy, &e.energy, sizeof r.energy), 0);
+      EXPECT_EQ(r.regen_cut_steps, e.regen_cut_steps);
+      EXPECT_GT(r.fuel_g, 0.0);
     }
     rt_scooter_result bad;
     rt_scooter_profile p{};
