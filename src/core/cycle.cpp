@@ -120,6 +120,16 @@ Cycle load_cycle(const std::string& name_or_path) {
   return load_cycle_csv(resolve_cycle(name_or_path), is_name ? name_or_path : "");
 }
 
+void init_resampler(plant_resampler& r, const plant_cycle& view, double dt_s) {
+  if (!std::isfinite(dt_s) || !(dt_s > 0.0)) {
+    throw UserError("", "resample step dt_s = " + fmt(dt_s) + ": must be finite and > 0");
+  }
+  double count = 0;
+  if (plant_resampler_init(&r, &view, 1, dt_s, &count) != 0)
+    check_sample_count(count, "resample step dt_s = " + fmt(dt_s) + " over " +
+                                  fmt(view.time_s[view.n - 1] - view.time_s[0]) + " s");
+}
+
 Cycle resampled(const Cycle& cycle, double dt_s) {
   if (!std::isfinite(dt_s) || !(dt_s > 0.0)) {
     throw UserError("", "resample step dt_s = " + fmt(dt_s) + ": must be finite and > 0");
@@ -129,10 +139,7 @@ Cycle resampled(const Cycle& cycle, double dt_s) {
   // The one resampler of calforge and calforge-rt (plant_cycle.h).
   const plant_cycle pc{cycle.time_s.data(), cycle.speed_mps.data(), cycle.grade_rad.data(), n};
   plant_resampler r;
-  double count = 0;
-  if (plant_resampler_init(&r, &pc, 1, dt_s, &count) != 0)
-    check_sample_count(count, "resample step dt_s = " + fmt(dt_s) + " over " +
-                                  fmt(cycle.time_s.back() - cycle.time_s.front()) + " s");
+  init_resampler(r, pc, dt_s);
   Cycle out;
   out.name = cycle.name;
   out.time_s.resize(r.k_max + 1);

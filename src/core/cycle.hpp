@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "plant_cycle.h"
+
 namespace cf {
 
 struct Cycle {
@@ -43,6 +45,10 @@ Cycle load_cycle(const std::string& name_or_path);
 // original sample snap to it, so a 1 Hz trace resampled at 0.5 or 0.01 s keeps
 // every original sample exactly. UserError unless dt_s is finite and > 0.
 Cycle resampled(const Cycle& cycle, double dt_s);
+// The same samples without the copy: `view` (the arrays of a cycle of >= 2
+// samples, which must outlive the resampler) resampled at dt_s through
+// plant_cycle.h's resampler, after resampled()'s checks (the same UserErrors).
+void init_resampler(plant_resampler& r, const plant_cycle& view, double dt_s);
 
 // n >= 1 consecutive copies. The first row of every following copy is dropped
 // (its time equals the previous copy's end, which is meant to be the same

@@ -1,8 +1,11 @@
 #include "ems/simulator.hpp"
 
+#include <algorithm>
+
 #include "core/format.hpp"
 #include "ems/dp.hpp"
 #include "ems/ecms.hpp"
+#include "plant_scooter_profile.h"
 
 namespace cf {
 
@@ -107,8 +110,6 @@ void EmsTrace::reserve(std::size_t n) {
 EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cycle_in, double dt, int repeat, double grade_pct,
                                   const std::string& where, bool cap_envelope) {
   if (!(dt > 0) || !std::isfinite(dt)) throw UserError("--dt", "dt = " + num(dt) + " s: must be finite and > 0");
-  const Cycle c = resampled(cycle_in, dt);
-  const ScooterVehicleParams& v = m.config.vehicle;
   const ScooterDrivetrain& dr = m.drivetrain;
   const ScooterMotor& mo = m.motor;
   EmsDemandProfile p;
@@ -116,67 +117,71 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
   p.repeat = repeat;
   p.grade_pct = grade_pct;
   p.dt_s = dt;
-  p.t0_s = c.time_s.empty() ? 0.0 : c.time_s.front();
-  const std::size_t n = c.size() < 2 ? 0 : c.size() - 1;
-  p.steps.reserve(n);
-  const double vmax = road_speed_mps(dr, mo.speed_max_rad_s);
-  for (std::size_t k = 0; k < c.size(); ++k)
-    if (c.speed_mps[k] > vmax * (1 + 1e-12))
-      throw UserError("--cycle", "cycle " + cycle_in.name + " at t = " + num(c.time_s[k]) + " s: " +
-                                 num(c.speed_mps[k] * 3.6, 4) + " km/h is beyond the scooter's top speed " +
-                                 num(vmax * 3.6, 4) + " km/h (motor " + num(mo.speed_max_rad_s / config::kRpmToRadPerS) +
-                                 " rpm)");
-  const plant_scooter_body body = body_kernel(v);
+  p.t0_s = cycle_in.time_s.empty() ? 0.0 : cycle_in.time_s.front();
+  auto too_fast = [&](double t, double v, double vmax) {
+    return UserError("--cycle", "cycle " + cycle_in.name + " at t = " + num(t) + " s: " + num(v * 3.6, 4) +
+                                    " km/h is beyond the scooter's top speed " + num(vmax * 3.6, 4) + " km/h (motor " +
+                                    num(mo.speed_max_rad_s / config::kRpmToRadPerS) + " rpm)");
+  };
+  if (cycle_in.size() < 2) {  // no step; a lone sample is still held to the top speed
+    const double vmax = road_speed_mps(dr, mo.speed_max_rad_s);
+    if (cycle_in.size() == 1 && cycle_in.speed_mps[0] > vmax * (1 + 1e-12))
+      throw too_fast(cycle_in.time_s[0], cycle_in.speed_mps[0], vmax);
+    return p;
+  }
+  // The trace resampled at dt without a copy (resampled()'s samples), through
+  // the one profile loop (plant/plant_scooter_profile.h).
+  const plant_cycle view{cycle_in.time_s.data(), cycle_in.speed_mps.data(), cycle_in.grade_rad.data(), cycle_in.size()};
+  plant_resampler rs;
+  init_resampler(rs, view, dt);
+  const plant_scooter_body body = body_kernel(m.config.vehicle);
   const plant_scooter_drivetrain drive = drivetrain_kernel(dr);
   const plant_scooter_motor env = motor_kernel(mo);
-  const double A = body.road_load_A_N, B = body.road_load_B_N_per_kmh2;
   const plant_map drive_loss = mo.map.drive_loss_W.view(), gen_loss = mo.map.gen_loss_W.view();
   plant_scooter_losses losses{&drive_loss, &gen_loss, mo.ideal ? 1 : 0, mo.regen ? 1 : 0, 0, 0, 0};
-  for (std::size_t k = 0; k < n; ++k) {
-    const double v0 = c.speed_mps[k], v1 = c.speed_mps[k + 1];
-    const double alpha = 0.5 * (c.grade_rad[k] + c.grade_rad[k + 1]);
-    const double sin_a = std::sin(alpha), cos_a = std::cos(alpha);
-    const plant_scooter_need need = plant_scooter_need_at(&body, &drive, &env, v0, v1, dt, sin_a, cos_a);
-    const double V = need.speed_mps, w = need.motor_speed_rad_s;
-    EmsDemandStep s;
-    s.speed_mps = V;
-    s.wheel_W = need.wheel_W;
-    p.distance_m += V * dt;
-    p.grade_J += v.mass_kg * v.gravity_mps2 * sin_a * V * dt;
-    if (V > 0) {
-      const double vk = V * 3.6;
-      p.rolling_J += A * cos_a * V * dt;
-      p.aero_J += B * vk * vk * V * dt;
-    }
-    double tau = need.tau_Nm;
-    if (need.beyond_envelope) {
-      const double tau_max = need.tau_max_Nm;
-      if (!cap_envelope)
-        throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(alpha) * 100) +
-                                   " %: at t = " + num(c.time_s[k]) + " .. " + num(c.time_s[k + 1]) + " s (" +
-                                   num(V * 3.6, 4) + " km/h, " + num(w / config::kRpmToRadPerS, 5) + " rpm) it needs " +
-                                   num(tau, 4) + " N*m, its envelope gives " + num(tau_max, 4) + " N*m");
-      // Capped: the envelope torque; the wheel gets tau_max w eta_t, the rest is the shortfall.
-      const double excess = tau / tau_max - 1;
-      if (excess > p.envelope_torque_excess_max) {
-        p.envelope_torque_excess_max = excess;
-        p.envelope_worst_time_s = c.time_s[k];
-      }
-      tau = tau_max;
-      s.envelope_shortfall_W = s.wheel_W - tau * w * drive.efficiency;
-      p.envelope_shortfall_J += s.envelope_shortfall_W * dt;
-      ++p.envelope_capped_steps;
-    }
-    const plant_scooter_demand dem =
-        plant_scooter_demand_at(&need, tau, s.wheel_W - s.envelope_shortfall_W, &drive, &env, &losses);
-    s.motor_W = dem.motor_W;
-    s.regen_mech_W = dem.regen_mech_W;
-    s.shaft_brake_W = dem.shaft_brake_W;
-    s.transmission_loss_W = dem.transmission_loss_W;
-    s.motor_drive_loss_W = dem.motor_drive_loss_W;
-    p.steps.push_back(s);
-  }
-  if (n > 0) p.kinetic_J = 0.5 * v.mass_kg * (c.speed_mps.back() * c.speed_mps.back() - c.speed_mps[0] * c.speed_mps[0]);
+  p.steps.reserve(rs.k_max);
+  plant_scooter_profile_in in{};
+  in.body = &body;
+  in.drive = &drive;
+  in.motor = &env;
+  in.losses = &losses;
+  in.cap_envelope = cap_envelope ? 1 : 0;
+  // One grade in every sample (with_grade's): the loop's constant path, one
+  // sin/cos for the run instead of two per step, the same doubles (the mean
+  // of two equal angles is the angle).
+  const auto& g = cycle_in.grade_rad;
+  in.constant_grade = std::all_of(g.begin(), g.end(), [&](double x) {
+                        return x == g.front() && std::signbit(x) == std::signbit(g.front());  // bit for bit
+                      }) ? 1 : 0;
+  in.grade_rad = g.front();
+  in.wheel_work_parts = 1;  // for the energy balance (EmsDemandProfile)
+  in.ctx = &p.steps;
+  in.step = [](void* ctx, std::size_t, const plant_scooter_profile_step* s) {
+    const plant_scooter_demand& d = s->demand;
+    static_cast<std::vector<EmsDemandStep>*>(ctx)->push_back(
+        {s->need.speed_mps, s->need.wheel_W, d.motor_W, d.regen_mech_W, d.shaft_brake_W, d.transmission_loss_W,
+         d.motor_drive_loss_W, s->envelope_shortfall_W});
+    return 0;
+  };
+  plant_scooter_profile_totals tot;
+  plant_scooter_profile_fault f;
+  const int rc = plant_scooter_profile_run(&in, &rs, dt, &tot, &f);
+  if (rc == PLANT_PROFILE_TOO_FAST) throw too_fast(f.t0_s, f.speed_mps, f.top_speed_mps);
+  if (rc == PLANT_PROFILE_ENVELOPE)
+    throw UserError(where, "the motor cannot follow cycle " + cycle_in.name + " at grade " + num(std::tan(f.alpha_rad) * 100) +
+                               " %: at t = " + num(f.t0_s) + " .. " + num(f.t1_s) + " s (" + num(f.need.speed_mps * 3.6, 4) +
+                               " km/h, " + num(f.need.motor_speed_rad_s / config::kRpmToRadPerS, 5) + " rpm) it needs " +
+                               num(f.need.tau_Nm, 4) + " N*m, its envelope gives " + num(f.need.tau_max_Nm, 4) + " N*m");
+  p.t0_s = tot.t0_s;
+  p.distance_m = tot.distance_m;
+  p.kinetic_J = tot.kinetic_J;
+  p.grade_J = tot.grade_J;
+  p.rolling_J = tot.rolling_J;
+  p.aero_J = tot.aero_J;
+  p.envelope_capped_steps = static_cast<int>(tot.envelope_capped_steps);
+  p.envelope_shortfall_J = tot.envelope_shortfall_J;
+  p.envelope_torque_excess_max = tot.envelope_torque_excess_max;
+  p.envelope_worst_time_s = tot.envelope_worst_time_s;
   return p;
 }
 

@@ -5,9 +5,9 @@
 // simulate_ems() then runs a strategy over the profile: generator command ->
 // generator dynamics -> bus balance P_m = P_re + P_ba (eq 13) -> battery
 // (Rint, eq 11) -> SOC (eq 12). The equations are the plant kernels'
-// (plant/plant_scooter.h for the demand, plant/plant_scooter_bus.h for the
-// bus, its unmet / regen-cut / curtailed accounting and the ledger), the ones
-// calforge-rt's scooter mode calls.
+// (plant/plant_scooter.h for the demand and plant_scooter_profile.h its loop,
+// plant/plant_scooter_bus.h for the bus, its unmet / regen-cut / curtailed
+// accounting and the ledger), the ones calforge-rt's scooter mode calls.
 //
 // Step k covers [t_k, t_k + dt]: mean speed V = (v_k + v_k+1)/2, acceleration
 // (v_k+1 - v_k)/dt, so the inertial work is exactly the kinetic-energy change
@@ -63,10 +63,12 @@ struct EmsDemandProfile {
   double duration_s() const { return dt_s * static_cast<double>(steps.size()); }
 };
 
-// `cycle` is resampled at dt. Throws UserError (where = `where`, e.g.
-// "--grade-pct") if the motor cannot follow the trace: a speed beyond the
-// motor's top speed, or (unless cap_envelope) a torque beyond its envelope
-// (names time, speed, grade, needed and available torque). With cap_envelope
+// `cycle` is resampled at dt (the samples of resampled(), without the copy)
+// and run through the one profile loop (plant_scooter_profile.h). Throws
+// UserError if the motor cannot follow the trace: a speed beyond the motor's
+// top speed ("--cycle"), or (unless cap_envelope) a torque beyond its
+// envelope (where = `where`, e.g. "--grade-pct"; names time, speed, grade,
+// needed and available torque); a too-fast sample anywhere comes first. With cap_envelope
 // such steps run at the envelope torque, flagged: their count, the wheel work
 // not delivered and the worst step are in the profile (and every result),
 // and the energy account carries the shortfall as a source beside the unmet

@@ -1,10 +1,10 @@
 /* calforge-rt, scooter mode: demand profile and run (rt_scooter.h). The
- * physics is the plant kernels' (src/plant: plant_scooter.h for the demand,
- * plant_scooter_bus.h for the run), the ones the C++ simulator
- * (ems/simulator.cpp) calls; the cycle resampling is core/cycle.cpp's
- * (repeated, with_grade, resampled) in the same operation order, so that the
- * two simulators print the same doubles; the cross-check test holds them
- * together. */
+ * loops are the plant kernels' (src/plant: plant_scooter_profile.h for the
+ * demand profile, plant_scooter_bus.h for the run), the ones the C++
+ * simulator (ems/simulator.cpp) runs; the cycle is repeated and resampled by
+ * plant_cycle.h's resampler, which gives the samples of core/cycle.cpp's
+ * repeated() + resampled(), so that the two simulators print the same
+ * doubles; the cross-check test holds them together. */
 #include "rt_scooter.h"
 
 #include <math.h>
@@ -16,6 +16,7 @@
 #include "plant_cycle.h"
 #include "plant_road.h"
 #include "plant_scooter_bus.h"
+#include "plant_scooter_profile.h"
 
 /* The plant's motor envelope as the kernels take it. */
 static plant_scooter_motor rt_motor(const rt_scooter_plant *p) {
@@ -42,18 +43,22 @@ static int rt_resampler_init(plant_resampler *r, const plant_cycle *c, int repea
   return rc == 0 ? 0 : -1;
 }
 
-/* A sample beyond the top speed: err set, 1. */
-static int rt_beyond_top_speed(const rt_scooter_plant *pl, const rt_cycle *c, double t, double v, double vmax,
-                               char *err, size_t errlen) {
-  if (!(v > vmax * (1.0 + 1e-12))) return 0;
-  snprintf(err, errlen, "--cycle: cycle %s at t = %g s: %.4g km/h is beyond the scooter's top speed %.4g km/h (motor %g rpm)",
-           c->name, t, v * 3.6, vmax * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
-  return 1;
-}
-
 void rt_scooter_profile_free(rt_scooter_profile *p) {
   free(p->speed_mps); /* the one block all arrays live in */
   memset(p, 0, sizeof *p);
+}
+
+/* The profile loop's sink: step k into the profile's arrays. */
+static PLANT_ALWAYS_INLINE int rt_profile_step(void *ctx, size_t k, const plant_scooter_profile_step *s) {
+  rt_scooter_profile *p = (rt_scooter_profile *)ctx;
+  p->speed_mps[k] = s->need.speed_mps;
+  p->wheel_W[k] = s->need.wheel_W;
+  p->motor_W[k] = s->demand.motor_W;
+  p->regen_mech_W[k] = s->demand.regen_mech_W;
+  p->shaft_brake_W[k] = s->demand.shaft_brake_W;
+  p->transmission_loss_W[k] = s->demand.transmission_loss_W;
+  p->motor_drive_loss_W[k] = s->demand.motor_drive_loss_W;
+  return 0;
 }
 
 int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int repeat, double grade_pct, double dt,
@@ -62,14 +67,15 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   const plant_scooter_body body = {pl->mass_kg, pl->road_load_A_N, pl->road_load_B_N_per_kmh2, pl->gravity_mps2};
   const plant_scooter_drivetrain drive = {pl->gear_ratio, pl->drivetrain_efficiency, pl->wheel_radius_m};
   const plant_scooter_motor env = rt_motor(pl);
-  const double alpha = plant_grade_rad(grade_pct); /* the mean of two equal samples is the sample */
-  const double vmax = plant_scooter_road_speed_mps(&drive, pl->motor_speed_max_rad_s);
-  plant_scooter_losses losses;
-  size_t k, n;
-  double t0, v0, g0, t1 = 0, v1 = 0, g1 = 0, *block;
-  int envelope_failed = 0; /* reported after the whole trace passed the top-speed check, as the C++ orders them */
   const plant_cycle pc = {c->time_s, c->speed_mps, c->grade_rad, c->n};
+  plant_scooter_losses losses;
+  plant_scooter_profile_in in;
+  plant_scooter_profile_totals tot;
+  plant_scooter_profile_fault f;
   plant_resampler rs;
+  size_t n;
+  double *block;
+  int rc;
   memset(p, 0, sizeof *p);
   memset(&losses, 0, sizeof losses);
   losses.drive_loss_W = &pl->motor_drive_loss_W;
@@ -99,40 +105,28 @@ int rt_scooter_profile_build(const rt_scooter_model *m, const rt_cycle *c, int r
   p->shaft_brake_W = block + 4 * n;
   p->transmission_loss_W = block + 5 * n;
   p->motor_drive_loss_W = block + 6 * n;
-  plant_resampler_at(&rs, 0, &t0, &v0, &g0);
-  if (rt_beyond_top_speed(pl, c, t0, v0, vmax, err, errlen)) goto fail;
-  p->t0_s = t0;
-  {
-    const double sin_a = sin(alpha), cos_a = cos(alpha);
-    for (k = 0; k < n; ++k, t0 = t1, v0 = v1) {
-      plant_scooter_need need;
-      plant_scooter_demand d;
-      plant_resampler_at(&rs, k + 1, &t1, &v1, &g1); /* the grade is the run's one constant */
-      if (rt_beyond_top_speed(pl, c, t1, v1, vmax, err, errlen)) goto fail;
-      if (envelope_failed) continue; /* only the top speed is still checked */
-      need = plant_scooter_need_at(&body, &drive, &env, v0, v1, dt, sin_a, cos_a);
-      p->distance_m += need.speed_mps * dt;
-      if (need.beyond_envelope) {
-        snprintf(err, errlen,
-                 "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
-                 "it needs %.4g N*m, its envelope gives %.4g N*m",
-                 c->name, tan(alpha) * 100, t0, t1, need.speed_mps * 3.6, need.motor_speed_rad_s / RT_RPM_TO_RAD_PER_S,
-                 need.tau_Nm, need.tau_max_Nm);
-        envelope_failed = 1;
-        continue;
-      }
-      d = plant_scooter_demand_at(&need, need.tau_Nm, need.wheel_W, &drive, &env, &losses);
-      p->speed_mps[k] = need.speed_mps;
-      p->wheel_W[k] = need.wheel_W;
-      p->motor_W[k] = d.motor_W;
-      p->regen_mech_W[k] = d.regen_mech_W;
-      p->shaft_brake_W[k] = d.shaft_brake_W;
-      p->transmission_loss_W[k] = d.transmission_loss_W;
-      p->motor_drive_loss_W[k] = d.motor_drive_loss_W;
-    }
-  }
-  if (!envelope_failed) return 0;
-fail:
+  memset(&in, 0, sizeof in);
+  in.body = &body;
+  in.drive = &drive;
+  in.motor = &env;
+  in.losses = &losses;
+  in.constant_grade = 1; /* the file's grade column is replaced, as calforge ems does */
+  in.grade_rad = plant_grade_rad(grade_pct);
+  in.step = rt_profile_step;
+  in.ctx = p;
+  rc = plant_scooter_profile_run(&in, &rs, dt, &tot, &f);
+  p->t0_s = tot.t0_s;
+  p->distance_m = tot.distance_m;
+  if (rc == PLANT_PROFILE_OK) return 0;
+  if (rc == PLANT_PROFILE_TOO_FAST)
+    snprintf(err, errlen, "--cycle: cycle %s at t = %g s: %.4g km/h is beyond the scooter's top speed %.4g km/h (motor %g rpm)",
+             c->name, f.t0_s, f.speed_mps * 3.6, f.top_speed_mps * 3.6, pl->motor_speed_max_rad_s / RT_RPM_TO_RAD_PER_S);
+  else
+    snprintf(err, errlen,
+             "--grade-pct: the motor cannot follow cycle %s at grade %g %%: at t = %g .. %g s (%.4g km/h, %.5g rpm) "
+             "it needs %.4g N*m, its envelope gives %.4g N*m",
+             c->name, tan(f.alpha_rad) * 100, f.t0_s, f.t1_s, f.need.speed_mps * 3.6,
+             f.need.motor_speed_rad_s / RT_RPM_TO_RAD_PER_S, f.need.tau_Nm, f.need.tau_max_Nm);
   rt_scooter_profile_free(p);
   return -1;
 }
