@@ -9,17 +9,11 @@
 
 namespace cf {
 
-namespace {
-// The JSON value of one report field (plant_scooter_report.h's kinds).
-double json_NUM(double v) { return v; }
-int json_INT(int v) { return v; }
-}  // namespace
-
 nlohmann::ordered_json ems_run_json(const EmsResult& r) {
   nlohmann::ordered_json j;
   j["strategy"] = r.strategy;
   j["cycle"] = r.cycle;
-#define CF_JSON_FIELD(key, kind, value) j[key] = json_##kind(value);
+#define CF_JSON_FIELD(key, kind, value) j[key] = plant_report_##kind(value);
   PLANT_SCOOTER_REPORT_FIELDS(CF_JSON_FIELD, r)
 #undef CF_JSON_FIELD
   return j;

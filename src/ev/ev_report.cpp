@@ -21,10 +21,6 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-// The JSON value of one report field (plant_ev_report.h's kinds).
-double json_NUM(double v) { return v; }
-std::size_t json_COUNT(std::size_t v) { return v; }
-bool json_BOOL(int v) { return v != 0; }
 }  // namespace
 
 nlohmann::ordered_json sim_result_json(const SimResult& r) {
@@ -32,15 +28,15 @@ nlohmann::ordered_json sim_result_json(const SimResult& r) {
   nlohmann::ordered_json j;
   j["cycle"] = r.cycle;
   j["braking"] = braking_name(r.braking);
-#define CF_JSON_FIELD(key, kind, value) j[key] = json_##kind(value);
-#define CF_JSON_FIELD_T(key, kind, value) t[key] = json_##kind(value);
+  nlohmann::ordered_json* into = &j;  // the object the fields go to
+#define CF_JSON_FIELD(key, kind, value) (*into)[key] = plant_report_##kind(value);
   PLANT_EV_REPORT_FIELDS(CF_JSON_FIELD, r, L, r.stops.size())
   if (r.thermal.enabled) {  // issue 21: only with the thermal model, so a fixed-temperature run reads as before
     nlohmann::ordered_json t;
-    PLANT_EV_THERMAL_REPORT_FIELDS(CF_JSON_FIELD_T, r.thermal)
+    into = &t;
+    PLANT_EV_THERMAL_REPORT_FIELDS(CF_JSON_FIELD, r.thermal)
     j["battery_thermal"] = t;
   }
-#undef CF_JSON_FIELD_T
 #undef CF_JSON_FIELD
   return j;
 }

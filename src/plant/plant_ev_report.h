@@ -13,7 +13,7 @@
  *            (*out) in C or a SimResult in C++;
  *   L        a `const plant_ev_ledger *` of the run's ledger;
  *   N_STOPS  the number of stops of the reference (size_t);
- *   kind     NUM (a double), COUNT (a size_t) or BOOL (an int, 0 or 1).
+ *   kind     NUM, COUNT or BOOL (plant_report.h).
  * The run's "cycle" and "braking" (strings) come before these fields, the
  * thermal block (PLANT_EV_THERMAL_REPORT_FIELDS, only with the thermal
  * model, as "battery_thermal") after them.
@@ -25,6 +25,7 @@
 
 #include "plant_battery_thermal.h"
 #include "plant_ev_ledger.h"
+#include "plant_report.h"
 
 /* km/h per m/s. */
 #define PLANT_KMH_PER_MPS 3.6

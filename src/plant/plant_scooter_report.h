@@ -6,8 +6,7 @@
  * ems_run_json, rt/rt_report.c), named once.
  *
  * PLANT_SCOOTER_REPORT_FIELDS(X, R) calls X(key, kind, value) once per key
- * in order, R an lvalue plant_scooter_report, kind NUM (a double) or INT (an
- * int >= 0). The run's "strategy" and "cycle" (strings) come before them.
+ * in order, R an lvalue plant_scooter_report, kind NUM or INT (plant_report.h). The run's "strategy" and "cycle" (strings) come before them.
  *
  * Units: SI (J, W, A, s, g) and SOC as a fraction in the struct; the JSON
  * keys say theirs (kWh, kW, %).
@@ -17,6 +16,7 @@
 #ifndef PLANT_SCOOTER_REPORT_H
 #define PLANT_SCOOTER_REPORT_H
 
+#include "plant_report.h"
 #include "plant_scooter_ledger.h"
 
 /* The run's energy account, J over the run (the ledger's sums, scaled). */

@@ -17,7 +17,7 @@ static void rt_json_string(FILE *out, const char *s) {
   fputc('"', out);
 }
 
-/* One field of a report (plant_ev_report.h's kinds), after `sep` (what ends
+/* One field of a report (plant_report.h's kinds), after `sep` (what ends
  * the line before it and indents this one); %.17g reads back as the same
  * double. */
 static void rt_NUM(FILE *out, const char *sep, const char *key, double v) {
@@ -29,23 +29,26 @@ static void rt_COUNT(FILE *out, const char *sep, const char *key, size_t v) {
 static void rt_BOOL(FILE *out, const char *sep, const char *key, int v) {
   fprintf(out, "%s\"%s\": %s", sep, key, v ? "true" : "false");
 }
-#define RT_FIELD(key, kind, value) rt_##kind(out, ",\n  ", key, value);
-#define RT_FIELD_T(key, kind, value)                           \
-  {                                                            \
-    rt_##kind(out, first ? "\n    " : ",\n    ", key, value); \
-    first = 0;                                                 \
+static void rt_INT(FILE *out, const char *sep, const char *key, int v) { fprintf(out, "%s\"%s\": %d", sep, key, v); }
+/* Each field after `sep`, then `next` for the ones after it. */
+#define RT_FIELD(key, kind, value) \
+  {                                \
+    rt_##kind(out, sep, key, value); \
+    sep = next;                    \
   }
 
 void rt_write_json(FILE *out, const char *cycle, const rt_result *r) {
   const rt_ledger *L = &r->ledger;
+  const char *sep = ",\n  ", *next = sep;
   fprintf(out, "{\n  \"cycle\": ");
   rt_json_string(out, cycle);
   fprintf(out, ",\n  \"braking\": \"%s\"", r->braking == CF_BRAKING_ACTIVE ? "active" : "passive");
   PLANT_EV_REPORT_FIELDS(RT_FIELD, *r, L, r->stops)
   if (r->thermal.enabled) { /* as ev simulate: only with the thermal model */
-    int first = 1;
     fprintf(out, ",\n  \"battery_thermal\": {");
-    PLANT_EV_THERMAL_REPORT_FIELDS(RT_FIELD_T, r->thermal)
+    sep = "\n    ";
+    next = ",\n    ";
+    PLANT_EV_THERMAL_REPORT_FIELDS(RT_FIELD, r->thermal)
     fprintf(out, "\n  }");
   }
   fprintf(out, "\n}\n");
@@ -75,9 +78,8 @@ void rt_write_text(FILE *out, const char *set_name, const char *cycle, const rt_
             PLANT_EV_TRACKING_RMS_LIMIT_KMH);
 }
 
-static void rt_INT(FILE *out, const char *sep, const char *key, int v) { fprintf(out, "%s\"%s\": %d", sep, key, v); }
-
 void rt_scooter_write_json(FILE *out, const char *strategy, const char *cycle, const rt_scooter_result *r) {
+  const char *sep = ",\n  ", *next = sep;
   fprintf(out, "{\n  \"strategy\": ");
   rt_json_string(out, strategy);
   fprintf(out, ",\n  \"cycle\": ");
