@@ -1,6 +1,8 @@
 #include "ems/simulator.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "core/format.hpp"
 #include "ems/dp.hpp"
@@ -150,9 +152,9 @@ EmsDemandProfile make_ems_demand_profile(const ScooterModel& m, const Cycle& cyc
   // sin/cos for the run instead of two per step, the same doubles (the mean
   // of two equal angles is the angle).
   const auto& g = cycle_in.grade_rad;
-  in.constant_grade = std::all_of(g.begin(), g.end(), [&](double x) {
-                        return x == g.front() && std::signbit(x) == std::signbit(g.front());  // bit for bit
-                      }) ? 1 : 0;
+  const auto bits = std::bit_cast<std::uint64_t>(g.front());  // bit for bit: -0 is not +0
+  in.constant_grade =
+      std::all_of(g.begin(), g.end(), [bits](double x) { return std::bit_cast<std::uint64_t>(x) == bits; }) ? 1 : 0;
   in.grade_rad = g.front();
   in.wheel_work_parts = 1;  // for the energy balance (EmsDemandProfile)
   in.ctx = &p.steps;
