@@ -48,6 +48,13 @@ target_compile_options(cf_formats_h5 PRIVATE -Wall -Wextra -Werror -pedantic)
 set_target_properties(cf_formats_h5 PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_link_libraries(cf_formats_h5 PUBLIC cf_formats ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} OpenSSL::Crypto)
 
+# ---- rt_model: the model a table set gives the runtime (C99), loaded and
+# checked as calforge-rt takes it; calforge validate runs the same loader on a
+# table file (src/rt_model/README.md). Over the runtime, the plant kernels
+# and the table-set format; no HDF5 (the embedded build links it alone).
+cf_c99_library(rt_model)
+target_link_libraries(cf_rt_model PUBLIC cf_plant cf_runtime cf_formats)
+
 # ---- the C++ toolchain: one static library per module ------------------------
 set(CF_MODULE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/module_include)
 
@@ -113,7 +120,7 @@ file(GLOB CF_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(calforge ${CF_CLI_SOURCES})
 target_include_directories(calforge PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(calforge PRIVATE ${CALFORGE_WARNINGS})
-target_link_libraries(calforge PRIVATE calforge_lib)
+target_link_libraries(calforge PRIVATE calforge_lib cf_rt_model)  # validate: the runtime's loader
 
 # ---- calforge-rt: the runtime simulator (C99) -----------------------------------
 add_subdirectory(rt)

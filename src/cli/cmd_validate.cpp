@@ -1,6 +1,10 @@
 // calforge validate FILE: check a config, a component map, a cycle or a table
 // file without running anything. Exit 0 and one line of what it is, or exit 1
-// with every problem.
+// with every problem. A table file's sets that calforge-rt runs (an EV's
+// regen table with its plant, a scooter's fuzzy manager with its plant) are
+// also loaded by the runtime's own loader (rt_model/rt_load_set.h), so that
+// validate refuses what calforge-rt or the embedded build would.
+#include <cstring>
 #include <iostream>
 #include <memory>
 
@@ -15,6 +19,10 @@
 #include "core/paths.hpp"
 #include "ems/scooter_config.hpp"
 #include "ev/ev_config.hpp"
+#include "plant_ev_tables.h"
+#include "plant_scooter_tables.h"
+#include "rt_load_set.h"
+#include "table_set_h5.h"
 
 namespace cf::cli {
 
@@ -56,6 +64,36 @@ void validate_toml(const fs::path& file) {
   }
 }
 
+// The sets of `file` that calforge-rt runs, each loaded and checked as the
+// runtime takes it: "ev_thesis (EV)", ...; a set the runtime refuses is a
+// problem, its line the loader's ("<file>: <dataset>: <rule>").
+std::vector<std::string> runtime_sets(const std::string& name) {
+  cf_ts_file f{};
+  char msg[2048];
+  if (cf_h5_read(name.c_str(), &f, msg, sizeof msg) != 0) throw UserError(name, msg);
+  const std::unique_ptr<cf_ts_file, void (*)(cf_ts_file*)> guard(&f, cf_ts_file_free);
+  std::vector<std::string> taken;
+  Problems pr;
+  for (std::size_t i = 0; i < f.nsets; ++i) {
+    const cf_ts_set& s = f.sets[i];
+    const bool scooter = cf_ts_table_get(&s, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name) != nullptr;
+    const bool ev = cf_ts_table_get(&s, "regen_torque_opt_Nm") != nullptr &&
+                    cf_ts_table_get(&s, plant_ev_table(PLANT_EV_vehicle_mass_kg)->name) != nullptr;
+    if (!scooter && !ev) continue;  // tables for the ECU or a report alone: not calforge-rt's
+    rt_loaded model;
+    char err[2048];
+    if (rt_load_set(name.c_str(), &s, &model, err, sizeof err) != 0) {
+      const std::size_t skip = std::strncmp(err, (name + ": ").c_str(), name.size() + 2) == 0 ? name.size() + 2 : 0;
+      pr.add(name, err + skip);
+      continue;
+    }
+    rt_loaded_free(&model);
+    taken.push_back(std::string(s.name) + (scooter ? " (scooter)" : " (EV)"));
+  }
+  pr.throw_if_any();
+  return taken;
+}
+
 void validate_file(const std::string& name, bool allow_unhashed) {
   const fs::path file(name);
   check_input_file(file, "a file to check");
@@ -66,7 +104,11 @@ void validate_file(const std::string& name, bool allow_unhashed) {
     auto sets = read_h5(file, {allow_unhashed});
     std::size_t n = 0;
     for (const auto& s : sets) n += s.tables.size();
-    std::cout << name << ": ok (" << sets.size() << " table set(s), " << n << " tables, checksums verified)\n";
+    const std::vector<std::string> rt = runtime_sets(name);
+    std::string runs;
+    for (const auto& r : rt) runs += (runs.empty() ? "; calforge-rt runs " : ", ") + r;
+    std::cout << name << ": ok (" << sets.size() << " table set(s), " << n << " tables, checksums verified" << runs
+              << ")\n";
   } else if (ext == ".csv") {
     Cycle c = load_cycle_csv(file);
     std::cout << name << ": ok (drive cycle, " << c.time_s.size() << " samples)\n";

@@ -15,7 +15,7 @@
 //
 // The names, units and descriptions are declared once, in the list
 // plant/plant_ev_tables.h, which calforge-rt's readers (rt/rt_h5.c,
-// rt/rt_embedded.c) and problem checks (rt/rt_plant.c) expand too; the writer
+// rt/rt_embedded.c) and problem checks (rt_model/rt_plant.c) expand too; the writer
 // here keeps the order of the file and supplies the values.
 #pragma once
 

@@ -1,7 +1,7 @@
 /* A table set in memory as a table file holds it (layout: core/hdf5_io.hpp),
  * in plain C99: what the table file's reader (h5/table_set_h5.h) hands back,
  * and what calforge-rt's embedded build makes of its compiled-in headers, so
- * that one loader (rt/rt_load_set.c) checks and binds both. Everything is on
+ * that one loader (rt_model/rt_load_set.c) checks and binds both. Everything is on
  * the heap and owned by the cf_ts_file; cf_ts_file_free frees it.
  */
 #ifndef CF_FORMATS_TABLE_SET_H

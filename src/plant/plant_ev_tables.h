@@ -10,7 +10,7 @@
  * least the simulator needs (> 0 where it divides). PLANT_EV_ARRAYS(Y) lists
  * the axes, curves and maps as Y(id, unit, axis0, axis1, description), the
  * axes by table name (NULL past the rank; both NULL: an axis), an axis
- * before the tables over it; their checks are structural (rt/rt_plant.c).
+ * before the tables over it; their checks are structural (rt_model/rt_plant.c).
  * The writer must put each array over the axes listed (add_plant_table
  * checks), calforge-rt reads it over them (rt_load_set.c) and the embedded
  * build rebuilds the set from them (rt_embedded.c).

@@ -7,7 +7,7 @@
  * schema's where the value is a config key's (models/scooter_vehicle.cpp,
  * models/scooter_battery.cpp, models/genset.cpp, ems/scooter_config.cpp),
  * elsewhere the least the simulator needs. The rules between two tables
- * (min < max, the initial SOC inside the battery's range) are rt/rt_plant.c's.
+ * (min < max, the initial SOC inside the battery's range) are rt_model/rt_plant.c's.
  * Plain C99, valid C++. */
 #ifndef PLANT_SCOOTER_TABLES_H
 #define PLANT_SCOOTER_TABLES_H

@@ -1,17 +1,18 @@
 # calforge-rt: the lightweight runtime simulator, plain C99 over the runtime
 # library (src/runtime/). Kept out of the calforge_lib glob: it links nothing
 # but the runtime, the plant kernels, calforge's C readers (src/formats/),
+# the runtime's model of a table set (src/rt_model/),
 # libc, libm and (the file-reading build) the HDF5 C library and libcrypto.
 set(CF_RT_STRICT -Wall -Wextra -Werror -pedantic)
 
-# The simulation core: plant, simulation, cycle reader, reports, and the
-# model from a table set in memory (rt_load_set*.c). No HDF5.
-add_library(cf_rt_core STATIC rt_plant.c rt_sim.c rt_scooter_sim.c rt_cycle.c rt_report.c rt_load_set.c
-            rt_load_set_scooter.c)
+# The simulation core: simulation, cycle reader, reports, over the model
+# from a table set (src/rt_model: the loader, shared with calforge validate).
+# No HDF5.
+add_library(cf_rt_core STATIC rt_sim.c rt_scooter_sim.c rt_cycle.c rt_report.c)
 target_include_directories(cf_rt_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(cf_rt_core PRIVATE ${CF_RT_STRICT})
 set_target_properties(cf_rt_core PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
-target_link_libraries(cf_rt_core PUBLIC cf_plant cf_runtime cf_formats m)
+target_link_libraries(cf_rt_core PUBLIC cf_rt_model cf_plant cf_runtime cf_formats m)
 
 # The table-file loader: the file read by calforge's own reader
 # (formats/h5: the HDF5 C library, libcrypto's SHA-256 for the content hash).

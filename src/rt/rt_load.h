@@ -16,26 +16,11 @@
 
 #include <stddef.h>
 
-#include "rt_model.h"
-#include "rt_scooter.h"
+#include "rt_load_set.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-#define RT_LOAD_MAX_OWNED 64
-
-/* What a table file holds: the EV's regen table and plant, or the scooter's
- * fuzzy energy manager and plant (told apart by the plant's tables). */
-typedef enum { RT_KIND_EV = 0, RT_KIND_SCOOTER = 1 } rt_kind;
-
-typedef struct {
-  rt_kind kind;
-  rt_model model;            /* kind RT_KIND_EV */
-  rt_scooter_model scooter;  /* kind RT_KIND_SCOOTER */
-  void *owned[RT_LOAD_MAX_OWNED]; /* heap arrays the model points into */
-  size_t n_owned;
-} rt_loaded;
 
 /* 1 if this build reads table files (HDF5), 0 if the tables are compiled in. */
 int rt_load_reads_files(void);
@@ -52,7 +37,6 @@ typedef struct {
  * ignored by the embedded build). 0 on success; -1 with one line in err
  * otherwise, naming the file, the dataset and the rule broken. */
 int rt_load(const char *path, const rt_load_options *opt, rt_loaded *out, char *err, size_t errlen);
-void rt_loaded_free(rt_loaded *l);
 
 #ifdef __cplusplus
 }

@@ -14,67 +14,27 @@
  *   first-order lag + rate limit + start cost -> bus balance against the
  *   battery's power limits -> Rint current -> SOC.
  *
- * Plain C99. The model structs only point at arrays (the loader owns them);
- * the profile is the one allocation (one block), made by
- * rt_scooter_profile_build.
+ * Plain C99. The model (rt_model/rt_scooter_model.h) only points at arrays
+ * (the loader owns them); the profile is the one allocation (one block),
+ * made by rt_scooter_profile_build.
  */
 #ifndef RT_SCOOTER_H
 #define RT_SCOOTER_H
 
 #include <stddef.h>
 
-#include "cf_fuzzy_map.h"
-#include "cf_fuzzy_state.h"
 #include "plant_scooter_report.h"
 #include "rt_cycle.h"
 #include "rt_model.h"
+#include "rt_scooter_model.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* The plant (ems/scooter_plant_tables.hpp), SI. */
-typedef struct {
-  /* body, road load F = m a + A cos(alpha) + B V_kmh^2 + m g sin(alpha) */
-  double mass_kg, road_load_A_N, road_load_B_N_per_kmh2, gravity_mps2;
-  double gear_ratio, drivetrain_efficiency, wheel_radius_m;
-  /* motor envelope: torque_max up to corner = power_max / torque_max, then
-   * power_max / w, 0 beyond speed_max; regen 1 / 0; ideal 1 (lossless,
-   * the maps unused) / 0 (the maps) */
-  double motor_torque_max_Nm, motor_power_max_W, motor_speed_max_rad_s, motor_regen, motor_ideal;
-  plant_map motor_drive_loss_W, motor_gen_loss_W; /* loss maps (W >= 0) over (rad/s, N*m) */
-  /* Rint battery: V_oc over SOC (one point: constant) */
-  plant_curve battery_voc_V;
-  double battery_r_ohm, battery_capacity_As, battery_charge_current_max_A, battery_discharge_current_max_A;
-  double battery_soc_min, battery_soc_max; /* fractions */
-  /* engine-generator: electrical range when on, dynamics, fuel curve over electrical power */
-  double genset_power_min_W, genset_power_max_W, genset_efficiency;
-  double genset_rate_limit_W_per_s, genset_time_constant_s, genset_start_fuel_g;
-  double genset_best_fuel_per_elec_g_per_J;
-  plant_curve genset_fuel_rate_g_per_s;
-  /* energy manager window and the run defaults */
-  double ems_soc_low, ems_soc_high, dt_s, initial_soc;
-} rt_scooter_plant;
-
-typedef struct {
-  char name[64];     /* table set name ("scooter_rex_fuzzy") */
-  cf_fuzzy_map fuzzy; /* P_ba (kW) over (SOC %, P_m kW), bound */
-  /* The stateful manager (SPEC C.2, cf_fuzzy_state.h), when the file has it
-   * (has_state 1): its two maps on its own set centres and the state
-   * machine's thresholds, bound. */
-  int has_state;
-  cf_fuzzy_state fuzzy_state;
-  rt_scooter_plant plant;
-} rt_scooter_model;
-
 /* Which energy manager a run uses: the file's (tuned) fuzzy map, or the
  * stateful manager (ems/fuzzy_state.hpp FuzzyStateStrategy). */
 typedef enum { RT_MANAGER_FUZZY = 0, RT_MANAGER_FUZZY_STATE = 1 } rt_manager;
-
-/* NULL if the plant is usable, else one line naming the first problem (in
- * buf, or a static sentence): the scalars against their bounds in the table
- * list (plant_scooter_tables.h), then the rules between tables. In rt_plant.c. */
-const char *rt_scooter_plant_problem(const rt_scooter_plant *p, char *buf, size_t len);
 
 /* Per step of dt: the demand the strategy sees and what the ledger needs. */
 typedef struct {

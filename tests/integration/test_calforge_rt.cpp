@@ -42,6 +42,7 @@ using cf::test::run_rt;
 using cf::test::cycle_file;
 using cf::test::H5Edit;
 using cf::test::expect_rejected;
+using cf::test::expect_validate_rejects;
 
 
 // One regen build of ev_thesis for the whole suite (the table file with its plant).
@@ -382,9 +383,32 @@ TEST_F(CalforgeRtBadTables, PlantScalarOutsideTheSchemasRange) {
   const fs::path f = copy("gravity");
   H5Edit(f).write("plant_gravity_mps2", {9.6});
   expect_rejected(f, "plant of ev_thesis: plant_gravity_mps2 = 9.6: must be in 9.7 .. 9.9 m/s^2");
+  expect_validate_rejects(f, "plant of ev_thesis: plant_gravity_mps2 = 9.6: must be in 9.7 .. 9.9 m/s^2");
   const fs::path g = copy("feed_forward");
   H5Edit(g).write("plant_driver_feed_forward", {0.5});
   expect_rejected(g, "plant of ev_thesis: plant_driver_feed_forward = 0.5: must be 0 or 1");
+  expect_validate_rejects(g, "plant of ev_thesis: plant_driver_feed_forward = 0.5: must be 0 or 1");
+}
+
+// calforge validate loads a table file's runtime sets with calforge-rt's own
+// loader (src/rt_model): a file it passes is one calforge-rt runs, and it
+// says which set and kind; a rule only the runtime has (the brake curve's
+// 16-point limit, a unit) fails validate as it fails calforge-rt.
+TEST_F(CalforgeRtBadTables, ValidateRunsTheRuntimesLoader) {
+  auto r = run_calforge("validate " + shell_quote(tables().string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("checksums verified; calforge-rt runs ev_thesis (EV))"), std::string::npos) << r.out;
+  const fs::path f = copy("unit_for_validate");
+  H5Edit(f).set_unit("plant_vehicle_mass_kg", "lb");
+  expect_validate_rejects(f, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
+  const fs::path g = copy("regen_for_validate");
+  {
+    H5Edit e(g);
+    auto v = e.read("regen_torque_opt_Nm");
+    v[3] = -1.0;
+    e.write("regen_torque_opt_Nm", v);
+  }
+  expect_validate_rejects(g, "regen_torque_opt_Nm holds -1 at index 3: a regen torque magnitude must be in 0 .. 3e38 N*m");
 }
 
 TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {

@@ -30,6 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using cf::test::cycle_file;
 using cf::test::expect_rejected;
+using cf::test::expect_validate_rejects;
 using cf::test::H5Edit;
 using cf::test::run_calforge;
 using cf::test::run_rt;
@@ -305,9 +306,21 @@ TEST_F(CalforgeRtScooterBadTables, UnitOrPlantOutOfRange) {
   const fs::path h = copy("genset");
   set_scalar(h, "plant_genset_power_max_W", 500.0);
   expect_rejected(h, "genset power range must satisfy 0 < min < max", kEce);
+  expect_validate_rejects(h, "plant of scooter_rex_fuzzy: genset power range must satisfy 0 < min < max");
   const fs::path i = copy("regen_flag");
   set_scalar(i, "plant_motor_regen", 0.5);
   expect_rejected(i, "plant_motor_regen = 0.5: must be 0 or 1", kEce);
+}
+
+// calforge validate loads the scooter's set with calforge-rt's loader too.
+TEST_F(CalforgeRtScooterBadTables, ValidateRunsTheRuntimesLoader) {
+  const auto r = run_calforge("validate " + shell_quote(tables("scooter_rex").string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("checksums verified; calforge-rt runs scooter_rex_fuzzy (scooter))"), std::string::npos) << r.out;
+  // A unit the table file's reader takes but the runtime does not.
+  const fs::path f = copy("unit_for_validate");
+  H5Edit(f).set_unit("plant_road_load_B_N_per_kmh2", "N/(m/s)^2");
+  expect_validate_rejects(f, "plant_road_load_B_N_per_kmh2 has unit \"N/(m/s)^2\": calforge-rt expects \"N/(km/h)^2\"");
 }
 
 TEST_F(CalforgeRtScooterBadTables, BadOptionsAndCycles) {

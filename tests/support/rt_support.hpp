@@ -43,6 +43,8 @@ class H5Edit {
   H5Edit(const H5Edit&) = delete;
   H5Edit& operator=(const H5Edit&) = delete;
   void remove(const char* name) { EXPECT_GE(H5Ldelete(g_, name, H5P_DEFAULT), 0); }
+  // Drops the set's content hash: a foreign file (read with --allow-unhashed).
+  void drop_hash() { EXPECT_GE(H5Adelete(g_, "content_sha256"), 0); }
   std::vector<double> read(const char* name) {
     hid_t ds = H5Dopen2(g_, name, H5P_DEFAULT);
     hid_t sp = H5Dget_space(ds);
@@ -121,6 +123,18 @@ inline void expect_rejected(const std::filesystem::path& file, const std::string
   ASSERT_FALSE(r.err.empty());
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line:\n" << r.err;
   EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;
+}
+
+// calforge validate runs calforge-rt's loader on a table file: a broken copy
+// (its hash dropped, so that the loader, not the content check, speaks) is
+// refused with the loader's words, naming the file; nothing on stdout.
+inline void expect_validate_rejects(const std::filesystem::path& file, const std::string& expected) {
+  H5Edit(file).drop_hash();
+  const auto r = run_calforge("validate --allow-unhashed " + shell_quote(file.string()));
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(file.string() + ": "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;
 }
 

@@ -1,11 +1,13 @@
-/* calforge-rt: the data of one runtime run — the ECU's regen table (as the
- * ECU holds it: single-precision floats, bound through the runtime's
- * cf_table2 and interpolated in its cf_real) and the plant (SPEC A.1-A.6: car, driver, friction brake,
- * motor, Rint battery) in double precision, the numbers of the C++ models.
+/* The EV's model as the runtime takes it (calforge-rt runs it; calforge
+ * validate loads it to check a table file): the ECU's regen table as the ECU
+ * holds it (single-precision floats, bound through the runtime's cf_table2
+ * or cf_table3 and interpolated in its cf_real) and the plant (SPEC A.1-A.6:
+ * car, driver, friction brake, motor, Rint battery) in double precision, the
+ * numbers of the C++ models.
  *
- * Plain C99. The structs only point at arrays; whoever loads the model
- * (rt_h5.c from a table file, rt_embedded.c from compiled-in headers) owns
- * them. Nothing here allocates.
+ * Plain C99. The structs only point at arrays; the loader (rt_load_set.c,
+ * from a table file's set or the compiled-in headers) owns them. Nothing
+ * here allocates.
  */
 #ifndef RT_MODEL_H
 #define RT_MODEL_H

@@ -1,6 +1,6 @@
 #include "rt_model.h"
 #include "plant_interp.h"
-#include "rt_scooter.h"
+#include "rt_scooter_model.h"
 #include "plant_ev_sim.h"
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"

@@ -1,6 +1,7 @@
-/* calforge-rt: the model from a table set in memory (formats/table_set.h),
- * whether read from a table file (rt_h5.c) or made of the compiled-in
- * headers (rt_embedded.c): rt_load_set, and the checked dataset readers it
+/* The runtime's model from a table set in memory (formats/table_set.h),
+ * whether read from a table file (calforge-rt's rt_h5.c, calforge validate)
+ * or made of the compiled-in headers (rt_embedded.c): rt_load_set, and the
+ * checked dataset readers it
  * and rt_load_set_scooter.c (the scooter set) share. Each reader returns 0,
  * or -1 with one line in the context's err naming the source, the
  * set/dataset and the rule broken; the arrays they return are copies owned
@@ -11,12 +12,33 @@
 #include "table_set.h"
 
 #include "plant_tables.h"
-#include "rt_load.h"
+#include "rt_model.h"
+#include "rt_scooter_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define RT_LOAD_MAX_OWNED 64
+
+/* What a table file holds: the EV's regen table and plant, or the scooter's
+ * fuzzy energy manager and plant (told apart by the plant's tables). */
+typedef enum { RT_KIND_EV = 0, RT_KIND_SCOOTER = 1 } rt_kind;
+
+typedef struct {
+  rt_kind kind;
+  rt_model model;            /* kind RT_KIND_EV */
+  rt_scooter_model scooter;  /* kind RT_KIND_SCOOTER */
+  void *owned[RT_LOAD_MAX_OWNED]; /* heap arrays the model points into */
+  size_t n_owned;
+} rt_loaded;
+
 
 /* Loads and checks the model from `set`; `source` names it in messages (the
  * table file's path, or what the embedded build holds). 0, or -1 with one
  * line in err (and *out freed). */
 int rt_load_set(const char *source, const cf_ts_set *set, rt_loaded *out, char *err, size_t errlen);
+void rt_loaded_free(rt_loaded *l);
 
 #define RT_LIST_AXES_MAX 16
 
@@ -64,5 +86,9 @@ int rt_plant_map(rt_ctx *c, const plant_table_spec *t, plant_map *out);
 
 /* The scooter set into c->out->scooter (rt_load_set_scooter.c). */
 int rt_load_scooter(rt_ctx *c);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* RT_LOAD_SET_H */

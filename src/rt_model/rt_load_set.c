@@ -1,7 +1,8 @@
-/* calforge-rt: the model from a table set in memory (rt_load_set.h): the EV
+/* The runtime's model from a table set in memory (rt_load_set.h): the EV
  * set here, the scooter's in rt_load_set_scooter.c. The set comes from a
- * table file (rt_h5.c, read by formats/h5/table_set_h5.h) or from the
- * compiled-in headers (rt_embedded.c); either way every dataset the runtime
+ * table file (calforge-rt's rt_h5.c and calforge validate, read by
+ * formats/h5/table_set_h5.h) or from calforge-rt's compiled-in headers
+ * (rt_embedded.c); either way every dataset the runtime
  * takes is checked here (presence, rank, unit, finite values, strictly
  * increasing axes, the axes attached to each table) and the plant against
  * the bounds of the table list (rt_plant.c). */
