@@ -20,6 +20,9 @@ set(CF_LAYER_PROBES
   "ems|pipeline/table_outputs.hpp"
   "export|models/battery.hpp"
   "pipeline|study/study_spec.hpp"
+  "formats|rt_load_set.h"
+  "rt_model|rt_sim.h"
+  "rt_model|core/cycle.hpp"
 )
 foreach(probe IN LISTS CF_LAYER_PROBES)
   string(REPLACE "|" ";" parts "${probe}")
