@@ -327,6 +327,8 @@ TEST_F(CalforgeRtBadTables, NaNInATableOrTheRegenMap) {
     e.write("regen_torque_opt_Nm", v);
   }
   expect_rejected(h, "regen_torque_opt_Nm holds -1 at index 7");
+  // A rule of the runtime's alone (the reader takes a negative number): validate says it too.
+  expect_validate_rejects(h, "regen_torque_opt_Nm holds -1 at index 7: a regen torque magnitude must be in 0 .. 3e38 N*m");
 }
 
 TEST_F(CalforgeRtBadTables, FailedChecksum) {
@@ -375,6 +377,7 @@ TEST_F(CalforgeRtBadTables, UnitNotTheRuntimes) {
   const fs::path g = copy("unit_plant");
   H5Edit(g).set_unit("plant_vehicle_mass_kg", "lb");
   expect_rejected(g, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
+  expect_validate_rejects(g, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
 }
 
 // The plant's scalars are checked against the bounds of the table list
@@ -392,23 +395,13 @@ TEST_F(CalforgeRtBadTables, PlantScalarOutsideTheSchemasRange) {
 
 // calforge validate loads a table file's runtime sets with calforge-rt's own
 // loader (src/rt_model): a file it passes is one calforge-rt runs, and it
-// says which set and kind; a rule only the runtime has (the brake curve's
-// 16-point limit, a unit) fails validate as it fails calforge-rt.
+// says which set and kind. A rule only the runtime has (a unit, a plant
+// bound, a regen torque >= 0) fails validate as it fails calforge-rt: the
+// tests above run both (expect_validate_rejects).
 TEST_F(CalforgeRtBadTables, ValidateRunsTheRuntimesLoader) {
   auto r = run_calforge("validate " + shell_quote(tables().string()));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("checksums verified; calforge-rt runs ev_thesis (EV))"), std::string::npos) << r.out;
-  const fs::path f = copy("unit_for_validate");
-  H5Edit(f).set_unit("plant_vehicle_mass_kg", "lb");
-  expect_validate_rejects(f, "plant_vehicle_mass_kg has unit \"lb\": calforge-rt expects \"kg\"");
-  const fs::path g = copy("regen_for_validate");
-  {
-    H5Edit e(g);
-    auto v = e.read("regen_torque_opt_Nm");
-    v[3] = -1.0;
-    e.write("regen_torque_opt_Nm", v);
-  }
-  expect_validate_rejects(g, "regen_torque_opt_Nm holds -1 at index 3: a regen torque magnitude must be in 0 .. 3e38 N*m");
 }
 
 TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {
