@@ -8,7 +8,7 @@
  *
  * The headers' arrays become a table set in memory (formats/table_set.h),
  * named, with units and axes, as the table file holds them, and the file
- * build's loader (rt_load_set.c) checks and binds it: one loader, the same
+ * build's loader (rt_model/rt_load_set.c) checks and binds it: one loader, the same
  * checks, whichever way the tables arrive.
  *
  * The headers hold single-precision floats: they are widened back to double
