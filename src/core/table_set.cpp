@@ -1,7 +1,5 @@
 #include "core/table_set.hpp"
 
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -9,19 +7,13 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "core/sha256.hpp"
 #include "table_hash_form.h"
 
 namespace cf {
 
 namespace {
-
-// printf("%.17g") in the C locale, whatever the process locale is.
-std::string g17(double v) {
-  std::array<char, 64> buf{};
-  auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
-  return std::string(buf.data(), r.ptr);
-}
 
 bool is_c_identifier(std::string_view s) {
   if (s.empty()) return false;

@@ -83,14 +83,8 @@ TableSet ems_trace_table_set(const std::string& name, const EmsTrace& t, const P
   s.description = "Scooter EMS time series (step ends, backward simulation)";
   s.provenance = provenance;
   const TableAxis time{"time_s", "s", "time at the end of each step", t.time_s};
-  auto add = [&](const char* n, const char* unit, const char* desc, const std::vector<double>& v) {
-    Table tb;
-    tb.name = n;
-    tb.unit = unit;
-    tb.description = desc;
-    tb.axes = {time};
-    tb.values = v;
-    s.tables.push_back(std::move(tb));
+  auto add = [&](const char* name, const char* unit, const char* desc, const std::vector<double>& v) {
+    s.add(name, unit, desc, {time}, v);
   };
   add("speed_kmh", "km/h", "mean vehicle speed over the step", t.speed_kmh);
   add("wheel_power_W", "W", "required wheel power (> 0 traction)", t.wheel_power_W);

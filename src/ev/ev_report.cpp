@@ -92,13 +92,7 @@ TableSet trace_table_set(const SimResult& r, const Provenance& provenance) {
   set.provenance = provenance;
   const TableAxis time{"time_s", "s", "time at the start of the step", t.time_s};
   auto add = [&](const char* name, const char* unit, const char* desc, const std::vector<double>& v) {
-    Table tb;
-    tb.name = name;
-    tb.unit = unit;
-    tb.description = desc;
-    tb.axes = {time};
-    tb.values = v;
-    set.tables.push_back(std::move(tb));
+    set.add(name, unit, desc, {time}, v);
   };
   add("speed_ref_kmh", "km/h", "reference (cycle) speed", t.speed_ref_kmh);
   add("speed_kmh", "km/h", "actual vehicle speed", t.speed_kmh);

@@ -1,19 +1,12 @@
 #include "export/csv.hpp"
 
-#include <array>
-#include <charconv>
 #include <string_view>
+
+#include "core/format.hpp"
 
 namespace cf {
 
 namespace {
-
-// printf("%.17g") in the C locale, whatever the process locale is.
-std::string g17(double v) {
-  std::array<char, 64> buf{};
-  auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
-  return std::string(buf.data(), r.ptr);
-}
 
 // Comment text on one line.
 std::string flat(std::string_view s) {
