@@ -104,9 +104,13 @@ void validate_file(const std::string& name, bool allow_unhashed) {
     auto sets = read_h5(file, {allow_unhashed});
     std::size_t n = 0;
     for (const auto& s : sets) n += s.tables.size();
+    // calforge-rt takes a file of one set; a file of several (a study's) has
+    // sets its loader takes, each to be written alone for it.
     const std::vector<std::string> rt = runtime_sets(name);
     std::string runs;
-    for (const auto& r : rt) runs += (runs.empty() ? "; calforge-rt runs " : ", ") + r;
+    for (const auto& r : rt)
+      runs += (!runs.empty() ? ", " : sets.size() == 1 ? "; calforge-rt runs " : "; calforge-rt's loader takes ") + r;
+    if (!rt.empty() && sets.size() > 1) runs += " (calforge-rt reads a file of one set)";
     std::cout << name << ": ok (" << sets.size() << " table set(s), " << n << " tables, checksums verified" << runs
               << ")\n";
   } else if (ext == ".csv") {

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "core/hdf5_io.hpp"
 #include "support/rt_support.hpp"
 #include "support/test_support.hpp"
 
@@ -402,6 +403,20 @@ TEST_F(CalforgeRtBadTables, ValidateRunsTheRuntimesLoader) {
   auto r = run_calforge("validate " + shell_quote(tables().string()));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("checksums verified; calforge-rt runs ev_thesis (EV))"), std::string::npos) << r.out;
+  // A file of two sets (as a study writes): each loads, but calforge-rt
+  // reads a file of one set, and validate says so.
+  cf::TableSet a = cf::read_h5_single(tables()), b = a;
+  b.name = "ev_thesis_copy";
+  const fs::path two = tmp_ / "two_sets.h5";
+  cf::write_h5(two, std::vector<cf::TableSet>{a, b});
+  r = run_calforge("validate " + shell_quote(two.string()));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 table set(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; calforge-rt's loader takes ev_thesis (EV), ev_thesis_copy (EV) (calforge-rt reads a file "
+                       "of one set))"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(run_rt("--tables " + shell_quote(two.string()) + " --cycle " + shell_quote(cycle_file("udds"))).exit_code, 1);
 }
 
 TEST_F(CalforgeRtBadTables, NotAFileOrNotHdf5) {
