@@ -22,7 +22,6 @@
 #include "plant_ev_tables.h"
 #include "plant_scooter_tables.h"
 #include "rt_load_set.h"
-#include "table_set_h5.h"
 
 namespace cf::cli {
 
@@ -64,34 +63,25 @@ void validate_toml(const fs::path& file) {
   }
 }
 
-// The sets of `file` that calforge-rt runs, each loaded and checked as the
-// runtime takes it: "ev_thesis (EV)", ...; a set the runtime refuses is a
-// problem, its line the loader's ("<file>: <dataset>: <rule>").
-std::vector<std::string> runtime_sets(const std::string& name) {
-  cf_ts_file f{};
-  char msg[2048];
-  if (cf_h5_read(name.c_str(), &f, msg, sizeof msg) != 0) throw UserError(name, msg);
-  const std::unique_ptr<cf_ts_file, void (*)(cf_ts_file*)> guard(&f, cf_ts_file_free);
-  std::vector<std::string> taken;
-  Problems pr;
-  for (std::size_t i = 0; i < f.nsets; ++i) {
-    const cf_ts_set& s = f.sets[i];
-    const bool scooter = cf_ts_table_get(&s, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name) != nullptr;
-    const bool ev = cf_ts_table_get(&s, "regen_torque_opt_Nm") != nullptr &&
-                    cf_ts_table_get(&s, plant_ev_table(PLANT_EV_vehicle_mass_kg)->name) != nullptr;
-    if (!scooter && !ev) continue;  // tables for the ECU or a report alone: not calforge-rt's
-    rt_loaded model;
-    char err[2048];
-    if (rt_load_set(name.c_str(), &s, &model, err, sizeof err) != 0) {
-      const std::size_t skip = std::strncmp(err, (name + ": ").c_str(), name.size() + 2) == 0 ? name.size() + 2 : 0;
-      pr.add(name, err + skip);
-      continue;
-    }
-    rt_loaded_free(&model);
-    taken.push_back(std::string(s.name) + (scooter ? " (scooter)" : " (EV)"));
+// The sets that calforge-rt runs (an EV's regen table with its plant, a
+// scooter's fuzzy manager with its plant), each loaded and checked as the
+// runtime takes it: "ev_thesis (EV)", ... in `taken`; a set the runtime
+// refuses goes into `problems` with the loader's line ("<dataset>: <rule>").
+void check_runtime_set(const std::string& name, const cf_ts_set& s, std::vector<std::string>& taken,
+                       Problems& problems) {
+  const bool scooter = cf_ts_table_get(&s, plant_scooter_table(PLANT_SCOOTER_scooter_mass_kg)->name) != nullptr;
+  const bool ev = cf_ts_table_get(&s, "regen_torque_opt_Nm") != nullptr &&
+                  cf_ts_table_get(&s, plant_ev_table(PLANT_EV_vehicle_mass_kg)->name) != nullptr;
+  if (!scooter && !ev) return;  // tables for the ECU or a report alone: not calforge-rt's
+  rt_loaded model;
+  char err[2048];
+  if (rt_load_set(name.c_str(), &s, &model, err, sizeof err) != 0) {
+    const std::size_t skip = std::strncmp(err, (name + ": ").c_str(), name.size() + 2) == 0 ? name.size() + 2 : 0;
+    problems.add(name, err + skip);
+    return;
   }
-  pr.throw_if_any();
-  return taken;
+  rt_loaded_free(&model);
+  taken.push_back(std::string(s.name) + (scooter ? " (scooter)" : " (EV)"));
 }
 
 void validate_file(const std::string& name, bool allow_unhashed) {
@@ -101,12 +91,17 @@ void validate_file(const std::string& name, bool allow_unhashed) {
   if (ext == ".toml") {
     validate_toml(file);
   } else if (ext == ".h5" || ext == ".hdf5") {
-    auto sets = read_h5(file, {allow_unhashed});
+    std::vector<std::string> rt;
+    Problems runtime;
+    ReadH5Options opt;
+    opt.allow_unhashed = allow_unhashed;
+    opt.on_set = [&](const cf_ts_set& s) { check_runtime_set(name, s, rt, runtime); };
+    auto sets = read_h5(file, opt);
+    runtime.throw_if_any();
     std::size_t n = 0;
     for (const auto& s : sets) n += s.tables.size();
     // calforge-rt takes a file of one set; a file of several (a study's) has
     // sets its loader takes, each to be written alone for it.
-    const std::vector<std::string> rt = runtime_sets(name);
     std::string runs;
     for (const auto& r : rt)
       runs += (!runs.empty() ? ", " : sets.size() == 1 ? "; calforge-rt runs " : "; calforge-rt's loader takes ") + r;

@@ -370,6 +370,7 @@ std::vector<TableSet> read_h5(const fs::path& file, const ReadH5Options& options
     const int hash = cf_h5_set_check_hash(&r, options.allow_unhashed ? 1 : 0, msg, sizeof msg);
     if (hash < 0) throw UserError(name, msg);
     if (hash > 0) std::cerr << name << ": " << msg << std::endl;
+    if (options.on_set) options.on_set(r);
     sets.push_back(std::move(set));
   }
   return sets;

@@ -26,9 +26,11 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "core/table_set.hpp"
+#include "table_set.h"
 
 namespace cf {
 
@@ -45,6 +47,11 @@ struct ReadH5Options {
   // ("<file>: table set <set> has no content_sha256: read unchecked
   // (--allow-unhashed)"). Without it such a set is an error.
   bool allow_unhashed = false;
+  // Called with each set as the C reader holds it (formats/table_set.h),
+  // once the set has passed every check above: for a caller that checks it
+  // further in C (calforge validate runs calforge-rt's loader on it) without
+  // reading the file a second time.
+  std::function<void(const cf_ts_set&)> on_set;
 };
 
 // Reads every table set of `file` (in the order written) and validates each.
